@@ -1,0 +1,32 @@
+//! Exact numbers: the integer and rational types of the whole crate, parsing of user-supplied
+//! numbers, and exact unit-vector checks.
+//!
+//! The big-number types are [malachite]'s `Integer`, `Natural` and `Rational` (LGPL-3.0). They are
+//! re-exported from here and nowhere else, so a swap of the big-number backend touches this module
+//! only.
+
+mod convert;
+mod parse;
+mod unit;
+
+pub use convert::{
+    f64_exact, rational_to_f64_ceil, rational_to_f64_floor, rational_to_f64_nearest,
+};
+pub use malachite::{Integer, Natural, Rational};
+pub use parse::{parse_number, NumberError, MAX_DECIMAL_EXPONENT, MAX_NUMBER_CHARS};
+pub use unit::{norm_squared, normalize_unit_vector, Normalized, UnitCheck, FLOAT_UNIT_TOLERANCE};
+
+#[cfg(feature = "num")]
+pub mod num_interop;
+
+/// Exact `n / d` from machine integers. Panics only if `d == 0` (a programming error, never
+/// reachable from user input).
+///
+/// ```
+/// use resultant_toolkit::exact::ratio;
+/// assert_eq!(ratio(6, 8).to_string(), "3/4");
+/// ```
+pub fn ratio(n: i64, d: i64) -> Rational {
+    assert!(d != 0, "ratio: zero denominator");
+    Rational::from_integers(Integer::from(n), Integer::from(d))
+}

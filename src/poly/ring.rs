@@ -1,0 +1,158 @@
+//! The coefficient-ring abstraction shared by every polynomial type and by the resultant
+//! algorithms.
+
+use malachite::base::num::arithmetic::traits::{DivExact, DivisibleBy};
+use malachite::{Integer, Rational};
+use std::fmt::Debug;
+
+/// A commutative ring with unity, given by reference-taking operations (so big-number
+/// coefficients are never cloned needlessly), plus exact division for integral domains.
+///
+/// Implemented for [`Integer`], [`Rational`], dense univariate polynomials over a ring, and the
+/// sparse multivariate polynomials of [`crate::poly`]; the fraction-free algorithms (Bareiss,
+/// subresultants) are written once against this trait.
+pub trait Ring: Clone + PartialEq + Debug {
+    /// The additive identity.
+    fn zero() -> Self;
+    /// The multiplicative identity.
+    fn one() -> Self;
+    /// `self == 0`.
+    fn is_zero(&self) -> bool;
+    /// `self + other`.
+    fn add_ref(&self, other: &Self) -> Self;
+    /// `self - other`.
+    fn sub_ref(&self, other: &Self) -> Self;
+    /// `self * other`.
+    fn mul_ref(&self, other: &Self) -> Self;
+    /// `-self`.
+    fn neg_ref(&self) -> Self;
+    /// The image of a machine integer.
+    fn from_i64(n: i64) -> Self;
+    /// The exact quotient `self / d`, where the caller guarantees that `d != 0` divides `self`
+    /// (as in every division of Bareiss elimination and the subresultant PRS). The result is
+    /// unspecified (but no panic, no UB) if that precondition fails; use
+    /// [`Ring::checked_div_exact`] when it is not known.
+    fn div_exact(&self, d: &Self) -> Self;
+    /// `Some(self / d)` if `d != 0` divides `self` in this ring, else `None`.
+    fn checked_div_exact(&self, d: &Self) -> Option<Self>;
+
+    /// `self == 1`.
+    fn is_one(&self) -> bool {
+        *self == Self::one()
+    }
+    /// `self += other`.
+    fn add_assign_ref(&mut self, other: &Self) {
+        *self = self.add_ref(other);
+    }
+    /// `self -= other`.
+    fn sub_assign_ref(&mut self, other: &Self) {
+        *self = self.sub_ref(other);
+    }
+    /// `self^e` by repeated squaring.
+    fn pow(&self, mut e: u64) -> Self {
+        let mut base = self.clone();
+        let mut acc = Self::one();
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = acc.mul_ref(&base);
+            }
+            e >>= 1;
+            if e > 0 {
+                base = base.mul_ref(&base);
+            }
+        }
+        acc
+    }
+}
+
+impl Ring for Integer {
+    fn zero() -> Self {
+        Integer::from(0)
+    }
+    fn one() -> Self {
+        Integer::from(1)
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0
+    }
+    fn add_ref(&self, other: &Self) -> Self {
+        self + other
+    }
+    fn sub_ref(&self, other: &Self) -> Self {
+        self - other
+    }
+    fn mul_ref(&self, other: &Self) -> Self {
+        self * other
+    }
+    fn neg_ref(&self) -> Self {
+        -self
+    }
+    fn from_i64(n: i64) -> Self {
+        Integer::from(n)
+    }
+    fn add_assign_ref(&mut self, other: &Self) {
+        *self += other;
+    }
+    fn sub_assign_ref(&mut self, other: &Self) {
+        *self -= other;
+    }
+    fn div_exact(&self, d: &Self) -> Self {
+        if *d == 0 {
+            return Integer::from(0);
+        }
+        DivExact::div_exact(self, d)
+    }
+    fn checked_div_exact(&self, d: &Self) -> Option<Self> {
+        if *d != 0 && self.divisible_by(d) {
+            Some(DivExact::div_exact(self, d))
+        } else {
+            None
+        }
+    }
+}
+
+impl Ring for Rational {
+    fn zero() -> Self {
+        Rational::from(0u32)
+    }
+    fn one() -> Self {
+        Rational::from(1u32)
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0u32
+    }
+    fn add_ref(&self, other: &Self) -> Self {
+        self + other
+    }
+    fn sub_ref(&self, other: &Self) -> Self {
+        self - other
+    }
+    fn mul_ref(&self, other: &Self) -> Self {
+        self * other
+    }
+    fn neg_ref(&self) -> Self {
+        -self
+    }
+    fn from_i64(n: i64) -> Self {
+        Rational::from(n)
+    }
+    fn add_assign_ref(&mut self, other: &Self) {
+        *self += other;
+    }
+    fn sub_assign_ref(&mut self, other: &Self) {
+        *self -= other;
+    }
+    fn div_exact(&self, d: &Self) -> Self {
+        if *d == 0u32 {
+            return Rational::from(0u32);
+        }
+        self / d
+    }
+    fn checked_div_exact(&self, d: &Self) -> Option<Self> {
+        if *d == 0u32 {
+            None
+        } else {
+            Some(self / d)
+        }
+    }
+}
