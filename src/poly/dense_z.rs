@@ -2,7 +2,6 @@
 //! decomposition, exact evaluation at rationals, root bounds.
 
 use super::dense::UPoly;
-use super::ring::Ring;
 use crate::error::AlgebraError;
 use malachite::base::num::arithmetic::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
 use malachite::base::num::logic::traits::SignificantBits;

@@ -6,6 +6,5 @@ mod dense_z;
 mod ring;
 
 pub use dense::UPoly;
-pub(crate) use dense_z::ordering_sign;
 pub use dense_z::{split, QPoly, ZPoly};
 pub use ring::Ring;

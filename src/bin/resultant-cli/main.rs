@@ -6,7 +6,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "resultant-cli", version, about = "Certified resultants and real roots for satellite attitude dynamics")]
+#[command(
+    name = "resultant-cli",
+    version,
+    about = "Certified resultants and real roots for satellite attitude dynamics"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
