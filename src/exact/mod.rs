@@ -6,14 +6,18 @@
 //! only.
 
 mod convert;
+mod decimal;
 mod parse;
+mod rational_interval;
 mod unit;
 
 pub use convert::{
     f64_exact, rational_to_f64_ceil, rational_to_f64_floor, rational_to_f64_nearest,
 };
+pub use decimal::{certified_significant, format_significant};
 pub use malachite::{Integer, Natural, Rational};
 pub use parse::{parse_number, NumberError, MAX_DECIMAL_EXPONENT, MAX_NUMBER_CHARS};
+pub use rational_interval::RationalInterval;
 pub use unit::{norm_squared, normalize_unit_vector, Normalized, UnitCheck, FLOAT_UNIT_TOLERANCE};
 
 #[cfg(feature = "num")]

@@ -1,1 +1,31 @@
-//! Placeholder: this module is being written.
+//! Paper 000 (Chaikin 2009): uniaxial relative equilibria of a gyrostat on a circular orbit.
+//!
+//! Given principal moments `J1 < J2 < J3`, a body-fixed unit vector `a` and an orbital-frame
+//! unit vector `b = (a_alpha, a_beta, a_gamma)`, find every relative equilibrium in which `a`
+//! points along `b`, and the gyrostatic moment `k` that makes it one.
+//!
+//! Pipeline: [`Problem`] (validated exact inputs) -> [`ReducedSystem`] (`F1`, `F2`) ->
+//! `R(y) = Res_x(F1, F2)` -> certified real roots -> [`Orientation`]s with rigorous enclosures.
+//! The [`Circle`] method is the independent twin, complete for exactly unit inputs.
+//!
+//! ```
+//! use resultant_toolkit::gyrostat::{Problem, InputOptions, SolveOptions};
+//! let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
+//!     ["1/9", "4/9", "8/9"].map(Into::into), InputOptions::default()).unwrap();
+//! let counts = p.counts();
+//! assert_eq!(counts.real_roots, Some(4));
+//! assert_eq!((counts.orientations_b, counts.orientations_mirror), (2, 2));
+//! ```
+
+mod circle;
+mod frame;
+mod input;
+mod roots_bridge;
+mod solve;
+mod system;
+
+pub use circle::Circle;
+pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
+pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
+pub use solve::{Branch, Counts, Orientation, Realises, SolveOptions};
+pub use system::{primitive_resultant, ReducedSystem, XYPoly};

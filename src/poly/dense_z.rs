@@ -381,6 +381,7 @@ pub(crate) fn ordering_sign(o: Ordering) -> i32 {
 mod tests {
     use super::*;
     use crate::exact::ratio;
+    use crate::poly::Ring;
 
     fn z(c: &[i64]) -> ZPoly {
         ZPoly::from_i64s(c)

@@ -1,0 +1,166 @@
+//! Frames, gyrostatic moment, quaternion and residuals, evaluated exactly or on rational
+//! interval enclosures.
+
+use crate::exact::{Rational, RationalInterval};
+
+/// A 3-vector of exact rationals.
+pub type Vec3 = [Rational; 3];
+/// A 3-vector of rational intervals.
+pub type IVec3 = [RationalInterval; 3];
+
+pub(crate) fn dot(u: &Vec3, v: &Vec3) -> Rational {
+    &u[0] * &v[0] + &u[1] * &v[1] + &u[2] * &v[2]
+}
+
+pub(crate) fn cross(u: &Vec3, v: &Vec3) -> Vec3 {
+    [
+        &u[1] * &v[2] - &u[2] * &v[1],
+        &u[2] * &v[0] - &u[0] * &v[2],
+        &u[0] * &v[1] - &u[1] * &v[0],
+    ]
+}
+
+/// `u . diag(J) . v`.
+pub(crate) fn jdot(j: &Vec3, u: &Vec3, v: &Vec3) -> Rational {
+    &j[0] * &u[0] * &v[0] + &j[1] * &u[1] * &v[1] + &j[2] * &u[2] * &v[2]
+}
+
+pub(crate) fn idot(u: &IVec3, v: &IVec3) -> RationalInterval {
+    u[0].mul(&v[0]).add(&u[1].mul(&v[1])).add(&u[2].mul(&v[2]))
+}
+
+pub(crate) fn icross(u: &IVec3, v: &IVec3) -> IVec3 {
+    [
+        u[1].mul(&v[2]).sub(&u[2].mul(&v[1])),
+        u[2].mul(&v[0]).sub(&u[0].mul(&v[2])),
+        u[0].mul(&v[1]).sub(&u[1].mul(&v[0])),
+    ]
+}
+
+pub(crate) fn ijdot(j: &Vec3, u: &IVec3, v: &IVec3) -> RationalInterval {
+    let t = |i: usize| u[i].mul(&v[i]).scale(&j[i]);
+    t(0).add(&t(1)).add(&t(2))
+}
+
+/// The gyrostatic moment `k = k_alpha alpha + k_beta beta + k_gamma gamma` with
+/// `k_alpha = -alpha.J.beta`, `k_gamma = -4 gamma.J.beta` and `k_beta` free (exact).
+pub fn gyrostatic_moment(
+    j: &Vec3,
+    alpha: &Vec3,
+    beta: &Vec3,
+    gamma: &Vec3,
+    k_beta: &Rational,
+) -> Vec3 {
+    let ka = -jdot(j, alpha, beta);
+    let kg = -(Rational::from(4u32) * jdot(j, gamma, beta));
+    [0, 1, 2].map(|i| &ka * &alpha[i] + k_beta * &beta[i] + &kg * &gamma[i])
+}
+
+/// Interval version of [`gyrostatic_moment`].
+pub(crate) fn igyrostatic_moment(
+    j: &Vec3,
+    alpha: &IVec3,
+    beta: &IVec3,
+    gamma: &IVec3,
+    k_beta: &Rational,
+) -> IVec3 {
+    let ka = ijdot(j, alpha, beta).neg();
+    let kg = ijdot(j, gamma, beta).scale(&Rational::from(-4));
+    [0, 1, 2].map(|i| {
+        ka.mul(&alpha[i])
+            .add(&beta[i].scale(k_beta))
+            .add(&kg.mul(&gamma[i]))
+    })
+}
+
+/// The residuals of the eight equations (1) at an exact (approximate) frame and moment:
+/// `alpha.J.gamma`, `alpha.gamma`, `|alpha|^2 - 1`, `|gamma|^2 - 1`, `a.alpha - a_alpha`,
+/// `a.gamma - a_gamma`, `k.alpha + alpha.J.beta`, `k.gamma + 4 gamma.J.beta`, with
+/// `beta = gamma x alpha`. Returns the maximum absolute value, exactly.
+pub fn max_residual(
+    j: &Vec3,
+    a: &Vec3,
+    b: &Vec3,
+    alpha: &Vec3,
+    gamma: &Vec3,
+    k: &Vec3,
+) -> Rational {
+    let beta = cross(gamma, alpha);
+    let one = Rational::from(1u32);
+    let r = [
+        jdot(j, alpha, gamma),
+        dot(alpha, gamma),
+        dot(alpha, alpha) - &one,
+        dot(gamma, gamma) - &one,
+        dot(a, alpha) - &b[0],
+        dot(a, gamma) - &b[2],
+        dot(k, alpha) + jdot(j, alpha, &beta),
+        dot(k, gamma) + Rational::from(4u32) * jdot(j, gamma, &beta),
+    ];
+    r.into_iter()
+        .map(|x| if x < 0u32 { -x } else { x })
+        .max()
+        .expect("8 residuals")
+}
+
+/// The unit quaternion `q = (w, x, y, z)` (scalar first, Hamilton convention, `w >= 0`) of the
+/// rotation `C = [alpha | beta | gamma]` that takes orbital-frame coordinates to body-frame
+/// coordinates: `v_body = C v_orbital = q v_orbital q^{-1}`. Enclosures, via Shepperd's method
+/// (the largest of `4w^2 = 1 + tr C`, `4x^2 = 1 + C11 - C22 - C33`, ... is square-rooted).
+pub(crate) fn iquaternion(
+    alpha: &IVec3,
+    beta: &IVec3,
+    gamma: &IVec3,
+    bits: u64,
+) -> Option<[RationalInterval; 4]> {
+    // c[i][j] = row i, column j; columns are alpha, beta, gamma
+    let col = [alpha, beta, gamma];
+    let c = |i: usize, jj: usize| col[jj][i].clone();
+    let one = RationalInterval::point(Rational::from(1u32));
+    let sq = [
+        one.add(&c(0, 0)).add(&c(1, 1)).add(&c(2, 2)),
+        one.add(&c(0, 0)).sub(&c(1, 1)).sub(&c(2, 2)),
+        one.sub(&c(0, 0)).add(&c(1, 1)).sub(&c(2, 2)),
+        one.sub(&c(0, 0)).sub(&c(1, 1)).add(&c(2, 2)),
+    ];
+    let best = (0..4)
+        .max_by(|&i, &k| sq[i].midpoint().cmp(&sq[k].midpoint()))
+        .expect("4");
+    // 2|q_best| = sqrt(sq[best]); the other components from the off-diagonal sums:
+    // 4 w x = C32 - C23, 4 w y = C13 - C31, 4 w z = C21 - C12,
+    // 4 x y = C12 + C21, 4 x z = C13 + C31, 4 y z = C23 + C32
+    let two_q = sq[best].sqrt(bits)?;
+    let four_q = two_q.scale(&Rational::from(2u32));
+    let pair = |i: usize, k: usize| -> RationalInterval {
+        let (lo, hi) = if i < k { (i, k) } else { (k, i) };
+        match (lo, hi) {
+            (0, 1) => c(2, 1).sub(&c(1, 2)),
+            (0, 2) => c(0, 2).sub(&c(2, 0)),
+            (0, 3) => c(1, 0).sub(&c(0, 1)),
+            (1, 2) => c(0, 1).add(&c(1, 0)),
+            (1, 3) => c(0, 2).add(&c(2, 0)),
+            (2, 3) => c(1, 2).add(&c(2, 1)),
+            _ => unreachable!(),
+        }
+    };
+    let half = Rational::from_signeds(1i64, 2i64);
+    let mut q: Vec<RationalInterval> = (0..4)
+        .map(|i| {
+            if i == best {
+                Some(two_q.scale(&half))
+            } else {
+                pair(best, i).div(&four_q)
+            }
+        })
+        .collect::<Option<Vec<_>>>()?;
+    // make w >= 0 (if w is not decided nonnegative, the best component is made positive)
+    let flip = match q[0].sign() {
+        Some(-1) => true,
+        Some(_) => false,
+        None => best != 0 && false,
+    };
+    if flip {
+        q = q.into_iter().map(|x| x.neg()).collect();
+    }
+    q.try_into().ok()
+}

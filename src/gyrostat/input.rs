@@ -1,0 +1,362 @@
+//! Validated inputs of the gyrostat problem: principal moments `J`, the body-fixed unit vector
+//! `a` and the orbital-frame unit vector `b = (a_alpha, a_beta, a_gamma)`.
+
+use crate::exact::{
+    f64_exact, normalize_unit_vector, parse_number, NumberError, Rational, UnitCheck,
+};
+use std::fmt;
+use thiserror::Error;
+
+/// A number as a user supplies it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Number {
+    /// An exact rational.
+    Exact(Rational),
+    /// Text: `"3/7"`, `"-2"` (exact), `"0.6"`, `"1e-9"` (decimal: exact value, but the vector
+    /// it belongs to may deviate from unit length within the float tolerance).
+    Text(String),
+    /// A binary double, taken at its exact binary value (float tolerance applies).
+    Float(f64),
+}
+
+impl From<&str> for Number {
+    fn from(s: &str) -> Self {
+        Number::Text(s.to_string())
+    }
+}
+impl From<String> for Number {
+    fn from(s: String) -> Self {
+        Number::Text(s)
+    }
+}
+impl From<f64> for Number {
+    fn from(x: f64) -> Self {
+        Number::Float(x)
+    }
+}
+impl From<Rational> for Number {
+    fn from(q: Rational) -> Self {
+        Number::Exact(q)
+    }
+}
+impl From<i64> for Number {
+    fn from(n: i64) -> Self {
+        Number::Exact(Rational::from(n))
+    }
+}
+
+impl Number {
+    /// The exact value, and whether it was written in an inexact notation (decimal point,
+    /// exponent, or binary float), which admits the float tolerance on unit length.
+    fn resolve(&self) -> Result<(Rational, bool), NumberError> {
+        match self {
+            Number::Exact(q) => Ok((q.clone(), false)),
+            Number::Text(s) => {
+                let q = parse_number(s)?;
+                let decimal = s.contains(['.', 'e', 'E']);
+                Ok((q, decimal))
+            }
+            Number::Float(x) => f64_exact(*x)
+                .map(|q| (q, true))
+                .ok_or(NumberError::NotFinite {
+                    input: x.to_string(),
+                }),
+        }
+    }
+}
+
+/// Which input an error is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    /// The principal moments `J = (J1, J2, J3)`.
+    J,
+    /// The body-fixed vector `a`.
+    A,
+    /// The orbital-frame vector `b = (a_alpha, a_beta, a_gamma)`.
+    B,
+}
+
+impl Field {
+    /// The field name used in messages and JSON: `"J"`, `"a"`, `"b"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Field::J => "J",
+            Field::A => "a",
+            Field::B => "b",
+        }
+    }
+}
+
+impl fmt::Display for Field {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// The kind of an input error (stable names, used as JSON `"kind"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputErrorKind {
+    /// A component is not a number.
+    Parse,
+    /// A principal moment is zero or negative.
+    NonpositiveMoment,
+    /// The moments are not strictly increasing.
+    MomentsNotStrictlyOrdered,
+    /// A direction vector is not a unit vector.
+    NotUnit,
+}
+
+impl InputErrorKind {
+    /// `"parse"`, `"nonpositive_moment"`, `"moments_not_strictly_ordered"`, `"not_unit"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            InputErrorKind::Parse => "parse",
+            InputErrorKind::NonpositiveMoment => "nonpositive_moment",
+            InputErrorKind::MomentsNotStrictlyOrdered => "moments_not_strictly_ordered",
+            InputErrorKind::NotUnit => "not_unit",
+        }
+    }
+}
+
+/// Bad input: which field, which kind, and a message that says how to fix it.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("{field}: {message}")]
+pub struct InputError {
+    /// The kind of error.
+    pub kind: InputErrorKind,
+    /// The field it is about.
+    pub field: Field,
+    /// The message, in words.
+    pub message: String,
+}
+
+/// Options of input validation.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct InputOptions {
+    /// Replace a vector that is not exactly unit by a nearby exact rational unit vector
+    /// (stereographic parametrisation, [`crate::exact::normalize_unit_vector`]).
+    pub normalize: bool,
+}
+
+/// How a validated vector relates to the unit sphere.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UnitStatus {
+    /// `|v|^2 = 1` exactly as given.
+    Exact,
+    /// Given in decimal/float notation with `0 < | |v|^2 - 1 | <= 1e-12`; used as given.
+    Approximate {
+        /// The exact `|v|^2` of the value used.
+        norm_squared: Rational,
+    },
+    /// Replaced by an exact unit vector on request (`normalize`).
+    Normalized {
+        /// `max_i |v_i - u_i|` between the given direction and the replacement.
+        deviation: f64,
+    },
+}
+
+/// The validated problem: exact rationals with `0 < J1 < J2 < J3` and (nearly) unit `a`, `b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    pub(crate) j: [Rational; 3],
+    pub(crate) a: [Rational; 3],
+    pub(crate) b: [Rational; 3],
+    pub(crate) a_status: UnitStatus,
+    pub(crate) b_status: UnitStatus,
+}
+
+fn resolve3(field: Field, v: &[Number; 3]) -> Result<([Rational; 3], bool), InputError> {
+    let mut out: Vec<Rational> = Vec::with_capacity(3);
+    let mut inexact = false;
+    for (i, c) in v.iter().enumerate() {
+        let (q, dec) = c.resolve().map_err(|e| InputError {
+            kind: InputErrorKind::Parse,
+            field,
+            message: format!("component {} : {e}", i + 1).replace(" :", ":"),
+        })?;
+        inexact |= dec;
+        out.push(q);
+    }
+    Ok((out.try_into().expect("3 components"), inexact))
+}
+
+fn check_unit(
+    field: Field,
+    v: [Rational; 3],
+    inexact: bool,
+    opts: InputOptions,
+) -> Result<([Rational; 3], UnitStatus), InputError> {
+    let name = match field {
+        Field::A => "a",
+        _ => "b",
+    };
+    match UnitCheck::of(&v) {
+        UnitCheck::Exact => Ok((v, UnitStatus::Exact)),
+        UnitCheck::WithinTolerance { norm_squared } if inexact && !opts.normalize => {
+            Ok((v, UnitStatus::Approximate { norm_squared }))
+        }
+        UnitCheck::WithinTolerance { norm_squared } | UnitCheck::NotUnit { norm_squared } => {
+            if opts.normalize {
+                let n = normalize_unit_vector(&v).ok_or(InputError {
+                    kind: InputErrorKind::NotUnit,
+                    field,
+                    message: format!("{name} is the zero vector and cannot be normalized"),
+                })?;
+                return Ok((
+                    n.vector,
+                    UnitStatus::Normalized {
+                        deviation: n.deviation,
+                    },
+                ));
+            }
+            let n2 = crate::exact::rational_to_f64_nearest(&norm_squared);
+            let rule = if inexact {
+                "decimal or float components may deviate from |v|^2 = 1 by at most 1e-12"
+            } else {
+                "exact components (integers, fractions) must give |v|^2 = 1 exactly"
+            };
+            Err(InputError {
+                kind: InputErrorKind::NotUnit,
+                field,
+                message: format!(
+                    "{name} is not a unit vector: |{name}|^2 = {n2:e} ({}); {rule}; use the normalize option to replace it by a nearby exact unit vector",
+                    short(&norm_squared)
+                ),
+            })
+        }
+    }
+}
+
+fn short(q: &Rational) -> String {
+    let s = q.to_string();
+    if s.len() > 60 {
+        format!("{}...", &s[..60])
+    } else {
+        s
+    }
+}
+
+impl Problem {
+    /// Validates `J`, `a`, `b` given as user numbers.
+    ///
+    /// Errors (each names the field): a component that does not parse; a nonpositive moment;
+    /// moments not strictly increasing (the axes must be numbered so that `J1 < J2 < J3`); a
+    /// vector that is not unit (exactly for integer/fraction input, within `1e-12` on `|v|^2`
+    /// for decimal/float input), unless `options.normalize` asks to replace it.
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::{Problem, InputOptions};
+    /// let p = Problem::from_numbers(
+    ///     ["1", "2", "3"].map(Into::into),
+    ///     ["2/7", "3/7", "6/7"].map(Into::into),
+    ///     ["1/9", "4/9", "8/9"].map(Into::into),
+    ///     InputOptions::default(),
+    /// ).unwrap();
+    /// assert!(p.is_exactly_unit());
+    /// let err = Problem::from_numbers(
+    ///     ["2", "1", "3"].map(Into::into),
+    ///     ["2/7", "3/7", "6/7"].map(Into::into),
+    ///     ["1/9", "4/9", "8/9"].map(Into::into),
+    ///     InputOptions::default(),
+    /// ).unwrap_err();
+    /// assert_eq!(err.kind.as_str(), "moments_not_strictly_ordered");
+    /// ```
+    pub fn from_numbers(
+        j: [Number; 3],
+        a: [Number; 3],
+        b: [Number; 3],
+        options: InputOptions,
+    ) -> Result<Problem, InputError> {
+        let (j, _) = resolve3(Field::J, &j)?;
+        for (i, m) in j.iter().enumerate() {
+            if *m <= 0u32 {
+                return Err(InputError {
+                    kind: InputErrorKind::NonpositiveMoment,
+                    field: Field::J,
+                    message: format!(
+                        "moment J{} = {} is not positive; principal moments of inertia are > 0",
+                        i + 1,
+                        short(m)
+                    ),
+                });
+            }
+        }
+        if !(j[0] < j[1] && j[1] < j[2]) {
+            return Err(InputError {
+                kind: InputErrorKind::MomentsNotStrictlyOrdered,
+                field: Field::J,
+                message: format!(
+                    "moments ({}, {}, {}) are not strictly increasing; number the body axes so that J1 < J2 < J3 (and permute a accordingly); equal moments (a symmetric body) are not supported by this model",
+                    short(&j[0]),
+                    short(&j[1]),
+                    short(&j[2])
+                ),
+            });
+        }
+        let (a, a_inexact) = resolve3(Field::A, &a)?;
+        let (b, b_inexact) = resolve3(Field::B, &b)?;
+        let (a, a_status) = check_unit(Field::A, a, a_inexact, options)?;
+        let (b, b_status) = check_unit(Field::B, b, b_inexact, options)?;
+        Ok(Problem {
+            j,
+            a,
+            b,
+            a_status,
+            b_status,
+        })
+    }
+
+    /// Validates exact rational inputs (no float tolerance applies).
+    pub fn new(
+        j: [Rational; 3],
+        a: [Rational; 3],
+        b: [Rational; 3],
+    ) -> Result<Problem, InputError> {
+        Self::from_numbers(
+            j.map(Number::Exact),
+            a.map(Number::Exact),
+            b.map(Number::Exact),
+            InputOptions::default(),
+        )
+    }
+
+    /// The principal moments `(J1, J2, J3)`.
+    pub fn moments(&self) -> &[Rational; 3] {
+        &self.j
+    }
+    /// The body-fixed vector `a`.
+    pub fn a(&self) -> &[Rational; 3] {
+        &self.a
+    }
+    /// The orbital-frame vector `b = (a_alpha, a_beta, a_gamma)`.
+    pub fn b(&self) -> &[Rational; 3] {
+        &self.b
+    }
+    /// How `a` relates to the unit sphere.
+    pub fn a_status(&self) -> &UnitStatus {
+        &self.a_status
+    }
+    /// How `b` relates to the unit sphere.
+    pub fn b_status(&self) -> &UnitStatus {
+        &self.b_status
+    }
+    /// `true` iff `|a|^2 = |b|^2 = 1` exactly (then `R` splits into two quartics).
+    pub fn is_exactly_unit(&self) -> bool {
+        !matches!(self.a_status, UnitStatus::Approximate { .. })
+            && !matches!(self.b_status, UnitStatus::Approximate { .. })
+    }
+    /// `J21 = (J2 - J1)/(J3 - J1)`.
+    pub fn j21(&self) -> Rational {
+        (&self.j[1] - &self.j[0]) / (&self.j[2] - &self.j[0])
+    }
+    /// `J32 = (J3 - J2)/(J3 - J1)` (`= 1 - J21`).
+    pub fn j32(&self) -> Rational {
+        (&self.j[2] - &self.j[1]) / (&self.j[2] - &self.j[0])
+    }
+    /// The mirror problem, with `b' = (a_alpha, -a_beta, a_gamma)`.
+    pub fn mirror(&self) -> Problem {
+        let mut m = self.clone();
+        m.b[1] = -m.b[1].clone();
+        m
+    }
+}
