@@ -209,7 +209,7 @@ fn check_unit(
                     },
                 ));
             }
-            let n2 = crate::exact::rational_to_f64_nearest(&norm_squared);
+            let n2 = crate::exact::format_significant(&norm_squared, 17);
             let rule = if inexact {
                 "decimal or float components may deviate from |v|^2 = 1 by at most 1e-12"
             } else {
@@ -219,7 +219,7 @@ fn check_unit(
                 kind: InputErrorKind::NotUnit,
                 field,
                 message: format!(
-                    "{name} is not a unit vector: |{name}|^2 = {n2:e} ({}); {rule}; use the normalize option to replace it by a nearby exact unit vector",
+                    "{name} is not a unit vector: |{name}|^2 = {n2} (exactly {}); {rule}; use the normalize option (--normalize) to replace it by a nearby exact unit vector",
                     short(&norm_squared)
                 ),
             })

@@ -2,7 +2,9 @@
 //!
 //! Exit codes: 0 success; 2 usage or input errors; 1 internal failure.
 
-use clap::{Parser, Subcommand};
+mod gyrostat_cmd;
+
+use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -16,24 +18,60 @@ struct Cli {
     command: Command,
 }
 
+/// Output formats.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum OutputFormat {
+    /// Human-readable text.
+    Text,
+    /// JSON.
+    Json,
+    /// LaTeX.
+    Latex,
+}
+
 #[derive(Subcommand)]
 enum Command {
-    /// Prints a short self-test of the exact core (placeholder until the gyrostat example lands).
+    /// The worked example: J = (1,2,3), a = (2/7,3/7,6/7), b = (1/9,4/9,8/9): R, certified counts, every orientation.
     Example,
+    /// Certified counts for one case: real roots of R, orientations for b and for the mirror.
+    Count(gyrostat_cmd::CountArgs),
+    /// Every equilibrium orientation for one case, with alpha, beta, gamma, k, quaternion and residual.
+    Solve(gyrostat_cmd::SolveArgs),
+    /// F1, F2 and the exact resultant R(y) for one case, its square-free part and its split Q_b Q_b'.
+    Resultant(gyrostat_cmd::ResultantArgs),
+}
+
+/// An error of the command line: usage/input (exit 2) or internal (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad usage or input; the message says how to fix it.
+    Usage(String),
+    /// An internal failure.
+    Internal(String),
 }
 
 fn main() -> ExitCode {
+    // Behave like a Unix filter: exit quietly when the reader of stdout goes away (`| head`).
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread is started.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
-    let result: anyhow::Result<()> = match cli.command {
-        Command::Example => {
-            println!("resultant-toolkit {}", env!("CARGO_PKG_VERSION"));
-            Ok(())
-        }
+    let result = match &cli.command {
+        Command::Example => gyrostat_cmd::run_example(),
+        Command::Count(a) => gyrostat_cmd::run_count(a),
+        Command::Solve(a) => gyrostat_cmd::run_solve(a),
+        Command::Resultant(a) => gyrostat_cmd::run_resultant(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
+        Err(CliError::Usage(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(2)
+        }
+        Err(CliError::Internal(m)) => {
+            eprintln!("internal error: {m}");
             ExitCode::from(1)
         }
     }

@@ -1,0 +1,369 @@
+//! The gyrostat subcommands: `example`, `count`, `solve`, `resultant`.
+
+use crate::{CliError, OutputFormat};
+use clap::Args;
+use resultant_toolkit::exact::{
+    certified_significant, format_significant, Rational, RationalInterval,
+};
+use resultant_toolkit::gyrostat::{
+    Circle, InputOptions, Number, Orientation, Problem, SolveOptions, UnitStatus,
+};
+use serde_json::{json, Value};
+
+/// The three vectors of a single case.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (integers, fractions like 3/7, decimals).
+    #[arg(long = "J", value_name = "J1,J2,J3")]
+    pub j: String,
+    /// Body-fixed unit vector a = a1,a2,a3.
+    #[arg(long = "a", value_name = "a1,a2,a3")]
+    pub a: String,
+    /// Orbital-frame unit vector b = a_alpha,a_beta,a_gamma.
+    #[arg(long = "b", value_name = "a_alpha,a_beta,a_gamma")]
+    pub b: String,
+    /// Replace a vector that is not exactly unit by a nearby exact rational unit vector.
+    #[arg(long)]
+    pub normalize: bool,
+}
+
+fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(CliError::Usage(format!(
+            "--{field} needs three comma-separated numbers, got {} in \"{s}\"",
+            parts.len()
+        )));
+    }
+    Ok([0, 1, 2].map(|i| Number::Text(parts[i].trim().to_string())))
+}
+
+impl CaseArgs {
+    pub fn problem(&self) -> Result<Problem, CliError> {
+        Problem::from_numbers(
+            split3("J", &self.j)?,
+            split3("a", &self.a)?,
+            split3("b", &self.b)?,
+            InputOptions {
+                normalize: self.normalize,
+            },
+        )
+        .map_err(|e| CliError::Usage(e.to_string()))
+    }
+}
+
+/// Orientations with every printed value certified to `digits` significant digits where the
+/// enclosures allow it (the root enclosures are refined up to three times to get there).
+pub fn certified_orientations(
+    p: &Problem,
+    digits: usize,
+    k_beta: &Rational,
+) -> (Vec<Orientation>, bool) {
+    let mut opts = SolveOptions::for_digits(digits);
+    opts.k_beta = k_beta.clone();
+    let mut last = p.orientations(&opts);
+    for _ in 0..3 {
+        if last.0.iter().all(|o| all_decided(o, digits)) {
+            break;
+        }
+        opts.bits *= 2;
+        last = p.orientations(&opts);
+    }
+    last
+}
+
+fn all_decided(o: &Orientation, digits: usize) -> bool {
+    let mut ivs: Vec<&RationalInterval> = Vec::new();
+    ivs.extend(
+        o.alpha
+            .iter()
+            .chain(&o.beta)
+            .chain(&o.gamma)
+            .chain(&o.k)
+            .chain(&o.quaternion),
+    );
+    ivs.extend(o.y.iter().chain(o.x.iter()));
+    ivs.iter()
+        .all(|iv| certified_significant(&iv.lo, &iv.hi, digits).is_some())
+}
+
+/// The certified rounding of an enclosure, or (if still undecided) its midpoint.
+pub fn show(iv: &RationalInterval, digits: usize) -> String {
+    certified_significant(&iv.lo, &iv.hi, digits)
+        .unwrap_or_else(|| format_significant(&iv.midpoint(), digits))
+}
+
+fn show3(v: &[RationalInterval], digits: usize) -> Vec<String> {
+    v.iter().map(|c| show(c, digits)).collect()
+}
+
+pub fn resultant_json(p: &Problem) -> Value {
+    if !p.resultant_branch_applies() {
+        return Value::Null;
+    }
+    let r = p.resultant();
+    let rz = r.to_primitive_zpoly();
+    let factor_degrees: Vec<usize> = if p.is_exactly_unit() {
+        [Circle::new(p), Circle::new(&p.mirror())]
+            .into_iter()
+            .filter_map(|c| c.ok())
+            .map(|c| c.quartic_in_y().degree().unwrap_or(0))
+            .collect()
+    } else {
+        vec![rz.degree().unwrap_or(0)]
+    };
+    json!({
+        "degree": r.degree(),
+        "coeffs": r.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(),
+        "squarefree_degree": rz.squarefree_part().degree(),
+        "factor_degrees": factor_degrees,
+    })
+}
+
+pub fn solve_json(p: &Problem, digits: usize, k_beta: &Rational) -> Value {
+    let counts = p.counts();
+    let (list, continuum) = certified_orientations(p, digits, k_beta);
+    let orientations: Vec<Value> = list
+        .iter()
+        .map(|o| {
+            json!({
+                "branch": o.branch.as_str(),
+                "realises": o.realises.as_str(),
+                "y": o.y.as_ref().map(|v| show(v, digits)),
+                "x": o.x.as_ref().map(|v| show(v, digits)),
+                "multiplicity": o.multiplicity,
+                "alpha": show3(&o.alpha, digits),
+                "beta": show3(&o.beta, digits),
+                "gamma": show3(&o.gamma, digits),
+                "k": show3(&o.k, digits),
+                "quaternion": show3(&o.quaternion, digits),
+                "residual": format_significant(&o.residual, 3),
+            })
+        })
+        .collect();
+    let mut out = json!({
+        "ok": true,
+        "resultant": resultant_json(p),
+        "counts": {
+            "real_roots": counts.real_roots,
+            "orientations_b": counts.orientations_b,
+            "orientations_mirror": counts.orientations_mirror,
+        },
+        "orientations": orientations,
+    });
+    let mut notes: Vec<String> = Vec::new();
+    if !p.resultant_branch_applies() {
+        notes.push("the resultant branch does not apply (a_alpha = 0, a_gamma = 0 or R = 0); orientations come from the circle method".into());
+    }
+    for (name, st) in [("a", p.a_status()), ("b", p.b_status())] {
+        match st {
+            UnitStatus::Approximate { .. } => notes.push(format!(
+                "{name} is not exactly unit; equations (1) are solved for the values as given"
+            )),
+            UnitStatus::Normalized { deviation } => notes.push(format!(
+                "{name} was replaced by an exact unit vector (deviation {deviation:.3e})"
+            )),
+            UnitStatus::Exact => {}
+        }
+    }
+    if continuum {
+        notes.push("a continuum of equilibria exists on the circle of frames with C b = a".into());
+    }
+    if !notes.is_empty() {
+        out["note"] = json!(notes.join("; "));
+    }
+    out
+}
+
+fn print_text(p: &Problem, digits: usize, k_beta: &Rational, show_resultant: bool) {
+    let v = solve_json(p, digits, k_beta);
+    if show_resultant {
+        let r = p.resultant();
+        println!("R(y) = Res_x(F1, F2), lowest degree first:");
+        for (i, c) in r.coeffs().iter().enumerate() {
+            println!("  y^{i}: {c}");
+        }
+        if let Some(fd) = v["resultant"]["factor_degrees"].as_array() {
+            println!(
+                "square-free degree {}, factor degrees {:?}",
+                v["resultant"]["squarefree_degree"],
+                fd.iter()
+                    .map(|d| d.as_u64().unwrap_or(0))
+                    .collect::<Vec<_>>()
+            );
+        }
+        println!();
+    }
+    let c = &v["counts"];
+    println!(
+        "certified counts: distinct real roots of R = {}, orientations for b = {}, for the mirror = {}",
+        c["real_roots"], c["orientations_b"], c["orientations_mirror"]
+    );
+    if let Some(n) = v.get("note") {
+        println!("note: {}", n.as_str().unwrap_or(""));
+    }
+    for (i, o) in v["orientations"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .enumerate()
+    {
+        println!();
+        println!(
+            "orientation {} ({} branch, realises {}): y = {}, x = {}",
+            i + 1,
+            o["branch"].as_str().unwrap_or(""),
+            o["realises"].as_str().unwrap_or(""),
+            o["y"].as_str().unwrap_or("-"),
+            o["x"].as_str().unwrap_or("-")
+        );
+        for key in ["alpha", "beta", "gamma", "k", "quaternion"] {
+            let vals: Vec<&str> = o[key]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(|s| s.as_str())
+                .collect();
+            println!("  {key:<10} = ({})", vals.join(", "));
+        }
+        println!("  residual   = {}", o["residual"].as_str().unwrap_or(""));
+    }
+}
+
+/// `resultant-cli example`.
+pub fn run_example() -> Result<(), CliError> {
+    let p = Problem::from_numbers(
+        ["1", "2", "3"].map(Into::into),
+        ["2/7", "3/7", "6/7"].map(Into::into),
+        ["1/9", "4/9", "8/9"].map(Into::into),
+        InputOptions::default(),
+    )
+    .map_err(|e| CliError::Internal(e.to_string()))?;
+    println!("Worked example: J = (1, 2, 3), a = (2/7, 3/7, 6/7), b = (1/9, 4/9, 8/9), k.beta = 0");
+    println!();
+    print_text(&p, 20, &Rational::from(0u32), true);
+    Ok(())
+}
+
+/// Options of `solve`.
+#[derive(Args, Debug)]
+pub struct SolveArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// The free component k.beta of the gyrostatic moment.
+    #[arg(long = "k-beta", default_value = "0", allow_hyphen_values = true)]
+    pub k_beta: String,
+    /// Significant digits of every printed value.
+    #[arg(long, default_value_t = 20)]
+    pub digits: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
+    pub format: OutputFormat,
+}
+
+pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
+    let p = args.case.problem()?;
+    if args.digits == 0 || args.digits > 1000 {
+        return Err(CliError::Usage(format!(
+            "--digits must be between 1 and 1000, got {}",
+            args.digits
+        )));
+    }
+    let k_beta = resultant_toolkit::exact::parse_number(&args.k_beta)
+        .map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
+    match args.format {
+        OutputFormat::Json => println!("{}", solve_json(&p, args.digits, &k_beta)),
+        _ => print_text(&p, args.digits, &k_beta, false),
+    }
+    Ok(())
+}
+
+/// Options of `count`.
+#[derive(Args, Debug)]
+pub struct CountArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
+    pub format: OutputFormat,
+}
+
+pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
+    let p = args.case.problem()?;
+    let c = p.counts();
+    match args.format {
+        OutputFormat::Json => println!(
+            "{}",
+            json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b, "orientations_mirror": c.orientations_mirror, "continuum": c.continuum})
+        ),
+        _ => {
+            match c.real_roots {
+                Some(n) => println!("distinct real roots of R: {n}"),
+                None => println!("distinct real roots of R: not applicable (the resultant branch does not apply)"),
+            }
+            println!("orientations realising b: {}", c.orientations_b);
+            println!(
+                "orientations realising the mirror b': {}",
+                c.orientations_mirror
+            );
+            if c.continuum {
+                println!("a continuum of equilibria exists");
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Options of `resultant` (numeric).
+#[derive(Args, Debug)]
+pub struct ResultantArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
+    pub format: OutputFormat,
+}
+
+pub fn run_resultant(args: &ResultantArgs) -> Result<(), CliError> {
+    let p = args.case.problem()?;
+    let r = p.resultant();
+    let rz = r.to_primitive_zpoly();
+    let sys = p.system();
+    match args.format {
+        OutputFormat::Json => {
+            let coeffs: Vec<Value> = r
+                .coeffs()
+                .iter()
+                .map(|c| json!([{"coeff": c.to_string(), "powers": {}}]))
+                .collect();
+            println!(
+                "{}",
+                json!({"moments": "numeric", "F1": sys.f1.coeffs().iter().map(|c| c.to_text("y")).collect::<Vec<_>>(),
+                       "F2": sys.f2.coeffs().iter().map(|c| c.to_text("y")).collect::<Vec<_>>(),
+                       "R": coeffs, "squarefree": rz.squarefree_part().coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>()})
+            );
+        }
+        _ => {
+            println!("F1 = {}", sys.f1.to_text("x"));
+            println!("F2 = {}", sys.f2.to_text("x"));
+            println!("R(y) = {}", r.to_text("y"));
+            println!(
+                "square-free part (primitive) = {}",
+                rz.squarefree_part().to_text("y")
+            );
+            if p.is_exactly_unit() {
+                if let (Ok(cb), Ok(cm)) = (Circle::new(&p), Circle::new(&p.mirror())) {
+                    println!(
+                        "Q_b(y)  = {}",
+                        cb.quartic_in_y().to_primitive_zpoly().to_text("y")
+                    );
+                    println!(
+                        "Q_b'(y) = {}",
+                        cm.quartic_in_y().to_primitive_zpoly().to_text("y")
+                    );
+                }
+            }
+        }
+    }
+    Ok(())
+}
