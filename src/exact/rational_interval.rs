@@ -130,32 +130,6 @@ impl RationalInterval {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::exact::ratio;
-
-    #[test]
-    fn arithmetic_contains_point_results() {
-        let x = RationalInterval::new(ratio(-1, 2), ratio(3, 4));
-        let y = RationalInterval::new(ratio(2, 1), ratio(5, 2));
-        for (px, py) in [
-            (ratio(-1, 2), ratio(2, 1)),
-            (ratio(1, 3), ratio(9, 4)),
-            (ratio(3, 4), ratio(5, 2)),
-        ] {
-            assert!(x.mul(&y).contains(&(&px * &py)));
-            assert!(x.sub(&y).contains(&(&px - &py)));
-            assert!(x.div(&y).unwrap().contains(&(&px / &py)));
-            assert!(x.square().contains(&(&px * &px)));
-        }
-        assert!(y.div(&x).is_none());
-        assert_eq!(x.square().lo, ratio(0, 1));
-        assert_eq!(x.sign(), None);
-        assert_eq!(y.sign(), Some(1));
-    }
-}
-
 impl RationalInterval {
     /// An enclosure of `sqrt` of every element (`lo` clamped at 0), with ends on the dyadic
     /// grid `2^-bits`: `[floor(sqrt(lo 4^bits))/2^bits, (floor(sqrt(hi 4^bits)) + 1)/2^bits]`.
@@ -181,5 +155,31 @@ impl RationalInterval {
         };
         let hi = (Rational::from(root(&self.hi)) + Rational::from(1u32)) / &den;
         Some(RationalInterval { lo, hi })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::ratio;
+
+    #[test]
+    fn arithmetic_contains_point_results() {
+        let x = RationalInterval::new(ratio(-1, 2), ratio(3, 4));
+        let y = RationalInterval::new(ratio(2, 1), ratio(5, 2));
+        for (px, py) in [
+            (ratio(-1, 2), ratio(2, 1)),
+            (ratio(1, 3), ratio(9, 4)),
+            (ratio(3, 4), ratio(5, 2)),
+        ] {
+            assert!(x.mul(&y).contains(&(&px * &py)));
+            assert!(x.sub(&y).contains(&(&px - &py)));
+            assert!(x.div(&y).unwrap().contains(&(&px / &py)));
+            assert!(x.square().contains(&(&px * &px)));
+        }
+        assert!(y.div(&x).is_none());
+        assert_eq!(x.square().lo, ratio(0, 1));
+        assert_eq!(x.sign(), None);
+        assert_eq!(y.sign(), Some(1));
     }
 }

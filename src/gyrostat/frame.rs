@@ -153,13 +153,9 @@ pub(crate) fn iquaternion(
             }
         })
         .collect::<Option<Vec<_>>>()?;
-    // make w >= 0 (if w is not decided nonnegative, the best component is made positive)
-    let flip = match q[0].sign() {
-        Some(-1) => true,
-        Some(_) => false,
-        None => best != 0 && false,
-    };
-    if flip {
+    // make w >= 0; when the sign of w is undecided (w near 0, a near half-turn) the largest
+    // component, positive by construction, fixes the sign instead
+    if q[0].sign() == Some(-1) {
         q = q.into_iter().map(|x| x.neg()).collect();
     }
     q.try_into().ok()

@@ -457,8 +457,8 @@ mod tests {
         // roots 1000 and -1/1000
         let p = z(&[1, 1000]).mul(&z(&[-1000, 1]));
         let e = p.root_bound_log2().unwrap();
-        assert!(Rational::from(1000) < Rational::from(Integer::from(1) << (e as u64)));
-        assert!(Rational::from(1000) < p.cauchy_bound().unwrap());
+        assert!((Integer::from(1) << (e as u64)) > 1000);
+        assert!(p.cauchy_bound().unwrap() > 1000u32);
         assert_eq!(z(&[0, 0, 5]).root_bound_log2(), Some(0));
     }
 

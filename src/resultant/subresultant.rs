@@ -57,8 +57,7 @@ impl<R: Ring> SubresultantChain<R> {
         let mut s = lcq.pow((p - q) as u64);
         let mut a = q_poly.clone();
         let mut b = p_poly.pseudo_rem(&q_poly.neg())?;
-        loop {
-            let Some(e) = b.degree() else { break };
+        while let Some(e) = b.degree() {
             let d = a.degree().expect("A is nonzero");
             subres[d - 1] = b.clone();
             let delta = d - e;
