@@ -5,6 +5,7 @@
 
 use crate::exact::Rational;
 use crate::poly::ZPoly;
+use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An isolating interval `[lo, hi]` of a real root of a square-free polynomial: exactly one root
 /// lies in it, and if `lo == hi` the root is that rational.
@@ -107,6 +108,14 @@ pub fn refine(p: &ZPoly, root: &IsolatedRoot, width: &Rational) -> IsolatedRoot 
         } else {
             lo = mid;
         }
+    }
+    // a rational root is found exactly: the simplest rational of the interval is tried
+    let c = Rational::simplest_rational_in_closed_interval(&lo, &hi);
+    if p.sign_at(&c) == 0 {
+        return IsolatedRoot {
+            lo: c.clone(),
+            hi: c,
+        };
     }
     IsolatedRoot { lo, hi }
 }

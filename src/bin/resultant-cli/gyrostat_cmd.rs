@@ -14,13 +14,17 @@ use serde_json::{json, Value};
 #[derive(Args, Debug, Clone)]
 pub struct CaseArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (integers, fractions like 3/7, decimals).
-    #[arg(long = "J", value_name = "J1,J2,J3")]
+    #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: String,
     /// Body-fixed unit vector a = a1,a2,a3.
-    #[arg(long = "a", value_name = "a1,a2,a3")]
+    #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
     pub a: String,
     /// Orbital-frame unit vector b = a_alpha,a_beta,a_gamma.
-    #[arg(long = "b", value_name = "a_alpha,a_beta,a_gamma")]
+    #[arg(
+        allow_hyphen_values = true,
+        long = "b",
+        value_name = "a_alpha,a_beta,a_gamma"
+    )]
     pub b: String,
     /// Replace a vector that is not exactly unit by a nearby exact rational unit vector.
     #[arg(long)]
