@@ -1,55 +1,13 @@
 //! The resultant pipeline against the circle method on random exact instances, plus the
 //! structural identities of PROBLEM.md section 1.
 
-use rand::{Rng, SeedableRng};
+mod common;
+
+use common::{meet, random_problem};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use resultant_toolkit::exact::{norm_squared, Rational};
+use resultant_toolkit::exact::Rational;
 use resultant_toolkit::gyrostat::{Circle, Problem, Realises, SolveOptions};
-
-fn random_unit(rng: &mut ChaCha8Rng) -> [Rational; 3] {
-    loop {
-        let p = Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25));
-        let q = Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25));
-        let one = Rational::from(1u32);
-        let s2 = &p * &p + &q * &q;
-        let d = &one + &s2;
-        let two = Rational::from(2u32);
-        let mut v = [&two * &p / &d, &two * &q / &d, (&one - &s2) / &d];
-        let k = rng.random_range(0..3);
-        v.swap(k, 2);
-        if v.iter().all(|c| *c != 0u32) {
-            assert_eq!(norm_squared(&v), 1u32);
-            return v;
-        }
-    }
-}
-
-fn random_problem(rng: &mut ChaCha8Rng) -> Problem {
-    let mut j: Vec<i64> = Vec::new();
-    while j.len() < 3 {
-        let m = rng.random_range(1i64..=40);
-        if !j.contains(&m) {
-            j.push(m);
-        }
-    }
-    j.sort();
-    Problem::new(
-        j.clone()
-            .try_into()
-            .map(|j: [i64; 3]| j.map(Rational::from))
-            .unwrap(),
-        random_unit(rng),
-        random_unit(rng),
-    )
-    .unwrap()
-}
-
-fn meet(
-    a: &resultant_toolkit::exact::RationalInterval,
-    b: &resultant_toolkit::exact::RationalInterval,
-) -> bool {
-    !(a.hi < b.lo || b.hi < a.lo)
-}
 
 /// Number of instances, overridable for the long run: `GYROSTAT_CROSS_CHECK=10000 cargo test
 /// --release --test gyrostat_cross_check`.

@@ -76,7 +76,9 @@ pub(crate) fn igyrostatic_moment(
 /// The residuals of the eight equations (1) at an exact (approximate) frame and moment:
 /// `alpha.J.gamma`, `alpha.gamma`, `|alpha|^2 - 1`, `|gamma|^2 - 1`, `a.alpha - a_alpha`,
 /// `a.gamma - a_gamma`, `k.alpha + alpha.J.beta`, `k.gamma + 4 gamma.J.beta`, with
-/// `beta = gamma x alpha`. Returns the maximum absolute value, exactly.
+/// `beta = gamma x alpha`. The two `k` equations scale with the moments, so they are divided
+/// by `J3` (the largest moment): every residual is dimensionless. Returns the maximum absolute
+/// value, exactly.
 pub fn max_residual(
     j: &Vec3,
     a: &Vec3,
@@ -94,8 +96,8 @@ pub fn max_residual(
         dot(gamma, gamma) - &one,
         dot(a, alpha) - &b[0],
         dot(a, gamma) - &b[2],
-        dot(k, alpha) + jdot(j, alpha, &beta),
-        dot(k, gamma) + Rational::from(4u32) * jdot(j, gamma, &beta),
+        (dot(k, alpha) + jdot(j, alpha, &beta)) / &j[2],
+        (dot(k, gamma) + Rational::from(4u32) * jdot(j, gamma, &beta)) / &j[2],
     ];
     r.into_iter()
         .map(|x| if x < 0u32 { -x } else { x })

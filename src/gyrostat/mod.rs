@@ -27,5 +27,5 @@ mod system;
 pub use circle::Circle;
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
-pub use solve::{Branch, Counts, Orientation, Realises, SolveOptions};
+pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
 pub use system::{primitive_resultant, ReducedSystem, XYPoly};

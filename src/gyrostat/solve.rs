@@ -117,6 +117,26 @@ impl SolveOptions {
     }
 }
 
+/// What a real root of `R` is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum RootKind {
+    /// It yields this many orientations (1, or 2 where `F1`, `F2` are proportional).
+    Orientations(usize),
+    /// It yields no orientation, for the stated reason.
+    Spurious(&'static str),
+}
+
+/// A real root of `R` and its exact classification.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RootOfR {
+    /// An isolating interval of the root (refined, rational ends).
+    pub y: RationalInterval,
+    /// Its multiplicity as a root of `R`.
+    pub multiplicity: usize,
+    /// What it yields.
+    pub kind: RootKind,
+}
+
 /// Certified counts.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Counts {
@@ -202,85 +222,180 @@ impl Problem {
         self.b()[0] != 0u32 && self.b()[2] != 0u32 && !self.resultant().is_zero()
     }
 
-    /// The orientations found by the resultant pipeline (generic branch only): every real
-    /// root `y*` of `R` with a real common root `x*` of `F1(., y*)`, `F2(., y*)` given by the
-    /// first subresultant. Roots where the first subresultant vanishes (F1, F2 proportional,
-    /// or a common root at `x = infinity`) are skipped here and left to the circle method.
+    /// The orientations found by the resultant pipeline (generic branch only); see
+    /// [`Problem::resultant_pipeline`].
     pub fn generic_orientations(&self, options: &SolveOptions) -> Vec<Orientation> {
+        self.resultant_pipeline(options).0
+    }
+
+    /// The resultant pipeline: every real root `y*` of `R`, classified exactly, and the
+    /// orientations it yields.
+    ///
+    /// At each root (all decisions exact, by gcds with the square-free factor of `R` or by
+    /// enclosures that exclude zero):
+    /// - `s11(y*) != 0`: the first subresultant gives the unique common root
+    ///   `x* = -s10(y*)/s11(y*)`, one orientation;
+    /// - `s11(y*) = 0`, `s10(y*) != 0`: the common root is at `x = infinity` (the `x^2`
+    ///   coefficients of `F1` and `F2` both vanish): a spurious root, not an orientation;
+    /// - `s11(y*) = s10(y*) = 0`: `F1(., y*)` and `F2(., y*)` are proportional; their common
+    ///   roots are the roots of one quadratic: two real ones (two orientations, typically one for
+    ///   `b` and one for the mirror), a double one, or a complex pair (a real root of `R` that
+    ///   is not an orientation).
+    pub fn resultant_pipeline(&self, options: &SolveOptions) -> (Vec<Orientation>, Vec<RootOfR>) {
+        let mut orientations = Vec::new();
+        let mut report = Vec::new();
         if !self.resultant_branch_applies() {
-            return Vec::new();
+            return (orientations, report);
         }
         let sys = self.system();
         let rz = self.resultant().to_primitive_zpoly();
         let (s11, s10) = sys.first_subresultant();
-        let s11z = s11.to_primitive_zpoly();
-        let mut out = Vec::new();
+        let vanishes = |poly: &QPoly, factor: &ZPoly, root: &IsolatedRoot| -> bool {
+            poly.is_zero() || factor_root_shared(factor, root, &poly.to_primitive_zpoly())
+        };
         for (factor, root, mult) in real_roots_with_multiplicity(&rz) {
-            // s11 vanishing at the root is decided exactly by a gcd
-            if !s11.is_zero()
-                && factor.gcd(&s11z).degree().unwrap_or(0) > 0
-                && factor_root_shared(&factor, &root, &s11z)
-            {
-                continue;
-            }
-            if s11.is_zero() {
-                continue;
-            }
-            let mut bits = options.bits;
-            for _ in 0..6 {
-                if let Some(o) =
-                    self.generic_at(&sys, &factor, &root, mult, &s11, &s10, bits, options)
-                {
-                    out.push(o);
-                    break;
+            let mut found: Vec<Orientation> = Vec::new();
+            let kind;
+            if !vanishes(&s11, &factor, &root) {
+                let x_of = |yi: &RationalInterval| {
+                    ieval(&s10, yi).neg().div(&ieval(&s11, yi)).map(|x| vec![x])
+                };
+                found = self.reconstruct_with_refinement(&factor, &root, mult, options, &x_of);
+                kind = RootKind::Orientations(found.len());
+            } else if !vanishes(&s10, &factor, &root) {
+                kind = RootKind::Spurious("F1 and F2 have their common root at x = infinity (both x^2 coefficients vanish)");
+            } else {
+                // F1(., y*) and F2(., y*) proportional: solve the one with a nonzero x^2 term
+                let [c1, b1, a1] = ReducedSystem::coefficients(&sys.f1);
+                let [c2, b2, a2] = ReducedSystem::coefficients(&sys.f2);
+                let (qa, qb, qc) = if !vanishes(&a1, &factor, &root) {
+                    (a1, b1, c1)
+                } else if !vanishes(&a2, &factor, &root) {
+                    (a2, b2, c2)
+                } else {
+                    report.push(RootOfR {
+                        y: RationalInterval::new(root.lo.clone(), root.hi.clone()),
+                        multiplicity: mult,
+                        kind: RootKind::Spurious("F1 and F2 are both of degree below 2 in x at this root; left to the circle method"),
+                    });
+                    continue;
+                };
+                let disc = qb.mul(&qb).sub(&qa.mul(&qc).scale(&Rational::from(4u32)));
+                if vanishes(&disc, &factor, &root) {
+                    let x_of = |yi: &RationalInterval| {
+                        ieval(&qb, yi)
+                            .neg()
+                            .div(&ieval(&qa, yi).scale(&Rational::from(2u32)))
+                            .map(|x| vec![x])
+                    };
+                    found = self.reconstruct_with_refinement(&factor, &root, mult, options, &x_of);
+                    kind = RootKind::Orientations(found.len());
+                } else {
+                    let sign = disc.to_primitive_zpoly();
+                    let positive = {
+                        // the sign of disc at the root, decided by refinement (disc(y*) != 0)
+                        let mut bits = 32u64;
+                        loop {
+                            let r = refine(&factor, &root, &width_for(bits));
+                            let v = ieval(&disc, &RationalInterval::new(r.lo, r.hi));
+                            if let Some(s) = v.sign() {
+                                break s > 0;
+                            }
+                            bits *= 2;
+                        }
+                    };
+                    let _ = sign;
+                    if positive {
+                        let x_of = |yi: &RationalInterval| -> Option<Vec<RationalInterval>> {
+                            let d = ieval(&disc, yi);
+                            if d.sign() != Some(1) {
+                                return None;
+                            }
+                            let bits = 3 * options.bits;
+                            let sq = d.sqrt(bits)?;
+                            let two_a = ieval(&qa, yi).scale(&Rational::from(2u32));
+                            let mb = ieval(&qb, yi).neg();
+                            Some(vec![mb.sub(&sq).div(&two_a)?, mb.add(&sq).div(&two_a)?])
+                        };
+                        found =
+                            self.reconstruct_with_refinement(&factor, &root, mult, options, &x_of);
+                        kind = RootKind::Orientations(found.len());
+                    } else {
+                        kind = RootKind::Spurious("F1 and F2 are proportional here and their common roots x are non-real: not an orientation");
+                    }
                 }
-                bits *= 2;
             }
+            report.push(RootOfR {
+                y: RationalInterval::new(root.lo.clone(), root.hi.clone()),
+                multiplicity: mult,
+                kind,
+            });
+            orientations.append(&mut found);
         }
-        out
+        (orientations, report)
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn generic_at(
+    /// Refines the root until every candidate `x` enclosure and the reconstruction are
+    /// decided (at most 6 doublings of the precision).
+    fn reconstruct_with_refinement(
         &self,
-        sys: &ReducedSystem,
         factor: &ZPoly,
         root: &IsolatedRoot,
         mult: usize,
-        s11: &QPoly,
-        s10: &QPoly,
+        options: &SolveOptions,
+        x_of: &dyn Fn(&RationalInterval) -> Option<Vec<RationalInterval>>,
+    ) -> Vec<Orientation> {
+        let mut bits = options.bits;
+        for _ in 0..6 {
+            let r = refine(factor, root, &width_for(bits));
+            let yi = RationalInterval::new(r.lo.clone(), r.hi.clone());
+            if let Some(xs) = x_of(&yi) {
+                let built: Option<Vec<Orientation>> = xs
+                    .iter()
+                    .map(|xi| self.generic_at(&yi, xi, mult, bits, options))
+                    .collect();
+                if let Some(list) = built {
+                    return list;
+                }
+            }
+            bits *= 2;
+        }
+        Vec::new()
+    }
+
+    fn generic_at(
+        &self,
+        yi: &RationalInterval,
+        xi: &RationalInterval,
+        mult: usize,
         bits: u64,
         options: &SolveOptions,
     ) -> Option<Orientation> {
-        let _ = sys;
-        let r = refine(factor, root, &width_for(bits));
-        let yi = RationalInterval::new(r.lo.clone(), r.hi.clone());
-        let xi = ieval(s10, &yi).neg().div(&ieval(s11, &yi))?;
         let [a1, a2, a3] = self.a().clone();
         let [aa, _, ag] = self.b().clone();
         let (j21, j32) = (self.j21(), self.j32());
-        let xy = xi.mul(&yi);
+        let xy = xi.mul(yi);
         // gamma = gamma1 (1, y, -J21 x y), gamma1 = a_gamma / (a1 + a2 y - a3 J21 x y)
         let d1 = ipoint(&a1)
             .add(&yi.scale(&a2))
             .sub(&xy.scale(&(&a3 * &j21)));
         let g1 = ipoint(&ag).div(&d1)?;
-        let gamma: IVec3 = [g1.clone(), g1.mul(&yi), g1.mul(&xy).scale(&-j21.clone())];
+        let gamma: IVec3 = [g1.clone(), g1.mul(yi), g1.mul(&xy).scale(&-j21.clone())];
         // alpha = alpha3 (-J32 x y, x, 1), alpha3 = a_alpha / (a3 + a2 x - a1 J32 x y)
         let d2 = ipoint(&a3)
             .add(&xi.scale(&a2))
             .sub(&xy.scale(&(&a1 * &j32)));
         let al3 = ipoint(&aa).div(&d2)?;
-        let alpha: IVec3 = [al3.mul(&xy).scale(&-j32.clone()), al3.mul(&xi), al3.clone()];
+        let alpha: IVec3 = [al3.mul(&xy).scale(&-j32.clone()), al3.mul(xi), al3.clone()];
         let beta = icross(&gamma, &alpha);
         let a_vec = self.a().clone().map(|c| ipoint(&c));
         let realises = realises_from_sign(self, &idot(&a_vec, &beta))?;
         let j = self.moments();
         let k = igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta);
         let quaternion = iquaternion(&alpha, &beta, &gamma, bits + 8)?;
-        // representative point: midpoint of the y enclosure
+        // representative point: the midpoints of the y and x enclosures
         let ym = yi.midpoint();
-        let xm = -(s10.eval(&ym) / s11.eval(&ym));
+        let xm = xi.midpoint();
         let xym = &xm * &ym;
         let g1m = &ag / (&a1 + &a2 * &ym - &a3 * &j21 * &xym);
         let gm: Vec3 = [g1m.clone(), &g1m * &ym, -(&j21 * &xym * &g1m)];
@@ -292,8 +407,8 @@ impl Problem {
         Some(Orientation {
             branch: Branch::Generic,
             realises,
-            y: Some(yi),
-            x: Some(xi),
+            y: Some(yi.clone()),
+            x: Some(xi.clone()),
             multiplicity: mult,
             alpha,
             beta,
@@ -425,17 +540,29 @@ impl Problem {
     pub fn counts(&self) -> Counts {
         let rz = self.resultant().to_primitive_zpoly();
         let real_roots = if self.b()[0] != 0u32 && self.b()[2] != 0u32 && !rz.is_zero() {
-            Some(real_roots_with_multiplicity(&rz).len())
+            Some(isolate(&rz.squarefree_part()).len())
         } else {
             None
         };
-        let opts = SolveOptions {
+        if self.is_exactly_unit() {
+            let (nb, cont_b) = circle_count(self);
+            let (nm, cont_m) = if self.b()[1] == 0u32 {
+                (nb, cont_b)
+            } else {
+                circle_count(&self.mirror())
+            };
+            return Counts {
+                real_roots,
+                orientations_b: nb,
+                orientations_mirror: nm,
+                continuum: cont_b || cont_m,
+            };
+        }
+        // not exactly unit: the resultant pipeline decides the sign of a.beta at every root
+        let list = self.generic_orientations(&SolveOptions {
             k_beta: Rational::from(0u32),
             bits: 64,
-        };
-        let list = self.orientations(&opts);
-        let continuum = list.1;
-        let list = list.0;
+        });
         let nb = list
             .iter()
             .filter(|o| o.realises != Realises::Mirror)
@@ -445,7 +572,7 @@ impl Problem {
             real_roots,
             orientations_b: nb,
             orientations_mirror: nm,
-            continuum,
+            continuum: false,
         }
     }
 
@@ -482,6 +609,24 @@ impl Problem {
         }
         (list, continuum)
     }
+}
+
+/// The number of orientations on the circle of `problem` (real roots of the quartic on the
+/// projective line), and whether the circle is a continuum.
+fn circle_count(problem: &Problem) -> (usize, bool) {
+    let Ok(circle) = Circle::new(problem) else {
+        return (0, false);
+    };
+    if circle.is_continuum() {
+        return (0, true);
+    }
+    let g = circle.quartic().to_primitive_zpoly();
+    let finite = if g.degree().unwrap_or(0) > 0 {
+        isolate(&g.squarefree_part()).len()
+    } else {
+        0
+    };
+    (finite + usize::from(circle.infinity_is_root()), false)
 }
 
 fn overlaps(_f: &ZPoly, r: &IsolatedRoot, y: &RationalInterval) -> bool {

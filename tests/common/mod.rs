@@ -1,0 +1,62 @@
+//! Shared generators of exact test instances.
+#![allow(dead_code)]
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use resultant_toolkit::exact::{norm_squared, Rational, RationalInterval};
+use resultant_toolkit::gyrostat::{Orientation, Problem};
+
+/// A random rational point `(c, s)` on the unit circle (`c^2 + s^2 = 1` exactly).
+pub fn circle_point(rng: &mut ChaCha8Rng) -> (Rational, Rational) {
+    let t = Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25));
+    let one = Rational::from(1u32);
+    let d = &one + &t * &t;
+    ((&one - &t * &t) / &d, Rational::from(2u32) * &t / &d)
+}
+
+/// A random exact unit vector with all components nonzero.
+pub fn random_unit(rng: &mut ChaCha8Rng) -> [Rational; 3] {
+    loop {
+        let p = Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25));
+        let q = Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25));
+        let one = Rational::from(1u32);
+        let s2 = &p * &p + &q * &q;
+        let d = &one + &s2;
+        let two = Rational::from(2u32);
+        let mut v = [&two * &p / &d, &two * &q / &d, (&one - &s2) / &d];
+        let k = rng.random_range(0..3);
+        v.swap(k, 2);
+        if v.iter().all(|c| *c != 0u32) {
+            assert_eq!(norm_squared(&v), 1u32);
+            return v;
+        }
+    }
+}
+
+/// Three distinct sorted positive integer moments.
+pub fn random_moments(rng: &mut ChaCha8Rng) -> [Rational; 3] {
+    let mut j: Vec<i64> = Vec::new();
+    while j.len() < 3 {
+        let m = rng.random_range(1i64..=40);
+        if !j.contains(&m) {
+            j.push(m);
+        }
+    }
+    j.sort();
+    [0, 1, 2].map(|i| Rational::from(j[i]))
+}
+
+/// A random generic exact instance.
+pub fn random_problem(rng: &mut ChaCha8Rng) -> Problem {
+    Problem::new(random_moments(rng), random_unit(rng), random_unit(rng)).unwrap()
+}
+
+/// `true` if two enclosures intersect.
+pub fn meet(a: &RationalInterval, b: &RationalInterval) -> bool {
+    !(a.hi < b.lo || b.hi < a.lo)
+}
+
+/// `true` if the frame enclosures of two orientations intersect componentwise.
+pub fn same_frame(g: &Orientation, c: &Orientation) -> bool {
+    (0..3).all(|i| meet(&g.alpha[i], &c.alpha[i]) && meet(&g.gamma[i], &c.gamma[i]))
+}

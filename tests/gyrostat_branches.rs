@@ -1,0 +1,194 @@
+//! Special branches and degenerate cases: every family is solved by the resultant pipeline and
+//! by the circle method, and the two must agree.
+
+mod common;
+
+use common::{circle_point, random_moments, random_unit, same_frame};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use resultant_toolkit::exact::{parse_number, Rational};
+use resultant_toolkit::gyrostat::{Problem, Realises, RootKind, SolveOptions};
+
+fn opts() -> SolveOptions {
+    SolveOptions {
+        bits: 100,
+        ..SolveOptions::default()
+    }
+}
+
+/// Checks the full answer against the circle method: counts equal, every generic orientation
+/// has exactly one circle twin, tiny residuals.
+fn check_against_circle(p: &Problem, label: &str) {
+    let (list, cont) = p.orientations(&opts());
+    let (cb, cont_b) = p.circle_orientations(&opts());
+    let (cm, cont_m) = p.mirror().circle_orientations(&opts());
+    assert_eq!(cont, cont_b || cont_m);
+    let nb = list
+        .iter()
+        .filter(|o| o.realises != Realises::Mirror)
+        .count();
+    let nm = list.iter().filter(|o| o.realises != Realises::B).count();
+    let self_mirror = p.b()[1] == 0u32;
+    assert_eq!(nb, cb.len(), "{label}: b count ({p:?})");
+    assert_eq!(
+        nm,
+        if self_mirror { cb.len() } else { cm.len() },
+        "{label}: mirror count"
+    );
+    let c = p.counts();
+    assert_eq!(
+        (c.orientations_b, c.orientations_mirror),
+        (nb, nm),
+        "{label}: counts()"
+    );
+    for g in list.iter().filter(|o| o.branch.as_str() == "generic") {
+        let twins = if g.realises == Realises::Mirror {
+            &cm
+        } else {
+            &cb
+        };
+        assert_eq!(
+            twins.iter().filter(|c| same_frame(g, c)).count(),
+            1,
+            "{label}: twin of a generic orientation"
+        );
+    }
+    let tiny = parse_number("1e-20").unwrap();
+    for o in &list {
+        assert!(o.residual < tiny, "{label}: residual");
+    }
+}
+
+#[test]
+fn a3_zero_gives_two_orientations_per_root() {
+    // a = (c, s, 0): the first subresultant vanishes identically
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    for case in 0..15 {
+        let (c, s) = circle_point(&mut rng);
+        let p = Problem::new(
+            random_moments(&mut rng),
+            [c, s, Rational::from(0u32)],
+            random_unit(&mut rng),
+        )
+        .unwrap();
+        let (generic, report) = p.resultant_pipeline(&opts());
+        let (cb, _) = p.circle_orientations(&opts());
+        let (cm, _) = p.mirror().circle_orientations(&opts());
+        assert_eq!(generic.len(), cb.len() + cm.len(), "case {case}");
+        for r in &report {
+            assert!(
+                matches!(r.kind, RootKind::Orientations(2) | RootKind::Spurious(_)),
+                "case {case}: {r:?}"
+            );
+        }
+        check_against_circle(&p, &format!("a3 = 0, case {case}"));
+    }
+}
+
+#[test]
+fn a_beta_zero_makes_r_a_square_with_double_roots_realising_both() {
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    for case in 0..15 {
+        let (c, s) = circle_point(&mut rng);
+        let p = Problem::new(
+            random_moments(&mut rng),
+            random_unit(&mut rng),
+            [c, Rational::from(0u32), s],
+        )
+        .unwrap();
+        let rz = p.resultant().to_primitive_zpoly();
+        let parts = rz.squarefree_decomposition();
+        assert!(
+            parts.len() >= 2 && parts[0].degree().unwrap_or(0) == 0,
+            "case {case}: R is a perfect square"
+        );
+        let (generic, _) = p.resultant_pipeline(&opts());
+        assert!(
+            generic
+                .iter()
+                .all(|o| o.realises == Realises::Both && o.multiplicity == 2),
+            "case {case}"
+        );
+        check_against_circle(&p, &format!("a_beta = 0, case {case}"));
+    }
+}
+
+#[test]
+fn special_branches_plus_minus_ai_equal_a_alpha_or_a_gamma() {
+    // b built so that a_alpha = +-a_i or a_gamma = +-a_i: b = (+-a_i, rest) with the other two
+    // components a rational rotation of the remaining components of a
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let mut spurious_seen = 0;
+    for case in 0..60 {
+        let a = random_unit(&mut rng);
+        let i = case % 3;
+        let sign = if case % 2 == 0 { 1i64 } else { -1 };
+        let rest: Vec<Rational> = (0..3).filter(|&k| k != i).map(|k| a[k].clone()).collect();
+        let (c, s) = circle_point(&mut rng);
+        let u = &c * &rest[0] - &s * &rest[1];
+        let w = &s * &rest[0] + &c * &rest[1];
+        let ai = &a[i] * Rational::from(sign);
+        let b = if (case / 3) % 2 == 0 {
+            [ai, u, w]
+        } else {
+            [u, w, ai]
+        };
+        if b.iter().any(|x| *x == 0u32) {
+            continue;
+        }
+        let p = Problem::new(random_moments(&mut rng), a, b).unwrap();
+        let (_, report) = p.resultant_pipeline(&opts());
+        spurious_seen += report
+            .iter()
+            .filter(|r| matches!(r.kind, RootKind::Spurious(_)))
+            .count();
+        check_against_circle(&p, &format!("special, case {case}"));
+    }
+    assert!(
+        spurious_seen > 0,
+        "the special families produce spurious roots of R"
+    );
+}
+
+#[test]
+fn principal_axis_and_antiparallel_inputs() {
+    let q = |s: &str| parse_number(s).unwrap();
+    let j = [q("1"), q("2"), q("3")];
+    for (a, b) in [
+        (["0", "0", "1"], ["0", "1", "0"]),
+        (["1", "0", "0"], ["1/9", "4/9", "8/9"]),
+        (["2/7", "3/7", "6/7"], ["-2/7", "-3/7", "-6/7"]),
+        (["2/7", "3/7", "6/7"], ["2/7", "3/7", "6/7"]),
+        (["2/7", "3/7", "6/7"], ["0", "3/5", "4/5"]),
+        (["2/7", "3/7", "6/7"], ["3/5", "4/5", "0"]),
+    ] {
+        let p = Problem::new(j.clone(), a.map(q), b.map(q)).unwrap();
+        check_against_circle(&p, &format!("{a:?} -> {b:?}"));
+    }
+}
+
+#[test]
+fn near_degenerate_moments_and_huge_moments() {
+    let q = |s: &str| parse_number(s).unwrap();
+    let a = ["2/7", "3/7", "6/7"].map(q);
+    let b = ["1/9", "4/9", "8/9"].map(q);
+    for j in [
+        ["1", "1.000000001", "2"],
+        ["1", "1.999999999", "2"],
+        ["1e12", "2e12", "3e12"],
+    ] {
+        let p = Problem::new(j.map(q), a.clone(), b.clone()).unwrap();
+        check_against_circle(&p, &format!("J = {j:?}"));
+    }
+    // scaling J does not change the equilibria
+    let small = Problem::new(["1", "2", "3"].map(q), a.clone(), b.clone())
+        .unwrap()
+        .counts();
+    let big = Problem::new(["1e12", "2e12", "3e12"].map(q), a, b)
+        .unwrap()
+        .counts();
+    assert_eq!(
+        (small.orientations_b, small.orientations_mirror),
+        (big.orientations_b, big.orientations_mirror)
+    );
+}
