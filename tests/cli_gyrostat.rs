@@ -138,3 +138,90 @@ fn normalize_and_negative_components() {
     assert_eq!(code, 0);
     assert!(out.contains("orientations realising b"));
 }
+
+fn run_batch(input: &str, extra: &[&str]) -> (i32, Vec<serde_json::Value>) {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(["solve", "--batch", "-", "--digits", "8"])
+        .args(extra)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let lines = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    (out.status.code().unwrap_or(-1), lines)
+}
+
+const BATCH: &str = r#"{"id": "worked", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+
+{"id": "bad-order", "J": ["2", "1", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+{"id": 7, "J": [1, 2, 3], "a": [0.6, 0.8, 0.0], "b": ["1/9", "4/9", "8/9"], "k_beta": "1/2"}
+{not json
+{"id": "notunit", "J": ["1", "2", "3"], "a": ["1", "1", "0"], "b": ["1/9", "4/9", "8/9"]}
+{"id": "unparsable", "J": ["1", "2", "3"], "a": ["six/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+{"id": "missing", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"]}
+"#;
+
+#[test]
+fn batch_keeps_order_and_goes_on_after_bad_lines() {
+    for jobs in ["1", "3"] {
+        let (code, lines) = run_batch(BATCH, &["--jobs", jobs]);
+        assert_eq!(code, 0);
+        assert_eq!(lines.len(), 7, "one output line per non-blank input line");
+        let ids: Vec<serde_json::Value> = lines.iter().map(|l| l["id"].clone()).collect();
+        assert_eq!(
+            ids,
+            vec![
+                serde_json::json!("worked"),
+                serde_json::json!("bad-order"),
+                serde_json::json!(7),
+                serde_json::Value::Null,
+                serde_json::json!("notunit"),
+                serde_json::json!("unparsable"),
+                serde_json::json!("missing")
+            ]
+        );
+        assert_eq!(lines[0]["ok"], true);
+        assert_eq!(lines[0]["counts"]["orientations_b"], 2);
+        assert_eq!(lines[1]["error"]["kind"], "moments_not_strictly_ordered");
+        assert_eq!(lines[1]["error"]["field"], "J");
+        assert_eq!(lines[2]["ok"], true);
+        assert!(lines[2]["note"]
+            .as_str()
+            .unwrap()
+            .contains("not exactly unit"));
+        assert_eq!(lines[3]["line"], 5);
+        assert_eq!(lines[3]["ok"], false);
+        assert_eq!(lines[4]["error"]["kind"], "not_unit");
+        assert_eq!(lines[5]["error"]["kind"], "parse");
+        assert_eq!(lines[5]["error"]["field"], "a");
+        assert_eq!(lines[6]["error"]["field"], "b");
+        // the first key of every line is the id
+        let first = serde_json::to_string(&lines[0]).unwrap();
+        assert!(first.starts_with("{\"id\":"), "{}", &first[..20]);
+    }
+}
+
+#[test]
+fn batch_rejects_overlong_lines_without_stopping() {
+    let long = format!("{{\"id\": \"{}\"}}\n", "x".repeat(2 << 20));
+    let input = format!("{long}{}", BATCH.lines().next().unwrap());
+    let (code, lines) = run_batch(&input, &[]);
+    assert_eq!(code, 0);
+    assert_eq!(lines.len(), 2);
+    assert!(lines[0]["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("exceeds the limit"));
+    assert_eq!(lines[1]["ok"], true);
+}

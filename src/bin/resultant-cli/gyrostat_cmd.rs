@@ -15,17 +15,17 @@ use serde_json::{json, Value};
 pub struct CaseArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (integers, fractions like 3/7, decimals).
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
-    pub j: String,
+    pub j: Option<String>,
     /// Body-fixed unit vector a = a1,a2,a3.
     #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
-    pub a: String,
+    pub a: Option<String>,
     /// Orbital-frame unit vector b = a_alpha,a_beta,a_gamma.
     #[arg(
         allow_hyphen_values = true,
         long = "b",
         value_name = "a_alpha,a_beta,a_gamma"
     )]
-    pub b: String,
+    pub b: Option<String>,
     /// Replace a vector that is not exactly unit by a nearby exact rational unit vector.
     #[arg(long)]
     pub normalize: bool,
@@ -44,10 +44,15 @@ fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
 
 impl CaseArgs {
     pub fn problem(&self) -> Result<Problem, CliError> {
+        let need = |v: &Option<String>, name: &str| -> Result<String, CliError> {
+            v.clone().ok_or_else(|| {
+                CliError::Usage(format!("missing --{name}: a case needs --J, --a and --b"))
+            })
+        };
         Problem::from_numbers(
-            split3("J", &self.j)?,
-            split3("a", &self.a)?,
-            split3("b", &self.b)?,
+            split3("J", &need(&self.j, "J")?)?,
+            split3("a", &need(&self.a, "a")?)?,
+            split3("b", &need(&self.b, "b")?)?,
             InputOptions {
                 normalize: self.normalize,
             },
@@ -254,6 +259,13 @@ pub fn run_example() -> Result<(), CliError> {
 pub struct SolveArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Solve many cases: one JSON object per line from FILE (`-` for standard input), one JSON
+    /// line out per input, in input order.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b"])]
+    pub batch: Option<String>,
+    /// Worker threads for --batch (output order is unchanged).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
     /// The free component k.beta of the gyrostatic moment.
     #[arg(long = "k-beta", default_value = "0", allow_hyphen_values = true)]
     pub k_beta: String,
@@ -266,13 +278,32 @@ pub struct SolveArgs {
 }
 
 pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
-    let p = args.case.problem()?;
     if args.digits == 0 || args.digits > 1000 {
         return Err(CliError::Usage(format!(
             "--digits must be between 1 and 1000, got {}",
             args.digits
         )));
     }
+    if let Some(file) = &args.batch {
+        let input: Box<dyn std::io::Read + Send> = if file == "-" {
+            Box::new(std::io::stdin())
+        } else {
+            Box::new(
+                std::fs::File::open(file)
+                    .map_err(|e| CliError::Usage(format!("--batch {file}: {e}")))?,
+            )
+        };
+        let stdout = std::io::stdout();
+        let mut out = stdout.lock();
+        return crate::batch::run_batch(
+            input,
+            &mut out,
+            args.jobs,
+            args.digits,
+            args.case.normalize,
+        );
+    }
+    let p = args.case.problem()?;
     let k_beta = resultant_toolkit::exact::parse_number(&args.k_beta)
         .map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
     match args.format {

@@ -2,6 +2,7 @@
 //!
 //! Exit codes: 0 success; 2 usage or input errors; 1 internal failure.
 
+mod batch;
 mod gyrostat_cmd;
 
 use clap::{Parser, Subcommand, ValueEnum};
