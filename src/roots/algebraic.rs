@@ -2,7 +2,7 @@
 
 use super::dyadic::dyadic_to_rational;
 use super::interval::Interval;
-use super::isolate::{isolate_real_roots, IsolationMethod, RootInterval};
+use super::isolate::RootInterval;
 use super::sturm::count_real_roots;
 use super::tarski::tarski_query;
 use super::RootError;
@@ -87,7 +87,7 @@ impl RealAlgebraic {
                 count,
             });
         }
-        let p = poly.squarefree_part();
+        let p = super::squarefree::squarefree_part_fast(poly);
         for end in [lo, hi] {
             if p.sign_at(end) == 0 {
                 return Ok(Self::from_rational(end));
@@ -145,12 +145,18 @@ impl RealAlgebraic {
     /// All distinct real roots of a nonzero `p`, increasing (isolation by Descartes/VCA of the
     /// square-free part). A constant gives none.
     pub fn real_roots(p: &ZPoly) -> Result<Vec<Self>, RootError> {
-        let roots = isolate_real_roots(p, IsolationMethod::Descartes)?;
-        if roots.is_empty() {
-            return Ok(Vec::new());
+        match p.degree() {
+            None => {
+                return Err(AlgebraError::ZeroPolynomial {
+                    context: "real roots",
+                }
+                .into())
+            }
+            Some(0) => return Ok(Vec::new()),
+            Some(_) => {}
         }
-        let s = p.squarefree_part();
-        Ok(roots
+        let s = super::squarefree::squarefree_part_fast(p);
+        Ok(super::descartes::vca_isolate(&s)
             .into_iter()
             .map(|r| match r.exact_value() {
                 Some(x) => Self::from_rational(&x),
@@ -261,7 +267,7 @@ impl RealAlgebraic {
     /// use resultant_toolkit::roots::RealAlgebraic;
     /// let r = RealAlgebraic::real_roots(&ZPoly::from_i64s(&[-2, 0, 1])).unwrap(); // +-sqrt 2
     /// assert_eq!(r[1].sign_of(&ZPoly::from_i64s(&[-4, 0, 0, 0, 1])), 0); // x^4 - 4
-    /// assert_eq!(r[1].sign_of(&ZPoly::from_i64s(&[-3, 2])), 1); // 2x - 3 < 0? 2.83 - 3 < 0
+    /// assert_eq!(r[1].sign_of(&ZPoly::from_i64s(&[-3, 2])), -1); // 2 sqrt 2 - 3 < 0
     /// # assert_eq!(r[0].sign_of(&ZPoly::from_i64s(&[0, 1])), -1);
     /// ```
     pub fn sign_of(&self, q: &ZPoly) -> i32 {

@@ -186,7 +186,7 @@ pub fn isolate_real_roots(
         .into()),
         Some(0) => Ok(Vec::new()),
         Some(_) => {
-            let s = p.squarefree_part();
+            let s = super::squarefree::squarefree_part_fast(p);
             Ok(match method {
                 IsolationMethod::Descartes => vca_isolate(&s),
                 IsolationMethod::Sturm => sturm_isolate(&s),

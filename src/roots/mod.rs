@@ -27,6 +27,7 @@ mod habicht;
 mod interval;
 mod isolate;
 mod refine;
+mod squarefree;
 mod sturm;
 mod tarski;
 

@@ -35,7 +35,7 @@ pub fn tarski_query(q: &ZPoly, p: &ZPoly, interval: &Interval) -> Result<i64, Ro
     if pd == 0 || q.is_zero() || interval.is_empty() {
         return Ok(0);
     }
-    let ps = p.squarefree_part();
+    let ps = super::squarefree::squarefree_part_fast(p);
     let r = ps.derivative().mul(q);
     let seq = SturmSequence::from_pair(&ps, &r)?;
     let end_term = |x: &Rational| -> (bool, i32) { (ps.sign_at(x) == 0, q.sign_at(x)) };
