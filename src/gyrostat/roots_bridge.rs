@@ -1,10 +1,10 @@
-//! The narrow interface through which the gyrostat pipeline uses certified real roots:
-//! isolation of the real roots of a square-free integer polynomial and refinement of an
-//! isolating interval. (Temporary local Sturm implementation; to be routed to
-//! `crate::roots`.)
+//! The narrow interface through which the gyrostat pipeline uses certified real roots
+//! ([`crate::roots`]): isolation of the real roots of a square-free integer polynomial and
+//! refinement of an isolating interval.
 
 use crate::exact::Rational;
 use crate::poly::ZPoly;
+use crate::roots::{count_real_roots, isolate_real_roots, Interval, IsolationMethod, RootInterval};
 use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An isolating interval `[lo, hi]` of a real root of a square-free polynomial: exactly one root
@@ -15,92 +15,115 @@ pub struct IsolatedRoot {
     pub lo: Rational,
     /// Upper end.
     pub hi: Rational,
+    cell: Option<RootInterval>,
 }
 
-fn sturm_chain(p: &ZPoly) -> Vec<ZPoly> {
-    let mut chain = vec![p.clone(), p.derivative()];
-    loop {
-        let n = chain.len();
-        if chain[n - 1].is_zero() {
-            chain.pop();
-            break;
+impl IsolatedRoot {
+    fn from_cell(cell: RootInterval) -> Self {
+        IsolatedRoot {
+            lo: cell.lo(),
+            hi: cell.hi(),
+            cell: Some(cell),
         }
-        // -prem with the positive multiplier lc^(..) when lc > 0; use sign-corrected prem
-        let (a, b) = (&chain[n - 2], &chain[n - 1]);
-        let r = a.pseudo_rem(b).expect("nonzero");
-        let lc = b.leading_coeff();
-        let delta = a.degree().unwrap() - b.degree().unwrap() + 1;
-        let mult_negative = lc < 0 && delta % 2 == 1;
-        let r = if mult_negative { r } else { r.neg() };
-        if r.is_zero() {
-            break;
-        }
-        chain.push(r.primitive_part().scale(&if r.leading_coeff() < 0 {
-            malachite::Integer::from(-1)
-        } else {
-            malachite::Integer::from(1)
-        }));
     }
-    chain
 }
 
-fn variations(chain: &[ZPoly], x: Option<&Rational>, positive_inf: bool) -> usize {
-    let signs: Vec<i32> = chain
-        .iter()
-        .map(|p| match x {
-            Some(x) => p.sign_at(x),
-            None => p.sign_at_infinity(positive_inf),
-        })
-        .filter(|&s| s != 0)
-        .collect();
-    signs.windows(2).filter(|w| w[0] != w[1]).count()
-}
-
-/// Isolates all real roots of a square-free `p` (degree >= 1), in increasing order.
+/// Isolates all real roots of a square-free `p` (degree >= 1), in increasing order
+/// (Descartes / VCA, [`isolate_real_roots`]).
 pub fn isolate(p: &ZPoly) -> Vec<IsolatedRoot> {
-    let chain = sturm_chain(p);
-    let e = p.root_bound_log2().unwrap_or(0);
-    let bound = if e >= 0 {
-        Rational::from(malachite::Integer::from(1) << (e as u64))
-    } else {
-        Rational::from(1u32)
-    };
-    let mut out = Vec::new();
-    let mut stack = vec![(-bound.clone(), bound)];
-    while let Some((lo, hi)) = stack.pop() {
-        // roots in (lo, hi]
-        let n = variations(&chain, Some(&lo), false) - variations(&chain, Some(&hi), false);
-        if n == 0 {
-            continue;
-        }
-        if n == 1 {
-            out.push(IsolatedRoot { lo, hi });
-            continue;
-        }
-        let mid = (&lo + &hi) / Rational::from(2u32);
-        stack.push((lo, mid.clone()));
-        stack.push((mid, hi));
+    if p.degree().unwrap_or(0) == 0 {
+        return Vec::new();
     }
-    // exact rational roots at right ends: keep as closed intervals; sort
-    out.sort_by(|a, b| a.lo.cmp(&b.lo));
+    isolate_real_roots(p, IsolationMethod::Descartes)
+        .expect("a nonzero polynomial")
+        .into_iter()
+        .map(|cell| tighten(p, cell))
+        .collect()
+}
+
+/// A cell adjacent to an exact root has that root as an end, so its closed interval is not
+/// isolating and its refinement (which needs opposite nonzero signs at the ends) fails. Such a
+/// cell is halved, keeping the half that holds the root (a Sturm count on the open half), until
+/// neither end is a root, or the root is met exactly at a midpoint.
+fn tighten(p: &ZPoly, cell: RootInterval) -> IsolatedRoot {
+    if cell.is_exact() {
+        return IsolatedRoot::from_cell(cell);
+    }
+    let (mut lo, mut hi) = (cell.lo(), cell.hi());
+    if p.sign_at(&lo) != 0 && p.sign_at(&hi) != 0 {
+        return IsolatedRoot::from_cell(cell);
+    }
+    loop {
+        let mid = (&lo + &hi) / Rational::from(2u32);
+        if p.sign_at(&mid) == 0 {
+            return IsolatedRoot {
+                lo: mid.clone(),
+                hi: mid,
+                cell: None,
+            };
+        }
+        let left = count_real_roots(
+            p,
+            &Interval::open(lo.clone(), mid.clone()).expect("lo < mid"),
+        )
+        .expect("nonzero p");
+        if left == 1 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+        if p.sign_at(&lo) != 0 && p.sign_at(&hi) != 0 {
+            // a dyadic cell again: hand it back to the QIR refinement
+            return match RootInterval::from_dyadic_ends(&lo, &hi) {
+                Some(c) => IsolatedRoot::from_cell(c),
+                None => IsolatedRoot { lo, hi, cell: None },
+            };
+        }
+    }
+}
+
+/// Refines an isolating interval of a root of the square-free `p` until `hi - lo <= 2^-bits`
+/// (Abbott's QIR with exact sign checks, [`RootInterval::refine`]); a rational root (the
+/// simplest rational of the final interval, tried exactly) is returned as a point.
+pub fn refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
+    let Some(mut cell) = root.cell.clone() else {
+        return bisect(p, root, bits);
+    };
+    if cell.refine(p, bits as i64).is_err() {
+        // cannot happen for an isolating interval of a square-free p; keep the interval
+        return root.clone();
+    }
+    let out = IsolatedRoot::from_cell(cell);
+    if out.lo == out.hi {
+        return out;
+    }
+    let c = Rational::simplest_rational_in_closed_interval(&out.lo, &out.hi);
+    if p.sign_at(&c) == 0 {
+        return IsolatedRoot {
+            lo: c.clone(),
+            hi: c,
+            cell: None,
+        };
+    }
     out
 }
 
-/// Refines an isolating interval of a root of the square-free `p` until `hi - lo <= width`
-/// (bisection with exact sign tests).
-pub fn refine(p: &ZPoly, root: &IsolatedRoot, width: &Rational) -> IsolatedRoot {
+/// Bisection with exact signs, for an interval that is not a dyadic cell.
+fn bisect(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
     let (mut lo, mut hi) = (root.lo.clone(), root.hi.clone());
-    if p.sign_at(&hi) == 0 {
-        return IsolatedRoot { lo: hi.clone(), hi };
+    if lo == hi {
+        return root.clone();
     }
+    let width = Rational::from(1u32) / Rational::from(malachite::Natural::from(1u32) << bits);
     let s_hi = p.sign_at(&hi);
-    while &(&hi - &lo) > width {
+    while &hi - &lo > width {
         let mid = (&lo + &hi) / Rational::from(2u32);
         let s = p.sign_at(&mid);
         if s == 0 {
             return IsolatedRoot {
                 lo: mid.clone(),
                 hi: mid,
+                cell: None,
             };
         }
         if s == s_hi {
@@ -109,13 +132,48 @@ pub fn refine(p: &ZPoly, root: &IsolatedRoot, width: &Rational) -> IsolatedRoot 
             lo = mid;
         }
     }
-    // a rational root is found exactly: the simplest rational of the interval is tried
-    let c = Rational::simplest_rational_in_closed_interval(&lo, &hi);
-    if p.sign_at(&c) == 0 {
-        return IsolatedRoot {
-            lo: c.clone(),
-            hi: c,
-        };
+    IsolatedRoot { lo, hi, cell: None }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::roots::count_real_roots;
+
+    #[test]
+    fn closed_intervals_isolate_even_next_to_exact_roots() {
+        // x^3 - x: the exact root 0 is an end of both neighbouring cells of the raw isolation
+        for p in [
+            ZPoly::from_i64s(&[0, -1, 0, 1]),
+            ZPoly::from_i64s(&[0, -1, 0, 4]),
+            ZPoly::from_i64s(&[0, 2, -3, 1]),
+        ] {
+            let roots = isolate(&p);
+            assert_eq!(roots.len(), 3);
+            for r in &roots {
+                let closed = Interval::closed(r.lo.clone(), r.hi.clone()).unwrap();
+                assert_eq!(
+                    count_real_roots(&p, &closed).unwrap(),
+                    1,
+                    "{p}: [{}, {}]",
+                    r.lo,
+                    r.hi
+                );
+                let fine = refine(&p, r, 60);
+                assert!(
+                    &fine.hi - &fine.lo
+                        <= Rational::from(1u32)
+                            / Rational::from(malachite::Natural::from(1u32) << 60u64)
+                );
+                assert_eq!(
+                    count_real_roots(
+                        &p,
+                        &Interval::closed(fine.lo.clone(), fine.hi.clone()).unwrap()
+                    )
+                    .unwrap(),
+                    1
+                );
+            }
+        }
     }
-    IsolatedRoot { lo, hi }
 }

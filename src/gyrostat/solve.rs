@@ -164,10 +164,6 @@ pub(crate) fn ieval(p: &QPoly, x: &RationalInterval) -> RationalInterval {
     acc
 }
 
-fn width_for(bits: u64) -> Rational {
-    Rational::from(1u32) / Rational::from(malachite::Natural::from(1u32) << bits)
-}
-
 /// The real roots of `R` with their multiplicities, as isolating intervals of the square-free
 /// factors.
 pub(crate) fn real_roots_with_multiplicity(r: &ZPoly) -> Vec<(ZPoly, IsolatedRoot, usize)> {
@@ -296,7 +292,7 @@ impl Problem {
                         // the sign of disc at the root, decided by refinement (disc(y*) != 0)
                         let mut bits = 32u64;
                         loop {
-                            let r = refine(&factor, &root, &width_for(bits));
+                            let r = refine(&factor, &root, bits);
                             let v = ieval(&disc, &RationalInterval::new(r.lo, r.hi));
                             if let Some(s) = v.sign() {
                                 break s > 0;
@@ -347,7 +343,7 @@ impl Problem {
     ) -> Vec<Orientation> {
         let mut bits = options.bits;
         for _ in 0..6 {
-            let r = refine(factor, root, &width_for(bits));
+            let r = refine(factor, root, bits);
             let yi = RationalInterval::new(r.lo.clone(), r.hi.clone());
             if let Some(xs) = x_of(&yi) {
                 let built: Option<Vec<Orientation>> = xs
@@ -482,7 +478,7 @@ impl Problem {
                 (f.clone().map(|v| v.map(|c| ipoint(&c))), f)
             }
             Some((g, root)) => {
-                let r = refine(g, root, &width_for(bits));
+                let r = refine(g, root, bits);
                 let ti = RationalInterval::new(r.lo.clone(), r.hi.clone());
                 let den = RationalInterval::point(Rational::from(1u32)).add(&ti.square());
                 let nums = circle.numerators_ref();
