@@ -4,7 +4,7 @@
 mod common;
 
 use common::{circle_point, random_moments, random_unit, same_frame};
-use rand::SeedableRng;
+use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::{Problem, Realises, RootKind, SolveOptions};
@@ -191,4 +191,137 @@ fn near_degenerate_moments_and_huge_moments() {
         (small.orientations_b, small.orientations_mirror),
         (big.orientations_b, big.orientations_mirror)
     );
+}
+
+fn axis_contained(
+    v: &[resultant_toolkit::exact::RationalInterval; 3],
+    i: usize,
+    sign: i64,
+) -> bool {
+    (0..3).all(|k| v[k].contains(&Rational::from(if k == i { sign } else { 0 })))
+}
+
+#[test]
+fn statement_1_holds_for_b_itself() {
+    // +-a_i = a_alpha (resp. a_gamma) => an orientation realising b with the i-th principal axis
+    // along alpha (resp. gamma)
+    let mut rng = ChaCha8Rng::seed_from_u64(6);
+    for case in 0..24 {
+        let a = random_unit(&mut rng);
+        let i = case % 3;
+        let sign = if (case / 3) % 2 == 0 { 1i64 } else { -1 };
+        let along_alpha = (case / 6) % 2 == 0;
+        let rest: Vec<Rational> = (0..3).filter(|&k| k != i).map(|k| a[k].clone()).collect();
+        let (c, s) = circle_point(&mut rng);
+        let u = &c * &rest[0] - &s * &rest[1];
+        let w = &s * &rest[0] + &c * &rest[1];
+        let ai = &a[i] * Rational::from(sign);
+        let b = if along_alpha { [ai, u, w] } else { [u, w, ai] };
+        let p = Problem::new(random_moments(&mut rng), a, b).unwrap();
+        let (list, _) = p.orientations(&opts());
+        let found = list.iter().any(|o| {
+            o.realises != Realises::Mirror
+                && if along_alpha {
+                    axis_contained(&o.alpha, i, sign)
+                } else {
+                    axis_contained(&o.gamma, i, sign)
+                }
+        });
+        assert!(
+            found,
+            "case {case}: no orientation with axis {i} along {}",
+            if along_alpha { "alpha" } else { "gamma" }
+        );
+    }
+}
+
+#[test]
+fn statement_2_axis_aligned_orientation_realises_b_for_one_sign_of_a_beta() {
+    // a_alpha = s a_i, a_gamma = s1 a_j: the orientation alpha = s e_i, gamma = s1 e_j has
+    // beta = gamma x alpha = +-e_k and a.beta = +-a_k; it realises b only when a_beta has
+    // that sign, and the mirror otherwise.
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    for case in 0..12 {
+        let a = random_unit(&mut rng);
+        let (i, j) = [(0, 1), (1, 2), (2, 0), (1, 0), (2, 1), (0, 2)][case % 6];
+        let k = 3 - i - j;
+        let (s, s1) = if case < 6 { (1i64, 1i64) } else { (-1, 1) };
+        let mut e_i = [0i64; 3];
+        e_i[i] = s;
+        let mut e_j = [0i64; 3];
+        e_j[j] = s1;
+        // beta = gamma x alpha for gamma = s1 e_j, alpha = s e_i
+        let beta_k = {
+            let g = e_j;
+            let al = e_i;
+            let cr = [
+                g[1] * al[2] - g[2] * al[1],
+                g[2] * al[0] - g[0] * al[2],
+                g[0] * al[1] - g[1] * al[0],
+            ];
+            cr[k]
+        };
+        let a_dot_beta = &a[k] * Rational::from(beta_k);
+        for b_sign in [1i64, -1] {
+            let b = [
+                &a[i] * Rational::from(s),
+                &a[k] * Rational::from(b_sign),
+                &a[j] * Rational::from(s1),
+            ];
+            let p = Problem::new(random_moments(&mut rng), a.clone(), b.clone()).unwrap();
+            let (list, _) = p.orientations(&opts());
+            let hit: Vec<_> = list
+                .iter()
+                .filter(|o| axis_contained(&o.alpha, i, s) && axis_contained(&o.gamma, j, s1))
+                .collect();
+            assert_eq!(
+                hit.len(),
+                1,
+                "case {case}: exactly one axis-aligned orientation"
+            );
+            let expect = if a_dot_beta == b[1] {
+                Realises::B
+            } else {
+                Realises::Mirror
+            };
+            assert_eq!(hit[0].realises, expect, "case {case}, a_beta sign {b_sign}");
+        }
+    }
+}
+
+#[test]
+fn symmetric_moments_swap_the_roles_of_x_and_y() {
+    // With J21 = J32 (J2 = (J1 + J3)/2), the substitution x <-> y, a1 <-> a3,
+    // a_alpha <-> a_gamma maps F1 to F2 and back: the x* of one problem are the y* of the other.
+    let mut rng = ChaCha8Rng::seed_from_u64(9);
+    let mut compared = 0;
+    for case in 0..20 {
+        let j1 = Rational::from(rng.random_range(1i64..=10));
+        let j3 = &j1 + Rational::from(rng.random_range(1i64..=10));
+        let j2 = (&j1 + &j3) / Rational::from(2u32);
+        let a = random_unit(&mut rng);
+        let b = random_unit(&mut rng);
+        let p = Problem::new([j1.clone(), j2.clone(), j3.clone()], a.clone(), b.clone()).unwrap();
+        let swapped_a = [a[2].clone(), a[1].clone(), a[0].clone()];
+        let swapped_b = [b[2].clone(), b[1].clone(), b[0].clone()];
+        let q = Problem::new([j1, j2, j3], swapped_a, swapped_b).unwrap();
+        let mut xs: Vec<_> = p
+            .generic_orientations(&opts())
+            .into_iter()
+            .map(|o| o.x.unwrap())
+            .collect();
+        let mut ys: Vec<_> = q
+            .generic_orientations(&opts())
+            .into_iter()
+            .map(|o| o.y.unwrap())
+            .collect();
+        xs.sort_by(|u, v| u.lo.cmp(&v.lo));
+        ys.sort_by(|u, v| u.lo.cmp(&v.lo));
+        assert_eq!(xs.len(), ys.len(), "case {case}");
+        for (x, y) in xs.iter().zip(&ys) {
+            assert!(common::meet(x, y), "case {case}");
+        }
+        compared += xs.len();
+    }
+    assert!(compared > 20);
 }
