@@ -3,9 +3,18 @@
 
 mod dense;
 mod dense_z;
+mod multi;
+mod parse;
+mod print;
 mod ring;
 
 pub use dense::UPoly;
 pub(crate) use dense_z::ordering_sign;
 pub use dense_z::{split, QPoly, ZPoly};
+pub use multi::{is_valid_variable_name, MPoly, MPolyError, Term, MAX_EXPONENT};
+pub use parse::{
+    parse_mpoly, parse_qpoly, parse_zpoly, PolyParseError, MAX_COEFF_DIGITS, MAX_INPUT_CHARS,
+    MAX_NESTING, MAX_PARSE_DEGREE, MAX_PRODUCT_WORK, MAX_TOTAL_WORK,
+};
+pub use print::{latex_var_name, JsonPolyError, JsonTerm};
 pub use ring::Ring;
