@@ -225,3 +225,73 @@ fn batch_rejects_overlong_lines_without_stopping() {
         .contains("exceeds the limit"));
     assert_eq!(lines[1]["ok"], true);
 }
+
+#[test]
+fn symbolic_resultant_json_text_and_latex() {
+    let (code, out, _) = cli(&["resultant", "--symbolic", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["moments"], "j21-j32");
+    let r = v["R"].as_array().unwrap();
+    assert_eq!(r.len(), 9);
+    let counts: Vec<usize> = r.iter().map(|c| c.as_array().unwrap().len()).collect();
+    assert_eq!(counts, vec![9, 16, 52, 60, 108, 60, 52, 16, 9]);
+    // a term: {"coeff": "p/q", "powers": {...}} with no zero powers
+    for t in r[4].as_array().unwrap() {
+        assert!(t["coeff"].is_string());
+        assert!(t["powers"]
+            .as_object()
+            .unwrap()
+            .values()
+            .all(|e| e.as_u64().unwrap() > 0));
+    }
+
+    let (code, latex, _) = cli(&[
+        "resultant",
+        "--symbolic",
+        "--format",
+        "latex",
+        "--moments",
+        "j21",
+    ]);
+    assert_eq!(code, 0);
+    assert!(!latex.contains('*'), "no raw * in LaTeX");
+    let mut depth = 0i64;
+    for ch in latex.chars() {
+        match ch {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            _ => {}
+        }
+        assert!(depth >= 0);
+    }
+    assert_eq!(depth, 0, "balanced braces");
+    assert!(latex.contains("a_{\\alpha}") && latex.contains("J_{21}"));
+
+    // round trip: the printed symbolic coefficients, parsed back and instantiated at the worked
+    // example, equal the numeric resultant printed by the numeric command
+    let (_, text, _) = cli(&["resultant", "--symbolic"]);
+    let mut numeric_args = vec!["resultant"];
+    numeric_args.extend(CASE);
+    numeric_args.extend(["--format", "json"]);
+    let (_, num, _) = cli(&numeric_args);
+    let num: serde_json::Value = serde_json::from_str(&num).unwrap();
+    let q = |s: &str| resultant_toolkit::exact::parse_number(s).unwrap();
+    let values = [
+        ("J21", q("1/2")),
+        ("J32", q("1/2")),
+        ("a1", q("2/7")),
+        ("a2", q("3/7")),
+        ("a3", q("6/7")),
+        ("a_alpha", q("1/9")),
+        ("a_gamma", q("8/9")),
+    ];
+    for line in text.lines().filter(|l| l.starts_with("c_")) {
+        let (lhs, rhs) = line.split_once(" = ").unwrap();
+        let k: usize = lhs[2..].parse().unwrap();
+        let c = resultant_toolkit::poly::parse_mpoly(rhs).unwrap();
+        let value = c.eval(&values).unwrap();
+        let expected = q(num["R"][k][0]["coeff"].as_str().unwrap_or("0"));
+        assert_eq!(value, expected, "coefficient of y^{k}");
+    }
+}

@@ -22,10 +22,12 @@ mod frame;
 mod input;
 mod roots_bridge;
 mod solve;
+mod symbolic;
 mod system;
 
 pub use circle::Circle;
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
+pub use symbolic::{Moments, SymbolicSystem};
 pub use system::{primitive_resultant, ReducedSystem, XYPoly};

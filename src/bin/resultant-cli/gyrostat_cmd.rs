@@ -6,8 +6,10 @@ use resultant_toolkit::exact::{
     certified_significant, format_significant, Rational, RationalInterval,
 };
 use resultant_toolkit::gyrostat::{
-    Circle, InputOptions, Number, Orientation, Problem, SolveOptions, UnitStatus,
+    Circle, InputOptions, Moments, Number, Orientation, Problem, SolveOptions, SymbolicSystem,
+    UnitStatus,
 };
+use resultant_toolkit::poly::MPoly;
 use serde_json::{json, Value};
 
 /// The three vectors of a single case.
@@ -349,9 +351,27 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Options of `resultant` (numeric).
+/// How the moments appear in the symbolic polynomials.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MomentsArg {
+    /// J21 and J32 as independent symbols (382 terms in R).
+    #[value(name = "j21-j32")]
+    J21J32,
+    /// J21 only, with J32 = 1 - J21 (703 terms).
+    J21,
+    /// J1, J2, J3 (F1, F2 multiplied by (J3 - J1)^2, R by (J3 - J1)^8).
+    J123,
+}
+
+/// Options of `resultant`.
 #[derive(Args, Debug)]
 pub struct ResultantArgs {
+    /// Print F1, F2 and R with symbolic coefficients (in the moments, a1, a2, a3, a_alpha, a_gamma).
+    #[arg(long, conflicts_with_all = ["j", "a", "b"])]
+    pub symbolic: bool,
+    /// How the moments appear (with --symbolic).
+    #[arg(long, value_enum, default_value_t = MomentsArg::J21J32)]
+    pub moments: MomentsArg,
     #[command(flatten)]
     pub case: CaseArgs,
     /// Output format.
@@ -359,35 +379,93 @@ pub struct ResultantArgs {
     pub format: OutputFormat,
 }
 
+fn terms(p: &MPoly) -> Value {
+    p.to_json_value()
+}
+
 pub fn run_resultant(args: &ResultantArgs) -> Result<(), CliError> {
-    let p = args.case.problem()?;
-    let r = p.resultant();
-    let rz = r.to_primitive_zpoly();
-    let sys = p.system();
+    let moments = match args.moments {
+        MomentsArg::J21J32 => Moments::J21J32,
+        MomentsArg::J21 => Moments::J21,
+        MomentsArg::J123 => Moments::J123,
+    };
+    let sys = SymbolicSystem::new(moments);
+    let (f1, f2, by_power, label, numeric) = if args.symbolic {
+        let by_power = sys.r_by_powers_of_y();
+        (
+            sys.f1.clone(),
+            sys.f2.clone(),
+            by_power,
+            moments.as_str(),
+            None,
+        )
+    } else {
+        let p = args.case.problem()?;
+        let (f1, f2) = SymbolicSystem::new(Moments::J21J32).instantiate_system(&p);
+        let r = p.resultant();
+        let by_power: Vec<MPoly> = (0..=8).map(|i| MPoly::constant(r.coeff(i))).collect();
+        (f1, f2, by_power, "numeric", Some(p))
+    };
     match args.format {
         OutputFormat::Json => {
-            let coeffs: Vec<Value> = r
-                .coeffs()
-                .iter()
-                .map(|c| json!([{"coeff": c.to_string(), "powers": {}}]))
-                .collect();
-            println!(
-                "{}",
-                json!({"moments": "numeric", "F1": sys.f1.coeffs().iter().map(|c| c.to_text("y")).collect::<Vec<_>>(),
-                       "F2": sys.f2.coeffs().iter().map(|c| c.to_text("y")).collect::<Vec<_>>(),
-                       "R": coeffs, "squarefree": rz.squarefree_part().coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>()})
-            );
+            let mut out = json!({
+                "moments": label,
+                "F1": terms(&f1),
+                "F2": terms(&f2),
+                "R": by_power.iter().map(terms).collect::<Vec<_>>(),
+            });
+            if let Some(p) = &numeric {
+                let rz = p.resultant().to_primitive_zpoly();
+                out["squarefree"] = json!(rz
+                    .squarefree_part()
+                    .coeffs()
+                    .iter()
+                    .map(|c| c.to_string())
+                    .collect::<Vec<_>>());
+                if let (Ok(cb), Ok(cm)) = (Circle::new(p), Circle::new(&p.mirror())) {
+                    out["Q_b"] = json!(cb
+                        .quartic_in_y()
+                        .to_primitive_zpoly()
+                        .coeffs()
+                        .iter()
+                        .map(|c| c.to_string())
+                        .collect::<Vec<_>>());
+                    out["Q_mirror"] = json!(cm
+                        .quartic_in_y()
+                        .to_primitive_zpoly()
+                        .coeffs()
+                        .iter()
+                        .map(|c| c.to_string())
+                        .collect::<Vec<_>>());
+                }
+            }
+            println!("{out}");
         }
-        _ => {
-            println!("F1 = {}", sys.f1.to_text("x"));
-            println!("F2 = {}", sys.f2.to_text("x"));
-            println!("R(y) = {}", r.to_text("y"));
-            println!(
-                "square-free part (primitive) = {}",
-                rz.squarefree_part().to_text("y")
-            );
-            if p.is_exactly_unit() {
-                if let (Ok(cb), Ok(cm)) = (Circle::new(&p), Circle::new(&p.mirror())) {
+        OutputFormat::Latex => {
+            println!("F_1 = {}", f1.to_latex());
+            println!();
+            println!("F_2 = {}", f2.to_latex());
+            println!();
+            println!("R(y) = \\sum_{{k=0}}^{{8}} c_k\\, y^k, \\quad\\text{{with}}");
+            for (k, c) in by_power.iter().enumerate() {
+                println!();
+                println!("c_{{{k}}} = {}", c.to_latex());
+            }
+        }
+        OutputFormat::Text => {
+            println!("F1 = {f1}");
+            println!("F2 = {f2}");
+            println!("R(y) = sum of c_k y^k, k = 0..8, with");
+            for (k, c) in by_power.iter().enumerate() {
+                println!("c_{k} = {c}");
+            }
+            if let Some(p) = &numeric {
+                let rz = p.resultant().to_primitive_zpoly();
+                println!(
+                    "square-free part (primitive) = {}",
+                    rz.squarefree_part().to_text("y")
+                );
+                if let (Ok(cb), Ok(cm)) = (Circle::new(p), Circle::new(&p.mirror())) {
                     println!(
                         "Q_b(y)  = {}",
                         cb.quartic_in_y().to_primitive_zpoly().to_text("y")
