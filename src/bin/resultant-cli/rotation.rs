@@ -1,0 +1,437 @@
+//! `resultant-cli rotation`: the averaged evolution of paper 002 (fast rotation with drag).
+//!
+//! Prints chi, N (exact rationals and decimals), T(0) and, per output time, the state
+//! `{tau, G, T, k2, delta, lambda}` as JSON or CSV; `--plot DIR` writes the figures.
+
+use anyhow::{anyhow, Context, Result};
+use clap::{Args, ValueEnum};
+use resultant_toolkit::exact::{parse_number, rational_to_f64_nearest, Rational};
+use resultant_toolkit::plot::{
+    Figure, LegendPosition, LineChart, LineChart3d, Panel, RGBColor, Series, Series3,
+};
+use resultant_toolkit::rotation::{
+    chi_n_exact, evolve, t_from_k2_exact, Evolution, EvolveOptions, Initial, Method, NuMode,
+    Sample, Satellite,
+};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// How the true anomaly enters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum NuModeArg {
+    /// Averaged over nu (consistent first approximation; delta constant).
+    Averaged,
+    /// nu = nu0 + tau/eps (needs --eps, optional --nu0).
+    Fast,
+    /// nu frozen at nu0 (the paper's figures).
+    Frozen,
+}
+
+/// Output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FormatArg {
+    /// One JSON document.
+    Json,
+    /// CSV with `#` comment lines for chi, N, T(0).
+    Csv,
+}
+
+/// Integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Implicit Adams-Moulton, Newton corrector (default; as in the paper).
+    Adams,
+    /// Adams-Bashforth-Moulton PECE.
+    Pece,
+    /// Explicit Runge-Kutta DOP853.
+    Dop853,
+}
+
+/// Arguments of `resultant-cli rotation`.
+#[derive(Debug, Args)]
+pub struct RotationArgs {
+    /// Paper preset: 1 (I = 2.322, 1.31, 1.425; chi < -3) or 2 (I = 0.919, 5.228, 1.666; chi > 0),
+    /// both with A = 3.2, 2.6, 1.67, G = 1, k2 = 0.99, delta = lambda = pi/4. Explicit flags override.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
+    pub case: Option<u8>,
+    /// Principal moments of inertia A1 > A2 > A3 > 0 (exact numbers: 3.2, 16/5, 1e-1).
+    #[arg(long = "A", value_delimiter = ',')]
+    pub a: Option<Vec<String>>,
+    /// Drag coefficients: I11,I22,I33 (diagonal) or 9 values of the full matrix row by row.
+    #[arg(long, value_delimiter = ',')]
+    pub drag: Option<Vec<String>>,
+    /// k^2(0) in [0, 1].
+    #[arg(long)]
+    pub k2: Option<String>,
+    /// G(0) > 0.
+    #[arg(long = "G")]
+    pub g: Option<String>,
+    /// delta(0), radians (angle of G from the orbit normal).
+    #[arg(long, allow_hyphen_values = true)]
+    pub delta: Option<String>,
+    /// lambda(0), radians (azimuth of G about the orbit normal).
+    #[arg(long, allow_hyphen_values = true)]
+    pub lambda: Option<String>,
+    /// How the true anomaly nu enters.
+    #[arg(long, value_enum, default_value_t = NuModeArg::Averaged)]
+    pub nu_mode: NuModeArg,
+    /// eps = omega0/omega for --nu-mode fast.
+    #[arg(long)]
+    pub eps: Option<f64>,
+    /// nu0 (radians) for --nu-mode fast or frozen.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub nu0: f64,
+    /// Output slow times tau (non-decreasing, >= 0).
+    #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,2,5")]
+    pub tau: Vec<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = FormatArg::Json)]
+    pub format: FormatArg,
+    /// Integrator.
+    #[arg(long, value_enum, default_value_t = MethodArg::Adams)]
+    pub method: MethodArg,
+    /// Relative tolerance.
+    #[arg(long, default_value_t = 1e-10)]
+    pub rtol: f64,
+    /// Write G, T, k^2 against tau and the hodograph (3 projections + 3D) as PNG and SVG here.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+}
+
+/// Input problems exit with code 2 (the CLI's convention), internal failures with 1.
+struct InputError(anyhow::Error);
+
+fn input<T>(r: Result<T>) -> std::result::Result<T, InputError> {
+    r.map_err(InputError)
+}
+
+struct Prepared {
+    a_q: [Rational; 3],
+    diag_q: [Rational; 3],
+    g_q: Rational,
+    k2_q: Rational,
+    sat: Satellite,
+    init: Initial,
+    opts: EvolveOptions,
+}
+
+fn parse_q(field: &str, s: &str) -> Result<Rational> {
+    parse_number(s.trim()).map_err(|e| anyhow!("--{field}: {e}"))
+}
+
+fn prepare(args: &RotationArgs) -> Result<Prepared> {
+    let (pa, pd): (&[&str], &[&str]) = match args.case {
+        Some(1) => (&["3.2", "2.6", "1.67"], &["2.322", "1.31", "1.425"]),
+        Some(2) => (&["3.2", "2.6", "1.67"], &["0.919", "5.228", "1.666"]),
+        _ => (&[], &[]),
+    };
+    let preset = args.case.is_some();
+    let a_s: Vec<String> = match (&args.a, preset) {
+        (Some(v), _) => v.clone(),
+        (None, true) => pa.iter().map(|s| s.to_string()).collect(),
+        (None, false) => return Err(anyhow!("--A is required (or use --case 1|2)")),
+    };
+    let d_s: Vec<String> = match (&args.drag, preset) {
+        (Some(v), _) => v.clone(),
+        (None, true) => pd.iter().map(|s| s.to_string()).collect(),
+        (None, false) => return Err(anyhow!("--drag is required (or use --case 1|2)")),
+    };
+    if a_s.len() != 3 {
+        return Err(anyhow!(
+            "--A: expected 3 comma-separated values, got {}",
+            a_s.len()
+        ));
+    }
+    let a_q: Vec<Rational> = a_s.iter().map(|s| parse_q("A", s)).collect::<Result<_>>()?;
+    let d_q: Vec<Rational> = d_s
+        .iter()
+        .map(|s| parse_q("drag", s))
+        .collect::<Result<_>>()?;
+    let mut drag = [[0.0; 3]; 3];
+    let diag_q: [Rational; 3] = match d_q.len() {
+        3 => {
+            for i in 0..3 {
+                drag[i][i] = rational_to_f64_nearest(&d_q[i]);
+            }
+            [d_q[0].clone(), d_q[1].clone(), d_q[2].clone()]
+        }
+        9 => {
+            for i in 0..3 {
+                for j in 0..3 {
+                    drag[i][j] = rational_to_f64_nearest(&d_q[3 * i + j]);
+                }
+            }
+            [d_q[0].clone(), d_q[4].clone(), d_q[8].clone()]
+        }
+        n => {
+            return Err(anyhow!(
+                "--drag: expected 3 (diagonal) or 9 (matrix) values, got {n}"
+            ))
+        }
+    };
+    let a_f: Vec<f64> = a_q.iter().map(rational_to_f64_nearest).collect();
+    let sat = Satellite {
+        a1: a_f[0],
+        a2: a_f[1],
+        a3: a_f[2],
+        drag,
+    };
+    sat.validate().map_err(|e| anyhow!("{e}"))?;
+    let pi4 = std::f64::consts::FRAC_PI_4;
+    let get = |field: &str, v: &Option<String>, default: Option<&str>| -> Result<Rational> {
+        match (v, default, preset) {
+            (Some(s), _, _) => parse_q(field, s),
+            (None, Some(d), true) => parse_q(field, d),
+            (None, _, _) => Err(anyhow!("--{field} is required (or use --case 1|2)")),
+        }
+    };
+    let g_q = get("G", &args.g, Some("1"))?;
+    let k2_q = get("k2", &args.k2, Some("0.99"))?;
+    let angle = |field: &str, v: &Option<String>| -> Result<f64> {
+        match v {
+            Some(s) => Ok(rational_to_f64_nearest(&parse_q(field, s)?)),
+            None if preset => Ok(pi4),
+            None => Err(anyhow!("--{field} is required (or use --case 1|2)")),
+        }
+    };
+    let init = Initial {
+        g: rational_to_f64_nearest(&g_q),
+        k2: rational_to_f64_nearest(&k2_q),
+        delta: angle("delta", &args.delta)?,
+        lambda: angle("lambda", &args.lambda)?,
+    };
+    let nu_mode = match args.nu_mode {
+        NuModeArg::Averaged => NuMode::Averaged,
+        NuModeArg::Frozen => NuMode::Frozen { nu0: args.nu0 },
+        NuModeArg::Fast => NuMode::Fast {
+            eps: args
+                .eps
+                .ok_or_else(|| anyhow!("--eps is required with --nu-mode fast"))?,
+            nu0: args.nu0,
+        },
+    };
+    let method = match args.method {
+        MethodArg::Adams => Method::AdamsNewton,
+        MethodArg::Pece => Method::AdamsPece,
+        MethodArg::Dop853 => Method::Dop853,
+    };
+    let opts = EvolveOptions {
+        nu_mode,
+        method,
+        rtol: args.rtol,
+        atol: args.rtol * 1e-2,
+    };
+    Ok(Prepared {
+        a_q: [a_q[0].clone(), a_q[1].clone(), a_q[2].clone()],
+        diag_q,
+        g_q,
+        k2_q,
+        sat,
+        init,
+        opts,
+    })
+}
+
+fn exact_json(q: &Option<Rational>) -> serde_json::Value {
+    match q {
+        Some(q) => json!({ "exact": q.to_string(), "value": rational_to_f64_nearest(q) }),
+        None => json!(null),
+    }
+}
+
+/// Runs the subcommand.
+pub fn run(args: RotationArgs) -> Result<()> {
+    match run_inner(&args) {
+        Ok(()) => Ok(()),
+        Err(RunError::Input(InputError(e))) => {
+            eprintln!("error: {e:#}");
+            std::process::exit(2);
+        }
+        Err(RunError::Internal(e)) => Err(e),
+    }
+}
+
+enum RunError {
+    Input(InputError),
+    Internal(anyhow::Error),
+}
+
+fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
+    let p = input(prepare(args)).map_err(RunError::Input)?;
+    let ex = chi_n_exact(&p.a_q, &p.diag_q);
+    let t0_q = t_from_k2_exact(&p.a_q, &p.g_q, &p.k2_q);
+    let ev = evolve(&p.sat, &p.init, &args.tau, &p.opts).map_err(|e| {
+        use resultant_toolkit::rotation::RotationError as E;
+        match e {
+            E::Ode(_) => RunError::Internal(anyhow!("{e}")),
+            _ => RunError::Input(InputError(anyhow!("{e}"))),
+        }
+    })?;
+    let mode = match p.opts.nu_mode {
+        NuMode::Averaged => json!({"mode": "averaged"}),
+        NuMode::Fast { eps, nu0 } => json!({"mode": "fast", "eps": eps, "nu0": nu0}),
+        NuMode::Frozen { nu0 } => json!({"mode": "frozen", "nu0": nu0}),
+    };
+    match args.format {
+        FormatArg::Json => {
+            let doc = json!({
+                "A": [p.sat.a1, p.sat.a2, p.sat.a3],
+                "drag": p.sat.drag,
+                "chi": exact_json(&ex.chi),
+                "N": exact_json(&ex.n),
+                "T0": exact_json(&t0_q),
+                "nu_mode": mode,
+                "method": format!("{:?}", p.opts.method),
+                "rtol": p.opts.rtol,
+                "samples": ev.samples,
+            });
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&doc).map_err(|e| RunError::Internal(e.into()))?
+            );
+        }
+        FormatArg::Csv => {
+            let show = |q: &Option<Rational>| match q {
+                Some(q) => format!("{} = {:.15e}", q, rational_to_f64_nearest(q)),
+                None => "undefined (I33 A1 = I11 A3)".to_string(),
+            };
+            println!("# chi = {}", show(&ex.chi));
+            println!("# N = {}", show(&ex.n));
+            println!("# T0 = {}", show(&t0_q));
+            println!("# nu_mode = {mode}");
+            println!("tau,G,T,k2,delta,lambda");
+            for s in &ev.samples {
+                println!(
+                    "{},{:.17e},{:.17e},{:.17e},{:.17e},{:.17e}",
+                    s.tau, s.g, s.t, s.k2, s.delta, s.lambda
+                );
+            }
+        }
+    }
+    if let Some(dir) = &args.plot {
+        plot_all(&p, &ev, args, dir).map_err(RunError::Internal)?;
+    }
+    Ok(())
+}
+
+fn plot_all(p: &Prepared, ev: &Evolution, args: &RotationArgs, dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let tmax = args.tau.iter().copied().fold(0.0f64, f64::max);
+    if tmax <= 0.0 {
+        return Err(anyhow!("--plot needs a positive output time in --tau"));
+    }
+    // a fine grid for smooth curves
+    let n = 600;
+    let grid: Vec<f64> = (0..=n).map(|i| tmax * i as f64 / n as f64).collect();
+    let fine = evolve(&p.sat, &p.init, &grid, &p.opts).map_err(|e| anyhow!("{e}"))?;
+    let s = &fine.samples;
+    let chi_txt = match ev.chi {
+        Some(c) => format!("chi = {c:.4}"),
+        None => "chi undefined".into(),
+    };
+    let mode_txt = match p.opts.nu_mode {
+        NuMode::Averaged => "nu averaged".to_string(),
+        NuMode::Fast { eps, .. } => format!("nu = nu0 + tau/eps, eps = {eps}"),
+        NuMode::Frozen { nu0 } => format!("nu frozen at {nu0}"),
+    };
+    let col =
+        |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> { s.iter().map(|x| (x.tau, f(x))).collect() };
+    let marks = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
+        ev.samples.iter().map(|x| (x.tau, f(x))).collect()
+    };
+    let panel = |title: &str, y: &str, f: fn(&Sample) -> f64, name: &str| {
+        Panel::Line(
+            LineChart::new(title)
+                .x_label("slow time tau")
+                .y_label(y)
+                .series(Series::new(name, col(f)))
+                .series(Series::points("output times", marks(f)).color(RGBColor(213, 94, 0)))
+                .legend(LegendPosition::UpperRight),
+        )
+    };
+    let fig = Figure::grid(
+        vec![
+            panel(
+                &format!("Angular momentum G ({chi_txt}, {mode_txt})"),
+                "G",
+                |x| x.g,
+                "G(tau)",
+            ),
+            panel("Kinetic energy T", "T", |x| x.t, "T(tau)"),
+            panel("Squared modulus k^2", "k^2", |x| x.k2, "k^2(tau)"),
+        ],
+        1,
+        (1000, 1400),
+    );
+    fig.write_both(dir.join("rotation_evolution"))
+        .map_err(|e| anyhow!("{e}"))?;
+
+    let h: Vec<[f64; 3]> = s.iter().map(|x| x.momentum()).collect();
+    let r = h
+        .iter()
+        .flat_map(|v| v.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        * 1.05;
+    let proj = |title: &str, xl: &str, yl: &str, i: usize, j: usize| {
+        Panel::Line(
+            LineChart::new(title)
+                .x_label(xl)
+                .y_label(yl)
+                .series(Series::new(
+                    "G hodograph",
+                    h.iter().map(|v| (v[i], v[j])).collect(),
+                ))
+                .series(
+                    Series::points("start", vec![(h[0][i], h[0][j])]).color(RGBColor(213, 94, 0)),
+                )
+                .x_range(-r, r)
+                .y_range(-r, r)
+                .equal_aspect()
+                .legend(LegendPosition::LowerRight),
+        )
+    };
+    let three = Panel::Line3d(
+        LineChart3d::new(format!("Hodograph of G in 3D ({mode_txt})"))
+            .axis_labels("x1", "x2", "x3")
+            .series(Series3::new(
+                "G(tau)",
+                h.iter().map(|v| (v[0], v[1], v[2])).collect(),
+            ))
+            .cube(r),
+    );
+    let fig = Figure::grid(
+        vec![
+            proj(
+                "Projection on the orbit plane x1-x2",
+                "G1 (x1)",
+                "G2 (x2)",
+                0,
+                1,
+            ),
+            proj(
+                "Projection on x1-x3",
+                "G1 (x1)",
+                "G3 (x3, orbit normal)",
+                0,
+                2,
+            ),
+            proj(
+                "Projection on x2-x3",
+                "G2 (x2)",
+                "G3 (x3, orbit normal)",
+                1,
+                2,
+            ),
+            three,
+        ],
+        2,
+        (1400, 1400),
+    );
+    fig.write_both(dir.join("rotation_hodograph"))
+        .map_err(|e| anyhow!("{e}"))?;
+    eprintln!(
+        "wrote {0}/rotation_evolution.{{png,svg}} and {0}/rotation_hodograph.{{png,svg}}",
+        dir.display()
+    );
+    Ok(())
+}
