@@ -4,6 +4,7 @@
 
 mod batch;
 mod gyrostat_cmd;
+mod rotation;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -40,6 +41,8 @@ enum Command {
     Solve(gyrostat_cmd::SolveArgs),
     /// F1, F2 and the exact resultant R(y) for one case, its square-free part and its split Q_b Q_b'.
     Resultant(gyrostat_cmd::ResultantArgs),
+    /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
+    Rotation(rotation::RotationArgs),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -59,11 +62,12 @@ fn main() -> ExitCode {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let cli = Cli::parse();
-    let result = match &cli.command {
+    let result = match cli.command {
         Command::Example => gyrostat_cmd::run_example(),
-        Command::Count(a) => gyrostat_cmd::run_count(a),
-        Command::Solve(a) => gyrostat_cmd::run_solve(a),
-        Command::Resultant(a) => gyrostat_cmd::run_resultant(a),
+        Command::Count(a) => gyrostat_cmd::run_count(&a),
+        Command::Solve(a) => gyrostat_cmd::run_solve(&a),
+        Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        Command::Rotation(args) => rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}"))),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
