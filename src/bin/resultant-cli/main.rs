@@ -67,7 +67,9 @@ fn main() -> ExitCode {
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
-        Command::Rotation(args) => rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}"))),
+        Command::Rotation(args) => {
+            rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}")))
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
