@@ -295,3 +295,50 @@ fn symbolic_resultant_json_text_and_latex() {
         assert_eq!(value, expected, "coefficient of y^{k}");
     }
 }
+
+#[test]
+fn solve_output_validates_against_the_published_schema() {
+    let schema: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/docs/solve.schema.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    let mut outputs: Vec<serde_json::Value> = Vec::new();
+    for case in [
+        CASE.to_vec(),
+        vec!["--J", "1,2,3", "--a", "2/7,3/7,6/7", "--b", "0,3/5,4/5"],
+        vec!["--J", "1,2,3", "--a", "3/5,4/5,0", "--b", "1/9,4/9,8/9"],
+        vec![
+            "--J",
+            "1,2,3",
+            "--a",
+            "2/7,3/7,6/7",
+            "--b",
+            "1/9,0,80/90",
+            "--normalize",
+        ],
+    ] {
+        let mut args = vec!["solve", "--format", "json"];
+        args.extend(case);
+        let (code, out, err) = cli(&args);
+        assert_eq!(code, 0, "{err}");
+        outputs.push(serde_json::from_str(&out).unwrap());
+    }
+    let (_, lines) = run_batch(BATCH, &["--jobs", "2"]);
+    outputs.extend(lines);
+    for v in &outputs {
+        let errors: Vec<String> = validator
+            .iter_errors(v)
+            .map(|e| format!("{e} at {}", e.instance_path))
+            .collect();
+        assert!(errors.is_empty(), "{errors:?}\n{v}");
+    }
+    // and the schema rejects a wrong output
+    let mut bad = outputs[0].clone();
+    bad["counts"]["orientations_b"] = serde_json::json!("two");
+    assert!(!validator.is_valid(&bad));
+}
