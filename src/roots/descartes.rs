@@ -109,7 +109,18 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<RootInterval>) {
             continue;
         }
         // all positive roots of q are > 0; if q has no variation it has no positive root
-        if sign_variations(&q) == 0 {
+        let vq = sign_variations(&q);
+        if vq == 0 {
+            continue;
+        }
+        if vq == 1 {
+            // exactly one positive root (simple: Descartes counts multiplicity); it is in
+            // (0, 1) iff q(0) q(1) < 0 (q(0) != 0 always; q(1) = 0 means that root is 1, the
+            // right end, met earlier as a bisection point)
+            let q1: Integer = q.iter().sum();
+            if super::dyadic::int_sign(&q1) * super::dyadic::int_sign(&q[0]) < 0 {
+                out.push(RootInterval::cell(c, k - e));
+            }
             continue;
         }
         match descartes01(&q) {

@@ -9,7 +9,7 @@
 //! `sRes_j` is the coefficient of `x^j` in `sResP_j` (zero when `sResP_j` is defective), and
 //! `sRes_p = lc(P)`.
 //!
-//! **Theorem (Sturm-Habicht / signed subresultant structure theorem, BPR Thm 4.33).**
+//! **Theorem (Sturm-Habicht; Basu-Pollack-Roy, ch. 4 and 9).**
 //! `PmV(sRes_p, ..., sRes_0) = Ind_(-inf)^(+inf)(Q / P)`. With `Q = P'` the Cauchy index is the
 //! number of distinct real roots of `P`; with `Q = P' R` it is the Tarski query `TaQ(R, P)`.
 //!

@@ -9,7 +9,7 @@
 //! Correctness never depends on the secant: every new cell has opposite exact signs at its
 //! ends and lies inside the old one, so it isolates the same root.
 
-use super::dyadic::{eval_dyadic, sign_dyadic};
+use super::dyadic::{eval_dyadic, int_sign, sign_dyadic};
 use malachite::base::num::arithmetic::traits::Abs;
 use malachite::Integer;
 
@@ -21,8 +21,20 @@ pub(crate) enum Refined {
     Exact(Integer, i64),
 }
 
+/// Rescales a value `V_k(x)` (see [`eval_dyadic`]) from level `k` to level `kk >= k`:
+/// `V_k(x) = 2^(n max(k, 0)) p(x)`.
+fn rescale(v: Integer, n: u64, k: i64, kk: i64) -> Integer {
+    let sh = n * (kk.max(0) - k.max(0)) as u64;
+    if sh == 0 {
+        v
+    } else {
+        v << sh
+    }
+}
+
 /// Refines the cell `(c, k)` (sign `s_lo != 0` of `p` at its lower end, opposite sign at the
-/// upper end) until `k >= target`.
+/// upper end) until `k >= target`. The values at both ends are carried from step to step, so a
+/// successful QIR step costs two polynomial evaluations.
 pub(crate) fn refine_cell(
     a: &[Integer],
     mut c: Integer,
@@ -31,90 +43,105 @@ pub(crate) fn refine_cell(
     target: i64,
 ) -> Refined {
     let one = Integer::from(1);
+    let n = (a.len() - 1) as u64;
     let mut t: u64 = 2;
+    let mut va = eval_dyadic(a, &c, k);
+    let mut vb = eval_dyadic(a, &(&c + &one), k);
     while k < target {
         let remaining = (target - k) as u64;
         let tt = t.min(remaining.max(1));
-        // QIR step at N = 2^tt
-        let va = eval_dyadic(a, &c, k);
-        let vb = eval_dyadic(a, &(&c + &one), k);
         let den = (&va - &vb).abs();
         let n_cells = &one << tt;
         // m = round(N |va| / |va - vb|) in [0, N]
-        let num = (va.abs() << (tt + 1)) + &den;
+        let num = ((&va).abs() << (tt + 1)) + &den;
         let m = num / (&den << 1u64);
         let kk = k + tt as i64;
         let base = &c << tt;
-        let mut next: Option<Integer> = None; // lower grid index of the new cell
+        let top = &base + &n_cells;
+        // candidate grid cell [d, d + 1] at level kk, with its end values
+        let mut next: Option<(Integer, Integer, Integer)> = None;
+        let probe = |d: &Integer| eval_dyadic(a, d, kk);
+        let sg = |v: &Integer| int_sign(v);
         if m == 0 {
             let d = &base + &one;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s != s_lo {
-                next = Some(base.clone());
+            if sg(&v) != s_lo {
+                next = Some((base.clone(), rescale(va.clone(), n, k, kk), v));
             }
         } else if m == n_cells {
-            let d = &base + &n_cells - &one;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let d = &top - &one;
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s == s_lo {
-                next = Some(d);
+            if sg(&v) == s_lo {
+                next = Some((d, v, rescale(vb.clone(), n, k, kk)));
             }
         } else {
             let d = &base + &m;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s == s_lo {
+            if sg(&v) == s_lo {
                 // root in (d, upper end): test d + 1
                 let d1 = &d + &one;
-                if d1 == &base + &n_cells {
-                    next = Some(d);
+                if d1 == top {
+                    next = Some((d, v, rescale(vb.clone(), n, k, kk)));
                 } else {
-                    let s1 = sign_dyadic(a, &d1, kk);
-                    if s1 == 0 {
+                    let v1 = probe(&d1);
+                    if sg(&v1) == 0 {
                         return Refined::Exact(d1, kk);
                     }
-                    if s1 != s_lo {
-                        next = Some(d);
+                    if sg(&v1) != s_lo {
+                        next = Some((d, v, v1));
                     }
                 }
             } else {
                 // root in (lower end, d): test d - 1
                 let d1 = &d - &one;
                 if d1 == base {
-                    next = Some(d1);
+                    next = Some((d1, rescale(va.clone(), n, k, kk), v));
                 } else {
-                    let s1 = sign_dyadic(a, &d1, kk);
-                    if s1 == 0 {
+                    let v1 = probe(&d1);
+                    if sg(&v1) == 0 {
                         return Refined::Exact(d1, kk);
                     }
-                    if s1 == s_lo {
-                        next = Some(d1);
+                    if sg(&v1) == s_lo {
+                        next = Some((d1, v1, v));
                     }
                 }
             }
         }
         match next {
-            Some(nc) => {
+            Some((nc, na, nb)) => {
                 c = nc;
                 k = kk;
+                va = na;
+                vb = nb;
                 t = (t * 2).min(1 << 20);
             }
             None => {
                 t = (t / 2).max(1);
-                match bisect(a, &c, k, s_lo) {
-                    Refined::Cell(nc, nk) => {
-                        c = nc;
-                        k = nk;
-                    }
-                    exact => return exact,
+                let mid = Integer::from(2) * &c + &one;
+                let vm = eval_dyadic(a, &mid, k + 1);
+                let sm = int_sign(&vm);
+                if sm == 0 {
+                    return Refined::Exact(mid, k + 1);
                 }
+                if sm == s_lo {
+                    vb = rescale(vb, n, k, k + 1);
+                    va = vm;
+                    c = mid;
+                } else {
+                    va = rescale(va, n, k, k + 1);
+                    vb = vm;
+                    c = mid - &one;
+                }
+                k += 1;
             }
         }
     }
