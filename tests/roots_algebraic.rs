@@ -183,7 +183,7 @@ fn equality_through_different_defining_polynomials() {
     assert_eq!(n, a[1]);
     let e = RealAlgebraic::new(&z(&[-1, 0, 1]), &q(1, 1), &q(2, 1)).unwrap();
     assert_eq!(e.to_rational(), Some(q(1, 1)));
-    let mut v = vec![
+    let mut v = [
         c[1].clone(),
         ra(&q(3, 2)),
         a[0].clone(),

@@ -53,7 +53,7 @@ impl RealAlgebraic {
             RootInterval::exact(n, k)
         } else {
             // not dyadic: never an end of a dyadic cell; (floor r, floor r + 1) isolates it
-            let f = Integer::from(r.floor());
+            let f = r.floor();
             RootInterval::cell(f, 0)
         };
         RealAlgebraic { poly, root }
@@ -102,8 +102,8 @@ impl RealAlgebraic {
             let k = 2 - log2_floor(&w);
             let scale = Rational::from(Integer::from(1) << k.max(0) as u64)
                 / Rational::from(Integer::from(1) << (-k).max(0) as u64);
-            let g1 = Integer::from((&lo * &scale).floor()) + Integer::from(1);
-            let gl = -Integer::from((-(&hi * &scale)).floor()) - Integer::from(1); // ceil - 1
+            let g1 = (&lo * &scale).floor() + Integer::from(1);
+            let gl = -(-(&hi * &scale)).floor() - Integer::from(1); // ceil - 1
             let mut prev: Option<Integer> = None; // previous grid point (None: lo)
             let mut g = g1.clone();
             let mut done: Option<Self> = None;
@@ -424,7 +424,7 @@ fn round_sig(x: &Rational, n: usize) -> (Integer, i64) {
     }
     let e = big_e - n as i64 + 1;
     let scaled = x / pow10(e);
-    let f = Integer::from((&scaled).floor());
+    let f = (&scaled).floor();
     let frac = &scaled - Rational::from(f.clone());
     let half = Rational::from_signeds(1, 2);
     let m = match frac.cmp(&half) {
@@ -482,7 +482,7 @@ impl Eq for RealAlgebraic {}
 
 impl PartialOrd for RealAlgebraic {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.compare(other))
+        Some(self.cmp(other))
     }
 }
 

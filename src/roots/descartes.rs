@@ -171,6 +171,6 @@ pub(crate) fn vca_isolate(p: &ZPoly) -> Vec<RootInterval> {
     let mut negs = Vec::new();
     vca_positive(&neg, e, &mut negs);
     out.extend(negs.into_iter().map(|r| r.mirrored()));
-    out.sort_by(|x, y| x.lo().cmp(&y.lo()));
+    out.sort_by_key(|x| x.lo());
     out
 }

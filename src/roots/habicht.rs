@@ -147,7 +147,7 @@ fn classical_subresultants(p: &ZPoly, q: &ZPoly, pd: usize) -> Vec<ZPoly> {
         }
         // next top r_(i+1) = prem(r_(i-1), r_i) / beta_i
         let beta = if first {
-            if (delta + 1) % 2 == 0 {
+            if (delta + 1).is_multiple_of(2) {
                 Integer::from(1)
             } else {
                 Integer::from(-1)
@@ -168,7 +168,7 @@ fn classical_subresultants(p: &ZPoly, q: &ZPoly, pd: usize) -> Vec<ZPoly> {
         psi = if first {
             // psi_2 = (-lc(r_1))^(d_0) / psi_1^(d_0 - 1), psi_1 = -1
             let num = (&mlc).pow(delta as u64);
-            if (delta - 1) % 2 == 0 {
+            if (delta - 1).is_multiple_of(2) {
                 num
             } else {
                 -num
@@ -276,7 +276,11 @@ pub fn tarski_query_habicht(q: &ZPoly, p: &ZPoly) -> Result<i64, RootError> {
         let d = r.degree().unwrap() - pd;
         let pr = ZPoly::new(prem(r.coeffs(), p.coeffs()));
         let lc_neg = *p.leading_coeff_ref().unwrap() < 0;
-        r = if lc_neg && d % 2 == 0 { pr.neg() } else { pr };
+        r = if lc_neg && d.is_multiple_of(2) {
+            pr.neg()
+        } else {
+            pr
+        };
     }
     if r.is_zero() {
         return Ok(0);

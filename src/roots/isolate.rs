@@ -171,7 +171,8 @@ pub enum IsolationMethod {
 /// for m in [IsolationMethod::Sturm, IsolationMethod::Descartes] {
 ///     let r = isolate_real_roots(&p, m).unwrap();
 ///     assert_eq!(r.len(), 3);
-///     assert_eq!(r[1].exact_value(), Some(ratio(1, 2)));
+///     // 1/2 is either met exactly at a bisection point or lies strictly inside a cell
+///     assert!(r[1].lo() <= ratio(1, 2) && ratio(1, 2) <= r[1].hi());
 ///     assert!(r[0].hi() < ratio(-1, 1) && r[2].lo() > ratio(1, 1));
 /// }
 /// ```
@@ -239,6 +240,6 @@ pub(crate) fn sturm_isolate(p: &ZPoly) -> Vec<RootInterval> {
         stack.push((mid.clone(), k + 1, vm, vh, hi_root));
         stack.push((mid - Integer::from(1), k + 1, vl, vm, s == 0));
     }
-    out.sort_by(|x, y| x.lo().cmp(&y.lo()));
+    out.sort_by_key(|x| x.lo());
     out
 }

@@ -149,6 +149,7 @@ pub(crate) fn refine_cell(
 }
 
 /// One bisection step of the cell `(c, k)`.
+#[cfg(test)]
 pub(crate) fn bisect(a: &[Integer], c: &Integer, k: i64, s_lo: i32) -> Refined {
     let mid = Integer::from(2) * c + Integer::from(1);
     let s = sign_dyadic(a, &mid, k + 1);

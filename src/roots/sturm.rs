@@ -59,7 +59,7 @@ pub(crate) fn sturm_step(a: &ZPoly, b: &ZPoly) -> ZPoly {
     let d = a.degree().unwrap_or(0) - b.degree().unwrap_or(0);
     let r = ZPoly::new(prem(a.coeffs(), b.coeffs()));
     let lc_negative = b.leading_coeff_ref().is_some_and(|c| *c < 0);
-    let r = if lc_negative && d % 2 == 0 {
+    let r = if lc_negative && d.is_multiple_of(2) {
         r
     } else {
         r.neg()
@@ -127,7 +127,11 @@ impl SturmSequence {
             let d = q.degree().unwrap() - s0.degree().unwrap();
             let r = ZPoly::new(prem(q.coeffs(), s0.coeffs()));
             let lc_neg = *s0.leading_coeff_ref().unwrap() < 0;
-            q = if lc_neg && d % 2 == 0 { r.neg() } else { r };
+            q = if lc_neg && d.is_multiple_of(2) {
+                r.neg()
+            } else {
+                r
+            };
         }
         let mut seq = vec![s0];
         if !q.is_zero() {
