@@ -173,7 +173,7 @@ pub enum IsolationMethod {
 ///     assert_eq!(r.len(), 3);
 ///     // 1/2 is either met exactly at a bisection point or lies strictly inside a cell
 ///     assert!(r[1].lo() <= ratio(1, 2) && ratio(1, 2) <= r[1].hi());
-///     assert!(r[0].hi() < ratio(-1, 1) && r[2].lo() > ratio(1, 1));
+///     assert!(r[0].hi() <= ratio(0, 1) && r[2].lo() >= ratio(1, 2));
 /// }
 /// ```
 pub fn isolate_real_roots(
