@@ -47,6 +47,20 @@ pub(crate) fn refine_cell(
     let mut t: u64 = 2;
     let mut va = eval_dyadic(a, &c, k);
     let mut vb = eval_dyadic(a, &(&c + &one), k);
+    if target - k > 16 {
+        if let Some(hit) = float_jump(a, &c, k, s_lo, target - 6) {
+            match hit {
+                Jump::Exact(d, l) => return Refined::Exact(d, l),
+                Jump::Cell(d, l, na, nb) => {
+                    c = d;
+                    k = l;
+                    va = na;
+                    vb = nb;
+                    t = 8;
+                }
+            }
+        }
+    }
     while k < target {
         let remaining = (target - k) as u64;
         let tt = t.min(remaining.max(1));
@@ -146,6 +160,124 @@ pub(crate) fn refine_cell(
         }
     }
     Refined::Cell(c, k)
+}
+
+enum Jump {
+    Exact(Integer, i64),
+    Cell(Integer, i64, Integer, Integer),
+}
+
+/// A certified jump to a fine cell guided by a floating-point Newton iteration.
+///
+/// Newton's method in `f64` (on coefficients scaled to fit) proposes `x`; the grid cell of level
+/// `l` around it, clamped inside the isolating cell `(c, k)`, is accepted only if the exact signs
+/// at its ends differ (then it holds the root: it lies in the isolating cell, which has no other
+/// root). One neighbour is tried when the float lands one cell off. `None`: no certified jump
+/// (the caller continues with QIR from the original cell). The float never decides anything.
+fn float_jump(a: &[Integer], c: &Integer, k: i64, s_lo: i32, l: i64) -> Option<Jump> {
+    use malachite::base::num::conversion::traits::RoundingFrom;
+    use malachite::base::rounding_modes::RoundingMode;
+    let maxb = a.iter().map(super::dyadic::bits).max()?;
+    let sh = maxb.saturating_sub(60);
+    let f: Vec<f64> = a
+        .iter()
+        .map(|x| f64::rounding_from(&(x >> sh), RoundingMode::Nearest).0)
+        .collect();
+    let cf = f64::rounding_from(c, RoundingMode::Nearest).0;
+    let scale = (2.0f64).powi(-(k.clamp(-1000, 1000) as i32));
+    let lo = cf * scale;
+    let hi = (cf + 1.0) * scale;
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..12 {
+        let (mut v, mut dv) = (0.0f64, 0.0f64);
+        for ci in f.iter().rev() {
+            dv = dv * x + v;
+            v = v * x + ci;
+        }
+        if !(v.is_finite() && dv.is_finite()) || dv == 0.0 {
+            return None;
+        }
+        let nx = (x - v / dv).clamp(lo, hi);
+        let done = (nx - x).abs() <= 1e-17 * nx.abs().max(f64::MIN_POSITIVE);
+        x = nx;
+        if done {
+            break;
+        }
+    }
+    // d = floor(x 2^l) exactly, from the binary form of x
+    if x == 0.0 || !x.is_finite() {
+        return None;
+    }
+    let bits = x.abs().to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let mant = if exp == 0 {
+        (bits & ((1 << 52) - 1)) << 1
+    } else {
+        (bits & ((1 << 52) - 1)) | (1 << 52)
+    };
+    let e2 = exp.max(1) - 1075 + l; // x 2^l = mant 2^e2
+    let mut d = Integer::from(mant);
+    if x < 0.0 {
+        d = -d;
+    }
+    d = if e2 >= 0 {
+        d << (e2 as u64)
+    } else {
+        d >> ((-e2) as u64)
+    }; // floor for both signs
+       // clamp inside the isolating cell
+    let rel = (l - k) as u64;
+    let first = c << rel;
+    let last = ((c + Integer::from(1)) << rel) - Integer::from(1);
+    if d < first {
+        d = first.clone();
+    }
+    if d > last {
+        d = last.clone();
+    }
+    let one = Integer::from(1);
+    let va = eval_dyadic(a, &d, l);
+    let sa = int_sign(&va);
+    if sa == 0 {
+        return Some(Jump::Exact(d, l));
+    }
+    let d1 = &d + &one;
+    let vb = eval_dyadic(a, &d1, l);
+    let sb = int_sign(&vb);
+    if sb == 0 {
+        return Some(Jump::Exact(d1, l));
+    }
+    if sa == s_lo && sb != s_lo {
+        return Some(Jump::Cell(d, l, va, vb));
+    }
+    if sa != s_lo && d > first {
+        // root to the left: try the cell [d - 1, d]
+        let d0 = &d - &one;
+        let v0 = eval_dyadic(a, &d0, l);
+        let s0 = int_sign(&v0);
+        if s0 == 0 {
+            return Some(Jump::Exact(d0, l));
+        }
+        if s0 == s_lo {
+            return Some(Jump::Cell(d0, l, v0, va));
+        }
+    }
+    if sb == s_lo && d1 <= last {
+        // root to the right: try the cell [d + 1, d + 2]
+        let d2 = &d1 + &one;
+        let v2 = eval_dyadic(a, &d2, l);
+        let s2 = int_sign(&v2);
+        if s2 == 0 {
+            return Some(Jump::Exact(d2, l));
+        }
+        if s2 != s_lo {
+            return Some(Jump::Cell(d1, l, vb, v2));
+        }
+    }
+    None
 }
 
 /// One bisection step of the cell `(c, k)`.
