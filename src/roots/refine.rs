@@ -9,7 +9,9 @@
 //! Correctness never depends on the secant: every new cell has opposite exact signs at its
 //! ends and lies inside the old one, so it isolates the same root.
 
-use super::dyadic::{eval_dyadic, int_sign, sign_dyadic};
+#[cfg(test)]
+use super::dyadic::sign_dyadic;
+use super::dyadic::{eval_dyadic, int_sign};
 use malachite::base::num::arithmetic::traits::Abs;
 use malachite::Integer;
 
