@@ -9,7 +9,9 @@
 //! Correctness never depends on the secant: every new cell has opposite exact signs at its
 //! ends and lies inside the old one, so it isolates the same root.
 
-use super::dyadic::{eval_dyadic, sign_dyadic};
+#[cfg(test)]
+use super::dyadic::sign_dyadic;
+use super::dyadic::{eval_dyadic, int_sign};
 use malachite::base::num::arithmetic::traits::Abs;
 use malachite::Integer;
 
@@ -21,8 +23,20 @@ pub(crate) enum Refined {
     Exact(Integer, i64),
 }
 
+/// Rescales a value `V_k(x)` (see [`eval_dyadic`]) from level `k` to level `kk >= k`:
+/// `V_k(x) = 2^(n max(k, 0)) p(x)`.
+fn rescale(v: Integer, n: u64, k: i64, kk: i64) -> Integer {
+    let sh = n * (kk.max(0) - k.max(0)) as u64;
+    if sh == 0 {
+        v
+    } else {
+        v << sh
+    }
+}
+
 /// Refines the cell `(c, k)` (sign `s_lo != 0` of `p` at its lower end, opposite sign at the
-/// upper end) until `k >= target`.
+/// upper end) until `k >= target`. The values at both ends are carried from step to step, so a
+/// successful QIR step costs two polynomial evaluations.
 pub(crate) fn refine_cell(
     a: &[Integer],
     mut c: Integer,
@@ -31,97 +45,245 @@ pub(crate) fn refine_cell(
     target: i64,
 ) -> Refined {
     let one = Integer::from(1);
+    let n = (a.len() - 1) as u64;
     let mut t: u64 = 2;
+    let mut va = eval_dyadic(a, &c, k);
+    let mut vb = eval_dyadic(a, &(&c + &one), k);
+    if target - k > 16 {
+        if let Some(hit) = float_jump(a, &c, k, s_lo, target - 6) {
+            match hit {
+                Jump::Exact(d, l) => return Refined::Exact(d, l),
+                Jump::Cell(d, l, na, nb) => {
+                    c = d;
+                    k = l;
+                    va = na;
+                    vb = nb;
+                    t = 8;
+                }
+            }
+        }
+    }
     while k < target {
         let remaining = (target - k) as u64;
         let tt = t.min(remaining.max(1));
-        // QIR step at N = 2^tt
-        let va = eval_dyadic(a, &c, k);
-        let vb = eval_dyadic(a, &(&c + &one), k);
         let den = (&va - &vb).abs();
         let n_cells = &one << tt;
         // m = round(N |va| / |va - vb|) in [0, N]
-        let num = (va.abs() << (tt + 1)) + &den;
+        let num = ((&va).abs() << (tt + 1)) + &den;
         let m = num / (&den << 1u64);
         let kk = k + tt as i64;
         let base = &c << tt;
-        let mut next: Option<Integer> = None; // lower grid index of the new cell
+        let top = &base + &n_cells;
+        // candidate grid cell [d, d + 1] at level kk, with its end values
+        let mut next: Option<(Integer, Integer, Integer)> = None;
+        let probe = |d: &Integer| eval_dyadic(a, d, kk);
+        let sg = |v: &Integer| int_sign(v);
         if m == 0 {
             let d = &base + &one;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s != s_lo {
-                next = Some(base.clone());
+            if sg(&v) != s_lo {
+                next = Some((base.clone(), rescale(va.clone(), n, k, kk), v));
             }
         } else if m == n_cells {
-            let d = &base + &n_cells - &one;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let d = &top - &one;
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s == s_lo {
-                next = Some(d);
+            if sg(&v) == s_lo {
+                next = Some((d, v, rescale(vb.clone(), n, k, kk)));
             }
         } else {
             let d = &base + &m;
-            let s = sign_dyadic(a, &d, kk);
-            if s == 0 {
+            let v = probe(&d);
+            if sg(&v) == 0 {
                 return Refined::Exact(d, kk);
             }
-            if s == s_lo {
+            if sg(&v) == s_lo {
                 // root in (d, upper end): test d + 1
                 let d1 = &d + &one;
-                if d1 == &base + &n_cells {
-                    next = Some(d);
+                if d1 == top {
+                    next = Some((d, v, rescale(vb.clone(), n, k, kk)));
                 } else {
-                    let s1 = sign_dyadic(a, &d1, kk);
-                    if s1 == 0 {
+                    let v1 = probe(&d1);
+                    if sg(&v1) == 0 {
                         return Refined::Exact(d1, kk);
                     }
-                    if s1 != s_lo {
-                        next = Some(d);
+                    if sg(&v1) != s_lo {
+                        next = Some((d, v, v1));
                     }
                 }
             } else {
                 // root in (lower end, d): test d - 1
                 let d1 = &d - &one;
                 if d1 == base {
-                    next = Some(d1);
+                    next = Some((d1, rescale(va.clone(), n, k, kk), v));
                 } else {
-                    let s1 = sign_dyadic(a, &d1, kk);
-                    if s1 == 0 {
+                    let v1 = probe(&d1);
+                    if sg(&v1) == 0 {
                         return Refined::Exact(d1, kk);
                     }
-                    if s1 == s_lo {
-                        next = Some(d1);
+                    if sg(&v1) == s_lo {
+                        next = Some((d1, v1, v));
                     }
                 }
             }
         }
         match next {
-            Some(nc) => {
+            Some((nc, na, nb)) => {
                 c = nc;
                 k = kk;
+                va = na;
+                vb = nb;
                 t = (t * 2).min(1 << 20);
             }
             None => {
                 t = (t / 2).max(1);
-                match bisect(a, &c, k, s_lo) {
-                    Refined::Cell(nc, nk) => {
-                        c = nc;
-                        k = nk;
-                    }
-                    exact => return exact,
+                let mid = Integer::from(2) * &c + &one;
+                let vm = eval_dyadic(a, &mid, k + 1);
+                let sm = int_sign(&vm);
+                if sm == 0 {
+                    return Refined::Exact(mid, k + 1);
                 }
+                if sm == s_lo {
+                    vb = rescale(vb, n, k, k + 1);
+                    va = vm;
+                    c = mid;
+                } else {
+                    va = rescale(va, n, k, k + 1);
+                    vb = vm;
+                    c = mid - &one;
+                }
+                k += 1;
             }
         }
     }
     Refined::Cell(c, k)
 }
 
+enum Jump {
+    Exact(Integer, i64),
+    Cell(Integer, i64, Integer, Integer),
+}
+
+/// A certified jump to a fine cell guided by a floating-point Newton iteration.
+///
+/// Newton's method in `f64` (on coefficients scaled to fit) proposes `x`; the grid cell of level
+/// `l` around it, clamped inside the isolating cell `(c, k)`, is accepted only if the exact signs
+/// at its ends differ (then it holds the root: it lies in the isolating cell, which has no other
+/// root). One neighbour is tried when the float lands one cell off. `None`: no certified jump
+/// (the caller continues with QIR from the original cell). The float never decides anything.
+fn float_jump(a: &[Integer], c: &Integer, k: i64, s_lo: i32, l: i64) -> Option<Jump> {
+    use malachite::base::num::conversion::traits::RoundingFrom;
+    use malachite::base::rounding_modes::RoundingMode;
+    let maxb = a.iter().map(super::dyadic::bits).max()?;
+    let sh = maxb.saturating_sub(60);
+    let f: Vec<f64> = a
+        .iter()
+        .map(|x| f64::rounding_from(&(x >> sh), RoundingMode::Nearest).0)
+        .collect();
+    let cf = f64::rounding_from(c, RoundingMode::Nearest).0;
+    let scale = (2.0f64).powi(-(k.clamp(-1000, 1000) as i32));
+    let lo = cf * scale;
+    let hi = (cf + 1.0) * scale;
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..12 {
+        let (mut v, mut dv) = (0.0f64, 0.0f64);
+        for ci in f.iter().rev() {
+            dv = dv * x + v;
+            v = v * x + ci;
+        }
+        if !(v.is_finite() && dv.is_finite()) || dv == 0.0 {
+            return None;
+        }
+        let nx = (x - v / dv).clamp(lo, hi);
+        let done = (nx - x).abs() <= 1e-17 * nx.abs().max(f64::MIN_POSITIVE);
+        x = nx;
+        if done {
+            break;
+        }
+    }
+    // d = floor(x 2^l) exactly, from the binary form of x
+    if x == 0.0 || !x.is_finite() {
+        return None;
+    }
+    let bits = x.abs().to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let mant = if exp == 0 {
+        (bits & ((1 << 52) - 1)) << 1
+    } else {
+        (bits & ((1 << 52) - 1)) | (1 << 52)
+    };
+    let e2 = exp.max(1) - 1075 + l; // x 2^l = mant 2^e2
+    let mut d = Integer::from(mant);
+    if x < 0.0 {
+        d = -d;
+    }
+    d = if e2 >= 0 {
+        d << (e2 as u64)
+    } else {
+        d >> ((-e2) as u64)
+    }; // floor for both signs
+       // clamp inside the isolating cell
+    let rel = (l - k) as u64;
+    let first = c << rel;
+    let last = ((c + Integer::from(1)) << rel) - Integer::from(1);
+    if d < first {
+        d = first.clone();
+    }
+    if d > last {
+        d = last.clone();
+    }
+    let one = Integer::from(1);
+    let va = eval_dyadic(a, &d, l);
+    let sa = int_sign(&va);
+    if sa == 0 {
+        return Some(Jump::Exact(d, l));
+    }
+    let d1 = &d + &one;
+    let vb = eval_dyadic(a, &d1, l);
+    let sb = int_sign(&vb);
+    if sb == 0 {
+        return Some(Jump::Exact(d1, l));
+    }
+    if sa == s_lo && sb != s_lo {
+        return Some(Jump::Cell(d, l, va, vb));
+    }
+    if sa != s_lo && d > first {
+        // root to the left: try the cell [d - 1, d]
+        let d0 = &d - &one;
+        let v0 = eval_dyadic(a, &d0, l);
+        let s0 = int_sign(&v0);
+        if s0 == 0 {
+            return Some(Jump::Exact(d0, l));
+        }
+        if s0 == s_lo {
+            return Some(Jump::Cell(d0, l, v0, va));
+        }
+    }
+    if sb == s_lo && d1 <= last {
+        // root to the right: try the cell [d + 1, d + 2]
+        let d2 = &d1 + &one;
+        let v2 = eval_dyadic(a, &d2, l);
+        let s2 = int_sign(&v2);
+        if s2 == 0 {
+            return Some(Jump::Exact(d2, l));
+        }
+        if s2 != s_lo {
+            return Some(Jump::Cell(d1, l, vb, v2));
+        }
+    }
+    None
+}
+
 /// One bisection step of the cell `(c, k)`.
+#[cfg(test)]
 pub(crate) fn bisect(a: &[Integer], c: &Integer, k: i64, s_lo: i32) -> Refined {
     let mid = Integer::from(2) * c + Integer::from(1);
     let s = sign_dyadic(a, &mid, k + 1);
