@@ -217,6 +217,39 @@ fn variables_with_different_names_merge() {
 }
 
 #[test]
+fn exact_division_hand_checked() {
+    // Fractions and contents on both sides (the division runs on the primitive part over Z).
+    assert_eq!(
+        p("x + 1/2").checked_div_exact(&p("2*x + 1")),
+        Some(p("1/2"))
+    );
+    assert_eq!(
+        p("x^2 - 1/4*y^2").checked_div_exact(&p("6*x - 3*y")),
+        Some(p("1/6*x + 1/12*y"))
+    );
+    // lc(g) = 2 does not divide the leading remainder coefficient 1: (x + 1) / (2 x + 1).
+    assert_eq!(p("x + 1").checked_div_exact(&p("2*x + 1")), None);
+    // A large quotient coefficient (beyond i64) forces the big-integer path.
+    let big = p("(2^70*x + 3*y)*(x - 5*y)");
+    assert_eq!(
+        big.checked_div_exact(&p("x - 5*y")),
+        Some(p("2^70*x + 3*y"))
+    );
+    assert_eq!(big.checked_div_exact(&p("x - 4*y")), None);
+    // Divisor with a variable the dividend lacks; dividend zero; divisor one.
+    assert_eq!(p("x^2").checked_div_exact(&p("x*z")), None);
+    assert_eq!(
+        MPoly::zero().checked_div_exact(&p("x + 1")),
+        Some(MPoly::zero())
+    );
+    assert_eq!(
+        p("x + y").checked_div_exact(&MPoly::one()),
+        Some(p("x + y"))
+    );
+    assert!(p("x").div_exact(&MPoly::zero()).is_err());
+}
+
+#[test]
 fn degrees_and_counts() {
     let f = p("x^3*y + 2*x*y^4 - 5 + a1");
     assert_eq!(f.total_degree(), Some(5));

@@ -31,17 +31,23 @@
 //! Coefficients are first brought to a common denominator per operand, so the inner loop works
 //! on integers: with `i64` inputs and `i128` accumulators when every scaled coefficient fits
 //! (overflow of an accumulator is detected and the product redone with malachite `Integer`s),
-//! else with `Integer` multiply-adds. Product monomials are collected in a hash map (Fx hash of
-//! the packed words), the distinct ones sorted once at the end, and each coefficient divided by
-//! the product of the two denominators once. Exact division uses the heap algorithm of Monagan
-//! and Pearce.
+//! else with `Integer` multiply-adds. Product monomials are collected in a hash map (a
+//! folded-multiply hash of the packed words), the distinct ones sorted once at the end, and each
+//! coefficient divided by the product of the two denominators once.
+//!
+//! # Exact division
+//!
+//! The heap algorithm of Monagan and Pearce, run over `Z` on the denominator-cleared dividend and
+//! the primitive part of the divisor (by Gauss's lemma an exact quotient is then integral), with
+//! the same `i64`/`i128` fast path. Details and the proof of the early exits are in
+//! `docs/polynomials.md`.
 
 mod kernel;
 
 use super::dense::UPoly;
 use super::ring::Ring;
 use kernel::MonoKey;
-use malachite::base::num::arithmetic::traits::{DivExact, Lcm, Pow};
+use malachite::base::num::arithmetic::traits::{DivExact, Gcd, Lcm, Pow};
 use malachite::{Integer, Natural, Rational};
 use std::cmp::Ordering;
 use std::fmt;
@@ -166,10 +172,10 @@ pub(crate) fn mono_div_into(a: &[u64], b: &[u64], out: &mut [u64], max_q: &[u32]
 macro_rules! with_key {
     ($w:expr, $f:ident :: <_ $(, $rest:ty)*> ($($arg:expr),*)) => {
         match $w {
-            1 => $f::<[u64; 1] $(, $rest)*>($($arg),*),
-            2 => $f::<[u64; 2] $(, $rest)*>($($arg),*),
-            3 => $f::<[u64; 3] $(, $rest)*>($($arg),*),
-            4 => $f::<[u64; 4] $(, $rest)*>($($arg),*),
+            1 => $f::<kernel::Fixed<1> $(, $rest)*>($($arg),*),
+            2 => $f::<kernel::Fixed<2> $(, $rest)*>($($arg),*),
+            3 => $f::<kernel::Fixed<3> $(, $rest)*>($($arg),*),
+            4 => $f::<kernel::Fixed<4> $(, $rest)*>($($arg),*),
             _ => $f::<Box<[u64]> $(, $rest)*>($($arg),*),
         }
     };
@@ -953,6 +959,9 @@ impl MPoly {
     /// leading monomial of `d` or a quotient term would exceed the degree bound
     /// `deg_v self - deg_v d` in some variable (both prove non-divisibility, because `Q[vars]`
     /// is an integral domain and the remainder of division by one polynomial is unique).
+    /// The division runs over `Z` on the denominator-cleared dividend and the primitive part of
+    /// `d`; by Gauss's lemma every coefficient of an exact quotient is then an integer, so a
+    /// quotient coefficient that `lc(d)` does not divide also proves non-divisibility.
     ///
     /// ```
     /// use resultant_toolkit::poly::MPoly;
@@ -999,11 +1008,50 @@ impl MPoly {
         ) {
             return None;
         }
+        // Over Z with a primitive divisor (Gauss's lemma: an exact quotient is then integral):
+        // f = fi / df, g = gp * cont / dg, so f / g = (fi / gp) * dg / (df * cont).
         let w = f.w;
-        let (exps, coeffs) = with_key!(
-            w,
-            div_any::<_>(w, &f.exps, &f.coeffs, &g.exps, &g.coeffs, &max_q)
-        )?;
+        let (fi, df) = integer_coeffs(&f.coeffs);
+        let (mut gp, dg) = integer_coeffs(&g.coeffs);
+        let mut cont = Natural::from(0u32);
+        for c in &gp {
+            cont = cont.gcd(c.unsigned_abs_ref());
+            if cont == 1u32 {
+                break;
+            }
+        }
+        if cont != 1u32 {
+            let ci = Integer::from(cont.clone());
+            for c in gp.iter_mut() {
+                *c = DivExact::div_exact(&*c, &ci);
+            }
+        }
+        let small = |v: &[Integer]| -> Option<Vec<i64>> {
+            v.iter().map(|c| i64::try_from(c).ok()).collect()
+        };
+        let mut outcome = kernel::DivOutcome::Overflow;
+        if let (Some(fs), Some(gs)) = (small(&fi), small(&gp)) {
+            outcome = match with_key!(w, div_small::<_>(w, &f.exps, &fs, &g.exps, &gs, &max_q)) {
+                kernel::DivOutcome::Quotient(e, c) => {
+                    kernel::DivOutcome::Quotient(e, c.into_iter().map(Integer::from).collect())
+                }
+                kernel::DivOutcome::NotDivisible => kernel::DivOutcome::NotDivisible,
+                kernel::DivOutcome::Overflow => kernel::DivOutcome::Overflow,
+            };
+        }
+        if matches!(outcome, kernel::DivOutcome::Overflow) {
+            outcome = with_key!(w, div_big::<_>(w, &f.exps, &fi, &g.exps, &gp, &max_q));
+        }
+        let (exps, qi) = match outcome {
+            kernel::DivOutcome::Quotient(e, c) => (e, c),
+            _ => return None,
+        };
+        let scale = Rational::from_naturals(dg, df * cont);
+        let coeffs: Vec<Rational> = if scale == 1u32 {
+            qi.into_iter().map(Rational::from).collect()
+        } else {
+            qi.into_iter().map(|c| Rational::from(c) * &scale).collect()
+        };
         Some(MPoly {
             vars: f.vars.clone(),
             w,
@@ -1305,15 +1353,26 @@ fn mul_big<K: MonoKey>(
     kernel::mul_terms::<K, Integer>(w, ae, ac, be, bc).expect("Integer accumulators never overflow")
 }
 
-fn div_any<K: MonoKey>(
+fn div_small<K: MonoKey>(
     w: usize,
     fe: &[u64],
-    fc: &[Rational],
+    fc: &[i64],
     ge: &[u64],
-    gc: &[Rational],
+    gc: &[i64],
     max_q: &[u32],
-) -> Option<(Vec<u64>, Vec<Rational>)> {
-    kernel::div_terms::<K>(w, fe, fc, ge, gc, max_q)
+) -> kernel::DivOutcome<i64> {
+    kernel::div_terms::<K, i128>(w, fe, fc, ge, gc, max_q)
+}
+
+fn div_big<K: MonoKey>(
+    w: usize,
+    fe: &[u64],
+    fc: &[Integer],
+    ge: &[u64],
+    gc: &[Integer],
+    max_q: &[u32],
+) -> kernel::DivOutcome<Integer> {
+    kernel::div_terms::<K, Integer>(w, fe, fc, ge, gc, max_q)
 }
 
 impl PartialEq for MPoly {

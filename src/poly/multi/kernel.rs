@@ -4,19 +4,28 @@
 //! malachite `Integer`).
 
 use malachite::base::num::arithmetic::traits::AddMulAssign;
-use malachite::{Integer, Rational};
+use malachite::Integer;
 use std::collections::{BinaryHeap, HashMap};
 use std::hash::{BuildHasherDefault, Hash, Hasher};
 
-/// A multiply-rotate hasher (the Fx hash of rustc): monomial keys are a few machine words whose
-/// bits are already well spread, so SipHash's protection against adversarial keys buys nothing
-/// here and costs most of the multiplication time.
+/// A folded-multiply hasher: each word is mixed by the 64x64 -> 128-bit product with an odd
+/// constant, folded (high half xor low half) so that every input bit reaches both the low bits
+/// (the bucket index of the hash table) and the high bits (its tag). Monomial keys differ mostly
+/// in the high bits of a word (the total-degree field), which a plain multiply would never move
+/// into the bucket index. SipHash's protection against adversarial keys buys nothing here and
+/// would cost most of the multiplication time.
 #[derive(Default, Clone, Copy)]
 pub(crate) struct FxHasher {
     hash: u64,
 }
 
-const FX_SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+const FX_SEED: u64 = 0x9e37_79b9_7f4a_7c15;
+
+#[inline]
+fn fold_mul(a: u64, b: u64) -> u64 {
+    let p = (a as u128) * (b as u128);
+    (p as u64) ^ ((p >> 64) as u64)
+}
 
 impl Hasher for FxHasher {
     #[inline]
@@ -29,7 +38,7 @@ impl Hasher for FxHasher {
     }
     #[inline]
     fn write_u64(&mut self, i: u64) {
-        self.hash = (self.hash.rotate_left(5) ^ i).wrapping_mul(FX_SEED);
+        self.hash = fold_mul(self.hash ^ i, FX_SEED);
     }
     #[inline]
     fn write_usize(&mut self, i: usize) {
@@ -53,18 +62,32 @@ pub(crate) trait MonoKey: Clone + Ord + Hash + Eq {
     fn words(&self) -> &[u64];
 }
 
-impl<const W: usize> MonoKey for [u64; W] {
+/// A monomial of exactly `W` packed words, hashed word by word (the standard array hash would
+/// add a length prefix and go through the byte-slice path).
+#[derive(Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) struct Fixed<const W: usize>([u64; W]);
+
+impl<const W: usize> Hash for Fixed<W> {
+    #[inline]
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        for &x in &self.0 {
+            state.write_u64(x);
+        }
+    }
+}
+
+impl<const W: usize> MonoKey for Fixed<W> {
     #[inline]
     fn product(a: &[u64], b: &[u64]) -> Self {
         let mut k = [0u64; W];
         for i in 0..W {
             k[i] = a[i] + b[i];
         }
-        k
+        Fixed(k)
     }
     #[inline]
     fn words(&self) -> &[u64] {
-        self
+        &self.0
     }
 }
 
@@ -158,16 +181,11 @@ pub(crate) fn mul_terms<K: MonoKey, A: Accum>(
         let ac = &a_coeffs[i];
         for j in 0..nb {
             let key = K::product(am, &b_exps[j * w..(j + 1) * w]);
-            let slot = match map.get(&key) {
-                Some(&s) => s,
-                None => {
-                    let s = acc.len();
-                    map.insert(key.clone(), s);
-                    keys.push(key);
-                    acc.push(A::zero());
-                    s
-                }
-            };
+            let slot = *map.entry(key).or_insert_with_key(|k| {
+                keys.push(k.clone());
+                acc.push(A::zero());
+                acc.len() - 1
+            });
             if !acc[slot].mul_add(ac, &b_coeffs[j]) {
                 return None;
             }
@@ -215,28 +233,126 @@ impl<K: Ord> Ord for HeapItem<K> {
     }
 }
 
-/// Exact division of `f` by `g` (term lists sorted decreasingly, `g` nonzero) with the heap
-/// algorithm of Monagan and Pearce: the terms of `f - q g` are produced in decreasing order by
-/// merging `f` with the products `q_i g_j` (`j >= 1`) through a max-heap holding one pending
-/// product per quotient term, so the cost is `O(|q| |g| log |q|)` coefficient operations.
+/// A coefficient accumulator for exact division over `Z` (see [`div_terms`]).
+pub(crate) trait DivAccum: Sized {
+    /// The type of one input (and quotient) coefficient.
+    type C: Clone;
+    /// Zero.
+    fn zero() -> Self;
+    /// `self += c`; `false` on overflow.
+    fn add_c(&mut self, c: &Self::C) -> bool;
+    /// `self -= a * b`; `false` on overflow.
+    fn sub_mul(&mut self, a: &Self::C, b: &Self::C) -> bool;
+    /// `self == 0`.
+    fn is_zero(&self) -> bool;
+    /// `Ok(Some(self / d))` if `d` divides `self`, `Ok(None)` if it does not, `Err(())` if the
+    /// quotient does not fit in `C`.
+    fn div_by(&self, d: &Self::C) -> Result<Option<Self::C>, ()>;
+}
+
+impl DivAccum for i128 {
+    type C = i64;
+    fn zero() -> Self {
+        0
+    }
+    #[inline]
+    fn add_c(&mut self, c: &i64) -> bool {
+        match self.checked_add(*c as i128) {
+            Some(s) => {
+                *self = s;
+                true
+            }
+            None => false,
+        }
+    }
+    #[inline]
+    fn sub_mul(&mut self, a: &i64, b: &i64) -> bool {
+        match self.checked_sub(*a as i128 * *b as i128) {
+            Some(s) => {
+                *self = s;
+                true
+            }
+            None => false,
+        }
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0
+    }
+    fn div_by(&self, d: &i64) -> Result<Option<i64>, ()> {
+        let d = *d as i128;
+        match self.checked_rem(d) {
+            None => Err(()),
+            Some(0) => {
+                let q = self.checked_div(d).ok_or(())?;
+                i64::try_from(q).map(Some).map_err(|_| ())
+            }
+            Some(_) => Ok(None),
+        }
+    }
+}
+
+impl DivAccum for Integer {
+    type C = Integer;
+    fn zero() -> Self {
+        Integer::from(0)
+    }
+    fn add_c(&mut self, c: &Integer) -> bool {
+        *self += c;
+        true
+    }
+    fn sub_mul(&mut self, a: &Integer, b: &Integer) -> bool {
+        use malachite::base::num::arithmetic::traits::SubMulAssign;
+        self.sub_mul_assign(a, b);
+        true
+    }
+    fn is_zero(&self) -> bool {
+        *self == 0
+    }
+    fn div_by(&self, d: &Integer) -> Result<Option<Integer>, ()> {
+        use malachite::base::num::arithmetic::traits::{DivExact, DivisibleBy};
+        if self.divisible_by(d) {
+            Ok(Some(self.div_exact(d)))
+        } else {
+            Ok(None)
+        }
+    }
+}
+
+/// The outcome of [`div_terms`].
+pub(crate) enum DivOutcome<C> {
+    /// The exact quotient: packed monomials and coefficients, sorted decreasingly.
+    Quotient(Vec<u64>, Vec<C>),
+    /// The divisor does not divide the dividend.
+    NotDivisible,
+    /// A machine-word accumulator overflowed; redo with big integers.
+    Overflow,
+}
+
+/// Exact division of `f` by `g` over `Z` (term lists sorted decreasingly, `g` nonzero and
+/// primitive, so that by Gauss's lemma an exact quotient over `Q` has integer coefficients),
+/// with the heap algorithm of Monagan and Pearce: the terms of `f - q g` are produced in
+/// decreasing order by merging `f` with the products `q_i g_j` (`j >= 1`) through a max-heap
+/// holding one pending product per quotient term, so the cost is `O(|q| |g| log |q|)`
+/// coefficient operations.
 ///
-/// `max_q` gives, per variable field (index 1..), the largest exponent a quotient term may have
-/// (`deg_v f - deg_v g`); a larger one proves that `g` does not divide `f`. Returns `None` when
-/// the division is not exact.
-pub(crate) fn div_terms<K: MonoKey>(
+/// Every quotient coefficient is `c / lc(g)` for the current remainder coefficient `c`; if
+/// `lc(g)` does not divide `c`, or the remainder's leading monomial is not divisible by `lm(g)`,
+/// or a quotient term would exceed `max_q[v] = deg_v f - deg_v g` in some variable, the division
+/// is not exact.
+pub(crate) fn div_terms<K: MonoKey, A: DivAccum>(
     w: usize,
     f_exps: &[u64],
-    f_coeffs: &[Rational],
+    f_coeffs: &[A::C],
     g_exps: &[u64],
-    g_coeffs: &[Rational],
+    g_coeffs: &[A::C],
     max_q: &[u32],
-) -> Option<(Vec<u64>, Vec<Rational>)> {
+) -> DivOutcome<A::C> {
     let nf = f_coeffs.len();
     let ng = g_coeffs.len();
     let g0 = &g_exps[0..w];
     let lc = &g_coeffs[0];
     let mut q_exps: Vec<u64> = Vec::new();
-    let mut q_coeffs: Vec<Rational> = Vec::new();
+    let mut q_coeffs: Vec<A::C> = Vec::new();
     let mut heap: BinaryHeap<HeapItem<K>> = BinaryHeap::new();
     let mut k = 0usize;
     let mut cur = vec![0u64; w];
@@ -248,19 +364,22 @@ pub(crate) fn div_terms<K: MonoKey>(
             (Some(_), None) => true,
             (None, Some(_)) => false,
         };
-        if take_f {
-            cur.copy_from_slice(f_key.expect("checked"));
-        } else {
-            cur.copy_from_slice(heap.peek().expect("checked").key.words());
+        match f_key {
+            Some(fk) if take_f => cur.copy_from_slice(fk),
+            _ => cur.copy_from_slice(heap.peek().expect("nonempty").key.words()),
         }
-        let mut c = Rational::from(0u32);
+        let mut c = A::zero();
         if take_f {
-            c += &f_coeffs[k];
+            if !c.add_c(&f_coeffs[k]) {
+                return DivOutcome::Overflow;
+            }
             k += 1;
         }
         while heap.peek().is_some_and(|t| t.key.words() == cur.as_slice()) {
             let HeapItem { i, j, .. } = heap.pop().expect("peeked");
-            c -= &q_coeffs[i] * &g_coeffs[j];
+            if !c.sub_mul(&q_coeffs[i], &g_coeffs[j]) {
+                return DivOutcome::Overflow;
+            }
             if j + 1 < ng {
                 heap.push(HeapItem {
                     key: K::product(
@@ -272,16 +391,20 @@ pub(crate) fn div_terms<K: MonoKey>(
                 });
             }
         }
-        if c == 0u32 {
+        if c.is_zero() {
             continue;
         }
         // The leading term of the current remainder is c * cur: it must be divisible by lt(g).
         let start = q_exps.len();
         q_exps.resize(start + w, 0);
         if !super::mono_div_into(&cur, g0, &mut q_exps[start..], max_q) {
-            return None;
+            return DivOutcome::NotDivisible;
         }
-        q_coeffs.push(c / lc);
+        match c.div_by(lc) {
+            Ok(Some(t)) => q_coeffs.push(t),
+            Ok(None) => return DivOutcome::NotDivisible,
+            Err(()) => return DivOutcome::Overflow,
+        }
         let qi = q_coeffs.len() - 1;
         if ng > 1 {
             heap.push(HeapItem {
@@ -291,5 +414,5 @@ pub(crate) fn div_terms<K: MonoKey>(
             });
         }
     }
-    Some((q_exps, q_coeffs))
+    DivOutcome::Quotient(q_exps, q_coeffs)
 }
