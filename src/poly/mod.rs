@@ -3,9 +3,9 @@
 
 mod dense;
 mod dense_z;
-mod multi;
-mod parse;
-mod print;
+pub mod multi;
+pub mod parse;
+pub mod print;
 mod ring;
 
 pub use dense::UPoly;
