@@ -192,19 +192,18 @@ pub(crate) fn mul_terms<K: MonoKey, A: Accum>(
         }
     }
     drop(map);
-    let mut order: Vec<usize> = (0..acc.len()).filter(|&s| !acc[s].is_zero()).collect();
-    order.sort_unstable_by(|&x, &y| keys[y].cmp(&keys[x]));
-    let mut exps = Vec::with_capacity(order.len() * w);
-    let mut slots: Vec<Option<A>> = acc.into_iter().map(Some).collect();
-    let mut coeffs = Vec::with_capacity(order.len());
-    for s in order {
-        exps.extend_from_slice(keys[s].words());
-        coeffs.push(
-            slots[s]
-                .take()
-                .expect("each slot taken once")
-                .into_integer(),
-        );
+    // Sort (key, coefficient) pairs directly: better locality than sorting indices.
+    let mut items: Vec<(K, A)> = keys
+        .into_iter()
+        .zip(acc)
+        .filter(|(_, c)| !c.is_zero())
+        .collect();
+    items.sort_unstable_by(|x, y| y.0.cmp(&x.0));
+    let mut exps = Vec::with_capacity(items.len() * w);
+    let mut coeffs = Vec::with_capacity(items.len());
+    for (k, c) in items {
+        exps.extend_from_slice(k.words());
+        coeffs.push(c.into_integer());
     }
     Some((exps, coeffs))
 }
