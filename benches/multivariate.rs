@@ -6,7 +6,8 @@
 //!   total degree <= 10, small rational coefficients;
 //! - `resultant/bareiss_4x4`: Res_x(F1, F2) by fraction-free Bareiss elimination on the 4x4
 //!   Sylvester matrix (multiplications and exact divisions; the 382-term result);
-//! - `div/R_by_lc_factor`: exact division of R's y^8 coefficient by one of its factors.
+//! - `resultant/bareiss_4x4_fused`: the same with the fused update [`MPoly::mul_sub`];
+//! - `div/R_lc_by_factor`: exact division of R's y^8 coefficient by one of its factors.
 //!
 //! Run with `cargo bench --bench multivariate`.
 
@@ -23,7 +24,7 @@ fn gyrostat() -> (MPoly, MPoly) {
     (f1, f2)
 }
 
-fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str) -> MPoly {
+fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str, fused: bool) -> MPoly {
     let fu = f.to_univariate(v);
     let gu = g.to_univariate(v);
     let c = |u: &UPoly<MPoly>, k: usize| u.coeff(k);
@@ -38,7 +39,11 @@ fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str) -> MPoly {
     for k in 0..3 {
         for i in k + 1..4 {
             for j in k + 1..4 {
-                let num = &(&m[k][k] * &m[i][j]) - &(&m[i][k] * &m[k][j]);
+                let num = if fused {
+                    MPoly::mul_sub(&m[k][k], &m[i][j], &m[i][k], &m[k][j]).expect("degrees")
+                } else {
+                    &(&m[k][k] * &m[i][j]) - &(&m[i][k] * &m[k][j])
+                };
                 m[i][j] = num.checked_div_exact(&prev).expect("exact");
             }
         }
@@ -66,7 +71,7 @@ fn random_poly(rng: &mut ChaCha8Rng, terms: usize) -> MPoly {
 
 fn bench(c: &mut Criterion) {
     let (f1, f2) = gyrostat();
-    let r = sylvester_bareiss(&f1, &f2, "x");
+    let r = sylvester_bareiss(&f1, &f2, "x", false);
     assert_eq!(r.term_count(), 382);
     let ru = r.to_univariate("y");
     let r4 = ru.coeffs()[4].clone();
@@ -89,7 +94,10 @@ fn bench(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("resultant");
     g.bench_function("bareiss_4x4", |bch| {
-        bch.iter(|| sylvester_bareiss(black_box(&f1), black_box(&f2), "x"))
+        bch.iter(|| sylvester_bareiss(black_box(&f1), black_box(&f2), "x", false))
+    });
+    g.bench_function("bareiss_4x4_fused", |bch| {
+        bch.iter(|| sylvester_bareiss(black_box(&f1), black_box(&f2), "x", true))
     });
     g.finish();
     let mut g = c.benchmark_group("div");

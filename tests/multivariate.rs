@@ -93,6 +93,11 @@ proptest! {
     }
 
     #[test]
+    fn fused_mul_sub(a in arb_mpoly(5), b in arb_mpoly(5), c in arb_mpoly(5), d in arb_mpoly(5)) {
+        prop_assert_eq!(MPoly::mul_sub(&a, &b, &c, &d).unwrap(), &(&a * &b) - &(&c * &d));
+    }
+
+    #[test]
     fn square_of_sum(f in arb_mpoly(6), g in arb_mpoly(6)) {
         let lhs = (&f + &g).pow(2).unwrap();
         let two = MPoly::from_i64(2);
@@ -494,8 +499,9 @@ fn overflow_is_a_typed_error() {
 fn gyrostat_resultant_structure() {
     let f1 = p("a_gamma^2*(1 + y^2 + (J21*x*y)^2) - (a1 + a2*y - a3*J21*x*y)^2");
     let f2 = p("a_alpha^2*(1 + x^2 + (J32*x*y)^2) - (a3 + a2*x - a1*J32*x*y)^2");
-    let r = sylvester_bareiss(&f1, &f2, "x");
+    let r = sylvester_bareiss(&f1, &f2, "x", false);
     assert_eq!(r.term_count(), 382);
+    assert_eq!(sylvester_bareiss(&f1, &f2, "x", true), r);
     let u = r.to_univariate("y");
     let counts: Vec<usize> = u.coeffs().iter().map(|c| c.term_count()).collect();
     assert_eq!(counts, vec![9, 16, 52, 60, 108, 60, 52, 16, 9]);
@@ -519,12 +525,13 @@ fn gyrostat_resultant_structure() {
         ("a_alpha", ratio(1, 9)),
         ("a_gamma", ratio(8, 9)),
     ];
-    let rn = sylvester_bareiss(&f1.eval_partial(&pt), &f2.eval_partial(&pt), "x");
+    let rn = sylvester_bareiss(&f1.eval_partial(&pt), &f2.eval_partial(&pt), "x", false);
     assert_eq!(r.eval_partial(&pt), rn);
 }
 
-/// det of the Sylvester matrix of two polynomials of degree 2 in `v` by Bareiss elimination.
-fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str) -> MPoly {
+/// det of the Sylvester matrix of two polynomials of degree 2 in `v` by Bareiss elimination
+/// (the update by `*` and `-`, or by the fused [`MPoly::mul_sub`]).
+fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str, fused: bool) -> MPoly {
     let fu = f.to_univariate(v);
     let gu = g.to_univariate(v);
     let c = |u: &UPoly<MPoly>, k: usize| u.coeff(k);
@@ -548,7 +555,11 @@ fn sylvester_bareiss(f: &MPoly, g: &MPoly, v: &str) -> MPoly {
         }
         for i in k + 1..n {
             for j in k + 1..n {
-                let num = &(&m[k][k] * &m[i][j]) - &(&m[i][k] * &m[k][j]);
+                let num = if fused {
+                    MPoly::mul_sub(&m[k][k], &m[i][j], &m[i][k], &m[k][j]).unwrap()
+                } else {
+                    &(&m[k][k] * &m[i][j]) - &(&m[i][k] * &m[k][j])
+                };
                 m[i][j] = num
                     .checked_div_exact(&prev)
                     .expect("Bareiss division is exact");

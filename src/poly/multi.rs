@@ -864,31 +864,116 @@ impl MPoly {
         let (ai, da) = integer_coeffs(&a.coeffs);
         let (bi, db) = integer_coeffs(&b.coeffs);
         let w = a.w;
-        let small = |v: &[Integer]| -> Option<Vec<i64>> {
-            v.iter().map(|c| i64::try_from(c).ok()).collect()
-        };
         let mut result = None;
-        if let (Some(as_), Some(bs)) = (small(&ai), small(&bi)) {
-            result = with_key!(w, mul_small::<_>(w, &a.exps, &as_, &b.exps, &bs));
+        if let (Some(as_), Some(bs)) = (to_small(&ai), to_small(&bi)) {
+            let prods = [(&a.exps[..], &as_[..], &b.exps[..], &bs[..])];
+            result = with_key!(w, mul_small::<_>(w, &prods));
         }
         let (exps, nums) = match result {
             Some(r) => r,
-            None => with_key!(w, mul_big::<_>(w, &a.exps, &ai, &b.exps, &bi)),
-        };
-        let den = da * db;
-        let coeffs: Vec<Rational> = if den == 1u32 {
-            nums.into_iter().map(Rational::from).collect()
-        } else {
-            let den = Integer::from(den);
-            nums.into_iter()
-                .map(|n| Rational::from_integers_ref(&n, &den))
-                .collect()
+            None => {
+                let prods = [(&a.exps[..], &ai[..], &b.exps[..], &bi[..])];
+                with_key!(w, mul_big::<_>(w, &prods))
+            }
         };
         Ok(MPoly {
             vars: a.vars.clone(),
             w,
             exps,
-            coeffs,
+            coeffs: over_denominator(nums, da * db),
+        })
+    }
+
+    /// `a * b - c * d` in one pass: both products are accumulated into one hash map, so the
+    /// distinct monomials are sorted once and no intermediate product is built. This is the
+    /// update `m_ij m_kk - m_ik m_kj` of Bareiss elimination. Exact; errors as
+    /// [`MPoly::checked_mul`].
+    ///
+    /// ```
+    /// use resultant_toolkit::poly::MPoly;
+    /// let p = |s: &str| s.parse::<MPoly>().unwrap();
+    /// let r = MPoly::mul_sub(&p("x + y"), &p("x - y"), &p("x"), &p("x + 1/2")).unwrap();
+    /// assert_eq!(r.to_string(), "-y^2 - 1/2*x");
+    /// ```
+    pub fn mul_sub(a: &MPoly, b: &MPoly, c: &MPoly, d: &MPoly) -> Result<MPoly, MPolyError> {
+        if a.is_zero() || b.is_zero() {
+            return Ok(c.checked_mul(d)?.neg());
+        }
+        if c.is_zero() || d.is_zero() {
+            return a.checked_mul(b);
+        }
+        for (x, y) in [(a, b), (c, d)] {
+            let deg = field(x.mono(0), 0) as u64 + field(y.mono(0), 0) as u64;
+            if deg > MAX_EXPONENT as u64 {
+                return Err(MPolyError::ExponentOverflow {
+                    operation: "multiplication",
+                    degree: deg,
+                    limit: MAX_EXPONENT,
+                });
+            }
+        }
+        let mut names: Vec<String> = [a, b, c, d]
+            .iter()
+            .flat_map(|p| p.vars.iter().cloned())
+            .collect();
+        names.sort();
+        names.dedup();
+        let vars: Arc<[String]> = if *a.vars == names[..] {
+            a.vars.clone()
+        } else {
+            Arc::from(names)
+        };
+        fn fit<'p>(p: &'p MPoly, vars: &Arc<[String]>) -> std::borrow::Cow<'p, MPoly> {
+            if *p.vars == **vars {
+                std::borrow::Cow::Borrowed(p)
+            } else {
+                std::borrow::Cow::Owned(p.project(vars.clone()))
+            }
+        }
+        let (a, b, c, d) = (fit(a, &vars), fit(b, &vars), fit(c, &vars), fit(d, &vars));
+        let (mut ai, da) = integer_coeffs(&a.coeffs);
+        let (bi, db) = integer_coeffs(&b.coeffs);
+        let (mut ci, dc) = integer_coeffs(&c.coeffs);
+        let (di, dd) = integer_coeffs(&d.coeffs);
+        // a b - c d = (s1 a_Z b_Z - s2 c_Z d_Z) / L with L = lcm(da db, dc dd).
+        let (p1, p2) = (da * db, dc * dd);
+        let l = (&p1).lcm(&p2);
+        let s1 = Integer::from(DivExact::div_exact(&l, &p1));
+        let s2 = -Integer::from(DivExact::div_exact(&l, &p2));
+        if s1 != 1 {
+            for x in ai.iter_mut() {
+                *x *= &s1;
+            }
+        }
+        for x in ci.iter_mut() {
+            *x *= &s2;
+        }
+        let w = a.w;
+        let mut result = None;
+        if let (Some(as_), Some(bs), Some(cs), Some(ds)) =
+            (to_small(&ai), to_small(&bi), to_small(&ci), to_small(&di))
+        {
+            let prods = [
+                (&a.exps[..], &as_[..], &b.exps[..], &bs[..]),
+                (&c.exps[..], &cs[..], &d.exps[..], &ds[..]),
+            ];
+            result = with_key!(w, mul_small::<_>(w, &prods));
+        }
+        let (exps, nums) = match result {
+            Some(r) => r,
+            None => {
+                let prods = [
+                    (&a.exps[..], &ai[..], &b.exps[..], &bi[..]),
+                    (&c.exps[..], &ci[..], &d.exps[..], &di[..]),
+                ];
+                with_key!(w, mul_big::<_>(w, &prods))
+            }
+        };
+        Ok(MPoly {
+            vars,
+            w,
+            exps,
+            coeffs: over_denominator(nums, l),
         })
     }
 
@@ -1335,22 +1420,32 @@ fn integer_coeffs(c: &[Rational]) -> (Vec<Integer>, Natural) {
 
 fn mul_small<K: MonoKey>(
     w: usize,
-    ae: &[u64],
-    ac: &[i64],
-    be: &[u64],
-    bc: &[i64],
+    products: &[kernel::TermProduct<'_, i64>],
 ) -> Option<(Vec<u64>, Vec<Integer>)> {
-    kernel::mul_terms::<K, i128>(w, ae, ac, be, bc)
+    kernel::mul_terms::<K, i128>(w, products)
 }
 
 fn mul_big<K: MonoKey>(
     w: usize,
-    ae: &[u64],
-    ac: &[Integer],
-    be: &[u64],
-    bc: &[Integer],
+    products: &[kernel::TermProduct<'_, Integer>],
 ) -> (Vec<u64>, Vec<Integer>) {
-    kernel::mul_terms::<K, Integer>(w, ae, ac, be, bc).expect("Integer accumulators never overflow")
+    kernel::mul_terms::<K, Integer>(w, products).expect("Integer accumulators never overflow")
+}
+
+fn to_small(v: &[Integer]) -> Option<Vec<i64>> {
+    v.iter().map(|c| i64::try_from(c).ok()).collect()
+}
+
+/// `nums[i] / den` as rationals.
+fn over_denominator(nums: Vec<Integer>, den: Natural) -> Vec<Rational> {
+    if den == 1u32 {
+        nums.into_iter().map(Rational::from).collect()
+    } else {
+        let den = Integer::from(den);
+        nums.into_iter()
+            .map(|n| Rational::from_integers_ref(&n, &den))
+            .collect()
+    }
 }
 
 fn div_small<K: MonoKey>(

@@ -157,7 +157,10 @@ impl Accum for Integer {
     }
 }
 
-/// The product of two term lists given by packed monomials (`w` words each) and integer
+/// One product `a * b` of two term lists: `(a_exps, a_coeffs, b_exps, b_coeffs)`.
+pub(crate) type TermProduct<'a, C> = (&'a [u64], &'a [C], &'a [u64], &'a [C]);
+
+/// The sum of products of pairs of term lists given by packed monomials (`w` words each) and integer
 /// coefficients: returns the nonzero terms (packed monomials, integer coefficients) sorted
 /// in decreasing monomial order, or `None` if the accumulator overflowed.
 ///
@@ -165,29 +168,27 @@ impl Accum for Integer {
 /// is `|a| |b|` multiply-adds plus the sort of the distinct output monomials.
 pub(crate) fn mul_terms<K: MonoKey, A: Accum>(
     w: usize,
-    a_exps: &[u64],
-    a_coeffs: &[A::C],
-    b_exps: &[u64],
-    b_coeffs: &[A::C],
+    products: &[TermProduct<'_, A::C>],
 ) -> Option<(Vec<u64>, Vec<Integer>)> {
-    let (na, nb) = (a_coeffs.len(), b_coeffs.len());
-    let cap = (na * nb).min(1 << 16);
+    let pairs: usize = products.iter().map(|p| p.1.len() * p.3.len()).sum();
+    let cap = pairs.min(1 << 16);
     let mut map: HashMap<K, usize, FxBuild> =
         HashMap::with_capacity_and_hasher(cap, FxBuild::default());
     let mut keys: Vec<K> = Vec::with_capacity(cap);
     let mut acc: Vec<A> = Vec::with_capacity(cap);
-    for i in 0..na {
-        let am = &a_exps[i * w..(i + 1) * w];
-        let ac = &a_coeffs[i];
-        for j in 0..nb {
-            let key = K::product(am, &b_exps[j * w..(j + 1) * w]);
-            let slot = *map.entry(key).or_insert_with_key(|k| {
-                keys.push(k.clone());
-                acc.push(A::zero());
-                acc.len() - 1
-            });
-            if !acc[slot].mul_add(ac, &b_coeffs[j]) {
-                return None;
+    for &(a_exps, a_coeffs, b_exps, b_coeffs) in products {
+        for (i, ac) in a_coeffs.iter().enumerate() {
+            let am = &a_exps[i * w..(i + 1) * w];
+            for (j, bc) in b_coeffs.iter().enumerate() {
+                let key = K::product(am, &b_exps[j * w..(j + 1) * w]);
+                let slot = *map.entry(key).or_insert_with_key(|k| {
+                    keys.push(k.clone());
+                    acc.push(A::zero());
+                    acc.len() - 1
+                });
+                if !acc[slot].mul_add(ac, bc) {
+                    return None;
+                }
             }
         }
     }
