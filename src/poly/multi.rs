@@ -31,17 +31,23 @@
 //! Coefficients are first brought to a common denominator per operand, so the inner loop works
 //! on integers: with `i64` inputs and `i128` accumulators when every scaled coefficient fits
 //! (overflow of an accumulator is detected and the product redone with malachite `Integer`s),
-//! else with `Integer` multiply-adds. Product monomials are collected in a hash map (Fx hash of
-//! the packed words), the distinct ones sorted once at the end, and each coefficient divided by
-//! the product of the two denominators once. Exact division uses the heap algorithm of Monagan
-//! and Pearce.
+//! else with `Integer` multiply-adds. Product monomials are collected in a hash map (a
+//! folded-multiply hash of the packed words), the distinct ones sorted once at the end, and each
+//! coefficient divided by the product of the two denominators once.
+//!
+//! # Exact division
+//!
+//! The heap algorithm of Monagan and Pearce, run over `Z` on the denominator-cleared dividend and
+//! the primitive part of the divisor (by Gauss's lemma an exact quotient is then integral), with
+//! the same `i64`/`i128` fast path. Details and the proof of the early exits are in
+//! `docs/polynomials.md`.
 
 mod kernel;
 
 use super::dense::UPoly;
 use super::ring::Ring;
 use kernel::MonoKey;
-use malachite::base::num::arithmetic::traits::{DivExact, Lcm, Pow};
+use malachite::base::num::arithmetic::traits::{DivExact, Gcd, Lcm, Pow};
 use malachite::{Integer, Natural, Rational};
 use std::cmp::Ordering;
 use std::fmt;
@@ -166,10 +172,10 @@ pub(crate) fn mono_div_into(a: &[u64], b: &[u64], out: &mut [u64], max_q: &[u32]
 macro_rules! with_key {
     ($w:expr, $f:ident :: <_ $(, $rest:ty)*> ($($arg:expr),*)) => {
         match $w {
-            1 => $f::<[u64; 1] $(, $rest)*>($($arg),*),
-            2 => $f::<[u64; 2] $(, $rest)*>($($arg),*),
-            3 => $f::<[u64; 3] $(, $rest)*>($($arg),*),
-            4 => $f::<[u64; 4] $(, $rest)*>($($arg),*),
+            1 => $f::<kernel::Fixed<1> $(, $rest)*>($($arg),*),
+            2 => $f::<kernel::Fixed<2> $(, $rest)*>($($arg),*),
+            3 => $f::<kernel::Fixed<3> $(, $rest)*>($($arg),*),
+            4 => $f::<kernel::Fixed<4> $(, $rest)*>($($arg),*),
             _ => $f::<Box<[u64]> $(, $rest)*>($($arg),*),
         }
     };
@@ -858,31 +864,116 @@ impl MPoly {
         let (ai, da) = integer_coeffs(&a.coeffs);
         let (bi, db) = integer_coeffs(&b.coeffs);
         let w = a.w;
-        let small = |v: &[Integer]| -> Option<Vec<i64>> {
-            v.iter().map(|c| i64::try_from(c).ok()).collect()
-        };
         let mut result = None;
-        if let (Some(as_), Some(bs)) = (small(&ai), small(&bi)) {
-            result = with_key!(w, mul_small::<_>(w, &a.exps, &as_, &b.exps, &bs));
+        if let (Some(as_), Some(bs)) = (to_small(&ai), to_small(&bi)) {
+            let prods = [(&a.exps[..], &as_[..], &b.exps[..], &bs[..])];
+            result = with_key!(w, mul_small::<_>(w, &prods));
         }
         let (exps, nums) = match result {
             Some(r) => r,
-            None => with_key!(w, mul_big::<_>(w, &a.exps, &ai, &b.exps, &bi)),
-        };
-        let den = da * db;
-        let coeffs: Vec<Rational> = if den == 1u32 {
-            nums.into_iter().map(Rational::from).collect()
-        } else {
-            let den = Integer::from(den);
-            nums.into_iter()
-                .map(|n| Rational::from_integers_ref(&n, &den))
-                .collect()
+            None => {
+                let prods = [(&a.exps[..], &ai[..], &b.exps[..], &bi[..])];
+                with_key!(w, mul_big::<_>(w, &prods))
+            }
         };
         Ok(MPoly {
             vars: a.vars.clone(),
             w,
             exps,
-            coeffs,
+            coeffs: over_denominator(nums, da * db),
+        })
+    }
+
+    /// `a * b - c * d` in one pass: both products are accumulated into one hash map, so the
+    /// distinct monomials are sorted once and no intermediate product is built. This is the
+    /// update `m_ij m_kk - m_ik m_kj` of Bareiss elimination. Exact; errors as
+    /// [`MPoly::checked_mul`].
+    ///
+    /// ```
+    /// use resultant_toolkit::poly::MPoly;
+    /// let p = |s: &str| s.parse::<MPoly>().unwrap();
+    /// let r = MPoly::mul_sub(&p("x + y"), &p("x - y"), &p("x"), &p("x + 1/2")).unwrap();
+    /// assert_eq!(r.to_string(), "-y^2 - 1/2*x");
+    /// ```
+    pub fn mul_sub(a: &MPoly, b: &MPoly, c: &MPoly, d: &MPoly) -> Result<MPoly, MPolyError> {
+        if a.is_zero() || b.is_zero() {
+            return Ok(c.checked_mul(d)?.neg());
+        }
+        if c.is_zero() || d.is_zero() {
+            return a.checked_mul(b);
+        }
+        for (x, y) in [(a, b), (c, d)] {
+            let deg = field(x.mono(0), 0) as u64 + field(y.mono(0), 0) as u64;
+            if deg > MAX_EXPONENT as u64 {
+                return Err(MPolyError::ExponentOverflow {
+                    operation: "multiplication",
+                    degree: deg,
+                    limit: MAX_EXPONENT,
+                });
+            }
+        }
+        let mut names: Vec<String> = [a, b, c, d]
+            .iter()
+            .flat_map(|p| p.vars.iter().cloned())
+            .collect();
+        names.sort();
+        names.dedup();
+        let vars: Arc<[String]> = if *a.vars == names[..] {
+            a.vars.clone()
+        } else {
+            Arc::from(names)
+        };
+        fn fit<'p>(p: &'p MPoly, vars: &Arc<[String]>) -> std::borrow::Cow<'p, MPoly> {
+            if *p.vars == **vars {
+                std::borrow::Cow::Borrowed(p)
+            } else {
+                std::borrow::Cow::Owned(p.project(vars.clone()))
+            }
+        }
+        let (a, b, c, d) = (fit(a, &vars), fit(b, &vars), fit(c, &vars), fit(d, &vars));
+        let (mut ai, da) = integer_coeffs(&a.coeffs);
+        let (bi, db) = integer_coeffs(&b.coeffs);
+        let (mut ci, dc) = integer_coeffs(&c.coeffs);
+        let (di, dd) = integer_coeffs(&d.coeffs);
+        // a b - c d = (s1 a_Z b_Z - s2 c_Z d_Z) / L with L = lcm(da db, dc dd).
+        let (p1, p2) = (da * db, dc * dd);
+        let l = (&p1).lcm(&p2);
+        let s1 = Integer::from(DivExact::div_exact(&l, &p1));
+        let s2 = -Integer::from(DivExact::div_exact(&l, &p2));
+        if s1 != 1 {
+            for x in ai.iter_mut() {
+                *x *= &s1;
+            }
+        }
+        for x in ci.iter_mut() {
+            *x *= &s2;
+        }
+        let w = a.w;
+        let mut result = None;
+        if let (Some(as_), Some(bs), Some(cs), Some(ds)) =
+            (to_small(&ai), to_small(&bi), to_small(&ci), to_small(&di))
+        {
+            let prods = [
+                (&a.exps[..], &as_[..], &b.exps[..], &bs[..]),
+                (&c.exps[..], &cs[..], &d.exps[..], &ds[..]),
+            ];
+            result = with_key!(w, mul_small::<_>(w, &prods));
+        }
+        let (exps, nums) = match result {
+            Some(r) => r,
+            None => {
+                let prods = [
+                    (&a.exps[..], &ai[..], &b.exps[..], &bi[..]),
+                    (&c.exps[..], &ci[..], &d.exps[..], &di[..]),
+                ];
+                with_key!(w, mul_big::<_>(w, &prods))
+            }
+        };
+        Ok(MPoly {
+            vars,
+            w,
+            exps,
+            coeffs: over_denominator(nums, l),
         })
     }
 
@@ -953,6 +1044,9 @@ impl MPoly {
     /// leading monomial of `d` or a quotient term would exceed the degree bound
     /// `deg_v self - deg_v d` in some variable (both prove non-divisibility, because `Q[vars]`
     /// is an integral domain and the remainder of division by one polynomial is unique).
+    /// The division runs over `Z` on the denominator-cleared dividend and the primitive part of
+    /// `d`; by Gauss's lemma every coefficient of an exact quotient is then an integer, so a
+    /// quotient coefficient that `lc(d)` does not divide also proves non-divisibility.
     ///
     /// ```
     /// use resultant_toolkit::poly::MPoly;
@@ -999,11 +1093,50 @@ impl MPoly {
         ) {
             return None;
         }
+        // Over Z with a primitive divisor (Gauss's lemma: an exact quotient is then integral):
+        // f = fi / df, g = gp * cont / dg, so f / g = (fi / gp) * dg / (df * cont).
         let w = f.w;
-        let (exps, coeffs) = with_key!(
-            w,
-            div_any::<_>(w, &f.exps, &f.coeffs, &g.exps, &g.coeffs, &max_q)
-        )?;
+        let (fi, df) = integer_coeffs(&f.coeffs);
+        let (mut gp, dg) = integer_coeffs(&g.coeffs);
+        let mut cont = Natural::from(0u32);
+        for c in &gp {
+            cont = cont.gcd(c.unsigned_abs_ref());
+            if cont == 1u32 {
+                break;
+            }
+        }
+        if cont != 1u32 {
+            let ci = Integer::from(cont.clone());
+            for c in gp.iter_mut() {
+                *c = DivExact::div_exact(&*c, &ci);
+            }
+        }
+        let small = |v: &[Integer]| -> Option<Vec<i64>> {
+            v.iter().map(|c| i64::try_from(c).ok()).collect()
+        };
+        let mut outcome = kernel::DivOutcome::Overflow;
+        if let (Some(fs), Some(gs)) = (small(&fi), small(&gp)) {
+            outcome = match with_key!(w, div_small::<_>(w, &f.exps, &fs, &g.exps, &gs, &max_q)) {
+                kernel::DivOutcome::Quotient(e, c) => {
+                    kernel::DivOutcome::Quotient(e, c.into_iter().map(Integer::from).collect())
+                }
+                kernel::DivOutcome::NotDivisible => kernel::DivOutcome::NotDivisible,
+                kernel::DivOutcome::Overflow => kernel::DivOutcome::Overflow,
+            };
+        }
+        if matches!(outcome, kernel::DivOutcome::Overflow) {
+            outcome = with_key!(w, div_big::<_>(w, &f.exps, &fi, &g.exps, &gp, &max_q));
+        }
+        let (exps, qi) = match outcome {
+            kernel::DivOutcome::Quotient(e, c) => (e, c),
+            _ => return None,
+        };
+        let scale = Rational::from_naturals(dg, df * cont);
+        let coeffs: Vec<Rational> = if scale == 1u32 {
+            qi.into_iter().map(Rational::from).collect()
+        } else {
+            qi.into_iter().map(|c| Rational::from(c) * &scale).collect()
+        };
         Some(MPoly {
             vars: f.vars.clone(),
             w,
@@ -1287,33 +1420,54 @@ fn integer_coeffs(c: &[Rational]) -> (Vec<Integer>, Natural) {
 
 fn mul_small<K: MonoKey>(
     w: usize,
-    ae: &[u64],
-    ac: &[i64],
-    be: &[u64],
-    bc: &[i64],
+    products: &[kernel::TermProduct<'_, i64>],
 ) -> Option<(Vec<u64>, Vec<Integer>)> {
-    kernel::mul_terms::<K, i128>(w, ae, ac, be, bc)
+    kernel::mul_terms::<K, i128>(w, products)
 }
 
 fn mul_big<K: MonoKey>(
     w: usize,
-    ae: &[u64],
-    ac: &[Integer],
-    be: &[u64],
-    bc: &[Integer],
+    products: &[kernel::TermProduct<'_, Integer>],
 ) -> (Vec<u64>, Vec<Integer>) {
-    kernel::mul_terms::<K, Integer>(w, ae, ac, be, bc).expect("Integer accumulators never overflow")
+    kernel::mul_terms::<K, Integer>(w, products).expect("Integer accumulators never overflow")
 }
 
-fn div_any<K: MonoKey>(
+fn to_small(v: &[Integer]) -> Option<Vec<i64>> {
+    v.iter().map(|c| i64::try_from(c).ok()).collect()
+}
+
+/// `nums[i] / den` as rationals.
+fn over_denominator(nums: Vec<Integer>, den: Natural) -> Vec<Rational> {
+    if den == 1u32 {
+        nums.into_iter().map(Rational::from).collect()
+    } else {
+        let den = Integer::from(den);
+        nums.into_iter()
+            .map(|n| Rational::from_integers_ref(&n, &den))
+            .collect()
+    }
+}
+
+fn div_small<K: MonoKey>(
     w: usize,
     fe: &[u64],
-    fc: &[Rational],
+    fc: &[i64],
     ge: &[u64],
-    gc: &[Rational],
+    gc: &[i64],
     max_q: &[u32],
-) -> Option<(Vec<u64>, Vec<Rational>)> {
-    kernel::div_terms::<K>(w, fe, fc, ge, gc, max_q)
+) -> kernel::DivOutcome<i64> {
+    kernel::div_terms::<K, i128>(w, fe, fc, ge, gc, max_q)
+}
+
+fn div_big<K: MonoKey>(
+    w: usize,
+    fe: &[u64],
+    fc: &[Integer],
+    ge: &[u64],
+    gc: &[Integer],
+    max_q: &[u32],
+) -> kernel::DivOutcome<Integer> {
+    kernel::div_terms::<K, Integer>(w, fe, fc, ge, gc, max_q)
 }
 
 impl PartialEq for MPoly {
