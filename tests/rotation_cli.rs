@@ -72,7 +72,8 @@ fn explicit_flags_match_the_preset_and_csv_has_a_header() {
     let last: Vec<f64> = rows[5].split(',').map(|x| x.parse().unwrap()).collect();
     assert_eq!(last[0], 5.0);
     assert!(last[3] < 0.01, "case 2: k2 decays to 0, got {}", last[3]);
-    assert_eq!(last[4], 0.785398, "averaged mode keeps delta");
+    let delta_in: f64 = "0.785398".parse().unwrap(); // the --delta given above
+    assert_eq!(last[4], delta_in, "averaged mode keeps delta");
 }
 
 #[test]

@@ -1,6 +1,9 @@
 //! Complete elliptic integrals: tabulated values (mpmath, 40 digits), Legendre's relation, the
 //! AGM twin, the k -> 1 and k -> 0 regimes.
 
+// Reference values are kept with all the digits mpmath printed (the first row is pi/2 itself).
+#![allow(clippy::excessive_precision, clippy::approx_constant)]
+
 use proptest::prelude::*;
 use resultant_toolkit::rotation::elliptic::{
     carlson_rd, carlson_rf, complete_e, complete_k, complete_ke_agm, complete_ke_kc, complete_ke_m,

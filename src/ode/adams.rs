@@ -45,6 +45,8 @@
 //! }
 //! ```
 
+#![allow(clippy::needless_range_loop)] // index loops over state components read best here
+
 use super::{
     check_inputs, error_norm, fd_jacobian, initial_step, lu_factor, lu_solve, OdeError, OdeSystem,
     Solution, Stats, Tolerances,
@@ -97,6 +99,7 @@ impl AdamsOptions {
 }
 
 /// Gauss-Legendre nodes and weights on [0, 1], 8 points.
+#[allow(clippy::excessive_precision)]
 const GL_X: [f64; 8] = [
     0.019855071751231884,
     0.10166676129318664,
@@ -107,6 +110,7 @@ const GL_X: [f64; 8] = [
     0.8983332387068134,
     0.9801449282487681,
 ];
+#[allow(clippy::excessive_precision)]
 const GL_W: [f64; 8] = [
     0.05061426814518813,
     0.11119051722668724,
@@ -119,20 +123,31 @@ const GL_W: [f64; 8] = [
 ];
 
 /// `w_i = \int_0^theta l_i(s) ds` for the Lagrange basis on the scaled nodes `sig`.
+///
+/// Barycentric form `l_i(s) = b_i P(s) / (s - sig_i)`, `P(s) = prod_j (s - sig_j)`,
+/// `b_i = 1 / prod_{j != i} (sig_i - sig_j)`: `O(m^2)` once plus `O(m)` per quadrature point.
+/// The quadrature points lie strictly inside `(0, theta)` with `theta <= 1`, and the nodes are
+/// `<= 0` or `= 1`, so `s - sig_i` never vanishes.
 fn lagrange_integrals(sig: &[f64], theta: f64, w: &mut Vec<f64>) {
     let m = sig.len();
     w.clear();
     w.resize(m, 0.0);
+    let mut bary = [0.0f64; MAX_ORDER + 3];
+    for i in 0..m {
+        let mut d = 1.0;
+        for j in 0..m {
+            if j != i {
+                d *= sig[i] - sig[j];
+            }
+        }
+        bary[i] = 1.0 / d;
+    }
     for (x, wq) in GL_X.iter().zip(GL_W.iter()) {
         let s = theta * x;
+        let p: f64 = sig.iter().map(|&sj| s - sj).product();
+        let scale = theta * wq * p;
         for i in 0..m {
-            let mut l = 1.0;
-            for j in 0..m {
-                if j != i {
-                    l *= (s - sig[j]) / (sig[i] - sig[j]);
-                }
-            }
-            w[i] += theta * wq * l;
+            w[i] += scale * bary[i] / (s - sig[i]);
         }
     }
 }

@@ -1,5 +1,7 @@
 //! Dense LU factorisation with partial pivoting, for the Newton corrector.
 
+#![allow(clippy::needless_range_loop)] // index loops over state components read best here
+
 /// An LU factorisation `P A = L U` of a square matrix (row-major, `L` unit lower triangular
 /// stored below the diagonal, `U` on and above it).
 #[derive(Debug, Clone, PartialEq)]

@@ -227,6 +227,7 @@ pub(crate) fn error_norm(e: &[f64], a: &[f64], b: &[f64], tol: &Tolerances) -> f
 }
 
 /// Hairer's starting step estimate for a method of order `order` (HNW I, II.4).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn initial_step<S: OdeSystem + ?Sized>(
     sys: &S,
     t0: f64,

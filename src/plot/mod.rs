@@ -235,7 +235,7 @@ impl LineChart {
         Figure::single(Panel::Line(self.clone()), self.size).write_both(stem)
     }
 
-    fn ranges(&self) -> Result<((f64, f64), (f64, f64)), PlotError> {
+    fn ranges(&self) -> Result<(Span, Span), PlotError> {
         let pts = self
             .series
             .iter()
@@ -390,7 +390,10 @@ fn tick_formatter(span: f64) -> impl Fn(&f64) -> String {
     }
 }
 
-fn pad(lo: f64, hi: f64) -> (f64, f64) {
+/// An axis interval `(lo, hi)`.
+type Span = (f64, f64);
+
+fn pad(lo: f64, hi: f64) -> Span {
     if hi > lo {
         let d = 0.05 * (hi - lo);
         (lo - d, hi + d)

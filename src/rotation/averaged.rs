@@ -22,7 +22,7 @@
 //! [`Satellite::k2_coefficients`]; `k^2` is clamped to `[0, 1]` inside the right-hand side (both
 //! ends are equilibria of (8), so the exact solution never leaves the interval).
 
-use super::elliptic::{e_over_k, w_over_k2};
+use super::elliptic::{w_and_e_over_k, w_over_k2};
 use super::{RotationError, Satellite};
 use crate::ode::{adams, dop853, OdeSystem, Stats, Tolerances};
 use serde::Serialize;
@@ -132,6 +132,27 @@ pub fn dt_dtau_direct(sat: &Satellite, t: f64, k2: f64) -> f64 {
             + i3 * (a1 - a2) * (k2 - w) / a3)
 }
 
+/// Right-hand sides of `G`, `T`, `k^2` and `N*` from precomputed `w = W/k^2`, `ek = E/K`.
+fn rates_from_ratios(sat: &Satellite, g: f64, t: f64, k2: f64, w2: f64, ek: f64) -> [f64; 4] {
+    let [i1, i2, i3] = sat.diag();
+    let (a1, a2, a3) = (sat.a1, sat.a2, sat.a3);
+    let w = k2 * w2;
+    let r = sat.r_of(k2);
+    let s = sat.s_of(k2);
+    let aa = (a1 - a2) * (a1 - a3) * (a2 - a3);
+    let dg =
+        -(g / r) * (i2 * (a1 - a3) * w + i3 * (a1 - a2) * (k2 - w) + i1 * (a2 - a3) * (1.0 - w));
+    let dt = -(2.0 * t / r)
+        * (i2 * (a1 - a3) * w
+            + i3 * (a1 - a2) * (k2 - w)
+            + aa / s * (i3 / a3 * (k2 - w) + i2 / a2 * (1.0 - k2) * w)
+            + i1 * (a2 - a3) * r / (a1 * s) * (1.0 - w));
+    let (c, cchi) = sat.k2_coefficients();
+    let dk2 = k2 * ((c - cchi) * (w2 - 1.0) - (c + cchi) * ek);
+    let ns = a2 + a3 - 2.0 * a1 + 3.0 * (2.0 * a1 * t / (g * g) - 1.0) * (a3 + (a2 - a3) * w2);
+    [dg, dt, dk2, ns]
+}
+
 /// `dk^2/dtau` of (8) in division-free form (see [`Satellite::k2_coefficients`]), evaluated as
 /// `k^2 [(c - c chi)(w - 1) - (c + c chi) E/K]` with `w = W/k^2`, which equals (8) identically and
 /// keeps full relative accuracy as `k^2 -> 0`, where it behaves as `-(3 + chi) k^2 / (2N)`.
@@ -141,8 +162,7 @@ pub fn dk2_dtau(sat: &Satellite, k2: f64) -> f64 {
     // With w = W/k^2 and E/K = 1 - k^2 w, (8) is exactly
     // k^2 [ (c - c chi)(w - 1) - (c + c chi) E/K ], free of the cancellation of the printed
     // form near k^2 = 0 (whose O(1) terms cancel to O(k^2)).
-    let w = w_over_k2(k2);
-    let ek = e_over_k(k2);
+    let (w, ek) = w_and_e_over_k(k2);
     k2 * ((c - cchi) * (w - 1.0) - (c + cchi) * ek)
 }
 
@@ -160,12 +180,13 @@ impl OdeSystem for AveragedSystem {
         5
     }
     fn rhs(&self, tau: f64, y: &[f64], dy: &mut [f64]) {
-        let (g, t, k2, delta, lambda) = (y[0], y[1], y[2], y[3], y[4]);
-        let sat = &self.sat;
-        dy[0] = dg_dtau(sat, g, k2);
-        dy[1] = dt_dtau(sat, t, k2);
-        dy[2] = dk2_dtau(sat, k2);
-        let ns = n_star(sat, g, t, k2);
+        let (g, t, delta, lambda) = (y[0], y[1], y[3], y[4]);
+        let k2 = y[2].clamp(0.0, 1.0);
+        let (w2, ek) = w_and_e_over_k(k2);
+        let [dg, dt, dk2, ns] = rates_from_ratios(&self.sat, g, t, k2, w2, ek);
+        dy[0] = dg;
+        dy[1] = dt;
+        dy[2] = dk2;
         match self.nu_mode {
             NuMode::Averaged => {
                 dy[3] = 0.0;
@@ -393,4 +414,31 @@ pub fn evolve(
         samples,
         stats: sol.stats,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shared_right_hand_side_equals_the_public_functions() {
+        let sat = Satellite::paper_case_1();
+        let sys = AveragedSystem {
+            sat,
+            nu_mode: NuMode::Frozen { nu0: 0.4 },
+        };
+        for &k2 in &[0.0, 0.01, 0.3, 0.7, 0.99, 1.0] {
+            let (g, t) = (0.7, sat.t_from_k2(0.7, k2));
+            let y = [g, t, k2, 0.6, 0.2];
+            let mut d = [0.0; 5];
+            sys.rhs(0.0, &y, &mut d);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-15 * b.abs().max(1e-300);
+            assert!(close(d[0], dg_dtau(&sat, g, k2)));
+            assert!(close(d[1], dt_dtau(&sat, t, k2)));
+            assert!(close(d[2], dk2_dtau(&sat, k2)) || d[2] == dk2_dtau(&sat, k2));
+            let ns = n_star(&sat, g, t, k2);
+            let (sp, cp) = (0.4f64 - 0.2).sin_cos();
+            assert!(close(d[3], -1.5 / g * sp * cp * 0.6f64.sin() * ns));
+        }
+    }
 }

@@ -312,6 +312,39 @@ pub fn w_over_k2_series(m: f64) -> f64 {
     d_sum / k_sum
 }
 
+/// `(W(k)/k^2, E(k)/K(k))` from `m = k^2` in one pass (three Carlson evaluations, or the series
+/// for small `m`), as the averaged right-hand side needs both. Same values as
+/// [`w_over_k2`] and [`e_over_k`].
+///
+/// ```
+/// use resultant_toolkit::rotation::elliptic::{e_over_k, w_over_k2, w_and_e_over_k};
+/// let (w, ek) = w_and_e_over_k(0.7);
+/// assert_eq!((w, ek), (w_over_k2(0.7), e_over_k(0.7)));
+/// ```
+pub fn w_and_e_over_k(m: f64) -> (f64, f64) {
+    if !(0.0..=1.0).contains(&m) {
+        return (f64::NAN, f64::NAN);
+    }
+    if m == 1.0 {
+        return (1.0, 0.0);
+    }
+    if m < W_SERIES_THRESHOLD {
+        let w = w_over_k2_series(m);
+        return (w, 1.0 - m * w);
+    }
+    let kc2 = 1.0 - m;
+    let rf = carlson_rf(0.0, kc2, 1.0);
+    let rd1 = carlson_rd(0.0, kc2, 1.0);
+    let w = rd1 / (3.0 * rf);
+    let ek = if m >= 0.5 {
+        let e = kc2 / 3.0 * (rd1 + carlson_rd(0.0, 1.0, kc2));
+        e / rf
+    } else {
+        1.0 - m * w
+    };
+    (w, ek)
+}
+
 /// `E(k)/K(k)` from `m = k^2`, with the limits `1` at `m = 0` and `0` at `m = 1`.
 ///
 /// Computed as `1 - m W/k^2` so that it is accurate near `m = 0` as well.

@@ -16,6 +16,8 @@
 //! `T = omega . A omega / 2`, `k^2` from (5), and `delta`, `lambda` from the orbital-frame
 //! components of `R A omega`.
 
+#![allow(clippy::needless_range_loop)] // index loops over state components read best here
+
 use super::{averaged::Sample, Initial, RotationError, Satellite};
 use crate::ode::{dop853, OdeSystem, Solution, Tolerances};
 

@@ -23,7 +23,7 @@ enum Command {
     /// Prints a short self-test of the exact core (placeholder until the gyrostat example lands).
     Example,
     /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
-    Rotation(rotation::RotationArgs),
+    Rotation(Box<rotation::RotationArgs>),
 }
 
 fn main() -> ExitCode {
@@ -33,7 +33,7 @@ fn main() -> ExitCode {
             println!("resultant-toolkit {}", env!("CARGO_PKG_VERSION"));
             Ok(())
         }
-        Command::Rotation(args) => rotation::run(args),
+        Command::Rotation(args) => rotation::run(*args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
