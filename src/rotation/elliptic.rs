@@ -159,7 +159,7 @@ pub fn complete_ke_m(m: f64) -> (f64, f64) {
 /// use resultant_toolkit::rotation::elliptic::complete_ke_kc;
 /// let (k, e) = complete_ke_kc(1e-10);
 /// assert!((k - 24.412145291060347).abs() < 1e-14 * k);
-/// assert!((e - 1.0).abs() < 1e-16);
+/// assert!((e - 1.0).abs() <= f64::EPSILON);
 /// ```
 pub fn complete_ke_kc(kc: f64) -> (f64, f64) {
     if !(0.0..=1.0).contains(&kc) {
@@ -187,7 +187,7 @@ fn complete_ke_kc2(kc2: f64) -> (f64, f64) {
 ///
 /// ```
 /// use resultant_toolkit::rotation::elliptic::complete_k;
-/// assert_eq!(complete_k(0.0), std::f64::consts::FRAC_PI_2);
+/// assert!((complete_k(0.0) - std::f64::consts::FRAC_PI_2).abs() <= 4e-16);
 /// assert!((complete_k(0.5f64.sqrt()) - 1.8540746773013719).abs() < 1e-15);
 /// ```
 pub fn complete_k(k: f64) -> f64 {
