@@ -375,3 +375,64 @@ fn invalid_inputs_are_rejected_with_the_field_named() {
         Err(RotationError::Ode(_))
     ));
 }
+
+mod random_satellites {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        /// For any ordered body with positive diagonal drag: G and T fall strictly, k^2 stays
+        /// in [0, 1], T stays on (5), and the sign of dk^2/dtau near 0 is that of -(3 + chi)/N.
+        #[test]
+        fn physical_invariants(a3 in 0.5f64..2.0, d1 in 0.05f64..2.0, d2 in 0.05f64..2.0,
+                               i1 in 0.1f64..3.0, i2 in 0.1f64..3.0, i3 in 0.1f64..3.0,
+                               k2 in 0.0f64..1.0, delta in 0.1f64..3.0) {
+            let sat = Satellite::with_diagonal_drag([a3 + d1 + d2, a3 + d1, a3], [i1, i2, i3]).unwrap();
+            let init = Initial { g: 1.0, k2, delta, lambda: 0.3 };
+            let o = EvolveOptions { rtol: 1e-10, atol: 1e-16, ..EvolveOptions::default() };
+            let ev = match evolve(&sat, &init, &[0.0, 0.25, 0.5, 0.75, 1.0], &o) {
+                Ok(ev) => ev,
+                Err(RotationError::Separatrix { .. }) => {
+                    // only possible when N < 0: k^2 = 1 then attracts
+                    prop_assert!(sat.k2_coefficients().0 < 0.0);
+                    prop_assert!(dk2_dtau(&sat, 1.0 - 1e-9) > 0.0);
+                    return Ok(());
+                }
+                Err(e) => return Err(TestCaseError::fail(e.to_string())),
+            };
+            for w in ev.samples.windows(2) {
+                prop_assert!(w[1].g < w[0].g && w[1].t < w[0].t);
+            }
+            for s in &ev.samples {
+                prop_assert!((0.0..=1.0).contains(&s.k2));
+                let t5 = sat.t_from_k2(s.g, s.k2);
+                prop_assert!((s.t - t5).abs() <= 1e-7 * t5);
+            }
+            if let (Some(chi), Some(n)) = (sat.chi(), sat.n()) {
+                let lin = -(3.0 + chi) / (2.0 * n);
+                if lin.abs() > 1e-6 {
+                    prop_assert_eq!(dk2_dtau(&sat, 1e-8).signum(), lin.signum());
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn separatrix_is_reached_when_n_is_negative() {
+    // I33 A1 < I11 A3 (N < 0): k^2 = 1 attracts and is reached in finite time.
+    let sat = Satellite::with_diagonal_drag([1.8175, 1.7675, 1.7175], [2.48, 0.1, 0.1]).unwrap();
+    assert!(sat.n().unwrap() < 0.0);
+    assert!(dk2_dtau(&sat, 1.0 - 1e-9) > 0.0);
+    let init = Initial {
+        k2: 0.77,
+        ..Initial::paper()
+    };
+    let taus: Vec<f64> = (0..=40).map(|i| 0.25 * i as f64).collect();
+    match evolve(&sat, &init, &taus, &EvolveOptions::default()) {
+        Err(RotationError::Separatrix { tau }) => assert!(tau > 0.0),
+        other => panic!("expected the separatrix to be reached, got {other:?}"),
+    }
+}

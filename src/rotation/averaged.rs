@@ -348,8 +348,10 @@ pub struct Evolution {
 /// Integrates the averaged system (9) from `init` and returns the states at the slow times
 /// `taus` (finite, non-decreasing, `>= 0`).
 ///
-/// Float with local error control (`opts.rtol`, `opts.atol`). Errors: invalid satellite,
-/// initial values, `nu` mode, tolerances or times ([`RotationError`]).
+/// Float with local error control (`opts.rtol`, `opts.atol`). The reported `k^2` is clamped to
+/// `[0, 1]` (both ends are equilibria; an overshoot is integration error). Errors: invalid
+/// satellite, initial values, `nu` mode, tolerances or times; [`RotationError::Separatrix`] when
+/// `N < 0` and `k^2` reaches 1 ([`RotationError`]).
 ///
 /// ```
 /// use resultant_toolkit::rotation::{evolve, EvolveOptions, Initial, Satellite};
@@ -394,19 +396,24 @@ pub fn evolve(
             dop853::integrate(&sys, 0.0, &y0, taus, &o)?
         }
     };
-    let samples = sol
-        .t
-        .iter()
-        .zip(&sol.y)
-        .map(|(&tau, y)| Sample {
+    let mut samples = Vec::with_capacity(sol.t.len());
+    for (&tau, y) in sol.t.iter().zip(&sol.y) {
+        let mut k2 = y[2];
+        // k^2 = 0 and k^2 = 1 are equilibria of (8): overshoots within the integration error
+        // are rounding, a state beyond 1 means the separatrix was reached (only if N < 0).
+        if k2 >= 1.0 && init.k2 < 1.0 && sat.k2_coefficients().0 < 0.0 {
+            return Err(RotationError::Separatrix { tau });
+        }
+        k2 = k2.clamp(0.0, 1.0);
+        samples.push(Sample {
             tau,
             g: y[0],
             t: y[1],
-            k2: y[2],
+            k2,
             delta: y[3],
             lambda: y[4],
-        })
-        .collect();
+        });
+    }
     Ok(Evolution {
         chi: sat.chi(),
         n: sat.n(),

@@ -70,6 +70,14 @@ pub enum RotationError {
         /// The parse error.
         source: NumberError,
     },
+    /// `k^2` reached the separatrix `k^2 = 1` (possible when `N < 0`, i.e. `I33 A1 < I11 A3`:
+    /// then `k^2 = 1` attracts and is reached in finite time). Beyond it the body rotates about
+    /// the minor axis and the averaged equations (motions about the `A1` axis) no longer apply.
+    #[error("k^2 reaches the separatrix k^2 = 1 by tau = {tau} (N < 0); the averaged model for motions about the A1 axis does not apply beyond it")]
+    Separatrix {
+        /// The first output time at which `k^2 >= 1` was found.
+        tau: f64,
+    },
     /// The integrator failed.
     #[error("integration failed: {0}")]
     Ode(#[from] OdeError),

@@ -263,7 +263,7 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
     let ev = evolve(&p.sat, &p.init, &args.tau, &p.opts).map_err(|e| {
         use resultant_toolkit::rotation::RotationError as E;
         match e {
-            E::Ode(_) => RunError::Internal(anyhow!("{e}")),
+            E::Ode(_) | E::Separatrix { .. } => RunError::Internal(anyhow!("{e}")),
             _ => RunError::Input(InputError(anyhow!("{e}"))),
         }
     })?;
