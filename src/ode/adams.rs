@@ -315,7 +315,8 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             fails += 1;
             h *= 0.25;
             if fails > 40 {
-                return Err(OdeError::NonFinite { t: t_new });
+                // 40 consecutive rejections (non-finite f, Newton divergence or error test)
+                return Err(OdeError::StepSizeUnderflow { t, h });
             }
             continue;
         }
@@ -396,7 +397,8 @@ pub fn integrate<S: OdeSystem + ?Sized>(
             };
             h *= fac;
             if fails > 40 {
-                return Err(OdeError::NonFinite { t: t_new });
+                // 40 consecutive rejections (non-finite f, Newton divergence or error test)
+                return Err(OdeError::StepSizeUnderflow { t, h });
             }
             continue;
         }
