@@ -42,7 +42,7 @@ enum Command {
     /// F1, F2 and the exact resultant R(y) for one case, its square-free part and its split Q_b Q_b'.
     Resultant(gyrostat_cmd::ResultantArgs),
     /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
-    Rotation(rotation::RotationArgs),
+    Rotation(Box<rotation::RotationArgs>),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -67,8 +67,9 @@ fn main() -> ExitCode {
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        // input errors exit with 2 inside `rotation::run`; what reaches here is internal
         Command::Rotation(args) => {
-            rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}")))
+            rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
         }
     };
     match result {
