@@ -6,6 +6,7 @@
 //!   the body; gravity-gradient torque `3 omega^2 gamma x J gamma`);
 //! - Poisson: `d alpha/dt = alpha x (W - beta)`, `d beta/dt = beta x W`,
 //!   `d gamma/dt = gamma x (W - beta)` (the orbital frame turns at `omega beta`).
+//!
 //! At a relative equilibrium `W = beta` and `alpha, beta, gamma` are constant.
 
 mod common;
