@@ -2,11 +2,17 @@
 //!
 //! Exit codes: 0 success; 2 usage or input errors; 1 internal failure.
 
+mod magnetic;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "resultant-cli", version, about = "Certified resultants and real roots for satellite attitude dynamics")]
+#[command(
+    name = "resultant-cli",
+    version,
+    about = "Certified resultants and real roots for satellite attitude dynamics"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -16,6 +22,8 @@ struct Cli {
 enum Command {
     /// Prints a short self-test of the exact core (placeholder until the gyrostat example lands).
     Example,
+    /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
+    Magnetic(magnetic::MagneticArgs),
 }
 
 fn main() -> ExitCode {
@@ -25,6 +33,7 @@ fn main() -> ExitCode {
             println!("resultant-toolkit {}", env!("CARGO_PKG_VERSION"));
             Ok(())
         }
+        Command::Magnetic(a) => magnetic::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

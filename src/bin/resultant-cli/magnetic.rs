@@ -1,0 +1,280 @@
+//! `resultant-cli magnetic ...`: regimes and certified stability of paper 001.
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Subcommand, ValueEnum};
+use resultant_toolkit::magnetic::intervals::deg_min;
+use resultant_toolkit::magnetic::{
+    beta, regime, stability_intervals, Criterion, End, IntervalOptions, SignAC, StabilityInterval,
+    System, PAPER_INTERVALS,
+};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Arguments of `magnetic`.
+#[derive(Args, Debug)]
+pub struct MagneticArgs {
+    #[command(subcommand)]
+    command: MagneticCommand,
+}
+
+#[derive(Subcommand, Debug)]
+enum MagneticCommand {
+    /// delta1, delta4 and beta of the regimes on a grid of (p, I).
+    Regimes(RegimesArgs),
+    /// Certified stability intervals in I.
+    Stability(StabilityArgs),
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum Format {
+    Json,
+    Csv,
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum, PartialEq)]
+enum StabFormat {
+    Json,
+    Text,
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum CriterionArg {
+    /// The exact decision (discriminant and signs of the cubic).
+    Exact,
+    /// The paper's condition (3.2) on the same certified coefficients.
+    Paper,
+}
+
+#[derive(Args, Debug)]
+struct RegimesArgs {
+    /// The paper's system: 2.3, 2.4, 2.5 or 2.6.
+    #[arg(long, default_value = "2.3")]
+    system: String,
+    /// Comma-separated values of p = delta3 cos(phi0) (2.3, 2.5) or delta2 sin(phi0) (2.4, 2.6).
+    #[arg(long, allow_hyphen_values = true, default_value = "-10,-5,0,5,10")]
+    p: String,
+    /// Comma-separated inclinations in degrees, 0 < I < 90.
+    #[arg(
+        long = "I",
+        allow_hyphen_values = true,
+        default_value = "10,30,45,60,80"
+    )]
+    i: String,
+    /// eps = (A - C)/A; 0 (default) gives the paper's leading-order linear systems.
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    eps: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+    /// Also draw delta1(I), delta4(I), beta(I) into this directory (PNG and SVG).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct StabilityArgs {
+    /// The paper's system: 2.3, 2.4, 2.5 or 2.6.
+    #[arg(long, default_value = "2.3")]
+    system: String,
+    /// Comma-separated values of the family parameter p.
+    #[arg(long, allow_hyphen_values = true, default_value = "-10,-5,0,5,10")]
+    p: String,
+    /// Sign of A - C: + or -.
+    #[arg(long = "sign-a-minus-c", allow_hyphen_values = true)]
+    sign_a_minus_c: String,
+    /// |A - C| / A (the oblateness magnitude; the averaged model needs it small).
+    #[arg(long, default_value_t = 0.01)]
+    eps: f64,
+    /// Grid step in degrees for the scan before bisection.
+    #[arg(long, default_value_t = 0.25)]
+    step: f64,
+    /// Width in degrees to which each end is pinned.
+    #[arg(long, default_value_t = 1e-8)]
+    tol: f64,
+    /// Stability criterion.
+    #[arg(long, value_enum, default_value = "exact")]
+    criterion: CriterionArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: StabFormat,
+    /// Also draw the stability intervals into this directory (PNG and SVG).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+fn parse_list(name: &str, s: &str) -> Result<Vec<f64>> {
+    s.split(',')
+        .filter(|t| !t.trim().is_empty())
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .with_context(|| format!("--{name}: {t:?} is not a number"))
+        })
+        .collect()
+}
+
+#[derive(Serialize)]
+struct RegimeRow {
+    system: String,
+    p: f64,
+    #[serde(rename = "I_deg")]
+    i_deg: f64,
+    delta1: Option<f64>,
+    delta4: Option<f64>,
+    beta: Option<f64>,
+}
+
+/// Runs `magnetic`.
+pub fn run(args: MagneticArgs) -> Result<()> {
+    match args.command {
+        MagneticCommand::Regimes(a) => run_regimes(a),
+        MagneticCommand::Stability(a) => run_stability(a),
+    }
+}
+
+fn run_regimes(a: RegimesArgs) -> Result<()> {
+    let system: System = a.system.parse()?;
+    let ps = parse_list("p", &a.p)?;
+    let is = parse_list("I", &a.i)?;
+    let mut rows = Vec::new();
+    for &p in &ps {
+        for &i in &is {
+            let row = match regime(system, i, p, a.eps) {
+                Ok(r) => RegimeRow {
+                    system: system.name().into(),
+                    p,
+                    i_deg: i,
+                    delta1: Some(r.delta1().mid()),
+                    delta4: Some(r.delta4().mid()),
+                    beta: Some(beta(&r).mid()),
+                },
+                Err(resultant_toolkit::magnetic::MagneticError::NoRegime { .. }) => RegimeRow {
+                    system: system.name().into(),
+                    p,
+                    i_deg: i,
+                    delta1: None,
+                    delta4: None,
+                    beta: None,
+                },
+                Err(e) => return Err(e.into()),
+            };
+            rows.push(row);
+        }
+    }
+    match a.format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&rows)?),
+        Format::Csv => {
+            println!("system,p,I_deg,delta1,delta4,beta");
+            let f = |x: Option<f64>| x.map(|v| format!("{v:.17e}")).unwrap_or_default();
+            for r in &rows {
+                println!(
+                    "{},{},{},{},{},{}",
+                    r.system,
+                    r.p,
+                    r.i_deg,
+                    f(r.delta1),
+                    f(r.delta4),
+                    f(r.beta)
+                );
+            }
+        }
+    }
+    if a.plot.is_some() {
+        bail!("--plot: plotting is not available in this build yet");
+    }
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct StabilityRow {
+    system: String,
+    p: f64,
+    sign_a_minus_c: String,
+    eps: f64,
+    criterion: String,
+    intervals: Vec<StabilityInterval>,
+    paper: Option<Vec<(f64, f64)>>,
+}
+
+fn run_stability(a: StabilityArgs) -> Result<()> {
+    let system: System = a.system.parse()?;
+    let ps = parse_list("p", &a.p)?;
+    let sign = match a.sign_a_minus_c.trim() {
+        "+" | "plus" => SignAC::Plus,
+        "-" | "minus" => SignAC::Minus,
+        other => bail!("--sign-a-minus-c: expected + or -, got {other:?}"),
+    };
+    if !(a.eps > 0.0 && a.eps <= 0.5) {
+        bail!("--eps: |A - C|/A must be in (0, 0.5], got {}", a.eps);
+    }
+    if !(a.step > 0.0 && a.step <= 10.0) || !(a.tol > 0.0 && a.tol < a.step) {
+        bail!("--step must be in (0, 10] and --tol in (0, step)");
+    }
+    let criterion = match a.criterion {
+        CriterionArg::Exact => Criterion::Exact,
+        CriterionArg::Paper => Criterion::Paper32,
+    };
+    let opt = IntervalOptions {
+        step_deg: a.step,
+        tol_deg: a.tol,
+        criterion,
+    };
+    let eps = sign.sign() * a.eps;
+    let mut rows = Vec::new();
+    for &p in &ps {
+        let iv = stability_intervals(system, p, eps, &opt);
+        let paper = PAPER_INTERVALS
+            .iter()
+            .find(|e| e.system == system.name() && e.p == p && e.sign == sign)
+            .map(|e| e.intervals.to_vec());
+        rows.push(StabilityRow {
+            system: system.name().into(),
+            p,
+            sign_a_minus_c: if sign == SignAC::Plus { "+" } else { "-" }.into(),
+            eps,
+            criterion: format!("{criterion:?}"),
+            intervals: iv,
+            paper,
+        });
+    }
+    if a.format == StabFormat::Json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+    } else {
+        for r in &rows {
+            println!(
+                "system {} p = {} sign(A-C) = {} eps = {} criterion = {}",
+                r.system, r.p, r.sign_a_minus_c, r.eps, r.criterion
+            );
+            if r.intervals.is_empty() {
+                println!("  no stability interval found on the grid");
+            }
+            for iv in &r.intervals {
+                println!("  {} .. {}", end_text(&iv.from), end_text(&iv.to));
+            }
+            match &r.paper {
+                Some(list) => {
+                    let s: Vec<String> = list
+                        .iter()
+                        .map(|(a, b)| format!("{} .. {}", deg_min(*a), deg_min(*b)))
+                        .collect();
+                    println!("  paper: {}", s.join(", "));
+                }
+                None => println!("  paper: no interval printed (unstable)"),
+            }
+        }
+    }
+    if a.plot.is_some() {
+        bail!("--plot: plotting is not available in this build yet");
+    }
+    Ok(())
+}
+
+fn end_text(e: &End) -> String {
+    match e {
+        End::Certified { lo, hi, resolved } => {
+            let flag = if *resolved { "" } else { " (undecided zone)" };
+            format!("[{lo:.9}, {hi:.9}]{flag} ({})", deg_min(0.5 * (lo + hi)))
+        }
+        End::GridEdge { at } => format!("grid edge {at}"),
+    }
+}
