@@ -522,9 +522,9 @@ fn polar_orbit_regimes_need_delta2_and_delta3_zero() {
                     omega0: pt(1.0),
                 };
                 let kappa0 = if sys.regime_type() == 1 {
-                    4.71238898038469
+                    3.0 * std::f64::consts::FRAC_PI_2
                 } else {
-                    1.5707963267948966
+                    std::f64::consts::FRAC_PI_2
                 };
                 let phi0 = if sys.phi_n_pi() {
                     0.0
@@ -534,7 +534,7 @@ fn polar_orbit_regimes_need_delta2_and_delta3_zero() {
                 let mut worst: f64 = 0.0;
                 for s in 0..6 {
                     // at rho = 0 only kappa + Sigma matters; move Sigma and kappa oppositely
-                    let sig = 4.71238898038469 + 0.4 * s as f64;
+                    let sig = 3.0 * std::f64::consts::FRAC_PI_2 + 0.4 * s as f64;
                     let ka = kappa0 - 0.4 * s as f64;
                     let ang = [0.0, sig, std::f64::consts::FRAC_PI_2, ka, phi0];
                     let (_, g) = scaled_force_gradient(&prm, &ang);

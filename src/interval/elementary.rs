@@ -15,8 +15,8 @@
 //!   neglected. `|r| <= pi/4 + 2^-40`. Then
 //!   `sin r = sum_{j=0}^{12} (-1)^j r^{2j+1} / (2j+1)! + R` with `|R| <= |r|^27 / 27! < 1e-30`
 //!   (Lagrange remainder, `|sin^(27)| <= 1`), and likewise for `cos` with `|R| <= |r|^26 / 26!`;
-//!   the terms are built by the recurrence `t_j = t_{j-1} r^2 / ((2j)(2j+1))` in interval
-//!   arithmetic, so every rounding is accounted for. The quadrant `k mod 4` selects
+//!   the polynomial is evaluated by Horner's scheme in interval arithmetic on enclosures of
+//!   `1/n!` rounded outward from exact rationals, so every rounding is accounted for. The quadrant `k mod 4` selects
 //!   `+-sin r` or `+-cos r`. For `|x| > 2^40` the result is `[-1, 1]`.
 //! - `sin`/`cos` of an interval `[a, b]`: the hull of the enclosures at `a` and `b`, joined with
 //!   `+-1` for every critical point `pi/2 + k pi` (resp. `k pi`) whose enclosure meets `[a, b]`
@@ -33,6 +33,8 @@
 //! relative ulps (about 2-9 measured).
 
 use super::{down, up, Interval};
+use crate::exact::{Integer, Rational};
+use std::sync::OnceLock;
 
 /// Number of Taylor terms for sin / cos on the reduced argument.
 const TRIG_TERMS: u32 = 13;
@@ -86,6 +88,16 @@ impl Interval {
         trig_range(self, true)
     }
 
+    /// Enclosures of `(sin x, cos x)`, sharing the argument reduction (cheaper than two calls
+    /// for a point interval).
+    pub fn sin_cos(&self) -> (Interval, Interval) {
+        if self.lo == self.hi {
+            sin_cos_point(self.lo)
+        } else {
+            (trig_range(self, false), trig_range(self, true))
+        }
+    }
+
     /// An enclosure of `tan x = sin x / cos x`; ENTIRE when the interval may contain a pole
     /// (the cosine enclosure contains zero).
     pub fn tan(&self) -> Interval {
@@ -106,47 +118,43 @@ impl Interval {
     }
 }
 
-/// Enclosures of (sin r, cos r) for |r| <= about 0.8 by Taylor series with remainder.
-/// The terms are summed from the smallest up, so the outward rounding of the partial sums costs
-/// only a few ulps of the result.
-fn sin_cos_reduced(r: Interval) -> (Interval, Interval) {
-    let r2 = r.sqr();
-    let m = r.mag();
-    // sin: t_0 = r, t_j = t_{j-1} * (-r^2) / ((2j)(2j+1))
-    let mut terms = [Interval::point(0.0); TRIG_TERMS as usize];
-    terms[0] = r;
-    for j in 1..TRIG_TERMS as usize {
-        let d = (2 * j) as f64 * (2 * j + 1) as f64; // exact: small integers
-        terms[j] = -(terms[j - 1] * r2) / Interval::point(d);
-    }
-    // remainder |r|^(2N+1) / (2N+1)!
-    let rs = remainder_bound(m, 2 * TRIG_TERMS + 1);
-    let mut s = Interval { lo: -rs, hi: rs };
-    for t in terms.iter().rev() {
-        s = s + *t;
-    }
-    // cos: t_0 = 1, t_j = t_{j-1} * (-r^2) / ((2j-1)(2j))
-    terms[0] = Interval::point(1.0);
-    for j in 1..TRIG_TERMS as usize {
-        let d = (2 * j - 1) as f64 * (2 * j) as f64;
-        terms[j] = -(terms[j - 1] * r2) / Interval::point(d);
-    }
-    let rc = remainder_bound(m, 2 * TRIG_TERMS);
-    let mut c = Interval { lo: -rc, hi: rc };
-    for t in terms.iter().rev() {
-        c = c + *t;
-    }
-    (s, c)
+/// Tight enclosures of `1/n!` for `n = 0 ..= 2 TRIG_TERMS + 1`, from exact rationals.
+fn inverse_factorials() -> &'static [Interval] {
+    static TABLE: OnceLock<Vec<Interval>> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut f = Integer::from(1);
+        (0..=(2 * TRIG_TERMS + 1) as i64)
+            .map(|n| {
+                if n > 0 {
+                    f *= Integer::from(n);
+                }
+                Interval::from_rational(&Rational::from_integers(Integer::from(1), f.clone()))
+            })
+            .collect()
+    })
 }
 
-/// An upper bound on m^n / n! (rounded upward throughout).
-fn remainder_bound(m: f64, n: u32) -> f64 {
-    let mut b = Interval::point(1.0);
-    let mi = Interval::point(m);
-    for k in 1..=n {
-        b = b * mi / Interval::point(k as f64);
+/// Enclosures of (sin r, cos r) for |r| <= about 0.8 by Taylor series with remainder:
+/// Horner's scheme in `r^2` on the exact-rational enclosures of `1/n!`, plus
+/// `[-1, 1] |r|^(2N+1)/(2N+1)!` (resp. `|r|^(2N)/(2N)!`).
+fn sin_cos_reduced(r: Interval) -> (Interval, Interval) {
+    let f = inverse_factorials();
+    let r2 = r.sqr();
+    let m = Interval::point(r.mag());
+    let n = TRIG_TERMS as usize;
+    let rs = up((m.powi(2 * n as i32 + 1) * f[2 * n + 1]).hi);
+    let rc = up((m.powi(2 * n as i32) * f[2 * n]).hi);
+    let signed = |j: usize, k: usize| if j % 2 == 0 { f[k] } else { -f[k] };
+    // sin r = r * sum_j (-1)^j r^(2j) / (2j+1)!
+    let mut s = signed(n - 1, 2 * n - 1);
+    let mut c = signed(n - 1, 2 * n - 2);
+    for j in (0..n - 1).rev() {
+        s = s * r2 + signed(j, 2 * j + 1);
+        c = c * r2 + signed(j, 2 * j);
     }
-    up(b.hi)
+    let s = s * r + Interval { lo: -rs, hi: rs };
+    let c = c + Interval { lo: -rc, hi: rc };
+    (s, c)
 }
 
 /// Enclosures of (sin x, cos x) at a double x.
@@ -182,7 +190,7 @@ fn clamp_unit(x: Interval) -> Interval {
 /// The range enclosure of sin (cos_wanted = false) or cos over an interval.
 fn trig_range(x: &Interval, cos_wanted: bool) -> Interval {
     let unit = Interval { lo: -1.0, hi: 1.0 };
-    if !x.lo.is_finite() || !x.hi.is_finite() || x.hi - x.lo >= 6.28 {
+    if !x.lo.is_finite() || !x.hi.is_finite() || x.hi - x.lo >= 2.0 * std::f64::consts::PI {
         return unit;
     }
     let pick = |v: f64| {

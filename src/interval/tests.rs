@@ -159,7 +159,8 @@ proptest! {
     fn atan_is_certified_by_rational_tangent(x in -50.0f64..50.0) {
         // tan is increasing on (-pi/2, pi/2): atan x in [lo, hi] iff tan lo <= x <= tan hi.
         let a = Interval::point(x).atan();
-        prop_assert!(a.lo > -1.5708 && a.hi < 1.5708);
+        let h = std::f64::consts::FRAC_PI_2 + 1e-9;
+        prop_assert!(a.lo > -h && a.hi < h);
         let (sl, cl, bl) = sin_cos_ref(&q(a.lo), 40);
         let (sh, ch, bh) = sin_cos_ref(&q(a.hi), 40);
         // upper bound of tan(lo) and lower bound of tan(hi), with remainders (cos > 0 here)

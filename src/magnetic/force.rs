@@ -107,14 +107,14 @@ pub fn scaled_force<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> S {
     let q34 = S::ratio(3, 4);
     let half = S::ratio(1, 2);
 
-    let (sr, cr) = (rho.sin(), rho.cos());
-    let (st, ct) = (th.sin(), th.cos());
-    let (sp, cp) = (ph.sin(), ph.cos());
+    let (sr, cr) = rho.sin_cos();
+    let (st, ct) = th.sin_cos();
+    let (sp, cp) = ph.sin_cos();
     let ss = sig.sin();
     let k1 = ka.clone() + sig.clone();
     let k2 = ka + two.clone() * sig;
-    let (sk1, ck1) = (k1.sin(), k1.cos());
-    let (sk2, ck2) = (k2.sin(), k2.cos());
+    let (sk1, ck1) = k1.sin_cos();
+    let (sk2, ck2) = k2.sin_cos();
     let opc = one.clone() + cr.clone();
     let s2t = two.clone() * st.clone() * ct.clone();
     let s2p = two.clone() * sp.clone() * cp.clone();
@@ -203,9 +203,9 @@ pub fn rhs<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> [S; 6] {
     let (a, b, c) = p.moments::<S>();
     let one = S::cst(1.0);
     let l = x[idx::L].clone();
-    let (sr, cr) = (x[idx::RHO].sin(), x[idx::RHO].cos());
-    let (st, ct) = (x[idx::THETA].sin(), x[idx::THETA].cos());
-    let (sp, cp) = (x[idx::PHI].sin(), x[idx::PHI].cos());
+    let (sr, cr) = x[idx::RHO].sin_cos();
+    let (st, ct) = x[idx::THETA].sin_cos();
+    let (sp, cp) = x[idx::PHI].sin_cos();
     let ia = one.clone() / a;
     let ib = one.clone() / b;
     let ic = one / c;

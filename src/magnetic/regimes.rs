@@ -486,15 +486,40 @@ fn check_physical(prm: &ModelParams) -> Result<(), MagneticError> {
     }
 }
 
+/// A float root estimate by the secant method from `x0` (no guarantee; only a starting point
+/// for the certified bracketing). `None` if it does not settle.
+fn secant(g: &dyn Fn(f64) -> f64, x0: f64, scale: f64) -> Option<f64> {
+    let (mut a, mut b) = (x0, x0 + 1e-4 * scale);
+    let (mut ga, mut gb) = (g(a), g(b));
+    for _ in 0..40 {
+        if !(ga.is_finite() && gb.is_finite()) || gb == ga {
+            return None;
+        }
+        let c = b - gb * (b - a) / (gb - ga);
+        if !c.is_finite() || (c - x0).abs() > 1e4 * scale {
+            return None;
+        }
+        if (c - b).abs() <= 1e-15 * scale {
+            return Some(c);
+        }
+        (a, ga) = (b, gb);
+        b = c;
+        gb = g(b);
+    }
+    None
+}
+
 /// Finds a bracket `[a, b]` around `x0` on whose ends the interval enclosure of `f` has
 /// certified opposite signs, and shrinks it by bisection. Returns the bracket (it contains a
 /// root of `f` by the intermediate value theorem, `f` being continuous there).
 fn certify_root(f: &dyn Fn(Interval) -> Interval, x0: f64) -> Result<Interval, MagneticError> {
     let sign_at = |x: f64| f(Interval::point(x)).sign();
     let scale = x0.abs().max(1.0);
-    let mut h = 1e-9 * scale;
+    // a float estimate first (secant on the midpoints), then a certified bracket around it
+    let x0 = secant(&|x| f(Interval::point(x)).mid(), x0, scale).unwrap_or(x0);
+    let mut h = 1e-14 * scale;
     let mut bracket = None;
-    for _ in 0..60 {
+    for _ in 0..80 {
         let (a, b) = (x0 - h, x0 + h);
         match (sign_at(a), sign_at(b)) {
             (Some(sa), Some(sb)) if sa != 0 && sb != 0 && sa != sb => {

@@ -33,6 +33,10 @@ pub trait Scalar:
     /// Lifts an enclosure into this type: the interval itself for `Interval`, its midpoint for
     /// `f64` (the uncertified fast path), a constant for [`Dual`].
     fn from_interval(x: Interval) -> Self;
+    /// `(sin, cos)` together (one argument reduction where the type allows it).
+    fn sin_cos(&self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
     /// `self^2`.
     fn sq(&self) -> Self {
         self.clone() * self.clone()
@@ -81,6 +85,9 @@ impl Scalar for Interval {
     }
     fn sq(&self) -> Interval {
         self.sqr()
+    }
+    fn sin_cos(&self) -> (Interval, Interval) {
+        Interval::sin_cos(self)
     }
 }
 
@@ -142,6 +149,7 @@ impl<S: Scalar, const N: usize> Neg for Dual<S, N> {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)] // the product rule
 impl<S: Scalar, const N: usize> Mul for Dual<S, N> {
     type Output = Self;
     fn mul(self, o: Self) -> Self {
@@ -152,6 +160,7 @@ impl<S: Scalar, const N: usize> Mul for Dual<S, N> {
     }
 }
 
+#[allow(clippy::suspicious_arithmetic_impl)] // the quotient rule
 impl<S: Scalar, const N: usize> Div for Dual<S, N> {
     type Output = Self;
     fn div(self, o: Self) -> Self {
@@ -170,18 +179,16 @@ impl<S: Scalar, const N: usize> Scalar for Dual<S, N> {
         Self::constant(S::ratio(n, d))
     }
     fn sin(&self) -> Self {
-        let c = self.v.cos();
-        Dual {
-            v: self.v.sin(),
-            d: std::array::from_fn(|i| c.clone() * self.d[i].clone()),
-        }
+        self.sin_cos().0
     }
     fn cos(&self) -> Self {
-        let s = -self.v.sin();
-        Dual {
-            v: self.v.cos(),
-            d: std::array::from_fn(|i| s.clone() * self.d[i].clone()),
-        }
+        self.sin_cos().1
+    }
+    fn sin_cos(&self) -> (Self, Self) {
+        let (s, c) = self.v.sin_cos();
+        let ds = std::array::from_fn(|i| c.clone() * self.d[i].clone());
+        let dc = std::array::from_fn(|i| -(s.clone() * self.d[i].clone()));
+        (Dual { v: s, d: ds }, Dual { v: c, d: dc })
     }
     fn value_interval(&self) -> Interval {
         self.v.value_interval()
