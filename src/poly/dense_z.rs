@@ -2,7 +2,6 @@
 //! decomposition, exact evaluation at rationals, root bounds.
 
 use super::dense::UPoly;
-use super::ring::Ring;
 use crate::error::AlgebraError;
 use malachite::base::num::arithmetic::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
 use malachite::base::num::logic::traits::SignificantBits;
@@ -382,6 +381,7 @@ pub(crate) fn ordering_sign(o: Ordering) -> i32 {
 mod tests {
     use super::*;
     use crate::exact::ratio;
+    use crate::poly::Ring;
 
     fn z(c: &[i64]) -> ZPoly {
         ZPoly::from_i64s(c)
@@ -457,8 +457,8 @@ mod tests {
         // roots 1000 and -1/1000
         let p = z(&[1, 1000]).mul(&z(&[-1000, 1]));
         let e = p.root_bound_log2().unwrap();
-        assert!(Rational::from(1000) < Rational::from(Integer::from(1) << (e as u64)));
-        assert!(Rational::from(1000) < p.cauchy_bound().unwrap());
+        assert!((Integer::from(1) << (e as u64)) > 1000);
+        assert!(p.cauchy_bound().unwrap() > 1000u32);
         assert_eq!(z(&[0, 0, 5]).root_bound_log2(), Some(0));
     }
 

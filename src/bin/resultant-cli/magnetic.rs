@@ -124,15 +124,22 @@ struct RegimeRow {
     beta: Option<f64>,
 }
 
-/// Runs `magnetic`.
-pub fn run(args: MagneticArgs) -> Result<()> {
-    match args.command {
+/// Runs `magnetic`: input errors exit with 2, failures to write plots with 1.
+pub fn run(args: &MagneticArgs) -> std::result::Result<(), crate::CliError> {
+    let r = match &args.command {
         MagneticCommand::Regimes(a) => run_regimes(a),
         MagneticCommand::Stability(a) => run_stability(a),
-    }
+    };
+    r.map_err(|e| {
+        if e.to_string().starts_with("plot") {
+            crate::CliError::Internal(format!("{e:#}"))
+        } else {
+            crate::CliError::Usage(format!("{e:#}"))
+        }
+    })
 }
 
-fn run_regimes(a: RegimesArgs) -> Result<()> {
+fn run_regimes(a: &RegimesArgs) -> Result<()> {
     let system: System = a.system.parse()?;
     let ps = parse_list("p", &a.p)?;
     let is = parse_list("I", &a.i)?;
@@ -196,7 +203,7 @@ struct StabilityRow {
     paper: Option<Vec<(f64, f64)>>,
 }
 
-fn run_stability(a: StabilityArgs) -> Result<()> {
+fn run_stability(a: &StabilityArgs) -> Result<()> {
     let system: System = a.system.parse()?;
     let ps = parse_list("p", &a.p)?;
     let sign = match a.sign_a_minus_c.trim() {

@@ -1,0 +1,297 @@
+//! End-to-end tests of the gyrostat subcommands: output, JSON contract, exit codes.
+
+use std::process::Command;
+
+fn cli(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+const CASE: [&str; 6] = ["--J", "1,2,3", "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9"];
+
+#[test]
+fn example_prints_the_worked_example() {
+    let (code, out, _) = cli(&["example"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("3656355865600/248155780267521"));
+    assert!(out.contains("orientations for b = 2, for the mirror = 2"));
+    assert!(out.contains("0.50585989373915968847"));
+    assert!(out.contains("-2.6664968385579100805"));
+}
+
+#[test]
+fn solve_json_follows_the_contract() {
+    let mut args = vec!["solve"];
+    args.extend(CASE);
+    args.extend(["--format", "json", "--digits", "25"]);
+    let (code, out, _) = cli(&args);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["ok"], true);
+    assert_eq!(v["resultant"]["degree"], 8);
+    assert_eq!(v["resultant"]["factor_degrees"], serde_json::json!([4, 4]));
+    assert_eq!(v["resultant"]["coeffs"][0], "3656355865600/248155780267521");
+    assert_eq!(v["counts"]["real_roots"], 4);
+    assert_eq!(v["counts"]["orientations_b"], 2);
+    assert_eq!(v["counts"]["orientations_mirror"], 2);
+    let list = v["orientations"].as_array().unwrap();
+    assert_eq!(list.len(), 4);
+    for o in list {
+        for key in ["branch", "realises", "y", "x", "residual"] {
+            assert!(o.get(key).is_some(), "{key}");
+        }
+        assert_eq!(o["alpha"].as_array().unwrap().len(), 3);
+        assert_eq!(o["quaternion"].as_array().unwrap().len(), 4);
+        let y = o["y"].as_str().unwrap();
+        let digits = y.chars().filter(|c| c.is_ascii_digit()).collect::<String>();
+        assert!(digits.trim_start_matches('0').len() >= 25, "{y}");
+    }
+}
+
+#[test]
+fn input_errors_exit_with_2_and_name_the_field() {
+    let (code, _, err) = cli(&[
+        "count",
+        "--J",
+        "2,1,3",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("J1 < J2 < J3"), "{err}");
+    let (code, _, err) = cli(&[
+        "count",
+        "--J",
+        "1,2,3",
+        "--a",
+        "1,1,0",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("normalize") && err.contains("|a|^2"), "{err}");
+    let (code, _, err) = cli(&[
+        "count",
+        "--J",
+        "1,2,3",
+        "--a",
+        "six/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.starts_with("error: a:"), "{err}");
+    let (code, _, err) = cli(&[
+        "count",
+        "--J",
+        "0,2,3",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("not positive"), "{err}");
+    let (code, _, _) = cli(&[
+        "count",
+        "--J",
+        "1,2",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn normalize_and_negative_components() {
+    let (code, out, _) = cli(&[
+        "count",
+        "--J",
+        "1,2,3",
+        "--a",
+        "1,1,0",
+        "--b",
+        "1/9,4/9,8/9",
+        "--normalize",
+    ]);
+    assert_eq!(code, 0, "{out}");
+    let (code, out, _) = cli(&[
+        "count",
+        "--J",
+        "1,2,3",
+        "--a",
+        "-2/7,3/7,-6/7",
+        "--b",
+        "-1/9,4/9,8/9",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.contains("orientations realising b"));
+}
+
+fn run_batch(input: &str, extra: &[&str]) -> (i32, Vec<serde_json::Value>) {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(["solve", "--batch", "-", "--digits", "8"])
+        .args(extra)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let lines = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    (out.status.code().unwrap_or(-1), lines)
+}
+
+const BATCH: &str = r#"{"id": "worked", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+
+{"id": "bad-order", "J": ["2", "1", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+{"id": 7, "J": [1, 2, 3], "a": [0.6, 0.8, 0.0], "b": ["1/9", "4/9", "8/9"], "k_beta": "1/2"}
+{not json
+{"id": "notunit", "J": ["1", "2", "3"], "a": ["1", "1", "0"], "b": ["1/9", "4/9", "8/9"]}
+{"id": "unparsable", "J": ["1", "2", "3"], "a": ["six/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+{"id": "missing", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"]}
+"#;
+
+#[test]
+fn batch_keeps_order_and_goes_on_after_bad_lines() {
+    for jobs in ["1", "3"] {
+        let (code, lines) = run_batch(BATCH, &["--jobs", jobs]);
+        assert_eq!(code, 0);
+        assert_eq!(lines.len(), 7, "one output line per non-blank input line");
+        let ids: Vec<serde_json::Value> = lines.iter().map(|l| l["id"].clone()).collect();
+        assert_eq!(
+            ids,
+            vec![
+                serde_json::json!("worked"),
+                serde_json::json!("bad-order"),
+                serde_json::json!(7),
+                serde_json::Value::Null,
+                serde_json::json!("notunit"),
+                serde_json::json!("unparsable"),
+                serde_json::json!("missing")
+            ]
+        );
+        assert_eq!(lines[0]["ok"], true);
+        assert_eq!(lines[0]["counts"]["orientations_b"], 2);
+        assert_eq!(lines[1]["error"]["kind"], "moments_not_strictly_ordered");
+        assert_eq!(lines[1]["error"]["field"], "J");
+        assert_eq!(lines[2]["ok"], true);
+        assert!(lines[2]["note"]
+            .as_str()
+            .unwrap()
+            .contains("not exactly unit"));
+        assert_eq!(lines[3]["line"], 5);
+        assert_eq!(lines[3]["ok"], false);
+        assert_eq!(lines[4]["error"]["kind"], "not_unit");
+        assert_eq!(lines[5]["error"]["kind"], "parse");
+        assert_eq!(lines[5]["error"]["field"], "a");
+        assert_eq!(lines[6]["error"]["field"], "b");
+        // the first key of every line is the id
+        let first = serde_json::to_string(&lines[0]).unwrap();
+        assert!(first.starts_with("{\"id\":"), "{}", &first[..20]);
+    }
+}
+
+#[test]
+fn batch_rejects_overlong_lines_without_stopping() {
+    let long = format!("{{\"id\": \"{}\"}}\n", "x".repeat(2 << 20));
+    let input = format!("{long}{}", BATCH.lines().next().unwrap());
+    let (code, lines) = run_batch(&input, &[]);
+    assert_eq!(code, 0);
+    assert_eq!(lines.len(), 2);
+    assert!(lines[0]["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("exceeds the limit"));
+    assert_eq!(lines[1]["ok"], true);
+}
+
+#[test]
+fn symbolic_resultant_json_text_and_latex() {
+    let (code, out, _) = cli(&["resultant", "--symbolic", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["moments"], "j21-j32");
+    let r = v["R"].as_array().unwrap();
+    assert_eq!(r.len(), 9);
+    let counts: Vec<usize> = r.iter().map(|c| c.as_array().unwrap().len()).collect();
+    assert_eq!(counts, vec![9, 16, 52, 60, 108, 60, 52, 16, 9]);
+    // a term: {"coeff": "p/q", "powers": {...}} with no zero powers
+    for t in r[4].as_array().unwrap() {
+        assert!(t["coeff"].is_string());
+        assert!(t["powers"]
+            .as_object()
+            .unwrap()
+            .values()
+            .all(|e| e.as_u64().unwrap() > 0));
+    }
+
+    let (code, latex, _) = cli(&[
+        "resultant",
+        "--symbolic",
+        "--format",
+        "latex",
+        "--moments",
+        "j21",
+    ]);
+    assert_eq!(code, 0);
+    assert!(!latex.contains('*'), "no raw * in LaTeX");
+    let mut depth = 0i64;
+    for ch in latex.chars() {
+        match ch {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            _ => {}
+        }
+        assert!(depth >= 0);
+    }
+    assert_eq!(depth, 0, "balanced braces");
+    assert!(latex.contains("a_{\\alpha}") && latex.contains("J_{21}"));
+
+    // round trip: the printed symbolic coefficients, parsed back and instantiated at the worked
+    // example, equal the numeric resultant printed by the numeric command
+    let (_, text, _) = cli(&["resultant", "--symbolic"]);
+    let mut numeric_args = vec!["resultant"];
+    numeric_args.extend(CASE);
+    numeric_args.extend(["--format", "json"]);
+    let (_, num, _) = cli(&numeric_args);
+    let num: serde_json::Value = serde_json::from_str(&num).unwrap();
+    let q = |s: &str| resultant_toolkit::exact::parse_number(s).unwrap();
+    let values = [
+        ("J21", q("1/2")),
+        ("J32", q("1/2")),
+        ("a1", q("2/7")),
+        ("a2", q("3/7")),
+        ("a3", q("6/7")),
+        ("a_alpha", q("1/9")),
+        ("a_gamma", q("8/9")),
+    ];
+    for line in text.lines().filter(|l| l.starts_with("c_")) {
+        let (lhs, rhs) = line.split_once(" = ").unwrap();
+        let k: usize = lhs[2..].parse().unwrap();
+        let c = resultant_toolkit::poly::parse_mpoly(rhs).unwrap();
+        let value = c.eval(&values).unwrap();
+        let expected = q(num["R"][k][0]["coeff"].as_str().unwrap_or("0"));
+        assert_eq!(value, expected, "coefficient of y^{k}");
+    }
+}
