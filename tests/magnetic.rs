@@ -395,8 +395,8 @@ fn printed_coefficients_are_the_leading_order_and_a3_needs_the_correction() {
             let a = paper_a(&r);
             let pc = paper_coefficients(&a, true);
             let bad = paper_coefficients(&a, false);
-            for k in 0..3 {
-                let rel = ((cp.a[k] - pc[k]).mag()) / cp.a[k].mag();
+            for (k, (full, printed)) in cp.a.iter().zip(pc.iter()).enumerate() {
+                let rel = ((*full - *printed).mag()) / full.mag();
                 assert!(
                     rel < 50.0 * size,
                     "{sys} eps {eps} A{}: rel {rel} size {size}",

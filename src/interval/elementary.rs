@@ -144,7 +144,7 @@ fn sin_cos_reduced(r: Interval) -> (Interval, Interval) {
     let n = TRIG_TERMS as usize;
     let rs = up((m.powi(2 * n as i32 + 1) * f[2 * n + 1]).hi);
     let rc = up((m.powi(2 * n as i32) * f[2 * n]).hi);
-    let signed = |j: usize, k: usize| if j % 2 == 0 { f[k] } else { -f[k] };
+    let signed = |j: usize, k: usize| if j.is_multiple_of(2) { f[k] } else { -f[k] };
     // sin r = r * sum_j (-1)^j r^(2j) / (2j+1)!
     let mut s = signed(n - 1, 2 * n - 1);
     let mut c = signed(n - 1, 2 * n - 2);

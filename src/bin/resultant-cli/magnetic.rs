@@ -214,7 +214,9 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
     if !(a.eps > 0.0 && a.eps <= 0.5) {
         bail!("--eps: |A - C|/A must be in (0, 0.5], got {}", a.eps);
     }
-    if !(a.step > 0.0 && a.step <= 10.0) || !(a.tol > 0.0 && a.tol < a.step) {
+    let step_ok = a.step > 0.0 && a.step <= 10.0;
+    let tol_ok = a.tol > 0.0 && a.tol < a.step;
+    if !(step_ok && tol_ok) {
         bail!("--step must be in (0, 10] and --tol in (0, step)");
     }
     let criterion = match a.criterion {
