@@ -9,6 +9,7 @@
 //! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
 //! | stability intervals in `I`, the paper's printed intervals | [`intervals`] | ends certified, pinned to `tol` |
 //! | resonance parameter `beta`, resonance-zone width | [`resonance`] | enclosure |
+//! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | [`plot`] | float renderings of enclosures |
 //!
 //! Units and normalisation: `A = 1`, `omega0 = 1`, `eps = (A - C)/A` signed (its sign is the sign
 //! of `A - C`), `B = A (1 - delta1 eps)`, `C = A (1 - eps)`. The averaged equations are the
@@ -26,6 +27,7 @@
 pub mod force;
 pub mod geometry;
 pub mod intervals;
+pub mod plot;
 pub mod regimes;
 pub mod resonance;
 pub mod scalar;

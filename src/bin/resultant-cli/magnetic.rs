@@ -131,7 +131,7 @@ pub fn run(args: &MagneticArgs) -> std::result::Result<(), crate::CliError> {
         MagneticCommand::Stability(a) => run_stability(a),
     };
     r.map_err(|e| {
-        if e.to_string().starts_with("plot") {
+        if e.to_string().starts_with("plot:") {
             crate::CliError::Internal(format!("{e:#}"))
         } else {
             crate::CliError::Usage(format!("{e:#}"))
@@ -186,8 +186,12 @@ fn run_regimes(a: &RegimesArgs) -> Result<()> {
             }
         }
     }
-    if a.plot.is_some() {
-        bail!("--plot: plotting is not available in this build yet");
+    if let Some(dir) = &a.plot {
+        let stems = resultant_toolkit::magnetic::plot::plot_regimes(dir, system, &ps, a.eps)
+            .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+        for s in stems {
+            eprintln!("wrote {}.png and .svg", s.display());
+        }
     }
     Ok(())
 }
@@ -272,8 +276,10 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
             }
         }
     }
-    if a.plot.is_some() {
-        bail!("--plot: plotting is not available in this build yet");
+    if let Some(dir) = &a.plot {
+        let stem = resultant_toolkit::magnetic::plot::plot_stability(dir, system, &ps, eps, &opt)
+            .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+        eprintln!("wrote {}.png and .svg", stem.display());
     }
     Ok(())
 }

@@ -5,6 +5,7 @@
 mod batch;
 mod gyrostat_cmd;
 mod magnetic;
+mod rotation;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -41,6 +42,8 @@ enum Command {
     Solve(gyrostat_cmd::SolveArgs),
     /// F1, F2 and the exact resultant R(y) for one case, its square-free part and its split Q_b Q_b'.
     Resultant(gyrostat_cmd::ResultantArgs),
+    /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
+    Rotation(rotation::RotationArgs),
     /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
     Magnetic(magnetic::MagneticArgs),
 }
@@ -62,12 +65,15 @@ fn main() -> ExitCode {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let cli = Cli::parse();
-    let result = match &cli.command {
+    let result = match cli.command {
         Command::Example => gyrostat_cmd::run_example(),
-        Command::Count(a) => gyrostat_cmd::run_count(a),
-        Command::Solve(a) => gyrostat_cmd::run_solve(a),
-        Command::Resultant(a) => gyrostat_cmd::run_resultant(a),
-        Command::Magnetic(a) => magnetic::run(a),
+        Command::Count(a) => gyrostat_cmd::run_count(&a),
+        Command::Solve(a) => gyrostat_cmd::run_solve(&a),
+        Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        Command::Rotation(args) => {
+            rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}")))
+        }
+        Command::Magnetic(a) => magnetic::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
