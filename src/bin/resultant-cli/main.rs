@@ -4,6 +4,7 @@
 
 mod batch;
 mod gyrostat_cmd;
+mod magnetic;
 mod rotation;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -43,6 +44,8 @@ enum Command {
     Resultant(gyrostat_cmd::ResultantArgs),
     /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
     Rotation(Box<rotation::RotationArgs>),
+    /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
+    Magnetic(magnetic::MagneticArgs),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
         Command::Rotation(args) => {
             rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
         }
+        Command::Magnetic(a) => magnetic::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
