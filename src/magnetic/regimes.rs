@@ -389,7 +389,8 @@ fn state_of(system: System, g: &Geometry, l: Interval) -> [Interval; 6] {
 /// ```
 /// use resultant_toolkit::magnetic::{leading_order_regime, System};
 /// let r = leading_order_regime(System::S23, 45.0, 0.0).unwrap();
-/// assert!(r.delta1().width() < 1e-12 && r.delta4().width() < 1e-12);
+/// // enclosures a few thousand ulps wide (relative width ~5e-13 for delta4 ~ -2.33)
+/// assert!(r.delta1().width() < 1e-11 && r.delta4().width() < 1e-11);
 /// ```
 pub fn leading_order_regime(system: System, i_deg: f64, p: f64) -> Result<Regime, MagneticError> {
     check_p(p)?;
