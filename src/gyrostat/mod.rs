@@ -22,6 +22,7 @@ mod frame;
 mod input;
 mod roots_bridge;
 mod solve;
+mod sweep;
 mod symbolic;
 mod system;
 
@@ -29,5 +30,9 @@ pub use circle::Circle;
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
+pub use sweep::{
+    exact_direction, split_csv_line, Cell, ExactDirection, Grid, GridKind, RowError, Shard,
+    SweepConfig, SweepError, SweepRecord, SweepTarget, CSV_HEADER, MAX_DIRECTIONS,
+};
 pub use symbolic::{Moments, SymbolicSystem};
 pub use system::{primitive_resultant, ReducedSystem, XYPoly};

@@ -21,6 +21,8 @@
 //!     .unwrap();
 //! ```
 
+pub mod atlas;
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
 pub use plotters::style::RGBColor;

@@ -5,6 +5,7 @@
 mod batch;
 mod gyrostat_cmd;
 mod rotation;
+mod sweep;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -43,6 +44,11 @@ enum Command {
     Resultant(gyrostat_cmd::ResultantArgs),
     /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
     Rotation(rotation::RotationArgs),
+    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N.
+    Sweep(sweep::SweepArgs),
+    /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
+    #[command(subcommand)]
+    Plot(sweep::PlotCommand),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -67,6 +73,8 @@ fn main() -> ExitCode {
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        Command::Sweep(a) => sweep::run_sweep(&a),
+        Command::Plot(c) => sweep::run_plot(&c),
         Command::Rotation(args) => {
             rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}")))
         }

@@ -1,0 +1,626 @@
+//! `resultant-cli sweep` (certified counts over a grid of directions, parallel, streamed,
+//! resumable, shardable) and `resultant-cli plot atlas` (the map of the counts).
+
+use crate::CliError;
+use clap::{Args, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use resultant_toolkit::exact::Rational;
+use resultant_toolkit::gyrostat::{
+    Grid, GridKind, InputOptions, Number, Problem, Shard, SweepConfig, SweepRecord, SweepTarget,
+    CSV_HEADER,
+};
+use resultant_toolkit::plot::atlas::{Atlas, AtlasCell, AtlasValue, Projection};
+use std::collections::HashSet;
+use std::fs::{File, OpenOptions};
+use std::io::{IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Which vector moves.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TargetArg {
+    /// Sweep b over the sphere (a fixed, given by --a).
+    B,
+    /// Sweep a over the sphere (b fixed, given by --b).
+    A,
+}
+
+/// Grid kinds.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum GridArg {
+    /// Latitude/longitude cell centres.
+    Latlon,
+    /// Zonal equal-area cells (every cell has area 4 pi / N).
+    EqualArea,
+}
+
+/// Row formats.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RowFormat {
+    /// Comma-separated values with a header line.
+    Csv,
+    /// JSON Lines: one JSON object per line.
+    Jsonl,
+}
+
+/// Arguments of `sweep`.
+#[derive(Args, Debug, Clone)]
+pub struct SweepArgs {
+    /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (with --j2-steps, J2 is replaced).
+    #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
+    pub j: String,
+    /// The fixed body-fixed unit vector a (when sweeping b).
+    #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
+    pub a: Option<String>,
+    /// The fixed orbital-frame unit vector b (when sweeping a).
+    #[arg(
+        allow_hyphen_values = true,
+        long = "b",
+        value_name = "a_alpha,a_beta,a_gamma"
+    )]
+    pub b: Option<String>,
+    /// Replace a fixed vector that is not exactly unit by a nearby exact rational unit vector.
+    #[arg(long)]
+    pub normalize: bool,
+    /// Which vector moves over the sphere.
+    #[arg(long, value_enum, default_value = "b")]
+    pub target: TargetArg,
+    /// The grid kind.
+    #[arg(long, value_enum, default_value = "equal-area")]
+    pub grid: GridArg,
+    /// Grid resolution in degrees (latitude band height; 180/resolution bands).
+    #[arg(long, default_value_t = 5.0)]
+    pub resolution: f64,
+    /// Sweep J2 over N exact values strictly between J1 and J3: J2 = J1 + (J3-J1) s/(N+1), s = 1..N.
+    #[arg(long, value_name = "N")]
+    pub j2_steps: Option<u64>,
+    /// Tolerance of the rational stereographic parameters of each exact vector (0 = one ulp).
+    #[arg(long, default_value_t = 1e-9)]
+    pub tolerance: f64,
+    /// Output file (rows are appended and flushed one by one); standard output if absent.
+    #[arg(long, short = 'o')]
+    pub output: Option<PathBuf>,
+    /// Row format; by default from the extension of --output (.csv, .jsonl/.json), else csv.
+    #[arg(long, value_enum)]
+    pub format: Option<RowFormat>,
+    /// Skip the points already in the output file (a torn last line is rewritten).
+    #[arg(long)]
+    pub resume: bool,
+    /// Evaluate only shard I of N (ids with id mod N = I, 0 <= I < N).
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Do not show the progress bar (it is hidden anyway when stderr is not a terminal).
+    #[arg(long)]
+    pub no_progress: bool,
+}
+
+fn usage(e: impl std::fmt::Display) -> CliError {
+    CliError::Usage(e.to_string())
+}
+
+fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(CliError::Usage(format!(
+            "--{field} needs three comma-separated numbers, got {} in \"{s}\"",
+            parts.len()
+        )));
+    }
+    Ok([0, 1, 2].map(|i| Number::Text(parts[i].trim().to_string())))
+}
+
+impl SweepArgs {
+    /// The validated sweep.
+    pub fn config(&self) -> Result<SweepConfig, CliError> {
+        let target = match self.target {
+            TargetArg::B => SweepTarget::B,
+            TargetArg::A => SweepTarget::A,
+        };
+        let pole = || ["0", "0", "1"].map(Number::from);
+        let (a, b, fixed) = match target {
+            SweepTarget::B => {
+                if self.b.is_some() {
+                    return Err(usage("--b is swept with --target b; give the fixed vector with --a (or use --target a)"));
+                }
+                let a = self.a.as_deref().ok_or_else(|| {
+                    usage("missing --a: sweeping b needs the fixed body vector --a")
+                })?;
+                (split3("a", a)?, pole(), "a")
+            }
+            SweepTarget::A => {
+                if self.a.is_some() {
+                    return Err(usage("--a is swept with --target a; give the fixed vector with --b (or use --target b)"));
+                }
+                let b = self.b.as_deref().ok_or_else(|| {
+                    usage("missing --b: sweeping a needs the fixed orbital vector --b")
+                })?;
+                (pole(), split3("b", b)?, "b")
+            }
+        };
+        let p = Problem::from_numbers(
+            split3("J", &self.j)?,
+            a,
+            b,
+            InputOptions {
+                normalize: self.normalize,
+            },
+        )
+        .map_err(usage)?;
+        if !p.is_exactly_unit() {
+            return Err(usage(format!(
+                "{fixed} must be an exact unit vector for a certified sweep; use fractions or --normalize"
+            )));
+        }
+        let other = match target {
+            SweepTarget::B => p.a().clone(),
+            SweepTarget::A => p.b().clone(),
+        };
+        let kind = match self.grid {
+            GridArg::Latlon => GridKind::LatLon,
+            GridArg::EqualArea => GridKind::EqualArea,
+        };
+        let cfg = SweepConfig {
+            target,
+            grid: Grid::new(kind, self.resolution).map_err(usage)?,
+            moments: p.moments().clone(),
+            other,
+            j2_steps: self.j2_steps,
+            tolerance: self.tolerance,
+        };
+        cfg.validate().map_err(usage)?;
+        Ok(cfg)
+    }
+
+    fn format(&self) -> RowFormat {
+        if let Some(f) = self.format {
+            return f;
+        }
+        match self
+            .output
+            .as_ref()
+            .and_then(|p| p.extension())
+            .and_then(|e| e.to_str())
+        {
+            Some("jsonl") | Some("json") | Some("ndjson") => RowFormat::Jsonl,
+            _ => RowFormat::Csv,
+        }
+    }
+}
+
+fn row_line(rec: &SweepRecord, format: RowFormat) -> String {
+    match format {
+        RowFormat::Csv => rec.to_csv(),
+        RowFormat::Jsonl => rec.to_json().to_string(),
+    }
+}
+
+fn parse_row(line: &str, format: RowFormat) -> Result<SweepRecord, String> {
+    match format {
+        RowFormat::Csv => SweepRecord::from_csv(line),
+        RowFormat::Jsonl => SweepRecord::from_json(line),
+    }
+    .map_err(|e| e.to_string())
+}
+
+/// Reads the complete rows of an existing output file, checks that they belong to this sweep
+/// and shard, and returns their ids and the byte length of the valid prefix (a torn last line,
+/// i.e. one without its newline, is cut off).
+fn scan_existing(
+    path: &Path,
+    format: RowFormat,
+    cfg: &SweepConfig,
+    shard: Shard,
+) -> Result<(HashSet<u64>, u64, bool), CliError> {
+    let mut bytes = Vec::new();
+    File::open(path)
+        .and_then(|mut f| f.read_to_end(&mut bytes))
+        .map_err(|e| usage(format!("--resume: cannot read {}: {e}", path.display())))?;
+    let mut done = HashSet::new();
+    let mut valid_end = 0usize;
+    let mut has_header = false;
+    let mut pos = 0usize;
+    let mut line_no = 0usize;
+    while let Some(nl) = bytes[pos..].iter().position(|&c| c == b'\n') {
+        let end = pos + nl + 1;
+        line_no += 1;
+        let line = std::str::from_utf8(&bytes[pos..end - 1]).map_err(|_| {
+            usage(format!(
+                "--resume: line {line_no} of {} is not UTF-8",
+                path.display()
+            ))
+        })?;
+        let line = line.trim_end_matches('\r');
+        pos = end;
+        if format == RowFormat::Csv && line_no == 1 {
+            if line != CSV_HEADER {
+                return Err(usage(format!(
+                    "--resume: {} does not start with the sweep CSV header (is it a sweep output in CSV?)",
+                    path.display()
+                )));
+            }
+            has_header = true;
+            valid_end = end;
+            continue;
+        }
+        if line.trim().is_empty() {
+            valid_end = end;
+            continue;
+        }
+        let rec = parse_row(line, format).map_err(|e| {
+            usage(format!(
+                "--resume: line {line_no} of {} is not a sweep row ({e}); refusing to touch it",
+                path.display()
+            ))
+        })?;
+        check_row(&rec, cfg, shard).map_err(|e| {
+            usage(format!(
+                "--resume: line {line_no} of {}: {e}; the file was written by a different sweep",
+                path.display()
+            ))
+        })?;
+        done.insert(rec.id);
+        valid_end = end;
+    }
+    Ok((done, valid_end as u64, has_header))
+}
+
+fn check_row(rec: &SweepRecord, cfg: &SweepConfig, shard: Shard) -> Result<(), String> {
+    if !shard.contains(rec.id) {
+        return Err(format!(
+            "point {} is not in shard {}/{}",
+            rec.id, shard.index, shard.count
+        ));
+    }
+    let (cell, step, exact, _) = cfg.point(rec.id).map_err(|e| e.to_string())?;
+    if cell != rec.cell || step != rec.ratio_index || exact.vector != rec.vector {
+        return Err(format!(
+            "point {} has another direction or vector than this grid gives",
+            rec.id
+        ));
+    }
+    if rec.j2 != cfg.j2(step) {
+        return Err(format!("point {} has another J2", rec.id));
+    }
+    Ok(())
+}
+
+fn evaluate(cfg: &SweepConfig, id: u64) -> Result<SweepRecord, String> {
+    let run = std::panic::catch_unwind(|| cfg.evaluate(id, |p| p.counts()));
+    match run {
+        Ok(r) => r.map_err(|e| e.to_string()),
+        Err(panic) => {
+            let msg = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            let (cell, step, exact, _) = cfg.point(id).map_err(|e| e.to_string())?;
+            Ok(SweepRecord {
+                id,
+                cell,
+                ratio_index: step,
+                j2: cfg.j2(step),
+                vector: exact.vector,
+                deviation: exact.deviation,
+                counts: None,
+                certified: false,
+                error: Some(format!("internal failure: {msg}")),
+                micros: 0,
+            })
+        }
+    }
+}
+
+/// Runs `sweep`.
+pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
+    let cfg = args.config()?;
+    let shard = match &args.shard {
+        Some(s) => Shard::parse(s).map_err(usage)?,
+        None => Shard::ALL,
+    };
+    let format = args.format();
+    let (mut out, done): (Box<dyn Write>, HashSet<u64>) = match &args.output {
+        None => {
+            if args.resume {
+                return Err(usage("--resume needs --output FILE"));
+            }
+            let mut w: Box<dyn Write> = Box::new(std::io::stdout().lock());
+            if format == RowFormat::Csv {
+                writeln!(w, "{CSV_HEADER}").map_err(|e| CliError::Internal(e.to_string()))?;
+            }
+            (w, HashSet::new())
+        }
+        Some(path) => {
+            let exists = path.exists() && std::fs::metadata(path).map(|m| m.len()).unwrap_or(0) > 0;
+            if exists && !args.resume {
+                return Err(usage(format!(
+                    "{} exists; pass --resume to continue it, or remove it",
+                    path.display()
+                )));
+            }
+            let (done, valid_len, has_header) = if exists {
+                scan_existing(path, format, &cfg, shard)?
+            } else {
+                (HashSet::new(), 0, false)
+            };
+            let file = OpenOptions::new()
+                .create(true)
+                .write(true)
+                .truncate(false)
+                .open(path)
+                .map_err(|e| usage(format!("cannot open {}: {e}", path.display())))?;
+            // cut a torn last line (a row without its newline) before appending
+            file.set_len(valid_len)
+                .map_err(|e| CliError::Internal(format!("truncating {}: {e}", path.display())))?;
+            drop(file);
+            let mut file = OpenOptions::new()
+                .append(true)
+                .open(path)
+                .map_err(|e| usage(format!("cannot open {}: {e}", path.display())))?;
+            if format == RowFormat::Csv && !has_header {
+                file.write_all(format!("{CSV_HEADER}\n").as_bytes())
+                    .map_err(|e| CliError::Internal(e.to_string()))?;
+            }
+            (Box::new(file), done)
+        }
+    };
+    let pending: Vec<u64> = shard
+        .ids(cfg.len())
+        .filter(|id| !done.contains(id))
+        .collect();
+    let skipped = done.len();
+    let show = !args.no_progress && std::io::stderr().is_terminal();
+    let bar = if show {
+        ProgressBar::with_draw_target(Some(pending.len() as u64), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{wide_bar}] {pos}/{len} points  {per_sec}  ETA {eta}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::Internal(format!("thread pool: {e}")))?;
+    let start = Instant::now();
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Result<SweepRecord, String>>(1024);
+    let mut written = 0u64;
+    let mut failure: Option<CliError> = None;
+    std::thread::scope(|scope| {
+        let cfg_ref = &cfg;
+        let pending_ref = &pending;
+        let pool_ref = &pool;
+        scope.spawn(move || {
+            pool_ref.install(|| {
+                pending_ref
+                    .par_iter()
+                    .with_max_len(1)
+                    .for_each_with(tx, |tx, &id| {
+                        // a closed channel means the writer stopped: nothing left to do
+                        let _ = tx.send(evaluate(cfg_ref, id));
+                    });
+            });
+        });
+        for msg in rx.iter() {
+            if failure.is_some() {
+                continue;
+            }
+            match msg {
+                Err(e) => failure = Some(CliError::Internal(e)),
+                Ok(rec) => {
+                    let mut line = row_line(&rec, format);
+                    line.push('\n');
+                    // one write per row: after a kill at most the last line is torn
+                    if let Err(e) = out.write_all(line.as_bytes()).and_then(|_| out.flush()) {
+                        failure = Some(CliError::Internal(format!("writing a row: {e}")));
+                        continue;
+                    }
+                    written += 1;
+                    bar.inc(1);
+                }
+            }
+        }
+    });
+    bar.finish_and_clear();
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    let secs = start.elapsed().as_secs_f64();
+    if args.output.is_some() || !std::io::stdout().is_terminal() {
+        eprintln!(
+            "sweep: {written} points evaluated, {skipped} already present; shard {}/{} of {} points; {:.2} s ({:.1} points/s)",
+            shard.index,
+            shard.count,
+            cfg.len(),
+            secs,
+            written as f64 / secs.max(1e-9)
+        );
+    }
+    Ok(())
+}
+
+/// `plot` subcommands.
+#[derive(Subcommand, Debug, Clone)]
+pub enum PlotCommand {
+    /// Map of certified orientation counts over the sphere from a sweep output (CSV or JSON Lines).
+    Atlas(AtlasArgs),
+}
+
+/// Arguments of `plot atlas`.
+#[derive(Args, Debug, Clone)]
+pub struct AtlasArgs {
+    /// Sweep output: .csv or .jsonl (the format is detected from the first line).
+    pub input: PathBuf,
+    /// Image to write: .png or .svg.
+    pub output: PathBuf,
+    /// Map projection.
+    #[arg(long, value_enum, default_value = "equirectangular")]
+    pub projection: ProjectionArg,
+    /// Which count to map.
+    #[arg(long, value_enum, default_value = "b")]
+    pub count: CountArg,
+    /// With a J2 range: which step (ratio_index) to draw.
+    #[arg(long, default_value_t = 0)]
+    pub slice: u64,
+    /// Title (default: names the count and the number of points).
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1400)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 690)]
+    pub height: u32,
+}
+
+/// Projections.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ProjectionArg {
+    /// Longitude and latitude as plane coordinates.
+    Equirectangular,
+    /// Equal-area Mollweide ellipse.
+    Mollweide,
+}
+
+/// Which count an atlas shows.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CountArg {
+    /// Orientations realising b.
+    B,
+    /// Orientations realising the mirror b'.
+    Mirror,
+    /// Distinct real roots of R.
+    Roots,
+}
+
+/// Reads every row of a sweep output (CSV with header or JSON Lines); a torn last line is
+/// ignored, any other bad line is an error.
+pub fn read_rows(path: &Path) -> Result<Vec<SweepRecord>, CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| usage(format!("cannot read {}: {e}", path.display())))?;
+    let complete = match text.rfind('\n') {
+        Some(i) => &text[..=i],
+        None => "",
+    };
+    let mut lines = complete.lines().enumerate().peekable();
+    let format = match lines.peek() {
+        Some((_, l)) if l.trim_start().starts_with('{') => RowFormat::Jsonl,
+        Some((_, l)) if l.trim_end() == CSV_HEADER => {
+            lines.next();
+            RowFormat::Csv
+        }
+        Some(_) => {
+            return Err(usage(format!(
+                "{}: neither the sweep CSV header nor a JSON Lines row on line 1",
+                path.display()
+            )))
+        }
+        None => return Ok(Vec::new()),
+    };
+    let mut rows = Vec::new();
+    for (i, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        rows.push(
+            parse_row(line.trim_end_matches('\r'), format)
+                .map_err(|e| usage(format!("{} line {}: {e}", path.display(), i + 1)))?,
+        );
+    }
+    Ok(rows)
+}
+
+/// Runs `plot ...`.
+pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
+    let PlotCommand::Atlas(args) = cmd;
+    let rows = read_rows(&args.input)?;
+    let rows: Vec<&SweepRecord> = rows
+        .iter()
+        .filter(|r| r.ratio_index == args.slice)
+        .collect();
+    if rows.is_empty() {
+        return Err(usage(format!(
+            "{}: no rows with ratio_index {}",
+            args.input.display(),
+            args.slice
+        )));
+    }
+    let cells: Vec<AtlasCell> = rows
+        .iter()
+        .map(|r| {
+            let value = match (&r.counts, r.certified) {
+                (Some(c), true) => {
+                    if c.continuum && args.count != CountArg::Roots {
+                        AtlasValue::Continuum
+                    } else {
+                        match args.count {
+                            CountArg::B => AtlasValue::Count(c.orientations_b),
+                            CountArg::Mirror => AtlasValue::Count(c.orientations_mirror),
+                            CountArg::Roots => c
+                                .real_roots
+                                .map(AtlasValue::Count)
+                                .unwrap_or(AtlasValue::Undecided),
+                        }
+                    }
+                }
+                _ => AtlasValue::Undecided,
+            };
+            AtlasCell {
+                lat_lo: r.cell.lat_lo,
+                lat_hi: r.cell.lat_hi,
+                lon_lo: r.cell.lon_lo,
+                lon_hi: r.cell.lon_hi,
+                value,
+            }
+        })
+        .collect();
+    let what = match args.count {
+        CountArg::B => "orientations realising b",
+        CountArg::Mirror => "orientations realising the mirror b'",
+        CountArg::Roots => "distinct real roots of R",
+    };
+    let j2 = rows[0].j2.clone();
+    let title = args.title.clone().unwrap_or_else(|| {
+        format!(
+            "Certified number of {what} ({} points, J2 = {})",
+            rows.len(),
+            short_rational(&j2)
+        )
+    });
+    let atlas = Atlas {
+        title,
+        legend_title: match args.count {
+            CountArg::Roots => "real roots".into(),
+            _ => "orientations".into(),
+        },
+        cells,
+        projection: match args.projection {
+            ProjectionArg::Equirectangular => Projection::Equirectangular,
+            ProjectionArg::Mollweide => Projection::Mollweide,
+        },
+        size: (args.width, args.height),
+    };
+    atlas.write(&args.output).map_err(|e| match e {
+        resultant_toolkit::plot::PlotError::Format { .. } => usage(e),
+        other => CliError::Internal(other.to_string()),
+    })?;
+    eprintln!("atlas: {} cells -> {}", rows.len(), args.output.display());
+    Ok(())
+}
+
+fn short_rational(q: &Rational) -> String {
+    let s = q.to_string();
+    if s.len() <= 24 {
+        s
+    } else {
+        resultant_toolkit::exact::format_significant(q, 8)
+    }
+}
