@@ -60,7 +60,7 @@ fn float_family(rng: &mut ChaCha8Rng) -> Vec<Problem> {
         let (Some(a), Some(b)) = (dir(), dir()) else {
             continue;
         };
-        let j = j.map(|c| f64_exact(c).expect("finite"));
+        let j: Vec<Rational> = j.iter().map(|&c| f64_exact(c).expect("finite")).collect();
         if let Ok(p) = Problem::new(
             [j[0].clone(), j[1].clone(), j[2].clone()],
             a.vector,
