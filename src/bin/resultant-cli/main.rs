@@ -6,6 +6,7 @@ mod batch;
 mod gyrostat_cmd;
 mod magnetic;
 mod rotation;
+mod sweep;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -46,6 +47,11 @@ enum Command {
     Rotation(Box<rotation::RotationArgs>),
     /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
     Magnetic(magnetic::MagneticArgs),
+    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N.
+    Sweep(sweep::SweepArgs),
+    /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
+    #[command(subcommand)]
+    Plot(sweep::PlotCommand),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -70,6 +76,8 @@ fn main() -> ExitCode {
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        Command::Sweep(a) => sweep::run_sweep(&a),
+        Command::Plot(c) => sweep::run_plot(&c),
         // input errors exit with 2 inside `rotation::run`; what reaches here is internal
         Command::Rotation(args) => {
             rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
