@@ -172,6 +172,8 @@ pub enum IsolationMethod {
 
 /// Isolates all distinct real roots of `p` (nonzero): disjoint [`RootInterval`]s in increasing
 /// order, one per distinct real root. Dyadic roots met at a bisection point are reported exactly.
+/// Every cell isolates its root as a closed interval too: no end of a cell is a root (cells next
+/// to an exact root are halved until they do not touch it, see `separate_root_ends`).
 ///
 /// The square-free part is taken first, so multiple roots are listed once; a constant gives no
 /// roots; the zero polynomial is an error. Both methods return a proof-carrying list: each cell
@@ -202,12 +204,67 @@ pub fn isolate_real_roots(
         Some(0) => Ok(Vec::new()),
         Some(_) => {
             let s = super::squarefree::squarefree_part_fast(p);
-            Ok(match method {
+            let raw = match method {
                 IsolationMethod::Descartes => vca_isolate(&s),
                 IsolationMethod::Sturm => sturm_isolate(&s),
-            })
+            };
+            Ok(separate_root_ends(&s, raw))
         }
     }
+}
+
+/// Makes every cell of a raw isolation of the square-free `p` isolating as a *closed* interval.
+///
+/// Both bisection methods report a root met exactly at a bisection point `m` as an exact root,
+/// and the neighbouring cells then have `m` as an end: such a cell isolates its root as an open
+/// interval only. It is halved (keeping dyadic ends) until neither end is a root:
+///
+/// the cell `(lo, hi)` holds exactly one root `r`, simple because `p` is square-free, so `p` has
+/// one constant sign `s` on `(lo, r)` and `-s` on `(r, hi)`; `s = sign p(lo)` if `p(lo) != 0`,
+/// else `s = sign p'(lo)` (a simple root, `p'(lo) != 0`), and symmetrically at `hi`. At the
+/// midpoint `m`: `p(m) = 0` means `r = m` (reported exactly); `sign p(m) = s` means `r` is in
+/// `(m, hi)`, otherwise in `(lo, m)`. The loop ends because `r` is at a positive distance from
+/// both original ends. Every decision is an exact sign evaluation.
+pub(crate) fn separate_root_ends(p: &ZPoly, cells: Vec<RootInterval>) -> Vec<RootInterval> {
+    let a = p.coeffs();
+    let da = p.derivative();
+    let one = Integer::from(1);
+    cells
+        .into_iter()
+        .map(|cell| {
+            if cell.exact {
+                return cell;
+            }
+            let (mut c, mut k) = (cell.c, cell.k);
+            let mut s_lo = sign_dyadic(a, &c, k);
+            let mut s_hi = sign_dyadic(a, &(&c + &one), k);
+            if s_lo != 0 && s_hi != 0 {
+                return RootInterval::cell(c, k);
+            }
+            // the sign of p just right of lo (constant on (lo, r))
+            let s_left = if s_lo != 0 {
+                s_lo
+            } else {
+                sign_dyadic(da.coeffs(), &c, k)
+            };
+            while s_lo == 0 || s_hi == 0 {
+                let mid = Integer::from(2) * &c + &one;
+                let s = sign_dyadic(a, &mid, k + 1);
+                if s == 0 {
+                    return RootInterval::exact(mid, k + 1);
+                }
+                k += 1;
+                if s == s_left {
+                    c = mid;
+                    s_lo = s;
+                } else {
+                    c = mid - &one;
+                    s_hi = s;
+                }
+            }
+            RootInterval::cell(c, k)
+        })
+        .collect()
 }
 
 /// The number of distinct real roots of a nonzero `p` (exact), by the fastest method measured
@@ -256,4 +313,61 @@ pub(crate) fn sturm_isolate(p: &ZPoly) -> Vec<RootInterval> {
     }
     out.sort_by(|x, y| x.lo().cmp(&y.lo()));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::roots::{count_real_roots, Interval};
+
+    #[test]
+    fn cells_next_to_exact_roots_isolate_as_closed_intervals() {
+        // (2x - 1)(10x - 3)(10x - 7): bisection of (0, 1) meets 1/2 exactly, and the raw
+        // neighbouring cells (0, 1/2), (1/2, 1) hold 3/10 and 7/10 with 1/2 as an end.
+        // x^3 - x, (4x^2 - 1) x (5x - 2)(5x + 2): the same next to 0 and +-1/2.
+        let cases = [
+            ZPoly::from_i64s(&[-1, 2])
+                .mul(&ZPoly::from_i64s(&[-3, 10]))
+                .mul(&ZPoly::from_i64s(&[-7, 10])),
+            ZPoly::from_i64s(&[0, -1, 0, 1]),
+            ZPoly::from_i64s(&[-1, 0, 4])
+                .mul(&ZPoly::from_i64s(&[0, 1]))
+                .mul(&ZPoly::from_i64s(&[-2, 5]))
+                .mul(&ZPoly::from_i64s(&[2, 5])),
+        ];
+        let mut touched = 0;
+        for p in &cases {
+            let s = p.squarefree_part();
+            for m in [IsolationMethod::Descartes, IsolationMethod::Sturm] {
+                let raw = match m {
+                    IsolationMethod::Descartes => vca_isolate(&s),
+                    IsolationMethod::Sturm => sturm_isolate(&s),
+                };
+                touched += raw
+                    .iter()
+                    .filter(|r| {
+                        !r.is_exact() && (s.sign_at(&r.lo()) == 0 || s.sign_at(&r.hi()) == 0)
+                    })
+                    .count();
+                let r = isolate_real_roots(p, m).unwrap();
+                assert_eq!(r.len(), raw.len());
+                for (x, y) in r.iter().zip(&raw) {
+                    // the same root: the new closed interval lies in the old one
+                    assert!(y.lo() <= x.lo() && x.hi() <= y.hi());
+                    let iv = Interval::closed(x.lo(), x.hi()).unwrap();
+                    assert_eq!(count_real_roots(p, &iv).unwrap(), 1, "{x:?} for {p}");
+                    if !x.is_exact() {
+                        assert!(s.sign_at(&x.lo()) != 0 && s.sign_at(&x.hi()) != 0);
+                        let mut y = x.clone();
+                        y.refine(&s, 30).unwrap();
+                    }
+                }
+                for w in r.windows(2) {
+                    assert!(w[0].hi() <= w[1].lo());
+                }
+            }
+        }
+        // the raw isolations really had touching cells, so the fix was exercised
+        assert!(touched > 0);
+    }
 }

@@ -16,6 +16,7 @@
 //! | isolation | [`isolate_real_roots`], [`IsolationMethod`] | Sturm bisection or VCA |
 //! | refinement | [`RootInterval::refine`] | Abbott's quadratic interval refinement plus bisection |
 //! | algebraic numbers | [`RealAlgebraic`] | square-free polynomial + isolating interval |
+//! | reports | [`real_roots_report`] | roots of any `QPoly` in an interval, multiplicities, rounded values |
 //!
 //! The mathematics (theorems, interval semantics, proofs of the rounding guarantees) is written
 //! out in `docs/roots.md`.
@@ -27,6 +28,7 @@ mod habicht;
 mod interval;
 mod isolate;
 mod refine;
+mod report;
 mod squarefree;
 mod sturm;
 mod tarski;
@@ -38,6 +40,10 @@ pub use habicht::{
 };
 pub use interval::{Bound, Interval};
 pub use isolate::{count_distinct_real_roots, isolate_real_roots, IsolationMethod, RootInterval};
+pub use report::{
+    real_roots_report, ReportedRoot, RootsReport, MAX_REPORT_COEFF_DIGITS, MAX_REPORT_DEGREE,
+    MAX_REPORT_DIGITS,
+};
 pub use sturm::{count_real_roots, SturmSequence};
 pub use tarski::{sign_counts, tarski_query, SignCounts};
 
