@@ -4,6 +4,7 @@
 
 mod batch;
 mod gyrostat_cmd;
+mod polytools;
 mod rotation;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -43,6 +44,14 @@ enum Command {
     Resultant(gyrostat_cmd::ResultantArgs),
     /// Averaged evolution of a fast-spinning satellite with drag (paper 002).
     Rotation(rotation::RotationArgs),
+    /// Distinct real roots of any polynomial: isolating intervals, multiplicities, certified values.
+    Roots(polytools::RootsArgs),
+    /// Res_x(f, g) of two multivariate polynomials (the other variables stay symbolic).
+    Res(polytools::ResArgs),
+    /// The Sturm sequence of a polynomial and its sign variations at -inf, +inf and given points.
+    Sturm(polytools::SturmArgs),
+    /// The numbers of real roots of p at which q > 0, q = 0, q < 0.
+    Tarski(polytools::TarskiArgs),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -67,6 +76,10 @@ fn main() -> ExitCode {
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
+        Command::Roots(a) => polytools::run_roots(&a),
+        Command::Res(a) => polytools::run_res(&a),
+        Command::Sturm(a) => polytools::run_sturm(&a),
+        Command::Tarski(a) => polytools::run_tarski(&a),
         Command::Rotation(args) => {
             rotation::run(args).map_err(|e| CliError::Usage(format!("{e:#}")))
         }
