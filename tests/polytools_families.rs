@@ -129,7 +129,7 @@ fn mignotte_two_roots_within_a_pow_minus_n_half() {
         .collect();
     assert_eq!(close.len(), 2);
     let gap = &close[1].hi - &close[0].lo;
-    assert!(gap < pow10(-30) && gap > Rational::from(0));
+    assert!(gap < pow10(-30) && gap > 0u32);
 }
 
 #[test]
