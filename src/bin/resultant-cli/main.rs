@@ -5,6 +5,7 @@
 mod batch;
 mod gyrostat_cmd;
 mod magnetic;
+mod polytools;
 mod rotation;
 mod sweep;
 
@@ -52,6 +53,14 @@ enum Command {
     /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
     #[command(subcommand)]
     Plot(sweep::PlotCommand),
+    /// Distinct real roots of any polynomial: isolating intervals, multiplicities, certified values.
+    Roots(polytools::RootsArgs),
+    /// Res_x(f, g) of two multivariate polynomials (the other variables stay symbolic).
+    Res(polytools::ResArgs),
+    /// The Sturm sequence of a polynomial and its sign variations at -inf, +inf and given points.
+    Sturm(polytools::SturmArgs),
+    /// The numbers of real roots of p at which q > 0, q = 0, q < 0.
+    Tarski(polytools::TarskiArgs),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -78,6 +87,10 @@ fn main() -> ExitCode {
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
         Command::Sweep(a) => sweep::run_sweep(&a),
         Command::Plot(c) => sweep::run_plot(&c),
+        Command::Roots(a) => polytools::run_roots(&a),
+        Command::Res(a) => polytools::run_res(&a),
+        Command::Sturm(a) => polytools::run_sturm(&a),
+        Command::Tarski(a) => polytools::run_tarski(&a),
         // input errors exit with 2 inside `rotation::run`; what reaches here is internal
         Command::Rotation(args) => {
             rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
