@@ -292,3 +292,17 @@ fn refinement_gives_certified_widths() {
     }
     let _ = <Integer as Ring>::one();
 }
+
+#[test]
+fn decimals_of_roots_next_to_exact_roots_terminate() {
+    // (2x - 1)(10x - 3)(10x - 7): the raw VCA cells around the irrational-free roots 3/10, 7/10
+    // touch the exact dyadic root 1/2; every root must still print, correctly rounded
+    use resultant_toolkit::poly::ZPoly;
+    use resultant_toolkit::roots::RealAlgebraic;
+    let p = ZPoly::from_i64s(&[-1, 2])
+        .mul(&ZPoly::from_i64s(&[-3, 10]))
+        .mul(&ZPoly::from_i64s(&[-7, 10]));
+    let roots = RealAlgebraic::real_roots(&p).unwrap();
+    let shown: Vec<String> = roots.iter().map(|r| r.to_decimal(5)).collect();
+    assert_eq!(shown, vec!["0.30000", "0.50000", "0.70000"]);
+}

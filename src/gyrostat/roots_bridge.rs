@@ -4,7 +4,7 @@
 
 use crate::exact::Rational;
 use crate::poly::ZPoly;
-use crate::roots::{count_real_roots, isolate_real_roots, Interval, IsolationMethod, RootInterval};
+use crate::roots::{isolate_real_roots, IsolationMethod, RootInterval};
 use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An isolating interval `[lo, hi]` of a real root of a square-free polynomial: exactly one root
@@ -29,7 +29,8 @@ impl IsolatedRoot {
 }
 
 /// Isolates all real roots of a square-free `p` (degree >= 1), in increasing order
-/// (Descartes / VCA, [`isolate_real_roots`]).
+/// (Descartes / VCA, [`isolate_real_roots`]; its cells never end on a root, so the closed
+/// intervals isolate too).
 pub fn isolate(p: &ZPoly) -> Vec<IsolatedRoot> {
     if p.degree().unwrap_or(0) == 0 {
         return Vec::new();
@@ -37,49 +38,8 @@ pub fn isolate(p: &ZPoly) -> Vec<IsolatedRoot> {
     isolate_real_roots(p, IsolationMethod::Descartes)
         .expect("a nonzero polynomial")
         .into_iter()
-        .map(|cell| tighten(p, cell))
+        .map(IsolatedRoot::from_cell)
         .collect()
-}
-
-/// A cell adjacent to an exact root has that root as an end, so its closed interval is not
-/// isolating and its refinement (which needs opposite nonzero signs at the ends) fails. Such a
-/// cell is halved, keeping the half that holds the root (a Sturm count on the open half), until
-/// neither end is a root, or the root is met exactly at a midpoint.
-fn tighten(p: &ZPoly, cell: RootInterval) -> IsolatedRoot {
-    if cell.is_exact() {
-        return IsolatedRoot::from_cell(cell);
-    }
-    let (mut lo, mut hi) = (cell.lo(), cell.hi());
-    if p.sign_at(&lo) != 0 && p.sign_at(&hi) != 0 {
-        return IsolatedRoot::from_cell(cell);
-    }
-    loop {
-        let mid = (&lo + &hi) / Rational::from(2u32);
-        if p.sign_at(&mid) == 0 {
-            return IsolatedRoot {
-                lo: mid.clone(),
-                hi: mid,
-                cell: None,
-            };
-        }
-        let left = count_real_roots(
-            p,
-            &Interval::open(lo.clone(), mid.clone()).expect("lo < mid"),
-        )
-        .expect("nonzero p");
-        if left == 1 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-        if p.sign_at(&lo) != 0 && p.sign_at(&hi) != 0 {
-            // a dyadic cell again: hand it back to the QIR refinement
-            return match RootInterval::from_dyadic_ends(&lo, &hi) {
-                Some(c) => IsolatedRoot::from_cell(c),
-                None => IsolatedRoot { lo, hi, cell: None },
-            };
-        }
-    }
 }
 
 /// Refines an isolating interval of a root of the square-free `p` until `hi - lo <= 2^-bits`
@@ -138,7 +98,7 @@ fn bisect(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::roots::count_real_roots;
+    use crate::roots::{count_real_roots, Interval};
 
     #[test]
     fn closed_intervals_isolate_even_next_to_exact_roots() {

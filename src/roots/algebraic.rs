@@ -156,7 +156,10 @@ impl RealAlgebraic {
             Some(_) => {}
         }
         let s = super::squarefree::squarefree_part_fast(p);
-        Ok(super::descartes::vca_isolate(&s)
+        // cells must not end on an exact root: `to_decimal` and the refinements rely on nonzero
+        // signs at both ends
+        let cells = super::isolate::separate_root_ends(&s, super::descartes::vca_isolate(&s));
+        Ok(cells
             .into_iter()
             .map(|r| match r.exact_value() {
                 Some(x) => Self::from_rational(&x),

@@ -31,21 +31,6 @@ impl RootInterval {
         RootInterval { c, k, exact: true }
     }
 
-    /// The cell `(lo, hi)` if `lo = c/2^k`, `hi = (c+1)/2^k` for some integers `c`, `k`.
-    pub(crate) fn from_dyadic_ends(lo: &Rational, hi: &Rational) -> Option<Self> {
-        use malachite::base::num::arithmetic::traits::IsPowerOf2;
-        use malachite::base::num::logic::traits::SignificantBits;
-        let w = hi - lo;
-        let (n, d) = w.to_numerator_and_denominator();
-        if n != 1u32 || !d.is_power_of_2() {
-            return None;
-        }
-        let k = d.significant_bits() as i64 - 1;
-        let c = lo * Rational::from(d);
-        let c = Integer::try_from(&c).ok()?;
-        Some(RootInterval::cell(c, k))
-    }
-
     /// The cell or point for `-x`.
     pub(crate) fn mirrored(self) -> Self {
         if self.exact {
