@@ -33,7 +33,8 @@ pub struct CaseArgs {
     pub normalize: bool,
 }
 
-fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
+/// Splits `--field x,y,z` into three user numbers (usage error unless exactly three).
+pub fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 3 {
         return Err(CliError::Usage(format!(

@@ -1,6 +1,7 @@
 //! `resultant-cli sweep` (certified counts over a grid of directions, parallel, streamed,
 //! resumable, shardable) and `resultant-cli plot atlas` (the map of the counts).
 
+use crate::gyrostat_cmd::split3;
 use crate::CliError;
 use clap::{Args, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -100,17 +101,6 @@ pub struct SweepArgs {
 
 fn usage(e: impl std::fmt::Display) -> CliError {
     CliError::Usage(e.to_string())
-}
-
-fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != 3 {
-        return Err(CliError::Usage(format!(
-            "--{field} needs three comma-separated numbers, got {} in \"{s}\"",
-            parts.len()
-        )));
-    }
-    Ok([0, 1, 2].map(|i| Number::Text(parts[i].trim().to_string())))
 }
 
 impl SweepArgs {
