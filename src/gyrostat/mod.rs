@@ -18,6 +18,7 @@
 //! ```
 
 mod circle;
+mod fast;
 mod frame;
 mod input;
 mod roots_bridge;
@@ -27,6 +28,7 @@ mod symbolic;
 mod system;
 
 pub use circle::Circle;
+pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};

@@ -530,10 +530,28 @@ impl Problem {
         })
     }
 
-    /// Certified counts (see [`Counts`]). For exactly unit inputs the orientation counts come
-    /// from the circle method for `b` and for the mirror (complete in every branch); otherwise
-    /// from the resultant pipeline with the sign of `a.beta` decided on enclosures.
+    /// Certified counts (see [`Counts`]): the float filter
+    /// ([`filtered_counts`](super::filtered_counts)) first, the exact path
+    /// ([`Problem::counts_exact`]) whenever the filter declines. Both are proofs and give the
+    /// same answer; the filter only changes the speed.
     pub fn counts(&self) -> Counts {
+        self.counts_traced().0
+    }
+
+    /// [`Problem::counts`], together with the reason the float filter declined (`None` when
+    /// the filter answered, `Some(reason)` when the exact path did).
+    pub fn counts_traced(&self) -> (Counts, Option<super::FilterFailure>) {
+        match super::filtered_counts(self) {
+            Ok(c) => (c, None),
+            Err(why) => (self.counts_exact(), Some(why)),
+        }
+    }
+
+    /// Certified counts by exact arithmetic only (the filter off). For exactly unit inputs the
+    /// orientation counts come from the circle method for `b` and for the mirror (complete in
+    /// every branch); otherwise from the resultant pipeline with the sign of `a.beta` decided
+    /// on enclosures.
+    pub fn counts_exact(&self) -> Counts {
         let rz = self.resultant().to_primitive_zpoly();
         let real_roots = if self.b()[0] != 0u32 && self.b()[2] != 0u32 && !rz.is_zero() {
             Some(isolate(&rz.squarefree_part()).len())

@@ -32,6 +32,13 @@
 //! ```
 
 mod elementary;
+mod inclusion;
+mod poly;
+
+pub use inclusion::{
+    approximate_roots, certify_roots, IncludedRoot, InclusionFailure, RootInclusion,
+};
+pub use poly::IntervalPoly;
 
 use crate::exact::{f64_exact, rational_to_f64_ceil, rational_to_f64_floor, Rational};
 use std::fmt;

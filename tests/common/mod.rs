@@ -60,3 +60,44 @@ pub fn meet(a: &RationalInterval, b: &RationalInterval) -> bool {
 pub fn same_frame(g: &Orientation, c: &Orientation) -> bool {
     (0..3).all(|i| meet(&g.alpha[i], &c.alpha[i]) && meet(&g.gamma[i], &c.gamma[i]))
 }
+
+/// A random unit vector of doubles (normalised in floating point, so unit only to ~1e-16).
+pub fn random_float_unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
+    loop {
+        let v: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if n > 0.1 {
+            return v.map(|c| c / n);
+        }
+    }
+}
+
+/// An instance of the 53-bit-float family: moments and vectors are random doubles taken at
+/// their exact binary values (the vectors are unit only within the float tolerance).
+pub fn random_float_problem(rng: &mut ChaCha8Rng) -> Problem {
+    use resultant_toolkit::gyrostat::{InputOptions, Number};
+    let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
+    j.sort_by(|a, b| a.total_cmp(b));
+    let a = random_float_unit(rng);
+    let b = random_float_unit(rng);
+    Problem::from_numbers(
+        j.map(Number::Float),
+        a.map(Number::Float),
+        b.map(Number::Float),
+        InputOptions::default(),
+    )
+    .expect("a random float instance is valid")
+}
+
+/// An exact unit vector with 53-bit rational parameters: the stereographic image of a random
+/// point of doubles (R then has ~2000-bit coefficients).
+pub fn random_wide_unit(rng: &mut ChaCha8Rng) -> [Rational; 3] {
+    use resultant_toolkit::exact::f64_exact;
+    let p = f64_exact(rng.random_range(-2.0..2.0)).unwrap();
+    let q = f64_exact(rng.random_range(-2.0..2.0)).unwrap();
+    let one = Rational::from(1u32);
+    let two = Rational::from(2u32);
+    let s2 = &p * &p + &q * &q;
+    let d = &one + &s2;
+    [&two * &p / &d, &two * &q / &d, (&one - &s2) / &d]
+}

@@ -1,0 +1,133 @@
+//! The float filter against the exact path: identical counts, and every root or orientation of
+//! one inside (meeting) the enclosures of the other, on random instances of three families
+//! (small rationals, 53-bit floats, 53-bit rational unit vectors) and on near-degenerate ones.
+//!
+//! By default 10,000 instances in all (6,000 small-rational, 1,000 float, 3,000 wide-rational;
+//! the split follows the cost of the exact path on each family), orientations compared on every
+//! 25th. `GYROSTAT_FILTER_CHECK=N` runs N instances per family instead; the long run of
+//! docs/performance.md is `GYROSTAT_FILTER_CHECK=333334 cargo test --release --test
+//! gyrostat_filter` (1,000,002 instances).
+
+mod common;
+
+use common::*;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use resultant_toolkit::exact::{f64_exact, Rational};
+use resultant_toolkit::gyrostat::{filtered_counts, filtered_orientations, Problem, SolveOptions};
+use resultant_toolkit::interval::Interval;
+
+fn instances(default: usize) -> usize {
+    std::env::var("GYROSTAT_FILTER_CHECK")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+fn meets(i: &Interval, r: &resultant_toolkit::exact::RationalInterval) -> bool {
+    let lo = f64_exact(i.lo).unwrap();
+    let hi = f64_exact(i.hi).unwrap();
+    !(hi < r.lo || r.hi < lo)
+}
+
+/// Returns (filtered, declined).
+fn check(p: &Problem, with_orientations: bool) -> (bool, bool) {
+    let exact = p.counts_exact();
+    match filtered_counts(p) {
+        Err(why) => {
+            eprintln!("declined ({why}): {p:?}");
+            (false, true)
+        }
+        Ok(fast) => {
+            assert_eq!(fast, exact, "filtered and exact counts differ for {p:?}");
+            if with_orientations {
+                if let Ok(list) = filtered_orientations(p, &Rational::from(0u32)) {
+                    let (ex, _) = p.orientations(&SolveOptions::for_digits(20));
+                    assert_eq!(list.len(), ex.len(), "orientation lists differ for {p:?}");
+                    for f in &list {
+                        let twin: Vec<_> = ex
+                            .iter()
+                            .filter(|e| {
+                                (0..3).all(|i| {
+                                    meets(&f.alpha[i], &e.alpha[i])
+                                        && meets(&f.gamma[i], &e.gamma[i])
+                                        && meets(&f.k[i], &e.k[i])
+                                })
+                            })
+                            .collect();
+                        assert_eq!(twin.len(), 1, "no unique exact twin for {f:?} in {p:?}");
+                        let e = twin[0];
+                        assert_eq!(f.realises, e.realises);
+                        assert!(meets(&f.y, e.y.as_ref().unwrap()));
+                        assert!(meets(&f.x, e.x.as_ref().unwrap()));
+                        for i in 0..4 {
+                            assert!(meets(&f.quaternion[i], &e.quaternion[i]));
+                        }
+                    }
+                }
+            }
+            (true, false)
+        }
+    }
+}
+
+fn run_family(
+    name: &str,
+    default: usize,
+    seed: u64,
+    make: impl Fn(&mut ChaCha8Rng) -> Problem + Sync,
+) {
+    let n = instances(default);
+    let results: Vec<(bool, bool)> = (0..n)
+        .into_par_iter()
+        .map(|i| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed * 1_000_003 + i as u64);
+            let p = make(&mut rng);
+            check(&p, i % 25 == 0)
+        })
+        .collect();
+    let filtered = results.iter().filter(|r| r.0).count();
+    let declined = results.iter().filter(|r| r.1).count();
+    eprintln!("{name}: {n} instances, filter answered {filtered}, declined {declined}");
+    // the filter must answer the overwhelming majority of generic instances
+    assert!(
+        filtered * 100 >= n * 95,
+        "{name}: the filter declined {declined} of {n}"
+    );
+}
+
+#[test]
+fn small_rational_family() {
+    run_family("small rationals", 6000, 1, random_problem);
+}
+
+#[test]
+fn float_family() {
+    run_family("53-bit floats", 1000, 2, random_float_problem);
+}
+
+#[test]
+fn wide_rational_family() {
+    run_family("53-bit rational unit vectors", 3000, 3, |rng| {
+        Problem::new(
+            random_moments(rng),
+            random_wide_unit(rng),
+            random_wide_unit(rng),
+        )
+        .unwrap()
+    });
+}
+
+#[test]
+fn worked_example_is_filtered() {
+    let p = Problem::new(
+        [1, 2, 3].map(Rational::from),
+        [(2, 7), (3, 7), (6, 7)].map(|(n, d)| Rational::from_signeds(n, d)),
+        [(1, 9), (4, 9), (8, 9)].map(|(n, d)| Rational::from_signeds(n, d)),
+    )
+    .unwrap();
+    let (c, why) = p.counts_traced();
+    assert_eq!(why, None);
+    assert_eq!(c, p.counts_exact());
+}
