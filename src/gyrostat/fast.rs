@@ -277,13 +277,17 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
     })
 }
 
-/// What each real root of `R` realises (sign of `a.beta`), and the frame there.
-fn reconstruct(
-    p: &Problem,
-    an: &Analysis,
-    y: Interval,
-    k_beta: Interval,
-) -> Result<FloatOrientation, FilterFailure> {
+/// The frame at a real root `y*` of `R`: `x*`, `alpha`, `beta`, `gamma` and which pointing it
+/// realises (the certified sign of `a.beta`).
+struct Frame {
+    realises: Realises,
+    x: Interval,
+    alpha: [Interval; 3],
+    beta: [Interval; 3],
+    gamma: [Interval; 3],
+}
+
+fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
     let s11 = an.s11.eval(y);
     if s11.contains(0.0) {
         return Err(FilterFailure::Undecided("s11(y*) (the common root x*)"));
@@ -319,8 +323,32 @@ fn reconstruct(
             Realises::Mirror
         }
     };
-    let ka = -ijdot(&f.j, &alpha, &beta);
-    let kg = pt(-4.0) * ijdot(&f.j, &gamma, &beta);
+    Ok(Frame {
+        realises,
+        x,
+        alpha,
+        beta,
+        gamma,
+    })
+}
+
+/// The full orientation at a real root `y*`: the frame, `k` and the quaternion.
+fn reconstruct(
+    p: &Problem,
+    an: &Analysis,
+    y: Interval,
+    k_beta: Interval,
+) -> Result<FloatOrientation, FilterFailure> {
+    let Frame {
+        realises,
+        x,
+        alpha,
+        beta,
+        gamma,
+    } = frame_at(p, an, y)?;
+    let j = &an.image.j;
+    let ka = -ijdot(j, &alpha, &beta);
+    let kg = pt(-4.0) * ijdot(j, &gamma, &beta);
     let k = [0, 1, 2].map(|i| ka * alpha[i] + k_beta * beta[i] + kg * gamma[i]);
     let quaternion = quaternion(&alpha, &beta, &gamma)?;
     Ok(FloatOrientation {
@@ -403,14 +431,16 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
             continuum: false,
         });
     }
-    let list = orientations_of(p, &an, pt(0.0))?;
+    let (mut nb, mut nm) = (0, 0);
+    for y in &an.roots.real {
+        let realises = frame_at(p, &an, *y)?.realises;
+        nb += usize::from(realises != Realises::Mirror);
+        nm += usize::from(realises != Realises::B);
+    }
     Ok(Counts {
         real_roots: Some(real_roots),
-        orientations_b: list
-            .iter()
-            .filter(|o| o.realises != Realises::Mirror)
-            .count(),
-        orientations_mirror: list.iter().filter(|o| o.realises != Realises::B).count(),
+        orientations_b: nb,
+        orientations_mirror: nm,
         continuum: false,
     })
 }

@@ -16,6 +16,7 @@ use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
 /// Which vector moves.
@@ -97,6 +98,10 @@ pub struct SweepArgs {
     /// Do not show the progress bar (it is hidden anyway when stderr is not a terminal).
     #[arg(long)]
     pub no_progress: bool,
+    /// Exact arithmetic only: switch the float filter off (same counts, slower; for
+    /// cross-checks and timing).
+    #[arg(long)]
+    pub no_filter: bool,
 }
 
 fn usage(e: impl std::fmt::Display) -> CliError {
@@ -278,8 +283,35 @@ fn check_row(rec: &SweepRecord, cfg: &SweepConfig, shard: Shard) -> Result<(), S
     Ok(())
 }
 
-fn evaluate(cfg: &SweepConfig, id: u64) -> Result<SweepRecord, String> {
-    let run = std::panic::catch_unwind(|| cfg.evaluate(id, |p| p.counts()));
+/// How many points the float filter answered and how many went to the exact path.
+#[derive(Default)]
+struct FilterTally {
+    filtered: AtomicU64,
+    exact: AtomicU64,
+}
+
+fn evaluate(
+    cfg: &SweepConfig,
+    id: u64,
+    filter: bool,
+    tally: &FilterTally,
+) -> Result<SweepRecord, String> {
+    let counts = |p: &Problem| {
+        if filter {
+            let (c, declined) = p.counts_traced();
+            let which = if declined.is_some() {
+                &tally.exact
+            } else {
+                &tally.filtered
+            };
+            which.fetch_add(1, Ordering::Relaxed);
+            c
+        } else {
+            tally.exact.fetch_add(1, Ordering::Relaxed);
+            p.counts_exact()
+        }
+    };
+    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cfg.evaluate(id, counts)));
     match run {
         Ok(r) => r.map_err(|e| e.to_string()),
         Err(panic) => {
@@ -381,6 +413,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         .build()
         .map_err(|e| CliError::Internal(format!("thread pool: {e}")))?;
     let start = Instant::now();
+    let tally = FilterTally::default();
     let (tx, rx) = std::sync::mpsc::sync_channel::<Result<SweepRecord, String>>(1024);
     let mut written = 0u64;
     let mut failure: Option<CliError> = None;
@@ -388,6 +421,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         let cfg_ref = &cfg;
         let pending_ref = &pending;
         let pool_ref = &pool;
+        let tally_ref = &tally;
+        let filter = !args.no_filter;
         scope.spawn(move || {
             pool_ref.install(|| {
                 pending_ref
@@ -395,7 +430,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                     .with_max_len(1)
                     .for_each_with(tx, |tx, &id| {
                         // a closed channel means the writer stopped: nothing left to do
-                        let _ = tx.send(evaluate(cfg_ref, id));
+                        let _ = tx.send(evaluate(cfg_ref, id, filter, tally_ref));
                     });
             });
         });
@@ -424,14 +459,17 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         return Err(e);
     }
     let secs = start.elapsed().as_secs_f64();
+    let filtered = tally.filtered.load(Ordering::Relaxed);
+    let exact = tally.exact.load(Ordering::Relaxed);
     if args.output.is_some() || !std::io::stdout().is_terminal() {
         eprintln!(
-            "sweep: {written} points evaluated, {skipped} already present; shard {}/{} of {} points; {:.2} s ({:.1} points/s)",
+            "sweep: {written} points evaluated, {skipped} already present; shard {}/{} of {} points; {:.2} s ({:.1} points/s); float filter answered {filtered}, exact path {exact} ({:.2}% fallback)",
             shard.index,
             shard.count,
             cfg.len(),
             secs,
-            written as f64 / secs.max(1e-9)
+            written as f64 / secs.max(1e-9),
+            100.0 * exact as f64 / ((filtered + exact) as f64).max(1.0)
         );
     }
     Ok(())
