@@ -7,7 +7,8 @@
 #
 # Environment: N (instances per family, default 1000), SEED (default 20261213), BUDGET_S
 # (seconds of wall clock per family and operation for our pipeline and for python-flint, which
-# then measure a prefix of the file; default 30), OUT (results directory, default
+# then measure a prefix of the file; default 30; COUNT_BUDGET_S and FULL_BUDGET_S override it
+# per operation), OUT (results directory, default
 # benches/peers/results), PATH_FLAG (our solver path, default "default"), FAMILIES (default
 # "float53 small rat53"), PARI_BLOCK (instances per PARI timing block, default 10).
 # Keep the whole run under ~10 minutes on the 2-core machine: the defaults take 5-8 minutes.
@@ -17,6 +18,8 @@ root="$(cd "$here/../.." && pwd)"
 N="${N:-1000}"
 SEED="${SEED:-20261213}"
 BUDGET_S="${BUDGET_S:-30}"
+COUNT_BUDGET_S="${COUNT_BUDGET_S:-$BUDGET_S}"
+FULL_BUDGET_S="${FULL_BUDGET_S:-$BUDGET_S}"
 OUT="${OUT:-$here/results}"
 PATH_FLAG="${PATH_FLAG:-default}"
 FAMILIES="${FAMILIES:-float53 small rat53}"
@@ -48,7 +51,7 @@ for fam in $FAMILIES; do
   inst="$OUT/instances/$fam.jsonl"
   echo "== $fam: ours"
   "$bin/peer_timing" "$inst" --out "$OUT/$fam.ours.jsonl" --path "$PATH_FLAG" \
-    --count-budget-s "$BUDGET_S" --full-budget-s "$BUDGET_S" --f64
+    --count-budget-s "$COUNT_BUDGET_S" --full-budget-s "$FULL_BUDGET_S" --f64
   if [ $have_gp = 1 ]; then
     echo "== $fam: PARI/GP"
     python3 "$here/to_gp.py" "$inst" "$OUT/$fam.gp"
@@ -63,7 +66,7 @@ for fam in $FAMILIES; do
   if [ $have_flint = 1 ]; then
     echo "== $fam: python-flint"
     python3 "$here/peer_flint.py" "$inst" "$OUT/$fam.flint.jsonl" \
-      --count-budget-s "$BUDGET_S" --full-budget-s "$BUDGET_S"
+      --count-budget-s "$COUNT_BUDGET_S" --full-budget-s "$FULL_BUDGET_S"
   else
     rm -f "$OUT/$fam.flint.jsonl"
   fi
