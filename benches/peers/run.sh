@@ -10,7 +10,8 @@
 # then measure a prefix of the file; default 30; COUNT_BUDGET_S and FULL_BUDGET_S override it
 # per operation), OUT (results directory, default
 # benches/peers/results), PATH_FLAG (our solver path, default "default"), FAMILIES (default
-# "float53 small rat53"), PARI_BLOCK (instances per PARI timing block, default 10).
+# "float53 small rat53"), PARI_BLOCK (instances per PARI timing block, default 10), NO_PARI /
+# NO_FLINT (set to skip that peer even when installed).
 # Keep the whole run under ~10 minutes on the 2-core machine: the defaults take 5-8 minutes.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -36,12 +37,16 @@ echo "== instances: N=$N SEED=$SEED"
 (cd "$OUT/instances" && sha256sum float53.jsonl small.jsonl rat53.jsonl)
 
 have_gp=0; have_flint=0
-if command -v gp >/dev/null 2>&1; then
+if [ -n "${NO_PARI:-}" ]; then
+  echo "== PARI/GP: skipped (NO_PARI set)"
+elif command -v gp >/dev/null 2>&1; then
   have_gp=1; echo "== PARI/GP: $(echo 'print(version())' | gp -q -D echo=0)"
 else
   echo "== PARI/GP not installed (apt-get install -y pari-gp): skipped"
 fi
-if python3 -c 'import flint' >/dev/null 2>&1; then
+if [ -n "${NO_FLINT:-}" ]; then
+  echo "== python-flint: skipped (NO_FLINT set)"
+elif python3 -c 'import flint' >/dev/null 2>&1; then
   have_flint=1; echo "== python-flint $(python3 -c 'import flint; print(flint.__version__, "(FLINT", flint.__FLINT_VERSION__ + ")")')"
 else
   echo "== python-flint not installed (pip install python-flint): skipped"
