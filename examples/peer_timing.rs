@@ -9,7 +9,7 @@
 //!
 //! ```sh
 //! cargo run --release --example peer_timing -- FILE --out RECORDS.jsonl \
-//!     [--path default] [--count-budget-s S] [--full-budget-s S] [--f64]
+//!     [--path default|filter|exact] [--count-budget-s S] [--full-budget-s S] [--f64]
 //! ```
 //!
 //! Each instance is timed once per operation (the f64 baseline: mean of 20 repetitions), in file
@@ -25,9 +25,13 @@
 //! the double it was written from. (`serde_json` without its `float_roundtrip` feature is not
 //! correctly rounded; see `docs/performance_peers.md`.)
 //!
-//! `--path` selects the solver path: only `default` (the library's defaults) exists so far.
+//! `--path` selects the solver path: `default` and `filter` (the float filter with the exact
+//! fallback: `counts()`, and `filtered_orientations` else `orientations`), `exact` (the filter
+//! off: `counts_exact()` and `orientations`).
 
-use resultant_toolkit::gyrostat::{InputOptions, Number, Problem, Realises, SolveOptions};
+use resultant_toolkit::gyrostat::{
+    filtered_orientations, InputOptions, Number, Problem, Realises, SolveOptions,
+};
 use std::io::{BufRead, Write};
 use std::time::Instant;
 
@@ -308,17 +312,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut out_path = None;
     let (mut count_budget, mut full_budget) = (f64::INFINITY, f64::INFINITY);
     let mut with_f64 = false;
+    let mut path = "default".to_string();
     let mut i = 2;
     while i < args.len() {
         let val = || args.get(i + 1).cloned().ok_or(usage);
         match args[i].as_str() {
             "--out" => out_path = Some(val()?),
             "--path" => {
-                let p = val()?;
-                if p != "default" {
-                    return Err(
-                        format!("--path {p}: only `default` is available in this build").into(),
-                    );
+                path = val()?;
+                if !["default", "filter", "exact"].contains(&path.as_str()) {
+                    return Err(format!("--path {path}: one of default, filter, exact").into());
                 }
             }
             "--count-budget-s" => count_budget = val()?.parse()?,
@@ -402,7 +405,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let mut certified = None;
         if spent_c < count_budget {
             let (w0, t0) = (Instant::now(), cpu_now());
-            let c = std::hint::black_box(inst.problem.counts());
+            let c = std::hint::black_box(if path == "exact" {
+                inst.problem.counts_exact()
+            } else {
+                inst.problem.counts()
+            });
             let dt = cpu_now() - t0;
             spent_c += w0.elapsed().as_secs_f64();
             tc.push(dt * 1e6);
@@ -415,15 +422,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         if spent_f < full_budget {
             let (w0, t0) = (Instant::now(), cpu_now());
-            let (list, _) = std::hint::black_box(inst.problem.orientations(&opts));
+            let fast = if path == "exact" {
+                None
+            } else {
+                filtered_orientations(&inst.problem, &opts.k_beta).ok()
+            };
+            let realised: Vec<Realises> = std::hint::black_box(match fast {
+                Some(list) => list.iter().map(|o| o.realises).collect(),
+                None => inst
+                    .problem
+                    .orientations(&opts)
+                    .0
+                    .iter()
+                    .map(|o| o.realises)
+                    .collect(),
+            });
             let dt = cpu_now() - t0;
             spent_f += w0.elapsed().as_secs_f64();
             tf.push(dt * 1e6);
-            let nb = list
-                .iter()
-                .filter(|o| o.realises != Realises::Mirror)
-                .count();
-            let nm = list.iter().filter(|o| o.realises != Realises::B).count();
+            let nb = realised.iter().filter(|r| **r != Realises::Mirror).count();
+            let nm = realised.iter().filter(|r| **r != Realises::B).count();
             rec.insert("full_us".into(), (dt * 1e6).into());
             rec.insert("full_nb".into(), nb.into());
             rec.insert("full_nm".into(), nm.into());

@@ -102,12 +102,14 @@ fn iv(q: &Rational) -> Interval {
 
 impl FloatImage {
     fn of(p: &Problem) -> FloatImage {
+        let j = p.moments().each_ref().map(iv);
         FloatImage {
-            j: p.moments().each_ref().map(iv),
+            j,
             a: p.a().each_ref().map(iv),
             b: p.b().each_ref().map(iv),
-            j21: iv(&p.j21()),
-            j32: iv(&p.j32()),
+            // J21, J32 on enclosures (no rational division): a few ulps wider, much cheaper
+            j21: (j[1] - j[0]) / (j[2] - j[0]),
+            j32: (j[2] - j[1]) / (j[2] - j[0]),
         }
     }
 }

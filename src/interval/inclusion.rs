@@ -131,8 +131,9 @@ impl C {
             C::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
         }
     }
+    /// `|z|` (plain float; only the iteration uses it).
     fn abs(self) -> f64 {
-        self.re.hypot(self.im)
+        (self.re * self.re + self.im * self.im).sqrt()
     }
     fn is_finite(self) -> bool {
         self.re.is_finite() && self.im.is_finite()
@@ -154,22 +155,42 @@ fn dist_down(z: C, w: C) -> f64 {
     down(down(s.sqrt())).max(0.0)
 }
 
-/// Midpoints and radii of the coefficients.
+/// Midpoints and radii of the coefficients, with the terms of the error bounds.
 struct MidRad {
     mid: Vec<f64>,
-    rad: Vec<f64>,
+    /// `up(gamma_real |m_k| + r_k)`: the terms of the rigorous bound at real points.
+    err_real: Vec<f64>,
+    /// `up(gamma_complex |m_k| + r_k)`: the same at complex points.
+    err_complex: Vec<f64>,
 }
 
 impl MidRad {
     fn of(p: &IntervalPoly) -> MidRad {
         let mid: Vec<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
-        let rad = p
+        let rad: Vec<f64> = p
             .coeffs()
             .iter()
             .zip(&mid)
             .map(|(c, &m)| up(c.hi - m).max(up(m - c.lo)).max(0.0))
             .collect();
-        MidRad { mid, rad }
+        MidRad::with_radii(mid, &rad)
+    }
+
+    fn with_radii(mid: Vec<f64>, rad: &[f64]) -> MidRad {
+        let n1 = mid.len() as f64;
+        let (gr, gc) = (3.0 * n1 * U, 5.0 * n1 * U);
+        let terms = |g: f64| -> Vec<f64> {
+            mid.iter()
+                .zip(rad)
+                .map(|(m, r)| up(up(g * m.abs()) + r))
+                .collect()
+        };
+        let (err_real, err_complex) = (terms(gr), terms(gc));
+        MidRad {
+            mid,
+            err_real,
+            err_complex,
+        }
     }
 
     fn degree(&self) -> usize {
@@ -187,43 +208,45 @@ impl MidRad {
         (p, dp)
     }
 
-    /// An upper bound on `|p(z) - fl(p_mid(z))|` for every `p` in the box, given the factor
-    /// `gamma` of the rounding-error bound and `t >= |z|`.
-    fn error_bound(&self, gamma: f64, t: f64) -> f64 {
-        let n = self.degree();
-        let term = |k: usize| up(up(gamma * self.mid[k].abs()) + self.rad[k]);
-        let mut s = term(n);
+    /// An upper bound on `|p(z) - fl(p_mid(z))|` for every `p` in the box, given the terms
+    /// `up(gamma |m_k| + r_k)` of the rounding-error bound and `t >= |z|`.
+    ///
+    /// The nonnegative sum `S = sum term_k t^k` is evaluated by Horner's rule in round to
+    /// nearest; with nonnegative data every rounding is a relative perturbation, so
+    /// `S <= fl(S) / (1 - u)^(2n) <= fl(S) (1 + 4 (n+1) u)`, and the final product is rounded up.
+    fn error_bound(terms: &[f64], t: f64) -> f64 {
+        let n = terms.len() - 1;
+        let mut s = terms[n];
         for k in (0..n).rev() {
-            s = up(up(s * t) + term(k));
+            s = s * t + terms[k];
         }
-        up(s + 4.0 * (n as f64 + 1.0) * f64::MIN_POSITIVE)
+        let n1 = n as f64 + 1.0;
+        up(up(s * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE)
     }
 
     /// An upper bound on `|p(z)|` for every `p` in the box, at the point `z`.
     fn abs_value_bound(&self, z: C) -> f64 {
-        let n = self.degree() as f64;
         if z.im == 0.0 {
             let mut v = self.mid[self.degree()];
             for k in (0..self.degree()).rev() {
                 v = v * z.re + self.mid[k];
             }
-            let e = self.error_bound(3.0 * (n + 1.0) * U, z.re.abs());
+            let e = MidRad::error_bound(&self.err_real, z.re.abs());
             up(v.abs() + e)
         } else {
             let (v, _) = self.eval_with_derivative(z);
-            let e = self.error_bound(5.0 * (n + 1.0) * U, abs_up(z));
+            let e = MidRad::error_bound(&self.err_complex, abs_up(z));
             up(abs_up(v) + e)
         }
     }
 
     /// The sign of every `p` in the box at the real point `x`, if it is the same for all.
     fn sign_at(&self, x: f64) -> Option<i8> {
-        let n = self.degree() as f64;
         let mut v = self.mid[self.degree()];
         for k in (0..self.degree()).rev() {
             v = v * x + self.mid[k];
         }
-        let e = self.error_bound(3.0 * (n + 1.0) * U, x.abs());
+        let e = MidRad::error_bound(&self.err_real, x.abs());
         if !v.is_finite() || !e.is_finite() {
             None
         } else if v > e {
@@ -301,7 +324,6 @@ fn aberth(mr: &MidRad) -> (Vec<C>, bool) {
     let n = mr.degree();
     let mut z = initial_points(&mr.mid);
     let mut done = vec![false; n];
-    let gamma = 5.0 * (n as f64 + 1.0) * U;
     for _ in 0..MAX_SWEEPS {
         let mut all = true;
         for i in 0..n {
@@ -313,7 +335,7 @@ fn aberth(mr: &MidRad) -> (Vec<C>, bool) {
                 return (z, false);
             }
             // stop when the value is at the level of its own rounding noise
-            let noise = mr.error_bound(gamma, z[i].abs());
+            let noise = MidRad::error_bound(&mr.err_complex, z[i].abs());
             if p.abs() <= noise {
                 done[i] = true;
                 continue;
@@ -323,7 +345,9 @@ fn aberth(mr: &MidRad) -> (Vec<C>, bool) {
             let mut s = C::new(0.0, 0.0);
             for j in 0..n {
                 if j != i {
-                    s = s.add(C::new(1.0, 0.0).div(z[i].sub(z[j])));
+                    let d = z[i].sub(z[j]);
+                    let m = d.re * d.re + d.im * d.im;
+                    s = s.add(C::new(d.re / m, -d.im / m));
                 }
             }
             let w = ratio.div(C::new(1.0, 0.0).sub(ratio.mul(s)));
@@ -357,10 +381,7 @@ pub fn approximate_roots(c: &[f64]) -> Vec<(f64, f64)> {
     if c.len() < 2 || c[c.len() - 1] == 0.0 {
         return Vec::new();
     }
-    let mr = MidRad {
-        mid: c.to_vec(),
-        rad: vec![0.0; c.len()],
-    };
+    let mr = MidRad::with_radii(c.to_vec(), &vec![0.0; c.len()]);
     aberth(&mr).0.into_iter().map(|z| (z.re, z.im)).collect()
 }
 
@@ -416,13 +437,22 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
     }
     let lead_low = lead.mig();
     let nf = n as f64;
+    // lower bounds of the pairwise distances, computed once
+    let mut dist = vec![0.0f64; n * n];
+    for i in 0..n {
+        for j in (i + 1)..n {
+            let d = dist_down(z[i], z[j]);
+            dist[i * n + j] = d;
+            dist[j * n + i] = d;
+        }
+    }
     let mut radius = vec![0.0f64; n];
     for i in 0..n {
         let num = mr.abs_value_bound(z[i]);
         let mut den = lead_low;
         for j in 0..n {
             if j != i {
-                den = down(den * dist_down(z[i], z[j]));
+                den = down(den * dist[i * n + j]);
             }
         }
         if !num.is_finite() || den.is_nan() {
@@ -442,7 +472,7 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
     }
     for i in 0..n {
         for j in (i + 1)..n {
-            if dist_down(z[i], z[j]) <= up(radius[i] + radius[j]) {
+            if dist[i * n + j] <= up(radius[i] + radius[j]) {
                 return Err(if converged {
                     InclusionFailure::DiscsOverlap
                 } else {
@@ -481,7 +511,16 @@ fn tighten(mr: &MidRad, x: f64, rho: f64) -> Interval {
     if rho == 0.0 {
         return Interval::point(x);
     }
-    let mut delta = 4.0 * f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
+    // first guess: twice the evaluation error over the slope (the width at which the signs
+    // become decidable), at least 4 ulps
+    let (_, slope) = mr.eval_with_derivative(C::new(x, 0.0));
+    let noise = MidRad::error_bound(&mr.err_real, x.abs());
+    let mut delta = (4.0 * f64::EPSILON * x.abs())
+        .max(2.0 * noise / slope.re.abs())
+        .max(f64::MIN_POSITIVE);
+    if !delta.is_finite() {
+        return disc;
+    }
     while delta < rho {
         let (lo, hi) = (down(x - delta), up(x + delta));
         if lo < disc.lo || hi > disc.hi {
@@ -492,7 +531,7 @@ fn tighten(mr: &MidRad, x: f64, rho: f64) -> Interval {
                 return Interval { lo, hi };
             }
         }
-        delta *= 16.0;
+        delta *= 4.0;
     }
     disc
 }

@@ -365,19 +365,14 @@ impl Mul for Interval {
     type Output = Interval;
     /// The hull of the four endpoint products, rounded outward.
     fn mul(self, o: Interval) -> Interval {
-        let p = [
-            emul(self.lo, o.lo),
-            emul(self.lo, o.hi),
-            emul(self.hi, o.lo),
-            emul(self.hi, o.hi),
-        ];
-        let mut lo = f64::INFINITY;
-        let mut hi = f64::NEG_INFINITY;
-        for v in p {
-            lo = lo.min(down(v));
-            hi = hi.max(up(v));
+        // next_down/next_up are monotone, so rounding the extreme products outward once
+        // bounds every product
+        let (a, b) = (emul(self.lo, o.lo), emul(self.lo, o.hi));
+        let (c, d) = (emul(self.hi, o.lo), emul(self.hi, o.hi));
+        Interval {
+            lo: down(a.min(b).min(c.min(d))),
+            hi: up(a.max(b).max(c.max(d))),
         }
-        Interval { lo, hi }
     }
 }
 
@@ -396,19 +391,12 @@ impl Div for Interval {
                 a / b
             }
         };
-        let p = [
-            q(self.lo, o.lo),
-            q(self.lo, o.hi),
-            q(self.hi, o.lo),
-            q(self.hi, o.hi),
-        ];
-        let mut lo = f64::INFINITY;
-        let mut hi = f64::NEG_INFINITY;
-        for v in p {
-            lo = lo.min(down(v));
-            hi = hi.max(up(v));
+        let (a, b) = (q(self.lo, o.lo), q(self.lo, o.hi));
+        let (c, d) = (q(self.hi, o.lo), q(self.hi, o.hi));
+        Interval {
+            lo: down(a.min(b).min(c.min(d))),
+            hi: up(a.max(b).max(c.max(d))),
         }
-        Interval { lo, hi }
     }
 }
 
