@@ -1,5 +1,5 @@
 //! The averaged force function (1.2)-(1.3), the averaged equations of motion (1.4) and their
-//! integral (1.5), generic over [`Scalar`] so that they can be evaluated in `f64`, in certified
+//! integral (1.5), generic over [`Scalar`](super::scalar::Scalar) so that they can be evaluated in `f64`, in certified
 //! intervals, and differentiated exactly with [`Dual`] numbers.
 //!
 //! # Normalisation
@@ -27,7 +27,7 @@
 //! (PROBLEM.md section 2); without it `<U>` would not be a trigonometric polynomial consistent
 //! with the `G_AB` term and the systems (2.3)-(2.6) would not follow.
 
-use super::scalar::{Dual, Scalar};
+use super::scalar::{Dual, Lift};
 use crate::interval::Interval;
 
 /// The slow angles on which `<U>` depends, in the order used for gradients:
@@ -58,28 +58,31 @@ pub mod idx {
 /// Units: the moment of inertia `A` and the orbital rate `omega0` are free scales (the tests use
 /// `A = 1`, `omega0 = 1`); `eps = (A - C) / A` is the signed oblateness, so `C = A (1 - eps)` and
 /// `B = A (1 - delta1 eps)`.
+///
+/// The field type `T` is [`Interval`] (double precision enclosures) by default; the
+/// high-precision path ([`super::precise`]) uses [`super::bigfix::Fx`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ModelParams {
+pub struct ModelParams<T = Interval> {
     /// `sin I`.
-    pub sin_i: Interval,
+    pub sin_i: T,
     /// `cos I`.
-    pub cos_i: Interval,
+    pub cos_i: T,
     /// `[delta1, delta2, delta3, delta4]`.
-    pub delta: [Interval; 4],
+    pub delta: [T; 4],
     /// `eps = (A - C) / A` (signed).
-    pub eps: Interval,
+    pub eps: T,
     /// The moment of inertia `A`.
-    pub a: Interval,
+    pub a: T,
     /// The orbital angular rate `omega0`.
-    pub omega0: Interval,
+    pub omega0: T,
 }
 
-impl ModelParams {
+impl<T> ModelParams<T> {
     /// The moments `(A, B, C)` lifted to `S`.
-    pub fn moments<S: Scalar>(&self) -> (S, S, S) {
-        let a = S::from_interval(self.a);
-        let eps = S::from_interval(self.eps);
-        let d1 = S::from_interval(self.delta[0]);
+    pub fn moments<S: Lift<T>>(&self) -> (S, S, S) {
+        let a = S::lift(&self.a);
+        let eps = S::lift(&self.eps);
+        let d1 = S::lift(&self.delta[0]);
         let one = S::cst(1.0);
         let b = a.clone() * (one.clone() - d1 * eps.clone());
         let c = a.clone() * (one - eps);
@@ -87,20 +90,20 @@ impl ModelParams {
     }
 
     /// The factor `(3/8) omega0^2 (A - C)` with `<U> = factor * W`.
-    pub fn force_scale<S: Scalar>(&self) -> S {
-        let w = S::from_interval(self.omega0);
-        S::ratio(3, 8) * w.clone() * w * S::from_interval(self.a) * S::from_interval(self.eps)
+    pub fn force_scale<S: Lift<T>>(&self) -> S {
+        let w = S::lift(&self.omega0);
+        S::ratio(3, 8) * w.clone() * w * S::lift(&self.a) * S::lift(&self.eps)
     }
 }
 
 /// The scaled averaged force function `W = <U> / ((3/8) omega0^2 (A - C))` at the angles
 /// `[rho, Sigma, theta, kappa, phi]` (see the module docs for the formula, with the corrected
 /// `(A - C)` term).
-pub fn scaled_force<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> S {
+pub fn scaled_force<T, S: Lift<T>>(p: &ModelParams<T>, ang: &[S; 5]) -> S {
     let [rho, sig, th, ka, ph] = ang.clone();
-    let si = S::from_interval(p.sin_i);
-    let ci = S::from_interval(p.cos_i);
-    let [d1, d2, d3, d4] = p.delta.map(S::from_interval);
+    let si = S::lift(&p.sin_i);
+    let ci = S::lift(&p.cos_i);
+    let [d1, d2, d3, d4] = [0, 1, 2, 3].map(|k| S::lift(&p.delta[k]));
     let one = S::cst(1.0);
     let two = S::cst(2.0);
     let three = S::cst(3.0);
@@ -147,26 +150,26 @@ pub fn scaled_force<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> S {
 }
 
 /// The averaged force function `<U> = (3/8) omega0^2 (A - C) W`.
-pub fn force<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> S {
+pub fn force<T, S: Lift<T>>(p: &ModelParams<T>, ang: &[S; 5]) -> S {
     p.force_scale::<S>() * scaled_force(p, ang)
 }
 
 /// `W` and its gradient in `[rho, Sigma, theta, kappa, phi]` (exact derivatives by dual numbers).
-pub fn scaled_force_gradient<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> (S, [S; 5]) {
+pub fn scaled_force_gradient<T, S: Lift<T>>(p: &ModelParams<T>, ang: &[S; 5]) -> (S, [S; 5]) {
     let x: [Dual<S, 5>; 5] = std::array::from_fn(|i| Dual::variable(ang[i].clone(), i));
     let w = scaled_force(p, &x);
     (w.v, w.d)
 }
 
 /// `<U>` and its gradient in `[rho, Sigma, theta, kappa, phi]`.
-pub fn force_gradient<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> (S, [S; 5]) {
+pub fn force_gradient<T, S: Lift<T>>(p: &ModelParams<T>, ang: &[S; 5]) -> (S, [S; 5]) {
     let (w, g) = scaled_force_gradient(p, ang);
     let k = p.force_scale::<S>();
     (k.clone() * w, g.map(|gi| k.clone() * gi))
 }
 
 /// The Hessian of `W` in `[rho, Sigma, theta, kappa, phi]` (nested dual numbers).
-pub fn scaled_force_hessian<S: Scalar>(p: &ModelParams, ang: &[S; 5]) -> [[S; 5]; 5] {
+pub fn scaled_force_hessian<T, S: Lift<T>>(p: &ModelParams<T>, ang: &[S; 5]) -> [[S; 5]; 5] {
     let x: [Dual<Dual<S, 5>, 5>; 5] =
         std::array::from_fn(|i| Dual::variable(Dual::variable(ang[i].clone(), i), i));
     let w = scaled_force(p, &x);
@@ -197,8 +200,15 @@ pub fn angles_of<S: Clone>(x: &[S; 6]) -> [S; 5] {
 /// ```
 ///
 /// Exact in the sense of the chosen scalar type (enclosures for intervals).
-pub fn rhs<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> [S; 6] {
+pub fn rhs<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> [S; 6] {
     let (_, g) = force_gradient(p, &angles_of(x));
+    rhs_from_gradient(p, x, g)
+}
+
+/// The right-hand sides (1.4) given the gradient `g` of `<U>` in `[rho, Sigma, theta, kappa,
+/// phi]` at `x` (the form of (1.4) is the same in the polar chart `(rho1, Sigma1)`, with the
+/// force function of that chart: see [`super::polar`]).
+pub fn rhs_from_gradient<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6], g: [S; 5]) -> [S; 6] {
     let [u_rho, u_sig, u_th, u_ka, u_ph] = g;
     let (a, b, c) = p.moments::<S>();
     let one = S::cst(1.0);
@@ -211,7 +221,7 @@ pub fn rhs<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> [S; 6] {
     let ic = one / c;
     let sp2 = sp.sq();
     let cp2 = cp.sq();
-    let w0 = S::from_interval(p.omega0);
+    let w0 = S::lift(&p.omega0);
 
     let rho_dot = (u_ka.clone() * cr.clone() - u_sig) / (l.clone() * sr.clone());
     let sig_dot = u_rho.clone() / (l.clone() * sr.clone());
@@ -227,7 +237,7 @@ pub fn rhs<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> [S; 6] {
 
 /// The integral (1.5) of (1.4):
 /// `H = L^2/2 [(sin^2 phi / A + cos^2 phi / B) sin^2 theta + cos^2 theta / C] - 2 omega0 L - <U>`.
-pub fn integral<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> S {
+pub fn integral<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
     let (a, b, c) = p.moments::<S>();
     let one = S::cst(1.0);
     let l = x[idx::L].clone();
@@ -235,14 +245,21 @@ pub fn integral<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> S {
     let (sp, cp) = (x[idx::PHI].sin(), x[idx::PHI].cos());
     let kin =
         (sp.sq() * (one.clone() / a) + cp.sq() * (one.clone() / b)) * st.sq() + ct.sq() * (one / c);
-    S::ratio(1, 2) * l.sq() * kin
-        - S::cst(2.0) * S::from_interval(p.omega0) * l
-        - force(p, &angles_of(x))
+    S::ratio(1, 2) * l.sq() * kin - S::cst(2.0) * S::lift(&p.omega0) * l - force(p, &angles_of(x))
 }
 
 /// The Jacobian `d rhs_i / d x_j` of (1.4) at `x` (exact derivatives by dual numbers over `S`).
-pub fn jacobian<S: Scalar>(p: &ModelParams, x: &[S; 6]) -> [[S; 6]; 6] {
+pub fn jacobian<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> [[S; 6]; 6] {
     let xd: [Dual<S, 6>; 6] = std::array::from_fn(|i| Dual::variable(x[i].clone(), i));
     let f = rhs(p, &xd);
     std::array::from_fn(|i| f[i].d.clone())
+}
+
+/// The Hessian of the integral (1.5) in the state `[rho, Sigma, L, theta, kappa, phi]` (exact
+/// second derivatives by nested dual numbers over `S`; enclosures for intervals).
+pub fn integral_hessian<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> [[S; 6]; 6] {
+    let xd: [Dual<Dual<S, 6>, 6>; 6] =
+        std::array::from_fn(|i| Dual::variable(Dual::variable(x[i].clone(), i), i));
+    let h = integral(p, &xd);
+    std::array::from_fn(|i| std::array::from_fn(|j| h.d[i].d[j].clone()))
 }

@@ -12,8 +12,11 @@
 //! what the scan cannot certify is that no stability interval shorter than the grid step was
 //! missed between two grid points of the same outcome (documented, not hidden).
 
-use super::regimes::{regime, System};
-use super::stability::{characteristic, condition_3_2, Verdict};
+use super::lyapunov::{lyapunov, LyapunovVerdict};
+use super::precise::precise_characteristic;
+use super::regimes::{regime, System, NONPHYSICAL};
+use super::stability::{characteristic, Verdict};
+use super::MagneticError;
 use serde::Serialize;
 
 /// Which criterion classifies a point.
@@ -23,6 +26,10 @@ pub enum Criterion {
     Exact,
     /// The paper's (3.2) evaluated on the same certified coefficients.
     Paper32,
+    /// Lyapunov stability by the integral (1.5) ([`super::lyapunov`]): "stable" where its
+    /// Hessian is certified definite, "unstable" standing for "certified indefinite" (the
+    /// method decides nothing there; it is *not* a proof of instability).
+    Lyapunov,
 }
 
 /// The outcome at one inclination.
@@ -41,23 +48,81 @@ pub enum PointClass {
 /// Classifies the regime of `system` with parameter `p` at inclination `i_deg` and
 /// `eps = (A - C)/A`.
 pub fn classify(system: System, i_deg: f64, p: f64, eps: f64, criterion: Criterion) -> PointClass {
-    let Ok(r) = regime(system, i_deg, p, eps) else {
-        return PointClass::NoRegime;
+    classify_detail(system, i_deg, p, eps, criterion).0
+}
+
+/// [`classify`] with the reason when the outcome is undecided.
+///
+/// The double-precision path decides most points; a point it leaves undecided is re-evaluated
+/// in 256-bit arithmetic ([`precise_characteristic`]), so "undecided" is returned only when the
+/// 256-bit enclosures straddle the boundary too. [`PointClass::NoRegime`] is returned only when
+/// the absence of a physical regime is certified (moments certified non-physical); a regime that
+/// could not be found or certified is "undecided", never counted as "not stable".
+pub fn classify_detail(
+    system: System,
+    i_deg: f64,
+    p: f64,
+    eps: f64,
+    criterion: Criterion,
+) -> (PointClass, Option<&'static str>) {
+    let r = match regime(system, i_deg, p, eps) {
+        Ok(r) => r,
+        Err(MagneticError::NoRegime { reason }) if reason == NONPHYSICAL => {
+            return (PointClass::NoRegime, None)
+        }
+        Err(MagneticError::NoRegime { reason }) => return (PointClass::Undecided, Some(reason)),
+        Err(MagneticError::Undecided { what }) => return (PointClass::Undecided, Some(what)),
+        Err(_) => return (PointClass::Undecided, Some("no regime could be computed")),
     };
-    let Ok(cp) = characteristic(&r) else {
-        return PointClass::Undecided;
-    };
+    if criterion == Criterion::Lyapunov {
+        return match lyapunov(&r) {
+            Ok(rep) => match rep.verdict {
+                LyapunovVerdict::Stable(_) => (PointClass::Stable, None),
+                LyapunovVerdict::NotDecided(_) => (PointClass::Unstable, None),
+                LyapunovVerdict::Undecided(why) => (PointClass::Undecided, Some(why)),
+            },
+            Err(_) => (
+                PointClass::Undecided,
+                Some("no Hessian of (1.5) at this regime"),
+            ),
+        };
+    }
+    if let Ok(cp) = characteristic(&r) {
+        let c = class_of(criterion, &cp.verdict, cp.condition_3_2);
+        if c.0 != PointClass::Undecided {
+            return c;
+        }
+    }
+    match precise_characteristic(system, i_deg, p, eps) {
+        Ok(pc) => class_of(criterion, &pc.verdict, pc.condition_3_2),
+        Err(MagneticError::Undecided { what }) => (PointClass::Undecided, Some(what)),
+        Err(_) => (
+            PointClass::Undecided,
+            Some("the 256-bit re-evaluation failed (Jacobian structure not confirmed)"),
+        ),
+    }
+}
+
+fn class_of(
+    criterion: Criterion,
+    verdict: &Verdict,
+    c32: Option<bool>,
+) -> (PointClass, Option<&'static str>) {
     match criterion {
-        Criterion::Exact => match cp.verdict {
-            Verdict::Stable => PointClass::Stable,
-            Verdict::Unstable(_) => PointClass::Unstable,
-            Verdict::Undecided(_) => PointClass::Undecided,
+        Criterion::Exact => match verdict {
+            Verdict::Stable => (PointClass::Stable, None),
+            Verdict::Unstable(_) => (PointClass::Unstable, None),
+            Verdict::Undecided(why) => (PointClass::Undecided, Some(why)),
         },
-        Criterion::Paper32 => match condition_3_2(cp.a[0], cp.a[1], cp.a[2]) {
-            Some(true) => PointClass::Stable,
-            Some(false) => PointClass::Unstable,
-            None => PointClass::Undecided,
+        Criterion::Paper32 => match c32 {
+            Some(true) => (PointClass::Stable, None),
+            Some(false) => (PointClass::Unstable, None),
+            None => (
+                PointClass::Undecided,
+                Some("the sign of an inequality of (3.2) is undecided at 256 bits"),
+            ),
         },
+        Criterion::Lyapunov => (PointClass::Undecided, Some("not a cubic criterion")),
     }
 }
 
@@ -75,6 +140,9 @@ pub enum End {
         hi: f64,
         /// Whether `hi - lo <= tol`.
         resolved: bool,
+        /// When not resolved: why the points inside the bracket are undecided (after the
+        /// 256-bit re-evaluation).
+        reason: Option<&'static str>,
     },
     /// The interval reaches the first or last grid point; not resolved towards `0` or `90`
     /// degrees, where the regime coordinates degenerate.
@@ -134,8 +202,8 @@ pub fn stability_intervals(
 ) -> Vec<StabilityInterval> {
     let n = (90.0 / opt.step_deg).round() as usize;
     let grid: Vec<f64> = (1..n).map(|k| k as f64 * opt.step_deg).collect();
-    let cls = |i: f64| classify(system, i, p, eps, opt.criterion);
-    let classes: Vec<PointClass> = grid.iter().map(|&i| cls(i)).collect();
+    let cls = |i: f64| classify_detail(system, i, p, eps, opt.criterion);
+    let classes: Vec<PointClass> = grid.iter().map(|&i| cls(i).0).collect();
     let mut out = Vec::new();
     let mut k = 0;
     while k < grid.len() {
@@ -164,44 +232,64 @@ pub fn stability_intervals(
 }
 
 /// Pins the change between a certified stable `inside` and a not-stable `outside` point.
-fn pin(cls: &dyn Fn(f64) -> PointClass, inside: f64, outside: f64, tol: f64) -> End {
+fn pin(
+    cls: &dyn Fn(f64) -> (PointClass, Option<&'static str>),
+    inside: f64,
+    outside: f64,
+    tol: f64,
+) -> End {
     let certified_out = |c: PointClass| matches!(c, PointClass::Unstable | PointClass::NoRegime);
+    let mut reason = None;
     // pass 1: a = certified stable, b = not certified stable
     let (mut a, mut b) = (inside, outside);
+    let mut b_class = cls(b);
     while (a - b).abs() > tol {
         let m = 0.5 * (a + b);
         if m == a || m == b {
             break;
         }
-        if cls(m) == PointClass::Stable {
+        let cm = cls(m);
+        if cm.0 == PointClass::Stable {
             a = m;
         } else {
             b = m;
+            b_class = cm;
         }
     }
     // pass 2: make the outer end certified not stable
     let mut c = outside;
-    if !certified_out(cls(b)) {
+    if !certified_out(b_class.0) {
+        reason = b_class.1;
         let mut u = b; // undecided
         while (u - c).abs() > tol {
             let m = 0.5 * (u + c);
             if m == u || m == c {
                 break;
             }
-            if certified_out(cls(m)) {
+            let cm = cls(m);
+            if certified_out(cm.0) {
                 c = m;
             } else {
                 u = m;
+                if cm.1.is_some() {
+                    reason = cm.1;
+                }
             }
         }
     } else {
         c = b;
     }
     let (lo, hi) = if a < c { (a, c) } else { (c, a) };
+    let resolved = hi - lo <= tol * 1.000001;
     End::Certified {
         lo,
         hi,
-        resolved: hi - lo <= tol * 1.000001,
+        resolved,
+        reason: if resolved {
+            None
+        } else {
+            reason.or(Some("undecided points separate the certified ends"))
+        },
     }
 }
 

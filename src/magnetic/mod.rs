@@ -7,6 +7,9 @@
 //! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | [`force`] | enclosure; exact derivatives by dual numbers ([`scalar`]) |
 //! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | [`regimes`] | enclosure; roots certified by sign change |
 //! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
+//! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`bigfix`] | enclosure |
+//! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`] | certified definiteness |
+//! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | [`polar`] | enclosure; certified verdicts |
 //! | stability intervals in `I`, the paper's printed intervals | [`intervals`] | ends certified, pinned to `tol` |
 //! | resonance parameter `beta`, resonance-zone width | [`resonance`] | enclosure |
 //! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | [`plot`] | float renderings of enclosures |
@@ -24,10 +27,14 @@
 //! assert!(matches!(cp.verdict, Verdict::Stable | Verdict::Unstable(_) | Verdict::Undecided(_)));
 //! ```
 
+pub mod bigfix;
 pub mod force;
 pub mod geometry;
 pub mod intervals;
+pub mod lyapunov;
 pub mod plot;
+pub mod polar;
+pub mod precise;
 pub mod regimes;
 pub mod resonance;
 pub mod scalar;
@@ -36,9 +43,11 @@ pub mod stability;
 pub use force::{integral, jacobian, rhs, scaled_force, ModelParams};
 pub use geometry::{geometry, nu, nu_deg, Geometry};
 pub use intervals::{
-    classify, stability_intervals, Criterion, End, IntervalOptions, PointClass, SignAC,
-    StabilityInterval, PAPER_INTERVALS,
+    classify, classify_detail, stability_intervals, Criterion, End, IntervalOptions, PointClass,
+    SignAC, StabilityInterval, PAPER_INTERVALS,
 };
+pub use lyapunov::{lyapunov, sylvester, Definiteness, LyapunovReport, LyapunovVerdict};
+pub use precise::{precise_characteristic, PreciseCharPoly};
 pub use regimes::{leading_order_regime, polar_regime_exists, regime, Regime, System};
 pub use resonance::{beta, resonance_width};
 pub use stability::{characteristic, condition_3_2, decide_cubic, CharPoly, Verdict};

@@ -479,13 +479,23 @@ fn check_physical(prm: &ModelParams) -> Result<(), MagneticError> {
     let tests = [b, c, b + c - a, a + c - b, a + b - c];
     if tests.iter().all(|t| t.is_positive()) {
         Ok(())
-    } else {
+    } else if tests.iter().any(|t| t.hi <= 0.0) {
         Err(MagneticError::NoRegime {
-            reason: "the regime needs moments of inertia that are not physical for this eps \
-                     (B = A (1 - delta1 eps) <= 0 or a triangle inequality fails)",
+            reason: NONPHYSICAL,
+        })
+    } else {
+        Err(MagneticError::Undecided {
+            what: "whether the moments of inertia of the regime are physical (a triangle \
+                   inequality or B > 0 straddles its boundary)",
         })
     }
 }
+
+/// The reason of [`MagneticError::NoRegime`] when the moments are certified non-physical (the
+/// only certified absence of a regime used by the interval search).
+pub const NONPHYSICAL: &str = "the regime needs moments of inertia that are not physical for \
+                               this eps (B = A (1 - delta1 eps) <= 0 or a triangle inequality \
+                               fails)";
 
 /// A float root estimate by the secant method from `x0` (no guarantee; only a starting point
 /// for the certified bracketing). `None` if it does not settle.

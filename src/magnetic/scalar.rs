@@ -197,3 +197,29 @@ impl<S: Scalar, const N: usize> Scalar for Dual<S, N> {
         Self::constant(S::from_interval(x))
     }
 }
+
+/// Lifting a model parameter of type `T` into the scalar type `Self` the model is evaluated in:
+/// the identity for `Interval -> Interval` and `Fx -> Fx`, the midpoint for `Interval -> f64`
+/// (the uncertified fast path), a constant for dual numbers.
+pub trait Lift<T>: Scalar {
+    /// `t` as a value of `Self`.
+    fn lift(t: &T) -> Self;
+}
+
+impl Lift<Interval> for f64 {
+    fn lift(t: &Interval) -> f64 {
+        t.mid()
+    }
+}
+
+impl Lift<Interval> for Interval {
+    fn lift(t: &Interval) -> Interval {
+        *t
+    }
+}
+
+impl<T, S: Lift<T>, const N: usize> Lift<T> for Dual<S, N> {
+    fn lift(t: &T) -> Self {
+        Self::constant(S::lift(t))
+    }
+}

@@ -33,6 +33,7 @@
 
 use super::force::{force_gradient, jacobian, scaled_force_hessian};
 use super::regimes::Regime;
+use super::scalar::Scalar;
 use super::MagneticError;
 use crate::interval::Interval;
 use serde::Serialize;
@@ -66,12 +67,13 @@ impl Verdict {
 }
 
 /// The discriminant `18 A1 A2 A3 - 4 A1^3 A3 + A1^2 A2^2 - 4 A2^3 - 27 A3^2` of
-/// `mu^3 + A1 mu^2 + A2 mu + A3` (enclosure).
-pub fn cubic_discriminant(a1: Interval, a2: Interval, a3: Interval) -> Interval {
-    let c = Interval::point;
-    c(18.0) * a1 * a2 * a3 - c(4.0) * a1.powi(3) * a3 + a1.sqr() * a2.sqr()
-        - c(4.0) * a2.powi(3)
-        - c(27.0) * a3.sqr()
+/// `mu^3 + A1 mu^2 + A2 mu + A3` (enclosure in the scalar type `S`).
+pub fn cubic_discriminant<S: Scalar>(a1: S, a2: S, a3: S) -> S {
+    let c = S::cst;
+    c(18.0) * a1.clone() * a2.clone() * a3.clone() - c(4.0) * a1.clone() * a1.sq() * a3.clone()
+        + a1.sq() * a2.sq()
+        - c(4.0) * a2.clone() * a2.sq()
+        - c(27.0) * a3.sq()
 }
 
 /// The certified decision on `mu^3 + A1 mu^2 + A2 mu + A3` (see the module docs).
@@ -84,7 +86,12 @@ pub fn cubic_discriminant(a1: Interval, a2: Interval, a3: Interval) -> Interval 
 /// assert_eq!(decide_cubic(p(6.0), p(11.0), p(6.0)), Verdict::Stable);
 /// ```
 pub fn decide_cubic(a1: Interval, a2: Interval, a3: Interval) -> Verdict {
-    let disc = cubic_discriminant(a1, a2, a3);
+    decide_cubic_with(a1, a2, a3, cubic_discriminant(a1, a2, a3))
+}
+
+/// [`decide_cubic`] with an enclosure `disc` of the discriminant computed elsewhere (e.g. at
+/// higher precision and rounded outward); the logic is the same.
+pub fn decide_cubic_with(a1: Interval, a2: Interval, a3: Interval, disc: Interval) -> Verdict {
     if disc.is_negative() {
         return Verdict::Unstable("discriminant < 0: a non-real mu, so some lambda has Re > 0");
     }
@@ -109,7 +116,12 @@ pub fn decide_cubic(a1: Interval, a2: Interval, a3: Interval) -> Verdict {
 /// The paper's condition (3.2): `A1 > 0, A2 > 0, A3 > 0, A2^2 > 4 A1 A3`. `Some(true)` if all
 /// four are certified, `Some(false)` if one is certified false, `None` if undecided.
 pub fn condition_3_2(a1: Interval, a2: Interval, a3: Interval) -> Option<bool> {
-    let tests = [a1, a2, a3, a2.sqr() - Interval::point(4.0) * a1 * a3];
+    condition_3_2_with(a1, a2, a3, a2.sqr() - Interval::point(4.0) * a1 * a3)
+}
+
+/// [`condition_3_2`] with an enclosure `q` of `A2^2 - 4 A1 A3` computed elsewhere.
+pub fn condition_3_2_with(a1: Interval, a2: Interval, a3: Interval, q: Interval) -> Option<bool> {
+    let tests = [a1, a2, a3, q];
     if tests.iter().any(|t| t.hi <= 0.0) {
         Some(false)
     } else if tests.iter().all(|t| t.lo > 0.0) {
@@ -136,25 +148,30 @@ pub struct CharPoly {
     pub condition_3_2: Option<bool>,
 }
 
-fn mat_mul(m: &[[Interval; 3]; 3], n: &[[Interval; 3]; 3]) -> [[Interval; 3]; 3] {
+fn mat_mul<S: Scalar>(m: &[[S; 3]; 3], n: &[[S; 3]; 3]) -> [[S; 3]; 3] {
     std::array::from_fn(|i| {
-        std::array::from_fn(|j| (0..3).fold(Interval::point(0.0), |s, k| s + m[i][k] * n[k][j]))
+        std::array::from_fn(|j| {
+            (0..3).fold(S::cst(0.0), |s, k| s + m[i][k].clone() * n[k][j].clone())
+        })
     })
 }
 
-fn det3(a: &[[Interval; 3]; 3]) -> Interval {
-    a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-        - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-        + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+fn det3<S: Scalar>(a: &[[S; 3]; 3]) -> S {
+    let e = |i: usize, j: usize| a[i][j].clone();
+    e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
+        - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
+        + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
 }
 
-/// `(A1, A2, A3) = (-tr K, E2(K), -det K)` for `K = M N`.
-pub fn coefficients_from_blocks(m: &[[Interval; 3]; 3], n: &[[Interval; 3]; 3]) -> [Interval; 3] {
+/// `(A1, A2, A3) = (-tr K, E2(K), -det K)` for `K = M N` (in any scalar type: `Interval`, or
+/// [`super::bigfix::Fx`] on the high-precision path).
+pub fn coefficients_from_blocks<S: Scalar>(m: &[[S; 3]; 3], n: &[[S; 3]; 3]) -> [S; 3] {
     let k = mat_mul(m, n);
-    let tr = k[0][0] + k[1][1] + k[2][2];
-    let e2 = (k[0][0] * k[1][1] - k[0][1] * k[1][0])
-        + (k[0][0] * k[2][2] - k[0][2] * k[2][0])
-        + (k[1][1] * k[2][2] - k[1][2] * k[2][1]);
+    let e = |i: usize, j: usize| k[i][j].clone();
+    let tr = e(0, 0) + e(1, 1) + e(2, 2);
+    let e2 = (e(0, 0) * e(1, 1) - e(0, 1) * e(1, 0))
+        + (e(0, 0) * e(2, 2) - e(0, 2) * e(2, 0))
+        + (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1));
     // det(MN) = det M det N (tighter than expanding K)
     [-tr, e2, -(det3(m) * det3(n))]
 }

@@ -3,9 +3,11 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use resultant_toolkit::magnetic::intervals::deg_min;
+use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_regime};
 use resultant_toolkit::magnetic::{
-    beta, regime, stability_intervals, Criterion, End, IntervalOptions, SignAC, StabilityInterval,
-    System, PAPER_INTERVALS,
+    beta, characteristic, lyapunov, precise_characteristic, regime, stability_intervals, Criterion,
+    End, IntervalOptions, LyapunovVerdict, SignAC, StabilityInterval, System, Verdict,
+    PAPER_INTERVALS,
 };
 use serde::Serialize;
 use std::path::PathBuf;
@@ -43,6 +45,8 @@ enum CriterionArg {
     Exact,
     /// The paper's condition (3.2) on the same certified coefficients.
     Paper,
+    /// Lyapunov stability by the integral (1.5) (Sylvester on its Hessian; the bundle (3.3)).
+    Lyapunov,
 }
 
 #[derive(Args, Debug)]
@@ -53,7 +57,7 @@ struct RegimesArgs {
     /// Comma-separated values of p = delta3 cos(phi0) (2.3, 2.5) or delta2 sin(phi0) (2.4, 2.6).
     #[arg(long, allow_hyphen_values = true, default_value = "-10,-5,0,5,10")]
     p: String,
-    /// Comma-separated inclinations in degrees, 0 < I < 90.
+    /// Comma-separated inclinations in degrees, 0 < I <= 90 (I = 90: the polar orbit, see --delta1).
     #[arg(
         long = "I",
         allow_hyphen_values = true,
@@ -63,6 +67,13 @@ struct RegimesArgs {
     /// eps = (A - C)/A; 0 (default) gives the paper's leading-order linear systems.
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     eps: f64,
+    /// At I = 90 (polar orbit) the regime exists for p = 0 and any delta1, delta4: the values
+    /// to report (else null).
+    #[arg(long, allow_hyphen_values = true)]
+    delta1: Option<f64>,
+    /// See --delta1.
+    #[arg(long, allow_hyphen_values = true)]
+    delta4: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
@@ -100,6 +111,16 @@ struct StabilityArgs {
     /// Also draw the stability intervals into this directory (PNG and SVG).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Instead of intervals: the verdicts (linear, (3.2), Lyapunov) at these inclinations in
+    /// degrees, 0 < I <= 90 (I = 90: the polar chart, needs p = 0 and --delta1, --delta4).
+    #[arg(long = "I", allow_hyphen_values = true)]
+    i: Option<String>,
+    /// delta1 of the polar regime (I = 90).
+    #[arg(long, allow_hyphen_values = true)]
+    delta1: Option<f64>,
+    /// delta4 of the polar regime (I = 90).
+    #[arg(long, allow_hyphen_values = true)]
+    delta4: Option<f64>,
 }
 
 fn parse_list(name: &str, s: &str) -> Result<Vec<f64>> {
@@ -146,6 +167,22 @@ fn run_regimes(a: &RegimesArgs) -> Result<()> {
     let mut rows = Vec::new();
     for &p in &ps {
         for &i in &is {
+            if i == 90.0 {
+                // polar orbit: regimes only for p = 0, with delta1, delta4 free
+                let given = p == 0.0;
+                let d1 = a.delta1.filter(|_| given);
+                let d4 = a.delta4.filter(|_| given);
+                rows.push(RegimeRow {
+                    system: system.name().into(),
+                    p,
+                    i_deg: i,
+                    delta1: d1,
+                    delta4: d4,
+                    // nu = 90 deg, rho0 = 0: beta = -6 delta4 for both phi0 families
+                    beta: d4.map(|v| -6.0 * v),
+                });
+                continue;
+            }
             let row = match regime(system, i, p, a.eps) {
                 Ok(r) => RegimeRow {
                     system: system.name().into(),
@@ -226,6 +263,7 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
     let criterion = match a.criterion {
         CriterionArg::Exact => Criterion::Exact,
         CriterionArg::Paper => Criterion::Paper32,
+        CriterionArg::Lyapunov => Criterion::Lyapunov,
     };
     let opt = IntervalOptions {
         step_deg: a.step,
@@ -233,6 +271,9 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         criterion,
     };
     let eps = sign.sign() * a.eps;
+    if let Some(list) = &a.i {
+        return run_points(a, system, &ps, &parse_list("I", list)?, eps);
+    }
     let mut rows = Vec::new();
     for &p in &ps {
         let iv = stability_intervals(system, p, eps, &opt);
@@ -286,10 +327,159 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
 
 fn end_text(e: &End) -> String {
     match e {
-        End::Certified { lo, hi, resolved } => {
-            let flag = if *resolved { "" } else { " (undecided zone)" };
+        End::Certified {
+            lo,
+            hi,
+            resolved,
+            reason,
+        } => {
+            let flag = if *resolved {
+                String::new()
+            } else {
+                format!(
+                    " (undecided zone: {})",
+                    reason.unwrap_or("undecided points")
+                )
+            };
             format!("[{lo:.9}, {hi:.9}]{flag} ({})", deg_min(0.5 * (lo + hi)))
         }
         End::GridEdge { at } => format!("grid edge {at}"),
     }
+}
+
+#[derive(Serialize)]
+struct PointRow {
+    system: String,
+    p: f64,
+    #[serde(rename = "I_deg")]
+    i_deg: f64,
+    eps: f64,
+    delta1: Option<f64>,
+    delta4: Option<f64>,
+    /// "stable" / "unstable" / "undecided" (linear, certified).
+    linear: String,
+    linear_reason: Option<String>,
+    /// "double" or "256-bit" (the precision that decided the linear verdict) or "polar chart".
+    precision: String,
+    condition_3_2: Option<bool>,
+    lyapunov: Option<String>,
+    lyapunov_reason: Option<String>,
+    error: Option<String>,
+}
+
+fn verdict_reason(v: &Verdict) -> Option<String> {
+    match v {
+        Verdict::Stable => None,
+        Verdict::Unstable(r) | Verdict::Undecided(r) => Some((*r).into()),
+    }
+}
+
+fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f64) -> Result<()> {
+    let mut rows = Vec::new();
+    for &p in ps {
+        for &i in is {
+            let mut row = PointRow {
+                system: system.name().into(),
+                p,
+                i_deg: i,
+                eps,
+                delta1: None,
+                delta4: None,
+                linear: "undecided".into(),
+                linear_reason: None,
+                precision: "double".into(),
+                condition_3_2: None,
+                lyapunov: None,
+                lyapunov_reason: None,
+                error: None,
+            };
+            if i == 90.0 {
+                let (Some(d1), Some(d4)) = (a.delta1, a.delta4) else {
+                    bail!("--I 90 (polar orbit) needs --delta1 and --delta4 (the regime exists for any)");
+                };
+                row.precision = "polar chart".into();
+                row.delta1 = Some(d1);
+                row.delta4 = Some(d4);
+                match polar_regime(system, p, d1, d4, eps).and_then(|r| polar_characteristic(&r)) {
+                    Ok(pc) => {
+                        row.linear = pc.verdict.label().into();
+                        row.linear_reason = verdict_reason(&pc.verdict);
+                        row.condition_3_2 = pc.condition_3_2;
+                    }
+                    Err(e) => row.error = Some(e.to_string()),
+                }
+                rows.push(row);
+                continue;
+            }
+            match regime(system, i, p, eps) {
+                Ok(r) => {
+                    row.delta1 = Some(r.delta1().mid());
+                    row.delta4 = Some(r.delta4().mid());
+                    if let Ok(cp) = characteristic(&r) {
+                        row.linear = cp.verdict.label().into();
+                        row.linear_reason = verdict_reason(&cp.verdict);
+                        row.condition_3_2 = cp.condition_3_2;
+                    }
+                    if row.linear == "undecided" {
+                        if let Ok(pc) = precise_characteristic(system, i, p, eps) {
+                            row.precision = "256-bit".into();
+                            row.linear = pc.verdict.label().into();
+                            row.linear_reason = verdict_reason(&pc.verdict);
+                            row.condition_3_2 = pc.condition_3_2;
+                        }
+                    }
+                    match lyapunov(&r) {
+                        Ok(l) => {
+                            row.lyapunov = Some(l.verdict.label().into());
+                            row.lyapunov_reason = Some(match l.verdict {
+                                LyapunovVerdict::Stable(s)
+                                | LyapunovVerdict::NotDecided(s)
+                                | LyapunovVerdict::Undecided(s) => s.into(),
+                            });
+                        }
+                        Err(e) => row.lyapunov_reason = Some(e.to_string()),
+                    }
+                }
+                Err(e) => row.error = Some(e.to_string()),
+            }
+            rows.push(row);
+        }
+    }
+    if a.format == StabFormat::Json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+    } else {
+        for r in &rows {
+            let f = |x: Option<f64>| x.map(|v| format!("{v:.12}")).unwrap_or("-".into());
+            println!(
+                "system {} p = {} I = {} eps = {}: delta1 = {}, delta4 = {}",
+                r.system,
+                r.p,
+                r.i_deg,
+                r.eps,
+                f(r.delta1),
+                f(r.delta4)
+            );
+            if let Some(e) = &r.error {
+                println!("  no regime: {e}");
+                continue;
+            }
+            println!(
+                "  linear: {} ({}){}",
+                r.linear,
+                r.precision,
+                r.linear_reason
+                    .as_ref()
+                    .map(|s| format!(": {s}"))
+                    .unwrap_or_default()
+            );
+            println!("  (3.2): {:?}", r.condition_3_2);
+            if let Some(l) = &r.lyapunov {
+                println!(
+                    "  Lyapunov: {l}: {}",
+                    r.lyapunov_reason.clone().unwrap_or_default()
+                );
+            }
+        }
+    }
+    Ok(())
 }
