@@ -116,3 +116,69 @@ fn stability_json_ends_are_certified() {
     }
     assert!(checked > 0);
 }
+
+#[test]
+fn stability_points_report_linear_and_lyapunov_verdicts_including_the_polar_orbit() {
+    use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_regime};
+    use resultant_toolkit::magnetic::{characteristic, lyapunov, regime};
+    let (rc, out, err) = cli(&[
+        "magnetic",
+        "stability",
+        "--system",
+        "2.3",
+        "--p",
+        "0",
+        "--sign-a-minus-c",
+        "-",
+        "--I",
+        "70,90",
+        "--delta1",
+        "2",
+        "--delta4",
+        "-0.5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(rc, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    // I = 70: the library's linear and Lyapunov verdicts
+    let r = regime(System::S23, 70.0, 0.0, -0.01).unwrap();
+    let cp = characteristic(&r).unwrap();
+    assert_eq!(rows[0]["linear"], cp.verdict.label());
+    assert_eq!(rows[0]["lyapunov"], lyapunov(&r).unwrap().verdict.label());
+    // I = 90: the polar chart with the given delta1, delta4
+    let pr = polar_regime(System::S23, 0.0, 2.0, -0.5, -0.01).unwrap();
+    let pc = polar_characteristic(&pr).unwrap();
+    assert_eq!(rows[1]["precision"], "polar chart");
+    assert_eq!(rows[1]["linear"], pc.verdict.label());
+    assert_eq!(rows[1]["delta4"].as_f64(), Some(-0.5));
+    // I = 90 needs the free parameters
+    let (rc, _, err) = cli(&[
+        "magnetic",
+        "stability",
+        "--p",
+        "0",
+        "--sign-a-minus-c",
+        "+",
+        "--I",
+        "90",
+    ]);
+    assert_eq!(rc, 2);
+    assert!(err.contains("--delta1"), "{err}");
+}
+
+#[test]
+fn regimes_accept_the_polar_orbit() {
+    let (rc, out, err) = cli(&[
+        "magnetic", "regimes", "--system", "2.5", "--p", "0,5", "--I", "90", "--delta1", "0.3",
+        "--delta4", "2",
+    ]);
+    assert_eq!(rc, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows[0]["delta4"].as_f64(), Some(2.0));
+    assert_eq!(rows[0]["beta"].as_f64(), Some(-12.0));
+    assert!(rows[1]["delta1"].is_null() && rows[1]["beta"].is_null());
+}
