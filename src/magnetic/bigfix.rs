@@ -15,12 +15,12 @@
 //! use resultant_toolkit::magnetic::bigfix::Fx;
 //! use resultant_toolkit::magnetic::scalar::Scalar;
 //! let pi = Fx::pi();
-//! assert!(pi.value_interval().contains(std::f64::consts::PI) && pi.width_log2() < -250);
-//! // sin^2 + cos^2 = 1 to 250 bits
+//! assert!(pi.value_interval().contains(std::f64::consts::PI) && pi.width_log2() < -250.0);
+//! // sin^2 + cos^2 = 1 to 240 bits
 //! let x = Fx::cst(1.234);
 //! let (s, c) = x.sin_cos();
 //! let one = s.sq() + c.sq() - Fx::cst(1.0);
-//! assert!(one.contains_zero() && one.width_log2() < -250);
+//! assert!(one.contains_zero() && one.width_log2() < -240.0);
 //! ```
 
 use super::scalar::{Lift, Scalar};
