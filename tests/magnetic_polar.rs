@@ -76,6 +76,18 @@ fn printed_polar_formula_against_the_derivation() {
         let g_shift = geometric_parts(&p, &a2, Chart::Polar);
         assert!((g[1] - g_shift[0]).abs() < 1e-12);
         j2_off = j2_off.max((g[1] - pr[1]).abs());
+        // (A-B) brace: the term 2 cos(Sigma1) sin(phi) sin(kappa) lacks the factor cos(2 rho1);
+        // with it the printed brace equals the derived one exactly (no constant offset)
+        let t = _t;
+        let fix_ab =
+            t.sin() * f.cos() * 2.0 * s1.cos() * f.sin() * k.sin() * ((2.0 * r1).cos() - 1.0);
+        assert!(
+            (g[3] - (pr[3] + fix_ab)).abs() < 1e-12,
+            "G_AB: {} vs {}",
+            g[3],
+            pr[3]
+        );
+        assert!((g[4] - pr[4]).abs() < 1e-12, "G_AC: {} vs {}", g[4], pr[4]);
         // the gravity brackets: compare gradients (constants do not matter)
         let fg = |k: usize| {
             move |x: &[Dual<f64, 5>; 5]| {
@@ -93,6 +105,11 @@ fn printed_polar_formula_against_the_derivation() {
     }
     eprintln!("printed J2 off by up to {j2_off}; G_AB gradient off by {gab_grad_off}; G_AC gradient off by {gac_grad_off}");
     assert!(j2_off > 0.1, "the printed J2 bracket is garbled");
+    assert!(
+        gab_grad_off > 0.1,
+        "the printed (A-B) brace differs before the correction"
+    );
+    assert!(gac_grad_off < 1e-12);
 }
 
 #[test]

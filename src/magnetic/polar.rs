@@ -27,7 +27,9 @@
 //! the conventions; in the polar chart it is compared with the printed (2.7)-(2.8)
 //! ([`printed_polar_parts`]): the `J3` bracket agrees, the `J1` bracket lacks a factor `cos phi`
 //! in its second term, and the `J2` bracket is garbled (it should be the `J1` bracket at
-//! `phi + pi/2`, as `F2` is `F1` at `phi + pi/2` in (1.2)); see `docs/errata.md`.
+//! `phi + pi/2`, as `F2` is `F1` at `phi + pi/2` in (1.2)); the `(A-C)` brace of `<U2>` agrees and
+//! the `(A-B)` brace lacks the factor `cos 2 rho1` in its term `2 cos Sigma1 sin phi sin kappa`;
+//! see `docs/errata.md`.
 //! The polar computations use [`geometric_force`].
 //!
 //! # Regimes and stability
