@@ -8,11 +8,13 @@ use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::interval::Interval;
 use resultant_toolkit::magnetic::force::{scaled_force, ModelParams};
 use resultant_toolkit::magnetic::polar::{
-    geometric_force, geometric_parts, polar_characteristic, polar_jacobian, polar_regime,
-    polar_rhs, printed_polar_parts, Chart,
+    geometric_force, geometric_parts, polar_characteristic, polar_integral, polar_jacobian,
+    polar_lyapunov, polar_regime, polar_rhs, printed_polar_parts, Chart,
 };
 use resultant_toolkit::magnetic::scalar::Dual;
-use resultant_toolkit::magnetic::{characteristic, regime, System, Verdict};
+use resultant_toolkit::magnetic::{
+    characteristic, lyapunov, regime, LyapunovVerdict, System, Verdict,
+};
 
 fn params(si: f64, ci: f64, d: [f64; 4], eps: f64) -> ModelParams {
     ModelParams {
@@ -196,4 +198,49 @@ fn polar_stability_is_the_limit_of_the_non_polar_results() {
         }
     }
     assert!(compared >= 3);
+}
+
+#[test]
+fn polar_lyapunov_verdict_is_the_limit_and_consistent_with_the_linear_one() {
+    // the regime is a critical point of the polar-chart integral (1.5)
+    let r = polar_regime(System::S25, 0.0, 2.0, -0.5, 0.01).unwrap();
+    let xd: [Dual<Interval, 6>; 6] = std::array::from_fn(|i| Dual::variable(r.state[i], i));
+    for (k, g) in polar_integral(&r.params(), &xd).d.iter().enumerate() {
+        assert!(g.contains_zero() && g.mag() < 1e-12, "dH/dx{k} = {g}");
+    }
+    // definiteness of the Hessian at a critical point does not depend on the chart: near the
+    // pole the non-polar verdict equals the polar one with the same delta1, delta4
+    let mut compared = 0;
+    for sys in [System::S23, System::S25, System::S26] {
+        for eps in [0.01, -0.01] {
+            let Ok(r) = regime(sys, 89.98, 0.0, eps) else {
+                continue;
+            };
+            let near = lyapunov(&r).unwrap().verdict;
+            let pr = polar_regime(sys, 0.0, r.delta1().mid(), r.delta4().mid(), eps).unwrap();
+            let at = polar_lyapunov(&pr).verdict;
+            if !matches!(near, LyapunovVerdict::Undecided(_))
+                && !matches!(at, LyapunovVerdict::Undecided(_))
+            {
+                assert_eq!(near.label(), at.label(), "{sys} eps={eps}");
+                compared += 1;
+            }
+        }
+        // a definite integral forbids a certified linear instability
+        for d1 in [-2.0, 0.5, 2.0] {
+            for d4 in [-2.0, 0.5] {
+                for eps in [0.01, -0.01] {
+                    let pr = polar_regime(sys, 0.0, d1, d4, eps).unwrap();
+                    if matches!(polar_lyapunov(&pr).verdict, LyapunovVerdict::Stable(_)) {
+                        let pc = polar_characteristic(&pr).unwrap();
+                        assert!(
+                            !matches!(pc.verdict, Verdict::Unstable(_)),
+                            "{sys} {d1} {d4}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(compared >= 3, "{compared}");
 }

@@ -238,6 +238,13 @@ pub fn rhs_from_gradient<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6], g: [S; 5
 /// The integral (1.5) of (1.4):
 /// `H = L^2/2 [(sin^2 phi / A + cos^2 phi / B) sin^2 theta + cos^2 theta / C] - 2 omega0 L - <U>`.
 pub fn integral<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
+    integral_kinetic_part(p, x) - force(p, &angles_of(x))
+}
+
+/// The part of (1.5) without the force function:
+/// `L^2/2 [(sin^2 phi / A + cos^2 phi / B) sin^2 theta + cos^2 theta / C] - 2 omega0 L`
+/// (the same in the polar chart).
+pub fn integral_kinetic_part<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
     let (a, b, c) = p.moments::<S>();
     let one = S::cst(1.0);
     let l = x[idx::L].clone();
@@ -245,7 +252,7 @@ pub fn integral<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
     let (sp, cp) = (x[idx::PHI].sin(), x[idx::PHI].cos());
     let kin =
         (sp.sq() * (one.clone() / a) + cp.sq() * (one.clone() / b)) * st.sq() + ct.sq() * (one / c);
-    S::ratio(1, 2) * l.sq() * kin - S::cst(2.0) * S::lift(&p.omega0) * l - force(p, &angles_of(x))
+    S::ratio(1, 2) * l.sq() * kin - S::cst(2.0) * S::lift(&p.omega0) * l
 }
 
 /// The Jacobian `d rhs_i / d x_j` of (1.4) at `x` (exact derivatives by dual numbers over `S`).

@@ -160,7 +160,12 @@ pub fn lyapunov(regime: &Regime) -> Result<LyapunovReport, MagneticError> {
         });
     }
     let prm = regime.params();
-    let h = integral_hessian(&prm, &regime.state);
+    Ok(lyapunov_from_hessian(integral_hessian(&prm, &regime.state)))
+}
+
+/// The Sylvester decision and verdict for a Hessian of (1.5) at a regime (state order
+/// `[rho, Sigma, L, theta, kappa, phi]`, or the polar chart's `[rho1, Sigma1, L, ...]`).
+pub fn lyapunov_from_hessian(h: [[Interval; 6]; 6]) -> LyapunovReport {
     let a: Vec<Vec<Interval>> = ORDER
         .iter()
         .map(|&i| ORDER.iter().map(|&j| h[i][j]).collect())
@@ -181,10 +186,10 @@ pub fn lyapunov(regime: &Regime) -> Result<LyapunovReport, MagneticError> {
             "a leading principal minor of the Hessian of (1.5) straddles zero",
         ),
     };
-    Ok(LyapunovReport {
+    LyapunovReport {
         hessian: h,
         definiteness,
         pivots,
         verdict,
-    })
+    }
 }

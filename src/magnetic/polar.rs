@@ -41,7 +41,8 @@
 //! Eigenvalues do not depend on the chart, so these `A_i` are the limits of the non-polar ones
 //! as `I -> 90` (test).
 
-use super::force::{idx, rhs_from_gradient, ModelParams};
+use super::force::{idx, integral_kinetic_part, rhs_from_gradient, ModelParams};
+use super::lyapunov::{lyapunov_from_hessian, LyapunovReport};
 use super::regimes::System;
 use super::scalar::{Dual, Lift, Scalar};
 use super::stability::{condition_3_2, decide_cubic, Verdict};
@@ -396,4 +397,29 @@ pub fn polar_characteristic(r: &PolarRegime) -> Result<PolarCharPoly, MagneticEr
         verdict: decide_cubic(a[0], a[1], a[2]),
         condition_3_2: condition_3_2(a[0], a[1], a[2]),
     })
+}
+
+/// The integral (1.5) in the polar chart: its kinetic part minus the derived force function.
+pub fn polar_integral<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
+    let ang = [
+        x[idx::RHO].clone(),
+        x[idx::SIGMA].clone(),
+        x[idx::THETA].clone(),
+        x[idx::KAPPA].clone(),
+        x[idx::PHI].clone(),
+    ];
+    integral_kinetic_part(p, x) - p.force_scale::<S>() * geometric_force(p, &ang, Chart::Polar)
+}
+
+/// The Lyapunov verdict at a polar regime by the Hessian of [`polar_integral`] (see
+/// [`super::lyapunov`]; definiteness of the Hessian at a critical point does not depend on the
+/// chart, so it is the limit of the non-polar verdicts where those are decided).
+pub fn polar_lyapunov(r: &PolarRegime) -> LyapunovReport {
+    let p = r.params();
+    let xd: [Dual<Dual<Interval, 6>, 6>; 6] =
+        std::array::from_fn(|i| Dual::variable(Dual::variable(r.state[i], i), i));
+    let h = polar_integral(&p, &xd);
+    lyapunov_from_hessian(std::array::from_fn(|i| {
+        std::array::from_fn(|j| h.d[i].d[j])
+    }))
 }

@@ -3,7 +3,7 @@
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand, ValueEnum};
 use resultant_toolkit::magnetic::intervals::deg_min;
-use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_regime};
+use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_lyapunov, polar_regime};
 use resultant_toolkit::magnetic::{
     beta, characteristic, lyapunov, precise_characteristic, regime, stability_intervals, Criterion,
     End, IntervalOptions, LyapunovVerdict, SignAC, StabilityInterval, System, Verdict,
@@ -367,6 +367,14 @@ struct PointRow {
     error: Option<String>,
 }
 
+fn lyapunov_reason(v: &LyapunovVerdict) -> String {
+    match v {
+        LyapunovVerdict::Stable(s)
+        | LyapunovVerdict::NotDecided(s)
+        | LyapunovVerdict::Undecided(s) => (*s).into(),
+    }
+}
+
 fn verdict_reason(v: &Verdict) -> Option<String> {
     match v {
         Verdict::Stable => None,
@@ -400,11 +408,15 @@ fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f6
                 row.precision = "polar chart".into();
                 row.delta1 = Some(d1);
                 row.delta4 = Some(d4);
-                match polar_regime(system, p, d1, d4, eps).and_then(|r| polar_characteristic(&r)) {
-                    Ok(pc) => {
+                match polar_regime(system, p, d1, d4, eps)
+                    .and_then(|r| polar_characteristic(&r).map(|pc| (pc, polar_lyapunov(&r))))
+                {
+                    Ok((pc, l)) => {
                         row.linear = pc.verdict.label().into();
                         row.linear_reason = verdict_reason(&pc.verdict);
                         row.condition_3_2 = pc.condition_3_2;
+                        row.lyapunov = Some(l.verdict.label().into());
+                        row.lyapunov_reason = Some(lyapunov_reason(&l.verdict));
                     }
                     Err(e) => row.error = Some(e.to_string()),
                 }
@@ -431,11 +443,7 @@ fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f6
                     match lyapunov(&r) {
                         Ok(l) => {
                             row.lyapunov = Some(l.verdict.label().into());
-                            row.lyapunov_reason = Some(match l.verdict {
-                                LyapunovVerdict::Stable(s)
-                                | LyapunovVerdict::NotDecided(s)
-                                | LyapunovVerdict::Undecided(s) => s.into(),
-                            });
+                            row.lyapunov_reason = Some(lyapunov_reason(&l.verdict));
                         }
                         Err(e) => row.lyapunov_reason = Some(e.to_string()),
                     }
