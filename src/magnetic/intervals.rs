@@ -7,8 +7,10 @@
 //! ([`super::stability::decide_cubic`]). Between two grid points with different outcomes the
 //! change is pinned by bisection on `I` to a bracket `[lo, hi]` with `hi - lo <= tol` (default
 //! `1e-8` degrees) such that one end is *certified stable* and the other *certified not stable*
-//! (unstable, or no regime). If undecided points separate them, the bracket is widened to the
-//! nearest certified points on both sides and flagged. Hence every reported end is certified;
+//! (unstable, or certified non-physical moments). A point the double-precision enclosures leave
+//! undecided is re-decided in 256-bit arithmetic ([`precise_characteristic`]); if undecided
+//! points still separate the two outcomes, the bracket is widened to the nearest certified points
+//! on both sides and flagged, with the reason. Hence every reported end is certified;
 //! what the scan cannot certify is that no stability interval shorter than the grid step was
 //! missed between two grid points of the same outcome (documented, not hidden).
 

@@ -8,8 +8,8 @@
 //! eliminated exactly through `W_rho = 0`; the root `delta1` of the exact condition `phi' = 0`
 //! is refined by the secant method (on midpoints: no guarantee needed) starting from the
 //! certified double-precision bracket of [`regime`], and then *certified* by opposite certified
-//! signs of the 256-bit enclosure of `phi'` at the two ends of a bracket of relative width about
-//! `2^-190`, which must lie inside the double-precision bracket (so it is the same root). The
+//! signs of the 256-bit enclosure of `phi'` at the two ends of a bracket of width about `2^-191`
+//! (widened in steps of `2^16` if needed), which must lie inside the double-precision bracket (so it is the same root). The
 //! Jacobian of (1.4) at the regime follows by dual numbers over [`Fx`], then `A1, A2, A3`, the
 //! discriminant and `A2^2 - 4 A1 A3` in [`Fx`]; only these final enclosures are rounded outward
 //! to double intervals, and decided with the same logic as the double path
