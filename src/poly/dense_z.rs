@@ -58,6 +58,28 @@ impl ZPoly {
     /// assert_eq!(f.gcd(&g), ZPoly::from_i64s(&[1, 1]));
     /// ```
     pub fn gcd(&self, other: &ZPoly) -> ZPoly {
+        // shortcut: coprimality proved modulo 2^61 - 1 (`poly::modular`); the gcd is then the
+        // gcd of the contents
+        let (da, db) = (self.degree().unwrap_or(0), other.degree().unwrap_or(0));
+        if da > 0 && db > 0 {
+            let (hi, lo) = if da >= db {
+                (self, other)
+            } else {
+                (other, self)
+            };
+            if super::modular::coprime_mod_test(hi, lo) {
+                return ZPoly::constant(Integer::from(
+                    self.content()
+                        .unsigned_abs()
+                        .gcd(other.content().unsigned_abs()),
+                ));
+            }
+        }
+        self.gcd_prs(other)
+    }
+
+    /// [`ZPoly::gcd`] by the primitive PRS alone (no modular shortcut): the reference twin.
+    pub(crate) fn gcd_prs(&self, other: &ZPoly) -> ZPoly {
         if self.is_zero() {
             return other.abs_normalized();
         }
@@ -106,6 +128,9 @@ impl ZPoly {
         if f.degree().unwrap_or(0) == 0 {
             return Vec::new();
         }
+        if super::modular::squarefree_mod_test(&f) {
+            return vec![f];
+        }
         let df = f.derivative();
         let a0 = f.gcd(&df);
         let mut b = f.div_exact(&a0).expect("gcd divides");
@@ -138,6 +163,9 @@ impl ZPoly {
         if f.degree() == Some(0) {
             return ZPoly::constant(Integer::from(1));
         }
+        if super::modular::squarefree_mod_test(&f) {
+            return f;
+        }
         let g = f.gcd(&f.derivative());
         f.div_exact(&g).expect("gcd divides").primitive_part()
     }
@@ -147,7 +175,10 @@ impl ZPoly {
         match self.degree() {
             None => false,
             Some(0) => true,
-            Some(_) => self.gcd(&self.derivative()).degree() == Some(0),
+            Some(_) => {
+                super::modular::squarefree_mod_test(self)
+                    || self.gcd(&self.derivative()).degree() == Some(0)
+            }
         }
     }
 
@@ -471,5 +502,44 @@ mod tests {
         let a = QPoly::new(vec![ratio(-1, 1), ratio(0, 1), ratio(1, 1)]);
         let b = QPoly::new(vec![ratio(1, 2), ratio(1, 2)]);
         assert_eq!(a.gcd(&b), QPoly::new(vec![ratio(1, 1), ratio(1, 1)]));
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(64))]
+        /// The modular shortcut of `gcd` agrees with the primitive PRS, with and without a
+        /// planted common factor, and the square-free shortcuts with Yun's algorithm.
+        #[test]
+        fn gcd_shortcut_agrees_with_prs(
+            a in proptest::collection::vec(-1000i64..1000, 1..6),
+            b in proptest::collection::vec(-1000i64..1000, 1..6),
+            c in proptest::collection::vec(-30i64..30, 1..4),
+            plant in proptest::bool::ANY,
+        ) {
+            let (mut f, mut g) = (z(&a), z(&b));
+            if plant {
+                f = f.mul(&z(&c));
+                g = g.mul(&z(&c));
+            }
+            proptest::prop_assert_eq!(f.gcd(&g), f.gcd_prs(&g));
+            let h = f.mul(&f).mul(&g);
+            if !h.is_zero() {
+                let sq = h.squarefree_part();
+                let prs = {
+                    let p = h.primitive_part();
+                    if p.degree() == Some(0) { z(&[1]) } else {
+                        p.div_exact(&p.gcd_prs(&p.derivative())).unwrap().primitive_part()
+                    }
+                };
+                proptest::prop_assert_eq!(sq, prs);
+                let parts = h.squarefree_decomposition();
+                let mut prod = z(&[1]);
+                for (i, s) in parts.iter().enumerate() {
+                    prod = prod.mul(&s.pow(i as u32 + 1));
+                }
+                if h.degree().unwrap_or(0) > 0 {
+                    proptest::prop_assert_eq!(prod, h.primitive_part());
+                }
+            }
+        }
     }
 }

@@ -3,6 +3,7 @@
 
 mod dense;
 mod dense_z;
+pub(crate) mod modular;
 pub mod multi;
 pub mod parse;
 pub mod print;

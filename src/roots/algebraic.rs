@@ -158,7 +158,10 @@ impl RealAlgebraic {
         let s = super::squarefree::squarefree_part_fast(p);
         // cells must not end on an exact root: `to_decimal` and the refinements rely on nonzero
         // signs at both ends
-        let cells = super::isolate::separate_root_ends(&s, super::descartes::vca_isolate(&s));
+        let cells = super::isolate::separate_root_ends_checked(
+            &s,
+            super::descartes::vca_isolate_checked(&s),
+        );
         Ok(cells
             .into_iter()
             .map(|r| match r.exact_value() {

@@ -15,6 +15,7 @@
 
 use super::dyadic::{common_twos, variations};
 use super::isolate::RootInterval;
+use super::midrad::MidRad;
 use crate::poly::ZPoly;
 use malachite::Integer;
 
@@ -81,7 +82,8 @@ fn descartes01(q: &[Integer]) -> usize {
 
 /// VCA isolation of the roots of a square-free `a` (with `a(0) != 0`) in `(0, 2^e)`, where
 /// every positive root is below `2^e`. Cells and exact roots are in positive coordinates.
-fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<RootInterval>) {
+/// All arithmetic exact (the reference twin of [`vca_positive`]).
+fn vca_positive_exact(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
     let n = a.len() - 1;
     // q(x) = p(2^e x), integer-scaled
     let q0: Vec<Integer> = if e >= 0 {
@@ -119,14 +121,15 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<RootInterval>) {
             // right end, met earlier as a bisection point)
             let q1: Integer = q.iter().sum();
             if super::dyadic::int_sign(&q1) * super::dyadic::int_sign(&q[0]) < 0 {
-                out.push(RootInterval::cell(c, k - e));
+                // not flagged: after a root was divided out, q(0) != 0 says nothing about p
+                out.push((RootInterval::cell(c, k - e), false));
             }
             continue;
         }
         match descartes01(&q) {
             0 => continue,
             1 => {
-                out.push(RootInterval::cell(c, k - e));
+                out.push((RootInterval::cell(c, k - e), false));
                 continue;
             }
             _ => {}
@@ -141,7 +144,7 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<RootInterval>) {
         taylor_shift_one(&mut qr);
         let c2 = Integer::from(2) * &c;
         if qr[0] == 0 {
-            out.push(RootInterval::exact(&c2 + Integer::from(1), k + 1 - e));
+            out.push((RootInterval::exact(&c2 + Integer::from(1), k + 1 - e), true));
             qr.remove(0);
         }
         stack.push((qr, &c2 + Integer::from(1), k + 1));
@@ -149,13 +152,263 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<RootInterval>) {
     }
 }
 
+/// The scaled polynomial `q0(x) = 2^(max(-e, 0) n) p(2^e x)` of `(0, 2^e) -> (0, 1)`.
+fn scaled_to_unit(a: &[Integer], e: i64) -> Vec<Integer> {
+    let n = a.len() - 1;
+    if e >= 0 {
+        a.iter()
+            .enumerate()
+            .map(|(i, c)| c << (e as u64 * i as u64))
+            .collect()
+    } else {
+        a.iter()
+            .enumerate()
+            .map(|(i, c)| c << ((-e) as u64 * (n - i) as u64))
+            .collect()
+    }
+}
+
+/// The exact VCA node polynomial of the cell `c` at level `k` (relative to `(0, 1)` for
+/// `q0`): `2^(k n) q0((x + c) / 2^k)`, which is a positive multiple of the polynomial the
+/// exact bisection carries to that node (as long as no root was divided out on the way).
+fn node_polynomial(q0: &[Integer], c: &Integer, k: i64) -> Vec<Integer> {
+    let n = q0.len() - 1;
+    let mut q: Vec<Integer> = q0
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x << (k as u64 * (n - i) as u64))
+        .collect();
+    // Taylor shift by c (Horner, n(n+1)/2 multiply-adds)
+    if *c != 0 {
+        for i in 0..n {
+            for j in (i..n).rev() {
+                let t = c * &q[j + 1];
+                q[j] += t;
+            }
+        }
+    }
+    q
+}
+
+/// Number of sign variations of decided signs; `None` if a sign is undecided.
+fn variations_filtered(q: &[MidRad]) -> Option<usize> {
+    let mut last = 0;
+    let mut v = 0;
+    for c in q {
+        let s = c.sign()?;
+        if s != 0 {
+            if last != 0 && s != last {
+                v += 1;
+            }
+            last = s;
+        }
+    }
+    Some(v)
+}
+
+/// In-place Taylor shift by 1 on enclosures.
+fn taylor_shift_one_filtered(a: &mut [MidRad]) {
+    let n = a.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in (i..n - 1).rev() {
+            a[j] = a[j].add(a[j + 1]);
+        }
+    }
+}
+
+/// [`descartes01`] on enclosures: the same answer, or `None` if a sign it needs is undecided;
+/// with the answer 1, also whether `q(1) != 0` was decided (`q(1)` is the constant term of the
+/// shifted polynomial).
+fn descartes01_filtered(q: &[MidRad]) -> Option<(usize, bool)> {
+    let mut t: Vec<MidRad> = q.iter().rev().copied().collect();
+    let n = t.len();
+    let mut last = 0;
+    let mut v = 0;
+    for i in 0..n {
+        if i + 1 < n {
+            for j in (i..n - 1).rev() {
+                t[j] = t[j].add(t[j + 1]);
+            }
+        }
+        let s = t[i].sign()?;
+        if s != 0 {
+            if last != 0 && s != last {
+                v += 1;
+                if v >= 2 {
+                    return Some((2, false));
+                }
+            }
+            last = s;
+        }
+    }
+    Some((v, t[0].sign() != Some(0)))
+}
+
+/// What one VCA node decides.
+enum Step<P> {
+    /// No root in the cell.
+    Empty,
+    /// Exactly one root in the open cell; `true` if both ends are proved not to be roots.
+    One(bool),
+    /// Bisect: the polynomials of the left and right halves.
+    Split(P, P),
+}
+
+/// One VCA step on enclosures; `None` if a sign it needs is undecided. The decisions are those
+/// of the exact step (every decided sign is exact), except that a possible root at the
+/// bisection point is never decided here.
+fn step_filtered(q: &[MidRad]) -> Option<Step<Vec<MidRad>>> {
+    let vq = variations_filtered(q)?;
+    if vq == 0 {
+        return Some(Step::Empty);
+    }
+    if vq == 1 {
+        let mut q1 = MidRad::ZERO;
+        for c in q {
+            q1 = q1.add(*c);
+        }
+        let s1 = q1.sign()?;
+        let s0 = q[0].sign()?;
+        return Some(if s1 * s0 < 0 {
+            Step::One(true)
+        } else {
+            Step::Empty
+        });
+    }
+    match descartes01_filtered(q)? {
+        (0, _) => return Some(Step::Empty),
+        (1, ends) => return Some(Step::One(ends && q[0].sign() != Some(0))),
+        _ => {}
+    }
+    let nq = q.len() - 1;
+    let mut ql: Vec<MidRad> = q
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x.shl((nq - i) as i64))
+        .collect();
+    super::midrad::renormalize(&mut ql);
+    let mut qr = ql.clone();
+    taylor_shift_one_filtered(&mut qr);
+    // a root at the bisection point must be seen exactly
+    if qr[0].sign()? == 0 {
+        return None;
+    }
+    super::midrad::renormalize(&mut qr);
+    Some(Step::Split(ql, qr))
+}
+
+/// Marker: the exact step met a root at a bisection point (then the filtered run is abandoned
+/// and the exact VCA runs from the start, so that the divided-out root is handled exactly as
+/// in [`vca_positive_exact`]).
+struct BisectionRoot;
+
+/// One exact VCA step on the node polynomial `q` (the same decisions as the loop of
+/// [`vca_positive_exact`]).
+fn step_exact(mut q: Vec<Integer>) -> Result<Step<Vec<Integer>>, BisectionRoot> {
+    if let Some(t) = common_twos(&q) {
+        if t > 0 {
+            for x in q.iter_mut() {
+                *x >>= t;
+            }
+        }
+    }
+    let vq = sign_variations(&q);
+    if vq == 0 {
+        return Ok(Step::Empty);
+    }
+    if vq == 1 {
+        let q1: Integer = q.iter().sum();
+        let one = super::dyadic::int_sign(&q1) * super::dyadic::int_sign(&q[0]) < 0;
+        return Ok(if one { Step::One(true) } else { Step::Empty });
+    }
+    match descartes01(&q) {
+        0 => return Ok(Step::Empty),
+        1 => return Ok(Step::One(false)),
+        _ => {}
+    }
+    let nq = q.len() - 1;
+    let ql: Vec<Integer> = q
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x << ((nq - i) as u64))
+        .collect();
+    let mut qr = ql.clone();
+    taylor_shift_one(&mut qr);
+    if qr[0] == 0 {
+        return Err(BisectionRoot);
+    }
+    Ok(Step::Split(ql, qr))
+}
+
+/// VCA isolation on `(0, 2^e)` as in [`vca_positive_exact`], with every sign first computed
+/// on `f64` midpoint-radius enclosures ([`super::midrad`]); a node whose signs are not all
+/// decided is recomputed exactly from `a` ([`node_polynomial`]) and stepped exactly, its
+/// children continuing on fresh enclosures. Every decision is the exact one, so the cells are
+/// those of the exact algorithm (checked in the tests). A root met at a bisection point sends
+/// the whole computation to [`vca_positive_exact`].
+fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
+    let q0 = scaled_to_unit(a, e);
+    let start = out.len();
+    let mut stack: Vec<(Vec<MidRad>, Integer, i64)> =
+        vec![(super::midrad::poly_from_integers(&q0), Integer::from(0), 0)];
+    while let Some((q, c, k)) = stack.pop() {
+        let step = match step_filtered(&q) {
+            Some(s) => s,
+            None => match step_exact(node_polynomial(&q0, &c, k)) {
+                Ok(Step::Empty) => Step::Empty,
+                Ok(Step::One(ends)) => Step::One(ends),
+                Ok(Step::Split(l, r)) => Step::Split(
+                    super::midrad::poly_from_integers(&l),
+                    super::midrad::poly_from_integers(&r),
+                ),
+                Err(BisectionRoot) => {
+                    out.truncate(start);
+                    vca_positive_exact(a, e, out);
+                    return;
+                }
+            },
+        };
+        match step {
+            Step::Empty => {}
+            Step::One(ends) => out.push((RootInterval::cell(c, k - e), ends)),
+            Step::Split(ql, qr) => {
+                let c2 = Integer::from(2) * &c;
+                stack.push((qr, &c2 + Integer::from(1), k + 1));
+                stack.push((ql, c2, k + 1));
+            }
+        }
+    }
+}
+
 /// All real roots of a square-free polynomial of positive degree, by VCA on the positive and
 /// negative half-lines (0 tested exactly), sorted increasingly.
+#[cfg(test)]
 pub(crate) fn vca_isolate(p: &ZPoly) -> Vec<RootInterval> {
+    vca_isolate_checked(p).into_iter().map(|x| x.0).collect()
+}
+
+/// [`vca_isolate`], each cell with a flag: `true` if neither end of the cell is a root (proved
+/// on the way; `false` means not checked).
+pub(crate) fn vca_isolate_checked(p: &ZPoly) -> Vec<(RootInterval, bool)> {
+    vca_isolate_with(p, vca_positive)
+}
+
+/// [`vca_isolate`] with exact arithmetic only (the reference twin of the filtered version).
+#[cfg(test)]
+pub(crate) fn vca_isolate_exact(p: &ZPoly) -> Vec<RootInterval> {
+    vca_isolate_with(p, vca_positive_exact)
+        .into_iter()
+        .map(|x| x.0)
+        .collect()
+}
+
+type HalfLine = fn(&[Integer], i64, &mut Vec<(RootInterval, bool)>);
+
+fn vca_isolate_with(p: &ZPoly, vca_positive: HalfLine) -> Vec<(RootInterval, bool)> {
     let mut out = Vec::new();
     let mut a = p.coeffs().to_vec();
     if a[0] == 0 {
-        out.push(RootInterval::exact(Integer::from(0), 0));
+        out.push((RootInterval::exact(Integer::from(0), 0), true));
         a.remove(0);
     }
     if a.len() < 2 {
@@ -170,7 +423,112 @@ pub(crate) fn vca_isolate(p: &ZPoly) -> Vec<RootInterval> {
         .collect();
     let mut negs = Vec::new();
     vca_positive(&neg, e, &mut negs);
-    out.extend(negs.into_iter().map(|r| r.mirrored()));
-    out.sort_by_key(|x| x.lo());
+    out.extend(negs.into_iter().map(|(r, f)| (r.mirrored(), f)));
+    if p.coeffs()[0] == 0 {
+        // 0 was divided out: the flags speak of p / x, whose cells may end at the root 0
+        for x in out.iter_mut() {
+            x.1 = false;
+        }
+    }
+    out.sort_by_key(|x| x.0.lo());
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn int(bits: u32, seed: &[u32]) -> Integer {
+        let mut x = Integer::from(1);
+        for (i, s) in seed.iter().enumerate() {
+            if (i as u32) * 32 >= bits {
+                break;
+            }
+            let take = (bits - i as u32 * 32).min(32);
+            x = (x << take as u64) + Integer::from(s >> (32 - take));
+        }
+        x
+    }
+
+    fn check(p: &ZPoly) {
+        let s = p.squarefree_part();
+        if s.degree().unwrap_or(0) == 0 {
+            return;
+        }
+        assert_eq!(vca_isolate(&s), vca_isolate_exact(&s), "for {s}");
+    }
+
+    #[test]
+    fn filtered_vca_equals_exact_vca_on_hard_cases() {
+        let lin = |a: i64, b: i64| ZPoly::from_i64s(&[a, b]);
+        // Mignotte x^12 - 2 (100 x - 1)^2: two roots ~1e-24 apart (forces exact fallbacks)
+        let mig = ZPoly::monomial(Integer::from(1), 12)
+            .sub(&ZPoly::from_i64s(&[-1, 100]).pow(2).scale(&Integer::from(2)));
+        check(&mig);
+        // dyadic roots at bisection points (the exact restart), next to irrational ones
+        check(
+            &lin(-1, 2)
+                .mul(&lin(-3, 4))
+                .mul(&ZPoly::from_i64s(&[-2, 0, 1])),
+        );
+        check(&lin(0, 1).mul(&lin(1, 1)).mul(&lin(-5, 8)));
+        // Wilkinson-like: roots 1..12
+        let mut w = ZPoly::from_i64s(&[1]);
+        for r in 1..=12 {
+            w = w.mul(&lin(-r, 1));
+        }
+        check(&w);
+        // two roots 2^-80 apart: (2^80 x - 2^80 - 1)(x - 1)(x^2 - 3)
+        let t = Integer::from(1) << 80u64;
+        let close = ZPoly::new(vec![-(&t + Integer::from(1)), t.clone()])
+            .mul(&lin(-1, 1))
+            .mul(&ZPoly::from_i64s(&[-3, 0, 1]));
+        check(&close);
+        // coefficient sizes far apart (dynamic range beyond f64 in one polynomial)
+        let huge = Integer::from(1) << 3000u64;
+        let wide = ZPoly::new(vec![Integer::from(-3), Integer::from(0), huge.clone()])
+            .mul(&ZPoly::new(vec![-huge, Integer::from(0), Integer::from(1)]));
+        check(&wide);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        /// Random products of linear and quadratic factors with big coefficients (130- to
+        /// 2000-bit products), and near-degenerate ones with two roots `2^-d` apart: the
+        /// filtered VCA returns exactly the cells of the exact VCA.
+        #[test]
+        fn filtered_vca_equals_exact_vca(
+            words in proptest::collection::vec(any::<u32>(), 40..41),
+            signs in proptest::collection::vec(any::<bool>(), 12..13),
+            bits in 4u32..400,
+            gap in 1u32..120,
+            near in any::<bool>(),
+        ) {
+            let mut p = ZPoly::from_i64s(&[1]);
+            let mut w = words.chunks(13);
+            let mut sg = signs.iter();
+            let mut next = |b: u32| {
+                let x = int(b, w.next().unwrap_or(&[7]));
+                if *sg.next().unwrap_or(&false) { -x } else { x }
+            };
+            for _ in 0..2 {
+                p = p.mul(&ZPoly::new(vec![next(bits), next(bits)]));
+            }
+            let (a, b, c) = (next(bits), next(bits), next(bits));
+            p = p.mul(&ZPoly::new(vec![c, b, a]));
+            if near {
+                // (x - r)(x - r - 2^-gap) scaled: roots r = u / 2^16 + 1/3 style, close pair
+                let u = next(16);
+                let d = Integer::from(3) << (gap as u64);
+                // 3 2^gap x - (3 u 2^gap + 2^gap) and 3 2^gap x - (3 u 2^gap + 2^gap + 3)
+                let r0 = Integer::from(3) * &u * (Integer::from(1) << gap as u64)
+                    + (Integer::from(1) << gap as u64);
+                p = p
+                    .mul(&ZPoly::new(vec![-r0.clone(), d.clone()]))
+                    .mul(&ZPoly::new(vec![-(r0 + Integer::from(3)), d]));
+            }
+            check(&p);
+        }
+    }
 }

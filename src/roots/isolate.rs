@@ -1,6 +1,8 @@
 //! Isolation of all real roots: Sturm bisection and Descartes/VCA, with a common result type.
 
+#[cfg(test)]
 use super::descartes::vca_isolate;
+use super::descartes::vca_isolate_checked;
 use super::dyadic::{dyadic_to_rational, sign_dyadic};
 use super::refine::{refine_cell, Refined};
 use super::sturm::SturmSequence;
@@ -190,11 +192,12 @@ pub fn isolate_real_roots(
         Some(0) => Ok(Vec::new()),
         Some(_) => {
             let s = super::squarefree::squarefree_part_fast(p);
-            let raw = match method {
-                IsolationMethod::Descartes => vca_isolate(&s),
-                IsolationMethod::Sturm => sturm_isolate(&s),
-            };
-            Ok(separate_root_ends(&s, raw))
+            Ok(match method {
+                IsolationMethod::Descartes => {
+                    separate_root_ends_checked(&s, vca_isolate_checked(&s))
+                }
+                IsolationMethod::Sturm => separate_root_ends(&s, sturm_isolate(&s)),
+            })
         }
     }
 }
@@ -212,13 +215,22 @@ pub fn isolate_real_roots(
 /// `(m, hi)`, otherwise in `(lo, m)`. The loop ends because `r` is at a positive distance from
 /// both original ends. Every decision is an exact sign evaluation.
 pub(crate) fn separate_root_ends(p: &ZPoly, cells: Vec<RootInterval>) -> Vec<RootInterval> {
+    separate_root_ends_checked(p, cells.into_iter().map(|c| (c, false)).collect())
+}
+
+/// [`separate_root_ends`] for cells flagged `true` when their ends are already proved not to
+/// be roots (those are kept as they are).
+pub(crate) fn separate_root_ends_checked(
+    p: &ZPoly,
+    cells: Vec<(RootInterval, bool)>,
+) -> Vec<RootInterval> {
     let a = p.coeffs();
     let da = p.derivative();
     let one = Integer::from(1);
     cells
         .into_iter()
-        .map(|cell| {
-            if cell.exact {
+        .map(|(cell, checked)| {
+            if cell.exact || checked {
                 return cell;
             }
             let (mut c, mut k) = (cell.c, cell.k);

@@ -27,6 +27,7 @@ mod dyadic;
 mod habicht;
 mod interval;
 mod isolate;
+mod midrad;
 mod refine;
 mod report;
 mod squarefree;
