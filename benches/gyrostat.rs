@@ -6,17 +6,23 @@
 //!   stereographic parameters `n/d` with `|n| <= 4`, `1 <= d <= 4`;
 //! * `float53`: `J` = exact binary values of random doubles in [1, 10), `a` and `b` random
 //!   double directions made exactly unit by `normalize_unit_vector` (stereographic parameters
-//!   with ~53-bit numerators and denominators), the family of issue 5.
+//!   with ~53-bit numerators and denominators; `R` has ~2000-bit coefficients);
+//! * `float53raw`: the family of issue 5: `J`, `a`, `b` exact binary values of random doubles,
+//!   the directions normalised in `f64` (unit within ~1e-16, not exactly unit, so the counts
+//!   come from the resultant branch; `R` has ~700-bit coefficients).
 //!
 //! For each family: `counts` ([`Problem::counts`]) and `orientations20` (every orientation with
-//! enclosures fine enough for 20 significant digits, `SolveOptions::for_digits(20)`); plus the
-//! symbolic `R` build, `SymbolicSystem::new(Moments::J21J32)`.
+//! enclosures fine enough for 20 significant digits, `SolveOptions::for_digits(20)`); for
+//! `float53raw` also `orientations15` (the full solve of issue 5: roots to 1e-15 and the
+//! back-substitution); plus the symbolic `R` build, `SymbolicSystem::new(Moments::J21J32)`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::exact::{f64_exact, normalize_unit_vector, ratio, Rational};
-use resultant_toolkit::gyrostat::{Moments, Problem, SolveOptions, SymbolicSystem};
+use resultant_toolkit::gyrostat::{
+    InputOptions, Moments, Number, Problem, SolveOptions, SymbolicSystem,
+};
 use std::hint::black_box;
 
 const POOL: usize = 32;
@@ -72,12 +78,39 @@ fn float_family(rng: &mut ChaCha8Rng) -> Vec<Problem> {
     out
 }
 
+fn float_raw_family(rng: &mut ChaCha8Rng) -> Vec<Problem> {
+    let mut out = Vec::new();
+    while out.len() < POOL {
+        let mut j: Vec<f64> = (0..3).map(|_| rng.random_range(1.0..10.0)).collect();
+        j.sort_by(f64::total_cmp);
+        let mut dir = || {
+            let v: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            v.map(|c| Number::Float(c / n))
+        };
+        let (a, b) = (dir(), dir());
+        if let Ok(p) = Problem::from_numbers(
+            [j[0], j[1], j[2]].map(Number::Float),
+            a,
+            b,
+            InputOptions::default(),
+        ) {
+            if !p.is_exactly_unit() {
+                out.push(p);
+            }
+        }
+    }
+    out
+}
+
 fn bench_gyrostat(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(20261213);
     let families = [
         ("small", small_family(&mut rng)),
         ("float53", float_family(&mut rng)),
+        ("float53raw", float_raw_family(&mut rng)),
     ];
+    let opts15 = SolveOptions::for_digits(15);
     let opts20 = SolveOptions::for_digits(20);
     let mut group = c.benchmark_group("gyrostat");
     for (name, pool) in &families {
@@ -97,6 +130,16 @@ fn bench_gyrostat(c: &mut Criterion) {
                 black_box(p.orientations(&opts20))
             })
         });
+        if *name == "float53raw" {
+            let mut i = 0usize;
+            group.bench_function(format!("{name}/orientations15"), |bch| {
+                bch.iter(|| {
+                    let p = &pool[i % POOL];
+                    i += 1;
+                    black_box(p.orientations(&opts15))
+                })
+            });
+        }
     }
     group.bench_function("symbolic_R_J21J32", |bch| {
         bch.iter(|| black_box(SymbolicSystem::new(Moments::J21J32)))

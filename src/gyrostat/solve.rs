@@ -534,12 +534,9 @@ impl Problem {
     /// from the circle method for `b` and for the mirror (complete in every branch); otherwise
     /// from the resultant pipeline with the sign of `a.beta` decided on enclosures.
     pub fn counts(&self) -> Counts {
-        let rz = self.resultant().to_primitive_zpoly();
-        let real_roots = if self.b()[0] != 0u32 && self.b()[2] != 0u32 && !rz.is_zero() {
-            Some(isolate(&rz.squarefree_part()).len())
-        } else {
-            None
-        };
+        // R over Z and its isolated real roots (`system::exact_counts`)
+        let exact = super::system::exact_counts::ExactCounts::new(self);
+        let real_roots = exact.real_roots();
         if self.is_exactly_unit() {
             let (nb, cont_b) = circle_count(self);
             let (nm, cont_m) = if self.b()[1] == 0u32 {
@@ -554,16 +551,20 @@ impl Problem {
                 continuum: cont_b || cont_m,
             };
         }
-        // not exactly unit: the resultant pipeline decides the sign of a.beta at every root
-        let list = self.generic_orientations(&SolveOptions {
-            k_beta: Rational::from(0u32),
-            bits: 64,
+        // not exactly unit: the sign of a.beta at every root of R decides the pointing; the
+        // shortcut decides it without reconstructing orientations, else the full pipeline
+        let (nb, nm) = exact.generic_orientation_counts(self).unwrap_or_else(|| {
+            let list = self.generic_orientations(&SolveOptions {
+                k_beta: Rational::from(0u32),
+                bits: 64,
+            });
+            (
+                list.iter()
+                    .filter(|o| o.realises != Realises::Mirror)
+                    .count(),
+                list.iter().filter(|o| o.realises != Realises::B).count(),
+            )
         });
-        let nb = list
-            .iter()
-            .filter(|o| o.realises != Realises::Mirror)
-            .count();
-        let nm = list.iter().filter(|o| o.realises != Realises::B).count();
         Counts {
             real_roots,
             orientations_b: nb,

@@ -13,9 +13,11 @@
 //! degrees (2, 2), of degree at most 8 in `y`.
 
 use super::input::Problem;
-use crate::exact::Rational;
+use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
 use crate::resultant::{first_subresultant_quadratics, resultant_quadratics};
+use malachite::base::num::arithmetic::traits::{AddMulAssign, Lcm, Pow, SubMulAssign};
+use malachite::base::num::conversion::traits::ExactFrom;
 
 /// A polynomial in `x` whose coefficients are polynomials in `y`.
 pub type XYPoly = UPoly<QPoly>;
@@ -76,8 +78,29 @@ impl ReducedSystem {
     }
 
     /// `R(y) = Res_x(F1, F2)` with formal degrees (2, 2): `(A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1)`.
+    ///
+    /// Computed fraction-free: with `L_i` the lcm of the denominators of `F_i`, the closed form
+    /// runs on the integer polynomials `L_1 F1`, `L_2 F2` (no rational normalisation inside)
+    /// and the result is divided by `L_1^2 L_2^2` once (the closed form is homogeneous of degree
+    /// 2 in the coefficients of each polynomial). Equal to [`resultant_quadratics`] of `F1`,
+    /// `F2` (checked in the tests).
     pub fn resultant(&self) -> QPoly {
-        resultant_quadratics(&self.f1, &self.f2)
+        let clear = |f: &XYPoly| -> ([ZPoly; 3], Integer) {
+            let mut l = Natural::from(1u32);
+            for c in f.coeffs() {
+                for q in c.coeffs() {
+                    l = l.lcm(q.denominator_ref());
+                }
+            }
+            let li = Rational::from(Integer::from(l.clone()));
+            let z = [0, 1, 2].map(|i| f.coeff(i).map(|q| Integer::exact_from(&(q * &li))));
+            (z, Integer::from(l))
+        };
+        let (z1, l1) = clear(&self.f1);
+        let (z2, l2) = clear(&self.f2);
+        let r = closed_form_z(&z1, &z2).0;
+        let sc = Rational::from((&l1 * &l1) * (&l2 * &l2));
+        r.map(|c| Rational::from(c.clone()) / &sc)
     }
 
     /// The first subresultant `S_1 = s11(y) x + s10(y)` with `s11 = A1 B2 - A2 B1`,
@@ -97,4 +120,218 @@ impl ReducedSystem {
 /// `R` as the primitive integer polynomial with positive leading coefficient (same roots).
 pub fn primitive_resultant(r: &QPoly) -> ZPoly {
     r.to_primitive_zpoly()
+}
+
+#[path = "exact_counts.rs"]
+pub(super) mod exact_counts;
+
+/// The generic-branch system with integer coefficients, after clearing denominators once.
+///
+/// With `D` the lcm of the denominators of `a1, a2, a3, a_alpha, a_gamma` (so `a_i = n_i / D`
+/// etc.) and `J_i = m_i / L`, put `u = m2 - m1`, `w = m3 - m2`, `s = m3 - m1` (so
+/// `J21 = u/s`, `J32 = w/s`) and `x = s X`. Then `D^2 F1(s X, y)` and `D^2 F2(s X, y)` are
+/// quadratics in `X` with coefficients in `Z[y]`:
+///
+/// ```text
+/// A1 = u^2 (ng^2 - n3^2) y^2,        B1 = 2 n3 u (n1 y + n2 y^2),
+/// C1 = (ng^2 - n1^2) - 2 n1 n2 y + (ng^2 - n2^2) y^2,
+/// A2 = (na^2 - n2^2) s^2 + 2 n1 n2 w s y + (na^2 - n1^2) w^2 y^2,
+/// B2 = -2 n3 n2 s + 2 n3 n1 w y,     C2 = na^2 - n3^2.
+/// ```
+///
+/// Their resultant in `X` is `Res_X = D^8 s^4 R` (the closed form is homogeneous of degree 2 in
+/// each polynomial's coefficients, and `A -> A s^2`, `B -> B s` multiplies it by `s^4`), and the
+/// first subresultant gives `X* = -(A1 C2 - A2 C1)/(A1 B2 - A2 B1)`, `x* = s X*`.
+#[derive(Debug, Clone)]
+pub(crate) struct IntegerSystem {
+    /// `[C1, B1, A1]` in `Z[y]`.
+    pub(crate) f1: [ZPoly; 3],
+    /// `[C2, B2, A2]` in `Z[y]`.
+    pub(crate) f2: [ZPoly; 3],
+    /// `D^8 s^4 > 0`.
+    pub(crate) scale: Integer,
+}
+
+/// `p q - r s` in `Z[y]` with fused multiply-adds into one buffer (zero terms skipped).
+fn mul_sub_z(p: &ZPoly, q: &ZPoly, r: &ZPoly, s: &ZPoly) -> ZPoly {
+    let len = (p.coeffs().len() + q.coeffs().len()).max(r.coeffs().len() + s.coeffs().len());
+    let mut out = vec![Integer::from(0); len.saturating_sub(1).max(1)];
+    for (i, x) in p.coeffs().iter().enumerate() {
+        if *x == 0 {
+            continue;
+        }
+        for (j, y) in q.coeffs().iter().enumerate() {
+            if *y != 0 {
+                out[i + j].add_mul_assign(x, y);
+            }
+        }
+    }
+    for (i, x) in r.coeffs().iter().enumerate() {
+        if *x == 0 {
+            continue;
+        }
+        for (j, y) in s.coeffs().iter().enumerate() {
+            if *y != 0 {
+                out[i + j].sub_mul_assign(x, y);
+            }
+        }
+    }
+    ZPoly::new(out)
+}
+
+/// `((A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1), A1 B2 - A2 B1)` for `[C, B, A]` in
+/// `Z[y]`; the square by `sum ac_i^2 y^(2i) + 2 sum_{i<j} ac_i ac_j y^(i+j)`.
+fn closed_form_z(f1: &[ZPoly; 3], f2: &[ZPoly; 3]) -> (ZPoly, ZPoly) {
+    let [c1, b1, a1] = f1;
+    let [c2, b2, a2] = f2;
+    let ab = mul_sub_z(a1, b2, a2, b1);
+    let ac = mul_sub_z(a1, c2, a2, c1);
+    let bc = mul_sub_z(b1, c2, b2, c1);
+    let z = ZPoly::zero();
+    let mut r = mul_sub_z(&z, &z, &ab, &bc).into_coeffs();
+    let a = ac.coeffs();
+    let need = (2 * a.len()).saturating_sub(1);
+    if r.len() < need {
+        r.resize(need, Integer::from(0));
+    }
+    let mut cross = vec![Integer::from(0); need];
+    for i in 0..a.len() {
+        if a[i] == 0 {
+            continue;
+        }
+        r[2 * i].add_mul_assign(&a[i], &a[i]);
+        for j in i + 1..a.len() {
+            if a[j] != 0 {
+                cross[i + j].add_mul_assign(&a[i], &a[j]);
+            }
+        }
+    }
+    for (x, c) in r.iter_mut().zip(cross) {
+        if c != 0 {
+            *x += c << 1u64;
+        }
+    }
+    (ZPoly::new(r), ab)
+}
+
+fn zp(v: Vec<Integer>) -> ZPoly {
+    ZPoly::new(v)
+}
+
+impl IntegerSystem {
+    /// The integer system of a validated problem (see the type documentation).
+    pub(crate) fn new(p: &Problem) -> IntegerSystem {
+        let [a1, a2, a3] = p.a();
+        let [aa, _, ag] = p.b();
+        let mut d = Natural::from(1u32);
+        for q in [a1, a2, a3, aa, ag] {
+            d = d.lcm(q.denominator_ref());
+        }
+        let di = Rational::from(Integer::from(d.clone()));
+        let num = |q: &Rational| Integer::exact_from(&(q * &di));
+        let (n1, n2, n3, na, ng) = (num(a1), num(a2), num(a3), num(aa), num(ag));
+        let j = p.moments();
+        let mut l = Natural::from(1u32);
+        for q in j {
+            l = l.lcm(q.denominator_ref());
+        }
+        let li = Rational::from(Integer::from(l));
+        let m: Vec<Integer> = j.iter().map(|q| Integer::exact_from(&(q * &li))).collect();
+        let u = &m[1] - &m[0];
+        let w = &m[2] - &m[1];
+        let s = &m[2] - &m[0];
+        let two = Integer::from(2);
+        let z = Integer::from(0);
+        let (n1s, n2s, n3s, nas, ngs) = (&n1 * &n1, &n2 * &n2, &n3 * &n3, &na * &na, &ng * &ng);
+        let a1p = zp(vec![z.clone(), z.clone(), &u * &u * (&ngs - &n3s)]);
+        let b1p = zp(vec![
+            z.clone(),
+            &two * &n3 * &u * &n1,
+            &two * &n3 * &u * &n2,
+        ]);
+        let c1p = zp(vec![&ngs - &n1s, -(&two * &n1 * &n2), &ngs - &n2s]);
+        let a2p = zp(vec![
+            (&nas - &n2s) * &s * &s,
+            &two * &n1 * &n2 * &w * &s,
+            (&nas - &n1s) * &w * &w,
+        ]);
+        let b2p = zp(vec![-(&two * &n3 * &n2 * &s), &two * &n3 * &n1 * &w]);
+        let c2p = zp(vec![&nas - &n3s]);
+        let d8 = Integer::from(d).pow(8);
+        let s4 = (&s * &s) * (&s * &s);
+        IntegerSystem {
+            f1: [c1p, b1p, a1p],
+            f2: [c2p, b2p, a2p],
+            scale: d8 * s4,
+        }
+    }
+
+    /// `(s11, s10) = (A1 B2 - A2 B1, A1 C2 - A2 C1)` in `Z[y]` (first subresultant in `X`).
+    pub(crate) fn first_subresultant(&self) -> (ZPoly, ZPoly) {
+        let [c1, b1, a1] = &self.f1;
+        let [c2, b2, a2] = &self.f2;
+        (mul_sub_z(a1, b2, a2, b1), mul_sub_z(a1, c2, a2, c1))
+    }
+
+    /// `Res_X = D^8 s^4 R` in `Z[y]`, by the closed form.
+    pub(crate) fn resultant(&self) -> ZPoly {
+        closed_form_z(&self.f1, &self.f2).0
+    }
+
+    /// `(Res_X, s11)`, sharing the products.
+    pub(crate) fn resultant_and_s11(&self) -> (ZPoly, ZPoly) {
+        closed_form_z(&self.f1, &self.f2)
+    }
+
+    /// `R` itself: `Res_X / (D^8 s^4)`, exact.
+    pub(crate) fn rational_resultant(&self) -> QPoly {
+        let sc = Rational::from(self.scale.clone());
+        self.resultant().map(|c| Rational::from(c.clone()) / &sc)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::ratio;
+    use crate::gyrostat::InputOptions;
+
+    #[test]
+    fn integer_system_gives_the_rational_resultant() {
+        let mut cases = vec![Problem::from_numbers(
+            ["1", "2", "3"].map(Into::into),
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            InputOptions::default(),
+        )
+        .unwrap()];
+        // binary doubles, not exactly unit; rational J with different denominators
+        let f = crate::gyrostat::Number::Float;
+        let a = [0.3f64, -0.5, 0.0];
+        let n = (a[0] * a[0] + a[1] * a[1]).sqrt();
+        let (c0, c1) = (0.6f64, -0.2f64);
+        let c2 = (1.0 - c0 * c0 - c1 * c1).sqrt();
+        cases.push(
+            Problem::from_numbers(
+                [ratio(3, 7), ratio(5, 4), ratio(9, 2)].map(crate::gyrostat::Number::Exact),
+                [f(a[0] / n * 0.8), f(a[1] / n * 0.8), f(0.6)],
+                [f(c0), f(c1), f(c2)],
+                InputOptions::default(),
+            )
+            .unwrap(),
+        );
+        for p in &cases {
+            let sys = IntegerSystem::new(p);
+            let red = ReducedSystem::new(p);
+            let r = red.resultant();
+            assert_eq!(r, resultant_quadratics(&red.f1, &red.f2));
+            assert_eq!(sys.rational_resultant(), r);
+            assert_eq!(sys.resultant().primitive_part(), r.to_primitive_zpoly());
+            // s11, s10 in X = x / s are positive multiples of the rational ones in x
+            let (s11, s10) = ReducedSystem::new(p).first_subresultant();
+            let (z11, z10) = sys.first_subresultant();
+            assert_eq!(z11.primitive_part(), s11.to_primitive_zpoly());
+            assert_eq!(z10.primitive_part(), s10.to_primitive_zpoly());
+        }
+    }
 }

@@ -202,6 +202,15 @@ pub fn isolate_real_roots(
     }
 }
 
+/// [`isolate_real_roots`] (Descartes) for a `p` of positive degree that the modular test proves
+/// square-free, used as given (no content removed); `None` if the test does not prove it.
+pub(crate) fn isolate_if_squarefree(p: &ZPoly) -> Option<Vec<RootInterval>> {
+    if p.degree().unwrap_or(0) == 0 || !super::squarefree::squarefree_mod_test(p) {
+        return None;
+    }
+    Some(separate_root_ends_checked(p, vca_isolate_checked(p)))
+}
+
 /// Makes every cell of a raw isolation of the square-free `p` isolating as a *closed* interval.
 ///
 /// Both bisection methods report a root met exactly at a bisection point `m` as an exact root,

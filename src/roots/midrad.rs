@@ -69,6 +69,10 @@ impl MidRad {
         // fl(t) has relative error <= 2^-53, the truncation < 2^-59 of |c|
         let (mant, _) = f64::rounding_from(t, RoundingMode::Nearest);
         let m = ldexp(mant, sh - s);
+        if b <= 53 && m.abs() >= f64::MIN_POSITIVE {
+            // t = c exactly, fl(t) = t, and the scaling by a power of two stayed normal
+            return MidRad { m, r: 0.0 };
+        }
         let r = ldexp(mant.abs(), sh - s) * (2.0 * EPS) + TINY;
         MidRad { m, r }
     }

@@ -40,7 +40,9 @@ pub use habicht::{
     pmv, sturm_habicht, sturm_habicht_count, tarski_query_habicht, SignedSubresultants,
 };
 pub use interval::{Bound, Interval};
+pub(crate) use isolate::isolate_if_squarefree;
 pub use isolate::{count_distinct_real_roots, isolate_real_roots, IsolationMethod, RootInterval};
+pub(crate) use refine::{float_enclosure, FloatPoly};
 pub use report::{
     real_roots_report, ReportedRoot, RootsReport, MAX_REPORT_COEFF_DIGITS, MAX_REPORT_DEGREE,
     MAX_REPORT_DIGITS,

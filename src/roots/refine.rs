@@ -367,3 +367,179 @@ mod tests {
         agree(&ZPoly::from_i64s(&[-1, 3]), 1, 2, 300);
     }
 }
+
+/// A polynomial prepared for `f64` work: midpoints (for Newton's method) and midpoint-radius
+/// enclosures (for certified signs) of the coefficients scaled by one power of two.
+pub(crate) struct FloatPoly {
+    mr: Vec<super::midrad::MidRad>,
+}
+
+impl FloatPoly {
+    /// Prepares the integer polynomial `a` (coefficients lowest degree first).
+    pub(crate) fn new(a: &[Integer]) -> FloatPoly {
+        FloatPoly {
+            mr: super::midrad::poly_from_integers(a),
+        }
+    }
+
+    /// The exact sign of `p(x)` if the enclosure decides it (a positive scaling of `p`).
+    ///
+    /// Horner's scheme on enclosures: `acc <- acc x + a_i` with
+    /// `m = fl(fl(m_acc x) + m_i)` and radius
+    /// `(r_acc |x| + 2^-52 |fl(m_acc x)| + r_i + 2^-52 |m|) (1 + 2^-50) + 2^-1072`, which bounds
+    /// the two roundings of the midpoint and the five of the radius expression.
+    pub(crate) fn sign_at(&self, x: f64) -> Option<i32> {
+        use super::midrad::MidRad;
+        const EPS: f64 = f64::EPSILON;
+        const GROW: f64 = 1.0 + 4.0 * f64::EPSILON;
+        const TINY: f64 = f64::from_bits(4);
+        let ax = x.abs();
+        let mut acc = MidRad::ZERO;
+        for c in self.mr.iter().rev() {
+            let p = acc.m * x;
+            let m = p + c.m;
+            let r = (acc.r * ax + p.abs() * EPS + c.r + m.abs() * EPS) * GROW + TINY;
+            acc = MidRad { m, r };
+        }
+        acc.sign()
+    }
+
+    /// Newton's method in `f64` from `x0`, kept inside `[lo, hi]`: a proposal only.
+    fn newton(&self, x0: f64, lo: f64, hi: f64) -> f64 {
+        let mut x = x0;
+        for _ in 0..30 {
+            let (mut v, mut dv) = (0.0f64, 0.0f64);
+            for c in self.mr.iter().rev() {
+                dv = dv * x + v;
+                v = v * x + c.m;
+            }
+            if !(v.is_finite() && dv.is_finite()) || dv == 0.0 {
+                break;
+            }
+            let nx = (x - v / dv).clamp(lo, hi);
+            let done = (nx - x).abs() <= 4.0 * f64::EPSILON * nx.abs();
+            x = nx;
+            if done {
+                break;
+            }
+        }
+        x
+    }
+}
+
+/// A certified `f64` enclosure `[lo, hi]` of the root of the square-free `p` isolated by the
+/// closed cell `(c / 2^k, (c + 1) / 2^k)`, of relative width about `2^-bits` (`bits <= 50`),
+/// or `None` (then nothing is claimed).
+///
+/// The cell is first narrowed by bisection with certified signs ([`FloatPoly::sign_at`], which
+/// keeps the root between ends of opposite exact signs) to relative width `1/16`; then
+/// Newton's method in `f64` proposes `x`; `[lo, hi] = [x - d, x + d]` with `d = 2^-bits |x|`,
+/// clamped into the cell, is accepted only if [`FloatPoly::sign_at`] decides opposite nonzero
+/// signs at `lo` and `hi`: then `p` has a root in `(lo, hi)` (intermediate values), and since
+/// `[lo, hi]` lies in the cell, whose closure holds exactly one root, it is that root.
+pub(crate) fn float_enclosure(
+    fp: &FloatPoly,
+    c: &Integer,
+    k: i64,
+    bits: i32,
+) -> Option<(f64, f64)> {
+    use malachite::base::num::conversion::traits::ExactFrom;
+    // the cell ends, exactly (else give up)
+    if super::dyadic::bits(c) > 52 || !(-1000..=1000).contains(&k) {
+        return None;
+    }
+    let cf = i64::exact_from(c) as f64; // exact: |c| < 2^53
+    let lo_c = super::midrad::ldexp(cf, -k);
+    let hi_c = super::midrad::ldexp(cf + 1.0, -k);
+    if !(lo_c.is_finite() && hi_c.is_finite()) || lo_c >= hi_c {
+        return None;
+    }
+    // narrow the cell by bisection with certified signs until it is relatively small, so that
+    // Newton's method starts close to the root (each step keeps opposite exact signs)
+    let (mut lo_c, mut hi_c) = (lo_c, hi_c);
+    let s_lo = fp.sign_at(lo_c)?;
+    if s_lo == 0 {
+        return Some((lo_c, lo_c));
+    }
+    for _ in 0..80 {
+        if hi_c - lo_c <= 0.0625 * lo_c.abs().max(hi_c.abs()) {
+            break;
+        }
+        let mid = 0.5 * (lo_c + hi_c);
+        if !(lo_c < mid && mid < hi_c) {
+            break;
+        }
+        match fp.sign_at(mid) {
+            // undecided: too close to the root for the enclosure; let Newton take over
+            None => break,
+            Some(0) => return Some((mid, mid)),
+            Some(s) if s == s_lo => lo_c = mid,
+            Some(_) => hi_c = mid,
+        }
+    }
+    let x = fp.newton(0.5 * (lo_c + hi_c), lo_c, hi_c);
+    let d = super::midrad::ldexp(x.abs().max(f64::MIN_POSITIVE), -i64::from(bits));
+    let lo = (x - d).max(lo_c);
+    let hi = (x + d).min(hi_c);
+    if !(lo < hi) {
+        return None;
+    }
+    let (sl, sh) = (fp.sign_at(lo)?, fp.sign_at(hi)?);
+    match (sl, sh) {
+        (0, _) => Some((lo, lo)),
+        (_, 0) => Some((hi, hi)),
+        _ if sl != sh => Some((lo, hi)),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod float_tests {
+    use super::*;
+    use crate::poly::ZPoly;
+    use malachite::base::num::conversion::traits::ExactFrom;
+    use malachite::Rational;
+
+    #[test]
+    fn float_enclosures_hold_the_root() {
+        // (x^2 - 2)(3x - 1)(x + 5): roots -5, -sqrt 2, 1/3, sqrt 2
+        let p = ZPoly::from_i64s(&[-2, 0, 1])
+            .mul(&ZPoly::from_i64s(&[-1, 3]))
+            .mul(&ZPoly::from_i64s(&[5, 1]));
+        let fp = FloatPoly::new(p.coeffs());
+        let cells =
+            crate::roots::isolate_real_roots(&p, crate::roots::IsolationMethod::Descartes).unwrap();
+        assert_eq!(cells.len(), 4);
+        for cell in &cells {
+            let Some((c, k, false)) = Some(cell.parts()).map(|(c, k, e)| (c.clone(), k, e)) else {
+                continue;
+            };
+            for bits in [10, 30, 45] {
+                let (lo, hi) = float_enclosure(&fp, &c, k, bits)
+                    .unwrap_or_else(|| panic!("well conditioned: {c} {k} {bits}"));
+                let (lq, hq) = (Rational::exact_from(lo), Rational::exact_from(hi));
+                assert!(lq <= hq && cell.lo() <= lq && hq <= cell.hi());
+                // exactly one root of p in [lo, hi], by the Sturm count
+                let iv = crate::roots::Interval::closed(lq, hq).unwrap();
+                assert_eq!(crate::roots::count_real_roots(&p, &iv).unwrap(), 1);
+                assert!(hi - lo <= 4.0 * lo.abs().max(hi.abs()) * 2f64.powi(-bits));
+            }
+        }
+        // signs at points against exact evaluation
+        for x in [
+            -7.25f64,
+            -5.0,
+            -1.5,
+            0.0,
+            0.25,
+            1.0 / 3.0,
+            1.4142135623730951,
+            3.0,
+        ] {
+            let exact = p.sign_at(&Rational::exact_from(x));
+            if let Some(s) = fp.sign_at(x) {
+                assert_eq!(s, exact, "at {x}");
+            }
+        }
+    }
+}
