@@ -343,4 +343,41 @@ mod tests {
             }
         }
     }
+
+    /// Minimum-of-20 timings (robust to preemption on a loaded machine) of `counts()` on the
+    /// `float53raw` family of `benches/gyrostat.rs`, and of the symbolic `R`. Not a correctness
+    /// test: `cargo test --release --lib timing_min -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn timing_min_of_20() {
+        let mut rng = ChaCha8Rng::seed_from_u64(20261213);
+        let mut pool = Vec::new();
+        while pool.len() < 32 {
+            if let Some(p) = float_problem(&mut rng, false) {
+                if !p.is_exactly_unit() {
+                    pool.push(p);
+                }
+            }
+        }
+        let min_of = |f: &mut dyn FnMut()| {
+            let mut best = std::time::Duration::MAX;
+            for _ in 0..20 {
+                let t = std::time::Instant::now();
+                f();
+                best = best.min(t.elapsed());
+            }
+            best
+        };
+        let c = min_of(&mut || {
+            for p in &pool {
+                std::hint::black_box(p.counts());
+            }
+        }) / 32;
+        let s = min_of(&mut || {
+            std::hint::black_box(crate::gyrostat::SymbolicSystem::new(
+                crate::gyrostat::Moments::J21J32,
+            ));
+        });
+        println!("float53raw counts: {c:?} per instance; symbolic R (J21, J32): {s:?}");
+    }
 }
