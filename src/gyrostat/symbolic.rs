@@ -57,7 +57,7 @@ fn quadrics_j21_j32() -> (MPoly, MPoly) {
 fn resultant_two_quadratics(f1: &MPoly, f2: &MPoly) -> MPoly {
     // put both over one variable list, so that the x-coefficients share it
     let both = f1.add(f2);
-    let zero = &both - &both;
+    let zero = both.checked_mul(&MPoly::zero()).expect("zero product");
     let (f1, f2) = (f1.add(&zero), f2.add(&zero));
     let u1 = f1.to_univariate("x");
     let u2 = f2.to_univariate("x");

@@ -15,8 +15,8 @@
 use super::input::Problem;
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
-use crate::resultant::{first_subresultant_quadratics, resultant_quadratics};
-use malachite::base::num::arithmetic::traits::{AddMulAssign, Lcm, Pow, SubMulAssign};
+use crate::resultant::first_subresultant_quadratics;
+use malachite::base::num::arithmetic::traits::{AddMulAssign, Lcm, SubMulAssign};
 use malachite::base::num::conversion::traits::ExactFrom;
 
 /// A polynomial in `x` whose coefficients are polynomials in `y`.
@@ -82,7 +82,8 @@ impl ReducedSystem {
     /// Computed fraction-free: with `L_i` the lcm of the denominators of `F_i`, the closed form
     /// runs on the integer polynomials `L_1 F1`, `L_2 F2` (no rational normalisation inside)
     /// and the result is divided by `L_1^2 L_2^2` once (the closed form is homogeneous of degree
-    /// 2 in the coefficients of each polynomial). Equal to [`resultant_quadratics`] of `F1`,
+    /// 2 in the coefficients of each polynomial). Equal to
+    /// [`crate::resultant::resultant_quadratics`] of `F1`,
     /// `F2` (checked in the tests).
     pub fn resultant(&self) -> QPoly {
         let clear = |f: &XYPoly| -> ([ZPoly; 3], Integer) {
@@ -149,6 +150,7 @@ pub(crate) struct IntegerSystem {
     /// `[C2, B2, A2]` in `Z[y]`.
     pub(crate) f2: [ZPoly; 3],
     /// `D^8 s^4 > 0`.
+    #[cfg(test)]
     pub(crate) scale: Integer,
 }
 
@@ -257,15 +259,16 @@ impl IntegerSystem {
         ]);
         let b2p = zp(vec![-(&two * &n3 * &n2 * &s), &two * &n3 * &n1 * &w]);
         let c2p = zp(vec![&nas - &n3s]);
-        let d8 = Integer::from(d).pow(8);
-        let s4 = (&s * &s) * (&s * &s);
         IntegerSystem {
             f1: [c1p, b1p, a1p],
             f2: [c2p, b2p, a2p],
-            scale: d8 * s4,
+            #[cfg(test)]
+            scale: malachite::base::num::arithmetic::traits::Pow::pow(Integer::from(d), 8)
+                * ((&s * &s) * (&s * &s)),
         }
     }
 
+    #[cfg(test)]
     /// `(s11, s10) = (A1 B2 - A2 B1, A1 C2 - A2 C1)` in `Z[y]` (first subresultant in `X`).
     pub(crate) fn first_subresultant(&self) -> (ZPoly, ZPoly) {
         let [c1, b1, a1] = &self.f1;
@@ -273,6 +276,7 @@ impl IntegerSystem {
         (mul_sub_z(a1, b2, a2, b1), mul_sub_z(a1, c2, a2, c1))
     }
 
+    #[cfg(test)]
     /// `Res_X = D^8 s^4 R` in `Z[y]`, by the closed form.
     pub(crate) fn resultant(&self) -> ZPoly {
         closed_form_z(&self.f1, &self.f2).0
@@ -283,6 +287,7 @@ impl IntegerSystem {
         closed_form_z(&self.f1, &self.f2)
     }
 
+    #[cfg(test)]
     /// `R` itself: `Res_X / (D^8 s^4)`, exact.
     pub(crate) fn rational_resultant(&self) -> QPoly {
         let sc = Rational::from(self.scale.clone());
@@ -295,6 +300,7 @@ mod tests {
     use super::*;
     use crate::exact::ratio;
     use crate::gyrostat::InputOptions;
+    use crate::resultant::resultant_quadratics;
 
     #[test]
     fn integer_system_gives_the_rational_resultant() {

@@ -481,7 +481,7 @@ pub(crate) fn float_enclosure(
     let d = super::midrad::ldexp(x.abs().max(f64::MIN_POSITIVE), -i64::from(bits));
     let lo = (x - d).max(lo_c);
     let hi = (x + d).min(hi_c);
-    if !(lo < hi) {
+    if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
         return None;
     }
     let (sl, sh) = (fp.sign_at(lo)?, fp.sign_at(hi)?);
@@ -533,7 +533,7 @@ mod float_tests {
             0.0,
             0.25,
             1.0 / 3.0,
-            1.4142135623730951,
+            std::f64::consts::SQRT_2,
             3.0,
         ] {
             let exact = p.sign_at(&Rational::exact_from(x));
