@@ -11,7 +11,7 @@
 //!   the directions normalised in `f64` (unit within ~1e-16, not exactly unit, so the counts
 //!   come from the resultant branch; `R` has ~700-bit coefficients).
 //!
-//! For each family: `counts` ([`Problem::counts`]) and `orientations20` (every orientation with
+//! For each family: `counts` ([`Problem::counts_exact`], the exact path: the float filter is benched in `benches/filter.rs`) and `orientations20` (every orientation with
 //! enclosures fine enough for 20 significant digits, `SolveOptions::for_digits(20)`); for
 //! `float53raw` also `orientations15` (the full solve of issue 5: roots to 1e-15 and the
 //! back-substitution); plus the symbolic `R` build, `SymbolicSystem::new(Moments::J21J32)`.
@@ -119,7 +119,7 @@ fn bench_gyrostat(c: &mut Criterion) {
             bch.iter(|| {
                 let p = &pool[i % POOL];
                 i += 1;
-                black_box(p.counts())
+                black_box(p.counts_exact())
             })
         });
         let mut i = 0usize;

@@ -305,7 +305,7 @@ mod tests {
                 assert_eq!(c, reference(&p), "{p:?}");
                 // and the public counts agree with the circle method where it is complete
                 if p.is_exactly_unit() {
-                    let counts = p.counts();
+                    let counts = p.counts_exact();
                     assert_eq!((counts.orientations_b, counts.orientations_mirror), c);
                 }
             }
@@ -344,7 +344,7 @@ mod tests {
         }
     }
 
-    /// Minimum-of-20 timings (robust to preemption on a loaded machine) of `counts()` on the
+    /// Minimum-of-20 timings (robust to preemption on a loaded machine) of `counts_exact()` (the filter off) on the
     /// `float53raw` family of `benches/gyrostat.rs`, and of the symbolic `R`. Not a correctness
     /// test: `cargo test --release --lib timing_min -- --ignored --nocapture`.
     #[test]
@@ -370,7 +370,7 @@ mod tests {
         };
         let c = min_of(&mut || {
             for p in &pool {
-                std::hint::black_box(p.counts());
+                std::hint::black_box(p.counts_exact());
             }
         }) / 32;
         let s = min_of(&mut || {
