@@ -80,7 +80,7 @@ fn shorten(s: &str) -> String {
     }
 }
 
-/// Parses a user number exactly. See the [module documentation](self) for the accepted forms.
+/// Parses a user number exactly. See the [`exact`](crate::exact) module documentation for the accepted forms.
 ///
 /// Guarantee: the result is the exact value of the decimal or fractional notation; no binary
 /// floating-point rounding ever happens.

@@ -28,7 +28,7 @@ pub enum Criterion {
     Exact,
     /// The paper's (3.2) evaluated on the same certified coefficients.
     Paper32,
-    /// Lyapunov stability by the integral (1.5) ([`super::lyapunov`]): "stable" where its
+    /// Lyapunov stability by the integral (1.5) ([`super::lyapunov`](fn@super::lyapunov)): "stable" where its
     /// Hessian is certified definite, "unstable" standing for "certified indefinite" (the
     /// method decides nothing there; it is *not* a proof of instability).
     Lyapunov,

@@ -3,12 +3,12 @@
 //!
 //! | concern | module | guarantee |
 //! |---|---|---|
-//! | averaged dipole field (0.3), cone angle `nu(I)`, `rho0`, `theta0` | [`geometry`] | enclosure |
+//! | averaged dipole field (0.3), cone angle `nu(I)`, `rho0`, `theta0` | [`geometry`](mod@geometry) | enclosure |
 //! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | [`force`] | enclosure; exact derivatives by dual numbers ([`scalar`]) |
 //! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | [`regimes`] | enclosure; roots certified by sign change |
 //! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
 //! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`bigfix`] | enclosure |
-//! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`] | certified definiteness |
+//! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`](fn@lyapunov) | certified definiteness |
 //! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | [`polar`] | enclosure; certified verdicts |
 //! | stability intervals in `I`, the paper's printed intervals | [`intervals`] | ends certified, pinned to `tol` |
 //! | resonance parameter `beta`, resonance-zone width | [`resonance`] | enclosure |

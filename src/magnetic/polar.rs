@@ -412,7 +412,7 @@ pub fn polar_integral<T, S: Lift<T>>(p: &ModelParams<T>, x: &[S; 6]) -> S {
 }
 
 /// The Lyapunov verdict at a polar regime by the Hessian of [`polar_integral`] (see
-/// [`super::lyapunov`]; definiteness of the Hessian at a critical point does not depend on the
+/// [`super::lyapunov`](fn@super::lyapunov); definiteness of the Hessian at a critical point does not depend on the
 /// chart, so it is the limit of the non-polar verdicts where those are decided).
 pub fn polar_lyapunov(r: &PolarRegime) -> LyapunovReport {
     let p = r.params();
