@@ -162,3 +162,65 @@ pub(crate) fn iquaternion(
     }
     q.try_into().ok()
 }
+
+/// Rounds an enclosure outward to the dyadic grid `2^-prec`:
+/// `[floor(lo 2^prec)/2^prec, ceil(hi 2^prec)/2^prec]`, which contains `[lo, hi]`.
+///
+/// Exact rational interval arithmetic is rigorous but its ends grow in size with every
+/// operation (and every operation reduces them by a gcd); rounding the intermediate enclosures
+/// of a reconstruction keeps the ends at about `prec` bits while widening each enclosure by at
+/// most `2^-prec` per end. Points (`lo == hi`) that are already on the grid stay points.
+pub(crate) fn round_out(v: &RationalInterval, prec: u64) -> RationalInterval {
+    use malachite::base::num::arithmetic::traits::{Ceiling, Floor};
+    use malachite::Natural;
+    let scale = Rational::from(Natural::from(1u32) << prec);
+    let lo = Rational::from((&v.lo * &scale).floor()) / &scale;
+    let hi = Rational::from((&v.hi * &scale).ceiling()) / &scale;
+    RationalInterval { lo, hi }
+}
+
+/// [`round_out`] on each component.
+pub(crate) fn round_out3(v: &IVec3, prec: u64) -> IVec3 {
+    [
+        round_out(&v[0], prec),
+        round_out(&v[1], prec),
+        round_out(&v[2], prec),
+    ]
+}
+
+/// A short rational inside `v` near its midpoint: the midpoint rounded down to the grid
+/// `2^-prec`, or `lo` if that falls below `lo`.
+pub(crate) fn short_point(v: &RationalInterval, prec: u64) -> Rational {
+    use malachite::base::num::arithmetic::traits::Floor;
+    use malachite::Natural;
+    if v.lo == v.hi {
+        return v.lo.clone();
+    }
+    let scale = Rational::from(Natural::from(1u32) << prec);
+    let m = Rational::from((v.midpoint() * &scale).floor()) / &scale;
+    if m < v.lo {
+        v.lo.clone()
+    } else {
+        m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rounding_outward_contains_and_stays_close() {
+        let third = Rational::from_signeds(1i64, 3i64);
+        let v = RationalInterval::new(-third.clone(), third.clone() * Rational::from(2u32));
+        let r = round_out(&v, 20);
+        assert!(r.lo <= v.lo && r.hi >= v.hi);
+        let eps = Rational::from_signeds(1i64, 1i64 << 20);
+        assert!(&v.lo - &r.lo <= eps && &r.hi - &v.hi <= eps);
+        let p = short_point(&v, 20);
+        assert!(v.contains(&p));
+        // a dyadic point stays a point
+        let d = RationalInterval::point(Rational::from_signeds(3i64, 8i64));
+        assert_eq!(round_out(&d, 20), d);
+    }
+}

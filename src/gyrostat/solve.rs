@@ -4,30 +4,104 @@
 use super::circle::Circle;
 use super::frame::{
     cross, dot, gyrostatic_moment, icross, idot, igyrostatic_moment, iquaternion, max_residual,
-    IVec3, Vec3,
+    round_out, round_out3, short_point, IVec3, Vec3,
 };
 use super::input::Problem;
 use super::roots_bridge::{isolate, refine, IsolatedRoot};
 use super::system::ReducedSystem;
 use crate::exact::{Rational, RationalInterval};
 use crate::poly::{QPoly, ZPoly};
+use malachite::base::num::arithmetic::traits::CheckedSqrt;
 
-/// Which algorithm produced an orientation.
+/// Which branch of the paper's system (3) an orientation belongs to, and (for group 5) which
+/// algorithm produced it.
+///
+/// System (3) splits the solutions of equations (1) by `alpha3 = 0` or `gamma1 = 0`
+/// (`docs/theory.md`, "Special branches"): every orientation with `alpha3 = 0` or
+/// `gamma1 = 0` is axis-aligned in one of four ways (groups 1-4), all others form group 5,
+/// the generic branch of the resultant. An orientation in two groups (`alpha = +-e2`,
+/// `gamma = +-e3`, or `alpha = +-e1`, `gamma = +-e3`) carries the lower number. Membership is
+/// always decided exactly (on the exact solution in `Q(sqrt d)`, or by a gcd with the
+/// polynomial whose root the orientation is), never on a float.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Branch {
-    /// The resultant pipeline of the generic branch (`alpha3 != 0`, `gamma1 != 0`).
+    /// Group 5, found by the resultant pipeline (`alpha3 != 0`, `gamma1 != 0`).
     Generic,
-    /// The circle method (orientations the generic branch cannot represent, or inputs where it
-    /// does not apply).
+    /// Group 5 (in no special group), found only by the circle method: the resultant branch
+    /// did not apply (`a_alpha = 0`, `a_gamma = 0`, `R = 0`) or could not represent the root.
     Circle,
+    /// Group 1: `alpha = +-e2` (needs `+-a2 = a_alpha`), `gamma = (gamma1, 0, gamma3)`.
+    Group1,
+    /// Group 2: `alpha = +-e1` (needs `+-a1 = a_alpha`), `gamma = (0, gamma2, gamma3)`.
+    Group2,
+    /// Group 3: `gamma = +-e3` (needs `+-a3 = a_gamma`), `alpha = (alpha1, alpha2, 0)`.
+    Group3,
+    /// Group 4: `gamma = +-e2` (needs `+-a2 = a_gamma`), `alpha = (alpha1, 0, alpha3)` with
+    /// `alpha3 != 0`.
+    Group4,
 }
 
 impl Branch {
-    /// `"generic"` or `"circle"`.
+    /// `"generic"`, `"circle"`, `"group1"`, `"group2"`, `"group3"` or `"group4"` (the names of
+    /// the `solve` JSON output).
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::Branch;
+    /// assert_eq!(Branch::Group3.as_str(), "group3");
+    /// ```
     pub fn as_str(self) -> &'static str {
         match self {
             Branch::Generic => "generic",
             Branch::Circle => "circle",
+            Branch::Group1 => "group1",
+            Branch::Group2 => "group2",
+            Branch::Group3 => "group3",
+            Branch::Group4 => "group4",
+        }
+    }
+
+    /// The special group (1-4) of a frame from the exact zero pattern of its components:
+    /// `alpha_zero[i]` iff `alpha_{i+1} = 0`, `gamma_zero[i]` iff `gamma_{i+1} = 0`
+    /// (for a unit frame). `None` for group 5.
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::Branch;
+    /// // alpha = e2, gamma = e3: in groups 1 and 3, labelled by the lower one
+    /// assert_eq!(Branch::special_group([true, false, true], [true, true, false]), Some(Branch::Group1));
+    /// // alpha = e3, gamma = e1: group 5 (the generic branch, x = y = 0)
+    /// assert_eq!(Branch::special_group([true, true, false], [false, true, true]), None);
+    /// ```
+    pub fn special_group(alpha_zero: [bool; 3], gamma_zero: [bool; 3]) -> Option<Branch> {
+        if alpha_zero[0] && alpha_zero[2] {
+            Some(Branch::Group1)
+        } else if alpha_zero[1] && alpha_zero[2] {
+            Some(Branch::Group2)
+        } else if gamma_zero[0] && gamma_zero[1] {
+            Some(Branch::Group3)
+        } else if gamma_zero[0] && gamma_zero[2] && !alpha_zero[2] {
+            Some(Branch::Group4)
+        } else {
+            None
+        }
+    }
+
+    /// `true` for groups 1-4.
+    pub fn is_special(self) -> bool {
+        matches!(
+            self,
+            Branch::Group1 | Branch::Group2 | Branch::Group3 | Branch::Group4
+        )
+    }
+
+    /// A one-line description (the text output of `solve`).
+    pub fn describe(self) -> &'static str {
+        match self {
+            Branch::Generic => "generic branch, resultant pipeline",
+            Branch::Circle => "generic branch, found by the circle method",
+            Branch::Group1 => "group 1 of system (3): alpha = +-e2",
+            Branch::Group2 => "group 2 of system (3): alpha = +-e1",
+            Branch::Group3 => "group 3 of system (3): gamma = +-e3",
+            Branch::Group4 => "group 4 of system (3): gamma = +-e2, alpha3 != 0",
         }
     }
 }
@@ -59,8 +133,10 @@ impl Realises {
 ///
 /// Guarantee: the true equilibrium lies in the enclosures (`alpha`, `beta`, `gamma`, `k`,
 /// `quaternion`, and `y`, `x` where given); `residual` is the exact maximum residual of the
-/// eight equations at the rational representative point used for it (the midpoint of the root
-/// enclosure).
+/// eight equations at the rational representative point used for it (a short rational inside
+/// the root enclosure, next to its midpoint). Intermediate enclosures are rounded outward to a
+/// dyadic grid 32 bits finer than the root enclosure, which keeps them rigorous and their ends
+/// short.
 #[derive(Debug, Clone)]
 pub struct Orientation {
     /// The algorithm that produced it.
@@ -370,28 +446,42 @@ impl Problem {
         let [a1, a2, a3] = self.a().clone();
         let [aa, _, ag] = self.b().clone();
         let (j21, j32) = (self.j21(), self.j32());
-        let xy = xi.mul(yi);
+        // every intermediate enclosure is rounded outward to the grid 2^-prec (still
+        // rigorous; keeps the rational ends short)
+        let prec = bits + 32;
+        let yi = &round_out(yi, prec);
+        let xi = &round_out(xi, prec);
+        let xy = round_out(&xi.mul(yi), prec);
         // gamma = gamma1 (1, y, -J21 x y), gamma1 = a_gamma / (a1 + a2 y - a3 J21 x y)
         let d1 = ipoint(&a1)
             .add(&yi.scale(&a2))
             .sub(&xy.scale(&(&a3 * &j21)));
-        let g1 = ipoint(&ag).div(&d1)?;
-        let gamma: IVec3 = [g1.clone(), g1.mul(yi), g1.mul(&xy).scale(&-j21.clone())];
+        let g1 = round_out(&ipoint(&ag).div(&d1)?, prec);
+        let gamma: IVec3 = round_out3(
+            &[g1.clone(), g1.mul(yi), g1.mul(&xy).scale(&-j21.clone())],
+            prec,
+        );
         // alpha = alpha3 (-J32 x y, x, 1), alpha3 = a_alpha / (a3 + a2 x - a1 J32 x y)
         let d2 = ipoint(&a3)
             .add(&xi.scale(&a2))
             .sub(&xy.scale(&(&a1 * &j32)));
-        let al3 = ipoint(&aa).div(&d2)?;
-        let alpha: IVec3 = [al3.mul(&xy).scale(&-j32.clone()), al3.mul(xi), al3.clone()];
-        let beta = icross(&gamma, &alpha);
+        let al3 = round_out(&ipoint(&aa).div(&d2)?, prec);
+        let alpha: IVec3 = round_out3(
+            &[al3.mul(&xy).scale(&-j32.clone()), al3.mul(xi), al3.clone()],
+            prec,
+        );
+        let beta = round_out3(&icross(&gamma, &alpha), prec);
         let a_vec = self.a().clone().map(|c| ipoint(&c));
         let realises = realises_from_sign(self, &idot(&a_vec, &beta))?;
         let j = self.moments();
-        let k = igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta);
+        let k = round_out3(
+            &igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta),
+            prec,
+        );
         let quaternion = iquaternion(&alpha, &beta, &gamma, bits + 8)?;
-        // representative point: the midpoints of the y and x enclosures
-        let ym = yi.midpoint();
-        let xm = xi.midpoint();
+        // representative point: short rationals near the midpoints of the y and x enclosures
+        let ym = short_point(yi, prec);
+        let xm = short_point(xi, prec);
         let xym = &xm * &ym;
         let g1m = &ag / (&a1 + &a2 * &ym - &a3 * &j21 * &xym);
         let gm: Vec3 = [g1m.clone(), &g1m * &ym, -(&j21 * &xym * &g1m)];
@@ -434,7 +524,7 @@ impl Problem {
         let roots_r = if rz.is_zero() {
             Vec::new()
         } else {
-            real_roots_with_multiplicity(&rz)
+            rz.squarefree_decomposition()
         };
         let g = circle.quartic().to_primitive_zpoly();
         let mut out = Vec::new();
@@ -469,7 +559,7 @@ impl Problem {
         bits: u64,
         options: &SolveOptions,
         realises: Realises,
-        roots_r: &[(ZPoly, IsolatedRoot, usize)],
+        roots_r: &[ZPoly],
     ) -> Option<Orientation> {
         let j = self.moments();
         let (frame_i, frame_m): ([IVec3; 3], [Vec3; 3]) = match t {
@@ -482,41 +572,83 @@ impl Problem {
                 let ti = RationalInterval::new(r.lo.clone(), r.hi.clone());
                 let den = RationalInterval::point(Rational::from(1u32)).add(&ti.square());
                 let nums = circle.numerators_ref();
-                let fi = nums.clone().map(|n| n.map(|c| ieval(&c, &ti).div(&den)));
-                let fi = [
-                    fi[0].clone().map(|v| v.expect("1+t^2 > 0")),
-                    fi[1].clone().map(|v| v.expect("1+t^2 > 0")),
-                    fi[2].clone().map(|v| v.expect("1+t^2 > 0")),
-                ];
-                (fi, circle.frame_at(&ti.midpoint()))
+                let prec = bits + 32;
+                let fi = nums.clone().map(|n| {
+                    n.map(|c| round_out(&ieval(&c, &ti).div(&den).expect("1+t^2 > 0"), prec))
+                });
+                (fi, circle.frame_at(&short_point(&ti, prec)))
             }
         };
         let [alpha, beta, gamma] = frame_i;
-        let k = igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta);
+        let k = round_out3(
+            &igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta),
+            bits + 32,
+        );
         let quaternion = iquaternion(&alpha, &beta, &gamma, bits + 8)?;
-        let y = gamma[1].div(&gamma[0]);
-        let x = alpha[1].div(&alpha[2]);
-        if gamma[0].contains_zero() && gamma[0].sign().is_none() && t.is_some() {
-            // undecided whether gamma1 = 0: refine further unless it is exactly representable
-            if bits < 4 * options.bits {
-                return None;
+        // the zero pattern of the frame, decided exactly: a component vanishes at the root t
+        // of the square-free quartic iff its numerator shares that root (a gcd), at
+        // t = infinity iff the exact rational component is 0
+        let zero_at = |col: usize, i: usize| -> bool {
+            match t {
+                None => frame_m[col][i] == 0u32,
+                Some((g, root)) => {
+                    let n = &circle.numerators_ref()[col][i];
+                    n.is_zero() || factor_root_shared(g, root, &n.to_primitive_zpoly())
+                }
             }
-        }
-        let multiplicity = y
-            .as_ref()
-            .and_then(|yi| {
-                roots_r
-                    .iter()
-                    .find(|(f, r, _)| overlaps(f, r, yi))
-                    .map(|(_, _, m)| *m)
-            })
-            .unwrap_or(0);
+        };
+        let alpha_zero = [0, 1, 2].map(|i| zero_at(0, i));
+        let gamma_zero = [0, 1, 2].map(|i| zero_at(2, i));
+        let branch = Branch::special_group(alpha_zero, gamma_zero).unwrap_or(Branch::Circle);
+        // y = gamma2/gamma1 and x = alpha2/alpha3 where the denominator is not exactly 0 (an
+        // enclosure that still contains 0 asks for more bits)
+        let ratio = |num: &RationalInterval, den: &RationalInterval, zero: bool| {
+            if zero {
+                Ok(None)
+            } else {
+                num.div(den)
+                    .map(|v| Some(round_out(&v, bits + 32)))
+                    .ok_or(())
+            }
+        };
+        let y = ratio(&gamma[1], &gamma[0], gamma_zero[0]).ok()?;
+        let x = ratio(&alpha[1], &alpha[2], alpha_zero[2]).ok()?;
+        // the multiplicity of y as a root of R, exactly: y(t) = N_gamma2(t)/N_gamma1(t) is a
+        // root of the square-free factor f (degree m) iff t is a root of
+        // N_gamma1^m f(N_gamma2/N_gamma1)
+        let is_root_of = |f: &ZPoly| -> bool {
+            let m = f.degree().unwrap_or(0);
+            if m == 0 {
+                return false;
+            }
+            match t {
+                None => f.sign_at(&(&frame_m[2][1] / &frame_m[2][0])) == 0,
+                Some((g, root)) => {
+                    let nums = circle.numerators_ref();
+                    let (n1, n2) = (&nums[2][0], &nums[2][1]);
+                    let fq = f.to_qpoly();
+                    let mut h = QPoly::zero();
+                    for k in 0..=m {
+                        let c = fq.coeff(k);
+                        if c != 0u32 {
+                            h = h.add(&n2.pow(k as u32).mul(&n1.pow((m - k) as u32)).scale(&c));
+                        }
+                    }
+                    h.is_zero() || factor_root_shared(g, root, &h.to_primitive_zpoly())
+                }
+            }
+        };
+        let multiplicity = if y.is_none() {
+            0
+        } else {
+            roots_r.iter().position(is_root_of).map_or(0, |i| i + 1)
+        };
         let [am, bm, gm] = frame_m;
         let _ = bm;
         let km = gyrostatic_moment(j, &am, &cross(&gm, &am), &gm, &options.k_beta);
         let residual = max_residual(j, self.a(), self.b(), &am, &gm, &km);
         Some(Orientation {
-            branch: Branch::Circle,
+            branch,
             realises,
             y,
             x,
@@ -555,10 +687,12 @@ impl Problem {
             };
         }
         // not exactly unit: the resultant pipeline decides the sign of a.beta at every root
-        let list = self.generic_orientations(&SolveOptions {
+        let fast = SolveOptions {
             k_beta: Rational::from(0u32),
             bits: 64,
-        });
+        };
+        let mut list = self.generic_orientations(&fast);
+        list.append(&mut self.special_orientations(&fast).0);
         let nb = list
             .iter()
             .filter(|o| o.realises != Realises::Mirror)
@@ -572,13 +706,17 @@ impl Problem {
         }
     }
 
-    /// Every isolated orientation realising `b` or its mirror, sorted by realised pointing
-    /// then by `y`. The resultant pipeline supplies what it can; the circle method (exactly
-    /// unit inputs) supplies the orientations the generic branch cannot represent. The second
-    /// value flags a continuum of equilibria.
+    /// Every isolated orientation realising `b` or its mirror: first those of the resultant
+    /// pipeline (group 5, [`Branch::Generic`], by increasing `y`), then those of the special
+    /// groups 1-4 ([`Problem::special_orientations`], solved exactly), then (exactly unit
+    /// inputs) the circle-method orientations found by neither ([`Branch::Circle`], or a
+    /// group label if the exact test on the circle puts them in one). The second value flags
+    /// a continuum of equilibria.
     pub fn orientations(&self, options: &SolveOptions) -> (Vec<Orientation>, bool) {
         let mut list = self.generic_orientations(options);
-        let mut continuum = false;
+        // groups 1-4 have alpha3 = 0 or gamma1 = 0: never among the generic ones
+        let (mut special, mut continuum) = self.special_orientations(options);
+        list.append(&mut special);
         if self.is_exactly_unit() {
             let (cb, cont_b) = self.circle_orientations(options);
             let mirror = self.mirror();
@@ -587,7 +725,7 @@ impl Problem {
             } else {
                 mirror.circle_orientations(options)
             };
-            continuum = cont_b || cont_m;
+            continuum = continuum || cont_b || cont_m;
             let cm: Vec<Orientation> = cm
                 .into_iter()
                 .map(|mut o| {
@@ -625,10 +763,6 @@ fn circle_count(problem: &Problem) -> (usize, bool) {
     (finite + usize::from(circle.infinity_is_root()), false)
 }
 
-fn overlaps(_f: &ZPoly, r: &IsolatedRoot, y: &RationalInterval) -> bool {
-    !(y.hi < r.lo || y.lo > r.hi)
-}
-
 fn intervals_meet(a: &RationalInterval, b: &RationalInterval) -> bool {
     !(a.hi < b.lo || b.hi < a.lo)
 }
@@ -656,4 +790,353 @@ fn factor_root_shared(factor: &ZPoly, root: &IsolatedRoot, s11z: &ZPoly) -> bool
 #[allow(dead_code)]
 fn dot_q(u: &Vec3, v: &Vec3) -> Rational {
     dot(u, v)
+}
+
+/// An element `r + t sqrt(d)` of `Q(sqrt d)` for a fixed rational `d >= 0` that is either not
+/// a perfect square or (then `t = 0` throughout) irrelevant: exact arithmetic and exact signs.
+#[derive(Debug, Clone, PartialEq)]
+struct QSqrt {
+    r: Rational,
+    t: Rational,
+}
+
+impl QSqrt {
+    fn rat(r: Rational) -> QSqrt {
+        QSqrt {
+            r,
+            t: Rational::from(0u32),
+        }
+    }
+    fn zero() -> QSqrt {
+        QSqrt::rat(Rational::from(0u32))
+    }
+    fn add(&self, o: &QSqrt) -> QSqrt {
+        QSqrt {
+            r: &self.r + &o.r,
+            t: &self.t + &o.t,
+        }
+    }
+    fn sub(&self, o: &QSqrt) -> QSqrt {
+        QSqrt {
+            r: &self.r - &o.r,
+            t: &self.t - &o.t,
+        }
+    }
+    fn mul(&self, o: &QSqrt, d: &Rational) -> QSqrt {
+        QSqrt {
+            r: &self.r * &o.r + &self.t * &o.t * d,
+            t: &self.r * &o.t + &self.t * &o.r,
+        }
+    }
+    fn scale(&self, c: &Rational) -> QSqrt {
+        QSqrt {
+            r: &self.r * c,
+            t: &self.t * c,
+        }
+    }
+    /// Exact: `sqrt d` is irrational whenever some `t != 0`, so `r + t sqrt d = 0` iff both are 0.
+    fn is_zero(&self) -> bool {
+        self.r == 0u32 && self.t == 0u32
+    }
+    /// The exact sign of `r + t sqrt d` (`d >= 0`).
+    fn sign(&self, d: &Rational) -> i32 {
+        let sr = sgn(&self.r);
+        let st = if *d == 0u32 { 0 } else { sgn(&self.t) };
+        if st == 0 {
+            return sr;
+        }
+        if sr == 0 || sr == st {
+            return st;
+        }
+        // opposite signs: compare r^2 with t^2 d
+        let lhs = &self.r * &self.r;
+        let rhs = &self.t * &self.t * d;
+        match lhs.cmp(&rhs) {
+            std::cmp::Ordering::Greater => sr,
+            std::cmp::Ordering::Less => st,
+            std::cmp::Ordering::Equal => 0,
+        }
+    }
+    /// `self / o` (`o != 0`), through the conjugate: exact.
+    fn div(&self, o: &QSqrt, d: &Rational) -> QSqrt {
+        let norm = &o.r * &o.r - &o.t * &o.t * d;
+        let conj = QSqrt {
+            r: o.r.clone(),
+            t: -o.t.clone(),
+        };
+        self.mul(&conj, d).scale(&(Rational::from(1u32) / norm))
+    }
+    /// An enclosure, given an enclosure `sq` of `sqrt d`.
+    fn enclose(&self, sq: &RationalInterval) -> RationalInterval {
+        if self.t == 0u32 {
+            return ipoint(&self.r);
+        }
+        ipoint(&self.r).add(&sq.scale(&self.t))
+    }
+    /// The value at an approximation `s` of `sqrt d`.
+    fn approx(&self, s: &Rational) -> Rational {
+        &self.r + &self.t * s
+    }
+}
+
+fn sgn(q: &Rational) -> i32 {
+    match q.partial_cmp(&0u32) {
+        Some(std::cmp::Ordering::Greater) => 1,
+        Some(std::cmp::Ordering::Less) => -1,
+        _ => 0,
+    }
+}
+
+type QVec = [QSqrt; 3];
+
+fn qcross(u: &QVec, v: &QVec, d: &Rational) -> QVec {
+    [
+        u[1].mul(&v[2], d).sub(&u[2].mul(&v[1], d)),
+        u[2].mul(&v[0], d).sub(&u[0].mul(&v[2], d)),
+        u[0].mul(&v[1], d).sub(&u[1].mul(&v[0], d)),
+    ]
+}
+
+fn qdot(u: &QVec, v: &QVec, d: &Rational) -> QSqrt {
+    u[0].mul(&v[0], d)
+        .add(&u[1].mul(&v[1], d))
+        .add(&u[2].mul(&v[2], d))
+}
+
+fn qjdot(j: &Vec3, u: &QVec, v: &QVec, d: &Rational) -> QSqrt {
+    u[0].mul(&v[0], d)
+        .scale(&j[0])
+        .add(&u[1].mul(&v[1], d).scale(&j[1]))
+        .add(&u[2].mul(&v[2], d).scale(&j[2]))
+}
+
+/// The special groups of system (3), one row each: (label, the fixed vector is `alpha`?,
+/// the axis it lies along, the two coordinates of the plane of the other vector).
+const GROUPS: [(Branch, bool, usize, [usize; 2]); 4] = [
+    (Branch::Group1, true, 1, [0, 2]),
+    (Branch::Group2, true, 0, [1, 2]),
+    (Branch::Group3, false, 2, [0, 1]),
+    (Branch::Group4, false, 1, [0, 2]),
+];
+
+impl Problem {
+    /// The orientations of the special groups 1-4 of the paper's system (3), solved directly
+    /// and exactly (Statements 1-2), for any input (exactly unit or not). The second value is
+    /// `true` if some group is a continuum (e.g. `a = +-e2`, `a_alpha = +-1`, `a_gamma = 0`:
+    /// every `gamma` in the `e1`-`e3` plane).
+    ///
+    /// Derivation (`docs/theory.md`): with `alpha3 = 0` the conditions `alpha.gamma = 0` and
+    /// `alpha.J.gamma = 0` force `alpha1 gamma1 = alpha2 gamma2 = 0` (because `J1 != J2`), and
+    /// with `gamma1 = 0`, `alpha3 != 0` they force `gamma = +-e2`, `alpha2 = 0`. So:
+    /// group 1 `alpha = s e2` (`s a2 = a_alpha`), group 2 `alpha = s e1` (`s a1 = a_alpha`),
+    /// group 3 `gamma = s e3` (`s a3 = a_gamma`), group 4 `gamma = s e2` (`s a2 = a_gamma`),
+    /// `s = +-1`, each tested exactly on the input. The other vector `w` lies in the
+    /// coordinate plane orthogonal to the axis, with `p w_u + q w_v = c` (`c = a_gamma` or
+    /// `a_alpha`) and `w_u^2 + w_v^2 = 1`: with `n = p^2 + q^2` and `d = n - c^2`, the
+    /// solutions are `w = (c (p, q) +- sqrt(d) (-q, p)) / n` -- none if `d < 0`, one if
+    /// `d = 0`, two if `d > 0`. They are computed exactly in `Q(sqrt d)`, so the group of each
+    /// solution (an orientation in two groups is produced once, by the lower group), the sign
+    /// of `a.beta` (which pointing it realises) and the multiplicity of `y` as a root of `R`
+    /// (a gcd with the minimal polynomial of `y`) are exact decisions. The enclosures come from
+    /// an enclosure of `sqrt d` of width `2^-bits`.
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::{Branch, Problem, SolveOptions};
+    /// use resultant_toolkit::exact::parse_number;
+    /// let q = |s: &str| parse_number(s).unwrap();
+    /// // a2 = a_alpha = 3/7: group 1 (alpha = e2)
+    /// let p = Problem::new(["1", "2", "3"].map(q), ["2/7", "3/7", "6/7"].map(q),
+    ///     ["3/7", "6/7", "2/7"].map(q)).unwrap();
+    /// let (list, continuum) = p.special_orientations(&SolveOptions::default());
+    /// assert!(!continuum);
+    /// assert!(list.iter().all(|o| o.branch == Branch::Group1));
+    /// assert_eq!(list.len(), 2);
+    /// ```
+    pub fn special_orientations(&self, options: &SolveOptions) -> (Vec<Orientation>, bool) {
+        let a = self.a().clone();
+        let [aa, _, ag] = self.b().clone();
+        let mut out = Vec::new();
+        let mut continuum = false;
+        for (label, fixed_alpha, axis, plane) in GROUPS {
+            let target = if fixed_alpha { &aa } else { &ag };
+            let c = if fixed_alpha { &ag } else { &aa };
+            for s in [1i64, -1] {
+                if &a[axis] * Rational::from(s) != *target {
+                    continue;
+                }
+                let (p, q) = (&a[plane[0]], &a[plane[1]]);
+                let n = p * p + q * q;
+                if n == 0u32 {
+                    if *c == 0u32 {
+                        continuum = true;
+                    }
+                    continue;
+                }
+                let d = &n - c * c;
+                if d < 0u32 {
+                    continue;
+                }
+                // the solutions w = (c (p, q) + sigma sqrt(d) (-q, p)) / n, sigma = +-1
+                let (d_field, sols): (Rational, Vec<[QSqrt; 2]>) = {
+                    let base = [QSqrt::rat(c * p / &n), QSqrt::rat(c * q / &n)];
+                    if d == 0u32 {
+                        (Rational::from(0u32), vec![base])
+                    } else if let Some(root) = CheckedSqrt::checked_sqrt(&d) {
+                        let off = [-(q * &root) / &n, p * &root / &n];
+                        let mk = |sg: i64| {
+                            [
+                                QSqrt::rat(&base[0].r + Rational::from(sg) * &off[0]),
+                                QSqrt::rat(&base[1].r + Rational::from(sg) * &off[1]),
+                            ]
+                        };
+                        (Rational::from(0u32), vec![mk(-1), mk(1)])
+                    } else {
+                        let mk = |sg: i64| {
+                            [
+                                QSqrt {
+                                    r: base[0].r.clone(),
+                                    t: -(Rational::from(sg) * q) / &n,
+                                },
+                                QSqrt {
+                                    r: base[1].r.clone(),
+                                    t: Rational::from(sg) * p / &n,
+                                },
+                            ]
+                        };
+                        (d.clone(), vec![mk(-1), mk(1)])
+                    }
+                };
+                for w in sols {
+                    let mut fixed = [QSqrt::zero(), QSqrt::zero(), QSqrt::zero()];
+                    fixed[axis] = QSqrt::rat(Rational::from(s));
+                    let mut other = [QSqrt::zero(), QSqrt::zero(), QSqrt::zero()];
+                    other[plane[0]] = w[0].clone();
+                    other[plane[1]] = w[1].clone();
+                    let (alpha, gamma) = if fixed_alpha {
+                        (fixed, other)
+                    } else {
+                        (other, fixed)
+                    };
+                    let zeros = |v: &QVec| [v[0].is_zero(), v[1].is_zero(), v[2].is_zero()];
+                    if Branch::special_group(zeros(&alpha), zeros(&gamma)) != Some(label) {
+                        // in a lower group (produced there), or (group 4 with alpha3 = 0) in group 2
+                        continue;
+                    }
+                    if let Some(o) = self.special_at(label, &alpha, &gamma, &d_field, options) {
+                        out.push(o);
+                    }
+                }
+            }
+        }
+        (out, continuum)
+    }
+
+    fn special_at(
+        &self,
+        label: Branch,
+        alpha: &QVec,
+        gamma: &QVec,
+        d: &Rational,
+        options: &SolveOptions,
+    ) -> Option<Orientation> {
+        let j = self.moments();
+        let beta = qcross(gamma, alpha, d);
+        let a_q = self.a().clone().map(QSqrt::rat);
+        let a_beta = qdot(&a_q, &beta, d).sign(d);
+        let sb = sgn(&self.b()[1]);
+        let realises = if sb == 0 {
+            Realises::Both
+        } else if a_beta == sb {
+            Realises::B
+        } else if a_beta == -sb {
+            Realises::Mirror
+        } else {
+            // a.beta = 0 != a_beta: possible only for inputs that are not exactly unit; the
+            // frame realises neither pointing
+            return None;
+        };
+        let ka = qjdot(j, alpha, &beta, d).scale(&Rational::from(-1));
+        let kg = qjdot(j, gamma, &beta, d).scale(&Rational::from(-4));
+        let k: QVec = [0, 1, 2].map(|i| {
+            ka.mul(&alpha[i], d)
+                .add(&beta[i].scale(&options.k_beta))
+                .add(&kg.mul(&gamma[i], d))
+        });
+        let bits = options.bits;
+        let prec = bits + 32;
+        let sq = if *d == 0u32 {
+            ipoint(&Rational::from(0u32))
+        } else {
+            ipoint(d).sqrt(prec)?
+        };
+        let enc = |v: &QVec| {
+            round_out3(
+                &[v[0].enclose(&sq), v[1].enclose(&sq), v[2].enclose(&sq)],
+                prec,
+            )
+        };
+        let (ia, ib, ig, ik) = (enc(alpha), enc(&beta), enc(gamma), enc(&k));
+        let quaternion = iquaternion(&ia, &ib, &ig, bits + 8)?;
+        let ratio = |num: &QSqrt, den: &QSqrt| -> Option<QSqrt> {
+            (!den.is_zero()).then(|| num.div(den, d))
+        };
+        let yq = ratio(&gamma[1], &gamma[0]);
+        let xq = ratio(&alpha[1], &alpha[2]);
+        let multiplicity = yq.as_ref().map_or(0, |y| self.multiplicity_in_r(y, d));
+        let s_pt = short_point(&sq, prec);
+        let ap =
+            |v: &QVec| -> Vec3 { [v[0].approx(&s_pt), v[1].approx(&s_pt), v[2].approx(&s_pt)] };
+        let (am, gm) = (ap(alpha), ap(gamma));
+        let km = gyrostatic_moment(j, &am, &cross(&gm, &am), &gm, &options.k_beta);
+        let residual = max_residual(j, self.a(), self.b(), &am, &gm, &km);
+        Some(Orientation {
+            branch: label,
+            realises,
+            y: yq.map(|y| round_out(&y.enclose(&sq), prec)),
+            x: xq.map(|x| round_out(&x.enclose(&sq), prec)),
+            multiplicity,
+            alpha: ia,
+            beta: ib,
+            gamma: ig,
+            k: ik,
+            quaternion,
+            residual,
+        })
+    }
+
+    /// The multiplicity of `y = r + t sqrt(d)` as a root of `R` (0 if it is not a root, or if
+    /// the resultant branch does not apply), exactly: a rational `y` is substituted into the
+    /// square-free factors; an irrational one is a root of a factor iff its minimal polynomial
+    /// `(Y - r)^2 - t^2 d` divides it (a gcd).
+    fn multiplicity_in_r(&self, y: &QSqrt, d: &Rational) -> usize {
+        if !self.resultant_branch_applies() {
+            return 0;
+        }
+        let rz = self.resultant().to_primitive_zpoly();
+        let minimal = if y.t == 0u32 || *d == 0u32 {
+            None
+        } else {
+            Some(
+                QPoly::new(vec![
+                    &y.r * &y.r - &y.t * &y.t * d,
+                    Rational::from(-2) * &y.r,
+                    Rational::from(1u32),
+                ])
+                .to_primitive_zpoly(),
+            )
+        };
+        for (i, factor) in rz.squarefree_decomposition().into_iter().enumerate() {
+            if factor.degree().unwrap_or(0) == 0 {
+                continue;
+            }
+            let hit = match &minimal {
+                None => factor.sign_at(&y.r) == 0,
+                Some(m) => factor.gcd(m).degree().unwrap_or(0) > 0,
+            };
+            if hit {
+                return i + 1;
+            }
+        }
+        0
+    }
 }

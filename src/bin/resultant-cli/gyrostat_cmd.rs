@@ -6,8 +6,8 @@ use resultant_toolkit::exact::{
     certified_significant, format_significant, Rational, RationalInterval,
 };
 use resultant_toolkit::gyrostat::{
-    Circle, InputOptions, Moments, Number, Orientation, Problem, SolveOptions, SymbolicSystem,
-    UnitStatus,
+    Branch, Circle, InputOptions, Moments, Number, Orientation, Problem, RootKind, SolveOptions,
+    SymbolicSystem, UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
 use serde_json::{json, Value};
@@ -181,10 +181,34 @@ pub fn solve_json(p: &Problem, digits: usize, k_beta: &Rational) -> Value {
     if continuum {
         notes.push("a continuum of equilibria exists on the circle of frames with C b = a".into());
     }
+    for r in p.resultant_pipeline(&SolveOptions::for_digits(digits)).1 {
+        if let RootKind::Spurious(reason) = r.kind {
+            notes.push(format!(
+                "R has a real root y = {} (multiplicity {}) that gives no generic-branch orientation: {reason}",
+                show(&r.y, digits.min(20)),
+                r.multiplicity
+            ));
+        }
+    }
     if !notes.is_empty() {
         out["note"] = json!(notes.join("; "));
     }
     out
+}
+
+/// The text-output description of a `branch` name of the JSON output.
+fn branch_description(name: &str) -> &'static str {
+    [
+        Branch::Generic,
+        Branch::Circle,
+        Branch::Group1,
+        Branch::Group2,
+        Branch::Group3,
+        Branch::Group4,
+    ]
+    .into_iter()
+    .find(|b| b.as_str() == name)
+    .map_or("", |b| b.describe())
 }
 
 fn print_text(p: &Problem, digits: usize, k_beta: &Rational, show_resultant: bool) {
@@ -221,13 +245,18 @@ fn print_text(p: &Problem, digits: usize, k_beta: &Rational, show_resultant: boo
         .enumerate()
     {
         println!();
+        let branch = o["branch"].as_str().unwrap_or("");
         println!(
-            "orientation {} ({} branch, realises {}): y = {}, x = {}",
+            "orientation {} ({branch}: {}; realises {}): y = {}, x = {}{}",
             i + 1,
-            o["branch"].as_str().unwrap_or(""),
+            branch_description(branch),
             o["realises"].as_str().unwrap_or(""),
             o["y"].as_str().unwrap_or("-"),
-            o["x"].as_str().unwrap_or("-")
+            o["x"].as_str().unwrap_or("-"),
+            match o["multiplicity"].as_u64() {
+                Some(m) if m >= 2 => format!(" (a root of R of multiplicity {m})"),
+                _ => String::new(),
+            }
         );
         for key in ["alpha", "beta", "gamma", "k", "quaternion"] {
             let vals: Vec<&str> = o[key]
