@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{circle_point, random_moments, random_unit, same_frame};
+use common::{circle_point, random_moments, random_unit};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::exact::{parse_number, Rational};
@@ -16,47 +16,8 @@ fn opts() -> SolveOptions {
     }
 }
 
-/// Checks the full answer against the circle method: counts equal, every generic orientation
-/// has exactly one circle twin, tiny residuals.
 fn check_against_circle(p: &Problem, label: &str) {
-    let (list, cont) = p.orientations(&opts());
-    let (cb, cont_b) = p.circle_orientations(&opts());
-    let (cm, cont_m) = p.mirror().circle_orientations(&opts());
-    assert_eq!(cont, cont_b || cont_m);
-    let nb = list
-        .iter()
-        .filter(|o| o.realises != Realises::Mirror)
-        .count();
-    let nm = list.iter().filter(|o| o.realises != Realises::B).count();
-    let self_mirror = p.b()[1] == 0u32;
-    assert_eq!(nb, cb.len(), "{label}: b count ({p:?})");
-    assert_eq!(
-        nm,
-        if self_mirror { cb.len() } else { cm.len() },
-        "{label}: mirror count"
-    );
-    let c = p.counts();
-    assert_eq!(
-        (c.orientations_b, c.orientations_mirror),
-        (nb, nm),
-        "{label}: counts()"
-    );
-    for g in list.iter().filter(|o| o.branch.as_str() == "generic") {
-        let twins = if g.realises == Realises::Mirror {
-            &cm
-        } else {
-            &cb
-        };
-        assert_eq!(
-            twins.iter().filter(|c| same_frame(g, c)).count(),
-            1,
-            "{label}: twin of a generic orientation"
-        );
-    }
-    let tiny = parse_number("1e-20").unwrap();
-    for o in &list {
-        assert!(o.residual < tiny, "{label}: residual");
-    }
+    common::check_against_circle(p, &opts(), label);
 }
 
 #[test]

@@ -3,8 +3,8 @@
 
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use resultant_toolkit::exact::{norm_squared, Rational, RationalInterval};
-use resultant_toolkit::gyrostat::{Orientation, Problem};
+use resultant_toolkit::exact::{norm_squared, parse_number, Rational, RationalInterval};
+use resultant_toolkit::gyrostat::{Branch, Orientation, Problem, Realises, SolveOptions};
 
 /// A random rational point `(c, s)` on the unit circle (`c^2 + s^2 = 1` exactly).
 pub fn circle_point(rng: &mut ChaCha8Rng) -> (Rational, Rational) {
@@ -59,4 +59,48 @@ pub fn meet(a: &RationalInterval, b: &RationalInterval) -> bool {
 /// `true` if the frame enclosures of two orientations intersect componentwise.
 pub fn same_frame(g: &Orientation, c: &Orientation) -> bool {
     (0..3).all(|i| meet(&g.alpha[i], &c.alpha[i]) && meet(&g.gamma[i], &c.gamma[i]))
+}
+
+/// Checks the full answer of `p` against the circle method: counts for `b` and for the mirror
+/// equal (from `orientations` and from `counts`), every generic orientation has exactly one
+/// circle twin, residuals below 1e-20.
+pub fn check_against_circle(p: &Problem, opts: &SolveOptions, label: &str) {
+    let (list, cont) = p.orientations(opts);
+    let (cb, cont_b) = p.circle_orientations(opts);
+    let (cm, cont_m) = p.mirror().circle_orientations(opts);
+    assert_eq!(cont, cont_b || cont_m);
+    let nb = list
+        .iter()
+        .filter(|o| o.realises != Realises::Mirror)
+        .count();
+    let nm = list.iter().filter(|o| o.realises != Realises::B).count();
+    let self_mirror = p.b()[1] == 0u32;
+    assert_eq!(nb, cb.len(), "{label}: b count ({p:?})");
+    assert_eq!(
+        nm,
+        if self_mirror { cb.len() } else { cm.len() },
+        "{label}: mirror count"
+    );
+    let c = p.counts();
+    assert_eq!(
+        (c.orientations_b, c.orientations_mirror),
+        (nb, nm),
+        "{label}: counts()"
+    );
+    for g in list.iter().filter(|o| o.branch == Branch::Generic) {
+        let twins = if g.realises == Realises::Mirror {
+            &cm
+        } else {
+            &cb
+        };
+        assert_eq!(
+            twins.iter().filter(|c| same_frame(g, c)).count(),
+            1,
+            "{label}: twin of a generic orientation"
+        );
+    }
+    let tiny = parse_number("1e-20").unwrap();
+    for o in &list {
+        assert!(o.residual < tiny, "{label}: residual");
+    }
 }
