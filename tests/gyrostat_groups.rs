@@ -335,3 +335,73 @@ fn groups_for_inputs_that_are_not_exactly_unit() {
     );
     assert!(list.iter().any(|o| o.branch == Branch::Group1));
 }
+
+#[test]
+fn cli_solve_prints_the_group_labels_and_validates_against_the_schema() {
+    let schema: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/docs/solve.schema.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    // (b making a group occur for a = (2/7, 3/7, 6/7), the expected label)
+    for (b, want) in [
+        ("3/7,6/7,2/7", "group1"),  // a_alpha = a2
+        ("2/7,6/7,3/7", "group2"),  // a_alpha = a1 (and a_gamma = a2, alpha = e1: group 2)
+        ("3/7,2/7,6/7", "group3"),  // a_gamma = a3
+        ("-6/7,2/7,3/7", "group4"), // a_gamma = a2 (alpha = e3 has alpha3 != 0)
+    ] {
+        let run = |format: &str| {
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+                .args(["solve", "--J", "1,2,3", "--a", "2/7,3/7,6/7", "--b", b])
+                .args(["--digits", "12", "--format", format])
+                .output()
+                .unwrap();
+            assert!(out.status.success(), "{b}");
+            String::from_utf8(out.stdout).unwrap()
+        };
+        let v: serde_json::Value = serde_json::from_str(&run("json")).unwrap();
+        assert!(validator.is_valid(&v), "{v}");
+        let labels: Vec<&str> = v["orientations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|o| o["branch"].as_str().unwrap())
+            .collect();
+        assert!(labels.contains(&want), "{b}: {labels:?}");
+        // the counts agree with the listed orientations
+        let nb = v["orientations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|o| o["realises"] != "mirror")
+            .count();
+        assert_eq!(v["counts"]["orientations_b"], nb, "{b}");
+        let text = run("text");
+        assert!(
+            text.contains(&format!("({want} branch, realises")),
+            "{text}"
+        );
+        assert!(text.contains("of system (3)"), "{text}");
+    }
+}
+
+#[test]
+fn coincidence_found_by_the_10000_instance_cross_check() {
+    // a random instance of tests/gyrostat_cross_check.rs (case 5226): b is a permutation of
+    // a, with a_alpha = a2 (group 1) and a_gamma = a1; the generic pipeline alone finds
+    // (3, 2) orientations, the circle method (4, 4)
+    let q = |s: &str| parse_number(s).unwrap();
+    let p = Problem::new(
+        ["15", "20", "35"].map(q),
+        ["-24/89", "-81/89", "28/89"].map(q),
+        ["-81/89", "28/89", "-24/89"].map(q),
+    )
+    .unwrap();
+    check_groups(&p, Branch::Group1, "case 5226");
+    let c = p.counts();
+    assert_eq!((c.orientations_b, c.orientations_mirror), (4, 4));
+}

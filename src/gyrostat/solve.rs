@@ -139,7 +139,9 @@ impl Realises {
 /// short.
 #[derive(Debug, Clone)]
 pub struct Orientation {
-    /// The algorithm that produced it.
+    /// Its group in the paper's system (3) (`Group1`..`Group4`, decided exactly) or, for
+    /// group 5, the algorithm that found it (`Generic`: the resultant pipeline; `Circle`:
+    /// only the circle method).
     pub branch: Branch,
     /// `b`, the mirror, or both.
     pub realises: Realises,
@@ -579,6 +581,7 @@ impl Problem {
                 (fi, circle.frame_at(&short_point(&ti, prec)))
             }
         };
+        let frame_i_ref = [frame_i[0].clone(), frame_i[1].clone(), frame_i[2].clone()];
         let [alpha, beta, gamma] = frame_i;
         let k = round_out3(
             &igyrostatic_moment(j, &alpha, &beta, &gamma, &options.k_beta),
@@ -591,6 +594,8 @@ impl Problem {
         let zero_at = |col: usize, i: usize| -> bool {
             match t {
                 None => frame_m[col][i] == 0u32,
+                // an enclosure that excludes 0 decides at once
+                Some(_) if frame_i_ref[col][i].sign().is_some_and(|s| s != 0) => false,
                 Some((g, root)) => {
                     let n = &circle.numerators_ref()[col][i];
                     n.is_zero() || factor_root_shared(g, root, &n.to_primitive_zpoly())
@@ -638,8 +643,16 @@ impl Problem {
                 }
             }
         };
+        let nonconstant: Vec<usize> = (0..roots_r.len())
+            .filter(|&i| roots_r[i].degree().unwrap_or(0) > 0)
+            .collect();
         let multiplicity = if y.is_none() {
             0
+        } else if x.is_some() && nonconstant.len() == 1 {
+            // alpha3 != 0 and gamma1 != 0: (x, y) is a common root of F1 and F2, so R(y) = 0,
+            // (F1, F2 hold for every orientation with finite x, y, even if a_alpha or a_gamma is
+            // 0), and R has a single square-free factor: y is its root
+            nonconstant[0] + 1
         } else {
             roots_r.iter().position(is_root_of).map_or(0, |i| i + 1)
         };

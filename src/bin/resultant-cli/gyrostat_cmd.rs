@@ -247,14 +247,18 @@ fn print_text(p: &Problem, digits: usize, k_beta: &Rational, show_resultant: boo
         println!();
         let branch = o["branch"].as_str().unwrap_or("");
         println!(
-            "orientation {} ({branch}: {}; realises {}): y = {}, x = {}{}",
+            "orientation {} ({branch} branch, realises {}): y = {}, x = {}{}{}",
             i + 1,
-            branch_description(branch),
             o["realises"].as_str().unwrap_or(""),
             o["y"].as_str().unwrap_or("-"),
             o["x"].as_str().unwrap_or("-"),
+            if branch.starts_with("group") {
+                format!(" [{}]", branch_description(branch))
+            } else {
+                String::new()
+            },
             match o["multiplicity"].as_u64() {
-                Some(m) if m >= 2 => format!(" (a root of R of multiplicity {m})"),
+                Some(m) if m >= 2 => format!(" (y is a root of R of multiplicity {m})"),
                 _ => String::new(),
             }
         );
