@@ -45,7 +45,13 @@ fn cross_check_one(case: usize, p: &Problem, bits: u64) -> Result<usize, ()> {
     let (special, cont_s) = p.special_orientations(&opts);
     assert!(!cont_s, "case {case}");
     assert!(special.is_empty() || special_possible, "case {case}");
-    generic.extend(special);
+    if special_possible {
+        // there the generic pipeline also leaves some group-5 roots to the circle method
+        // (both x^2 coefficients vanish): compare the full answer
+        generic = p.orientations(&opts).0;
+    } else {
+        generic.extend(special);
+    }
     let (cb, cont_b) = p.circle_orientations(&opts);
     let (cm, cont_m) = p.mirror().circle_orientations(&opts);
     if generic
