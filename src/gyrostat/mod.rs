@@ -19,6 +19,7 @@
 
 mod circle;
 mod fast;
+mod regions;
 mod frame;
 mod input;
 mod roots_bridge;
