@@ -17,6 +17,7 @@
 //! assert_eq!((counts.orientations_b, counts.orientations_mirror), (2, 2));
 //! ```
 
+pub mod batch_line;
 mod circle;
 mod frame;
 mod input;
@@ -26,6 +27,7 @@ mod sweep;
 mod symbolic;
 mod system;
 
+pub use batch_line::{parse_batch_line, BatchCase, BatchLineError};
 pub use circle::Circle;
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};

@@ -310,8 +310,8 @@ struct Parser {
 const OPERAND: &str = "a number, a variable, '(' or a sign";
 
 fn digits_of_bits(bits: u64) -> u64 {
-    // log10(2) = 0.30103
-    bits * 30103 / 100000 + 1
+    // log10(2) = 0.30103; in u128, since `bits` may be a saturated u64::MAX estimate
+    (u128::from(bits) * 30103 / 100000) as u64 + 1
 }
 
 impl Parser {

@@ -16,7 +16,7 @@
 //! same polynomial; the JSON form is read back by [`MPoly::from_json`].
 
 use super::multi::{MPoly, MPolyError};
-use crate::exact::{parse_number, NumberError, Rational};
+use crate::exact::{parse_number, NumberError, Rational, MAX_NUMBER_CHARS};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -304,7 +304,7 @@ impl MPoly {
     pub fn from_json_terms(terms: &[JsonTerm]) -> Result<MPoly, JsonPolyError> {
         let mut raw = Vec::with_capacity(terms.len());
         for (index, t) in terms.iter().enumerate() {
-            let c: Rational = parse_number(&t.coeff)
+            let c: Rational = parse_coeff(&t.coeff)
                 .map_err(|source| JsonPolyError::Coefficient { index, source })?;
             raw.push((t.powers.iter().map(|(v, e)| (v.clone(), *e)).collect(), c));
         }
@@ -327,6 +327,29 @@ impl MPoly {
             })?;
         MPoly::from_json_terms(&terms)
     }
+}
+
+/// A JSON coefficient: [`parse_number`], except that a fraction `p/q` longer than
+/// [`MAX_NUMBER_CHARS`] is read part by part (each part within the limit), so that every
+/// coefficient [`MPoly::to_json`] writes (up to 10^5 digits in the numerator *and* in the
+/// denominator) reads back.
+fn parse_coeff(s: &str) -> Result<Rational, NumberError> {
+    let t = s.trim();
+    if t.len() > MAX_NUMBER_CHARS {
+        if let Some((n, d)) = t.split_once('/') {
+            let digits = |x: &str| !x.is_empty() && x.bytes().all(|b| b.is_ascii_digit());
+            if digits(n.strip_prefix(['-', '+']).unwrap_or(n)) && digits(d) {
+                let (n, d) = (parse_number(n)?, parse_number(d)?);
+                if d == 0u32 {
+                    return Err(NumberError::ZeroDenominator {
+                        input: format!("{}...", &t[..40]),
+                    });
+                }
+                return Ok(n / d);
+            }
+        }
+    }
+    parse_number(s)
 }
 
 impl fmt::Display for MPoly {
