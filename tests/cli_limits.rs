@@ -2,7 +2,7 @@
 //! (generated on the fly, never a file on disk), with the child's peak memory read from
 //! `/proc/<pid>/status` while it is still running.
 //!
-//! Both the 64 MiB and the 1 GiB runs are part of the suite (the 1 GiB run takes about 9 s);
+//! Both the 64 MiB and the 1 GiB runs are part of the suite (the 1 GiB run takes 4 to 9 s);
 //! to see the measured time and peak memory:
 //!
 //! ```text
@@ -177,7 +177,7 @@ fn a_64_mib_batch_streams_in_bounded_memory() {
     check_huge_run(64 << 20, Duration::from_secs(120));
 }
 
-/// About 9 s in the test profile (two busy cores); peak memory about 7 MiB.
+/// 3.7 s to 9 s in the test profile (depending on the load); peak memory about 7.4 MiB.
 #[test]
 fn a_1_gib_batch_streams_in_bounded_memory() {
     check_huge_run(1 << 30, Duration::from_secs(600));
