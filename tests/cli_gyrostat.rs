@@ -342,3 +342,57 @@ fn solve_output_validates_against_the_published_schema() {
     bad["counts"]["orientations_b"] = serde_json::json!("two");
     assert!(!validator.is_valid(&bad));
 }
+
+#[test]
+fn count_with_intervals_condition_4_and_both_paths() {
+    let case = ["--J", "1,2,3", "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9"];
+    let mut args = vec!["count"];
+    args.extend(case);
+    args.extend([
+        "--interval",
+        "-inf,0",
+        "--interval",
+        "0,inf",
+        "--format",
+        "json",
+    ]);
+    let (code, out, _) = cli(&args);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let split: u64 = v["intervals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["real_roots"].as_u64().unwrap())
+        .sum();
+    // no root of R is exactly 0 here (R(0) != 0), so the two halves partition the roots
+    assert_eq!(split, 4);
+    assert_eq!(v["real_roots_in_condition4"], 4);
+    assert_eq!(v["path"], "filter");
+    // the filter off: same counts, exact path
+    args.push("--no-filter");
+    let (code, out2, _) = cli(&args);
+    assert_eq!(code, 0);
+    let w: serde_json::Value = serde_json::from_str(&out2).unwrap();
+    assert_eq!(w["path"], "exact");
+    for key in [
+        "real_roots",
+        "orientations_b",
+        "orientations_mirror",
+        "intervals",
+    ] {
+        assert_eq!(v[key], w[key], "{key}");
+    }
+    // text output names the proof
+    let mut text = vec!["count"];
+    text.extend(case);
+    let (_, t, _) = cli(&text);
+    assert!(t.contains("proved by: float filter"), "{t}");
+    // a bad interval is a usage error naming the flag
+    let mut bad = vec!["count"];
+    bad.extend(case);
+    bad.extend(["--interval", "2,1"]);
+    let (code, _, err) = cli(&bad);
+    assert_eq!(code, 2);
+    assert!(err.contains("--interval") && err.contains("empty"), "{err}");
+}

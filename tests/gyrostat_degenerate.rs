@@ -255,6 +255,13 @@ fn real_double_root_with_non_real_common_x_is_not_an_orientation() {
             .iter()
             .all(|o| o.y.as_ref().is_none_or(|oy| !same_root(&p, oy, &y))));
         assert!(generic.len() < 2 * report.len(), "case {case}");
+        // the root lies outside the corrected region of condition (4) (disc_x F1 < 0 there):
+        // the count inside the region is below the number of distinct real roots
+        let inside = p.real_roots_in_condition4().unwrap();
+        assert!(
+            inside < p.counts().real_roots.unwrap(),
+            "case {case}: condition (4) must exclude the root with non-real x*"
+        );
         check_against_circle(&p, &opts(), &format!("non-real x*, case {case}"));
     }
 }

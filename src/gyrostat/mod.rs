@@ -20,9 +20,9 @@
 pub mod batch_line;
 mod circle;
 mod fast;
-mod regions;
 mod frame;
 mod input;
+mod regions;
 mod roots_bridge;
 mod solve;
 mod sweep;

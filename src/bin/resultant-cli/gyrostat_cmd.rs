@@ -3,13 +3,14 @@
 use crate::{CliError, OutputFormat};
 use clap::Args;
 use resultant_toolkit::exact::{
-    certified_significant, format_significant, Rational, RationalInterval,
+    certified_significant, format_significant, parse_number, Rational, RationalInterval,
 };
 use resultant_toolkit::gyrostat::{
     Branch, Circle, InputOptions, Moments, Number, Orientation, Problem, RootKind, SolveOptions,
     SymbolicSystem, UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
+use resultant_toolkit::roots::{Bound, Interval as RootInterval};
 use serde_json::{json, Value};
 
 /// The three vectors of a single case.
@@ -354,23 +355,99 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
 pub struct CountArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Also count the distinct real roots of R with LO <= y <= HI (exact rationals or
+    /// decimals; `-inf` / `inf` for an unbounded end). Repeatable.
+    #[arg(long = "interval", value_name = "LO,HI", allow_hyphen_values = true)]
+    pub intervals: Vec<String>,
+    /// Exact arithmetic only: switch the float filter off (same counts, slower).
+    #[arg(long)]
+    pub no_filter: bool,
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
     pub format: OutputFormat,
 }
 
+fn usage(e: impl std::fmt::Display) -> CliError {
+    CliError::Usage(e.to_string())
+}
+
+/// `LO,HI` as a closed interval of y (an infinite end is unbounded).
+fn parse_interval(text: &str) -> Result<(RootInterval, String), CliError> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 2 {
+        return Err(usage(format!(
+            "--interval {text:?}: expected LO,HI (two numbers separated by a comma)"
+        )));
+    }
+    let bound = |s: &str, lower: bool| -> Result<Bound, CliError> {
+        match s {
+            "-inf" if lower => Ok(Bound::Unbounded),
+            "inf" | "+inf" if !lower => Ok(Bound::Unbounded),
+            _ => parse_number(s).map(Bound::Closed).map_err(|e| {
+                usage(format!(
+                    "--interval {text:?}: {} end {s:?}: {e}",
+                    if lower { "lower" } else { "upper" }
+                ))
+            }),
+        }
+    };
+    let (lo, hi) = (bound(parts[0], true)?, bound(parts[1], false)?);
+    let iv = RootInterval::new(lo, hi).map_err(|e| usage(format!("--interval {text:?}: {e}")))?;
+    Ok((iv, format!("[{}, {}]", parts[0], parts[1])))
+}
+
 pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
     let p = args.case.problem()?;
-    let c = p.counts();
+    let intervals = args
+        .intervals
+        .iter()
+        .map(|t| parse_interval(t))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (c, declined) = if args.no_filter {
+        (p.counts_exact(), None)
+    } else {
+        p.counts_traced()
+    };
+    let path = if args.no_filter {
+        "exact (float filter off)".to_string()
+    } else if let Some(why) = &declined {
+        format!("exact (the float filter declined: {why})")
+    } else {
+        "float filter (certified in f64 interval arithmetic)".to_string()
+    };
+    let in_intervals: Vec<(String, Option<usize>)> = intervals
+        .iter()
+        .map(|(iv, label)| (label.clone(), p.real_roots_in(iv)))
+        .collect();
+    let condition4 = p.real_roots_in_condition4();
     match args.format {
-        OutputFormat::Json => println!(
-            "{}",
-            json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b, "orientations_mirror": c.orientations_mirror, "continuum": c.continuum})
-        ),
+        OutputFormat::Json => {
+            let ivs: Vec<_> = in_intervals
+                .iter()
+                .map(|(label, n)| json!({"interval": label, "real_roots": n}))
+                .collect();
+            println!(
+                "{}",
+                json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b,
+                       "orientations_mirror": c.orientations_mirror, "continuum": c.continuum,
+                       "real_roots_in_condition4": condition4, "intervals": ivs,
+                       "path": if args.no_filter || declined.is_some() { "exact" } else { "filter" },
+                       "filter_declined": declined.map(|w| w.to_string())})
+            )
+        }
         _ => {
             match c.real_roots {
                 Some(n) => println!("distinct real roots of R: {n}"),
                 None => println!("distinct real roots of R: not applicable (the resultant branch does not apply)"),
+            }
+            if let Some(n) = condition4 {
+                println!("  inside the corrected region of condition (4), disc_x F1 >= 0: {n}");
+            }
+            for (label, n) in &in_intervals {
+                match n {
+                    Some(n) => println!("  with y in {label}: {n}"),
+                    None => println!("  with y in {label}: not applicable"),
+                }
             }
             println!("orientations realising b: {}", c.orientations_b);
             println!(
@@ -380,6 +457,7 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
             if c.continuum {
                 println!("a continuum of equilibria exists");
             }
+            println!("proved by: {path}");
         }
     }
     Ok(())
