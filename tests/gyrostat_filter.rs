@@ -2,9 +2,8 @@
 //! one inside (meeting) the enclosures of the other, on random instances of three families
 //! (small rationals, 53-bit floats, 53-bit rational unit vectors) and on near-degenerate ones.
 //!
-//! By default 10,000 instances in all (6,000 small-rational, 1,000 float, 3,000 wide-rational;
-//! the split follows the cost of the exact path on each family), orientations compared on every
-//! 25th. `GYROSTAT_FILTER_CHECK=N` runs N instances per family instead; the long run of
+//! By default 18,000 instances in all (10,000 from the 53-bit-float family of issue 5, 5,000
+//! small-rational, 3,000 wide-rational), orientations compared on every 25th. `GYROSTAT_FILTER_CHECK=N` runs N instances per family instead; the long run of
 //! docs/performance.md is `GYROSTAT_FILTER_CHECK=333334 cargo test --release --test
 //! gyrostat_filter` (1,000,002 instances).
 
@@ -99,12 +98,12 @@ fn run_family(
 
 #[test]
 fn small_rational_family() {
-    run_family("small rationals", 6000, 1, random_problem);
+    run_family("small rationals", 5000, 1, random_problem);
 }
 
 #[test]
 fn float_family() {
-    run_family("53-bit floats", 1000, 2, random_float_problem);
+    run_family("53-bit floats", 10000, 2, random_float_problem);
 }
 
 #[test]
