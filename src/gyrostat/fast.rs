@@ -317,6 +317,7 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
     } else {
         let s = idot(&f.a, &beta)
             .sign()
+            .filter(|s| *s != 0)
             .ok_or(FilterFailure::Undecided("a.beta (b or mirror)"))?;
         let target = if p.b()[1] > 0u32 { 1 } else { -1 };
         if s == target {
@@ -331,6 +332,46 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
         alpha,
         beta,
         gamma,
+    })
+}
+
+/// Which pointing the orientation at a real root `y*` realises, without building the frame:
+/// with `u = (1, y, -J21 x y)`, `v = (-J32 x y, x, 1)`, `gamma = (a_gamma/d1) u` and
+/// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
+/// (d1 d2)`, and its sign is the product of five certified signs.
+fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
+    let s11 = an.s11.eval(y);
+    if s11.contains(0.0) {
+        return Err(FilterFailure::Undecided("s11(y*) (the common root x*)"));
+    }
+    let x = -(an.s10.eval(y) / s11);
+    let f = &an.image;
+    let [a1, a2, a3] = f.a;
+    let xy = x * y;
+    let d1 = (a1 + a2 * y - a3 * f.j21 * xy)
+        .sign()
+        .filter(|s| *s != 0)
+        .ok_or(FilterFailure::Undecided("gamma1 (a.(1, y, -J21 x y))"))?;
+    let d2 = (a3 + a2 * x - a1 * f.j32 * xy)
+        .sign()
+        .filter(|s| *s != 0)
+        .ok_or(FilterFailure::Undecided("alpha3 (a.(-J32 x y, x, 1))"))?;
+    if p.b()[1] == 0u32 {
+        return Ok(Realises::Both);
+    }
+    let u = [pt(1.0), y, -(f.j21 * xy)];
+    let v = [-(f.j32 * xy), x, pt(1.0)];
+    let det = idot(&f.a, &icross(&u, &v))
+        .sign()
+        .filter(|s| *s != 0)
+        .ok_or(FilterFailure::Undecided("a.beta (b or mirror)"))?;
+    let exact_sign = |q: &Rational| if *q > 0u32 { 1i8 } else { -1 };
+    let s = exact_sign(&p.b()[2]) * exact_sign(&p.b()[0]) * d1 * d2 * det;
+    let target = exact_sign(&p.b()[1]);
+    Ok(if s == target {
+        Realises::B
+    } else {
+        Realises::Mirror
     })
 }
 
@@ -435,7 +476,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     }
     let (mut nb, mut nm) = (0, 0);
     for y in &an.roots.real {
-        let realises = frame_at(p, &an, *y)?.realises;
+        let realises = realises_at(p, &an, *y)?;
         nb += usize::from(realises != Realises::Mirror);
         nm += usize::from(realises != Realises::B);
     }

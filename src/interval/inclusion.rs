@@ -341,16 +341,30 @@ fn aberth(mr: &MidRad) -> (Vec<C>, bool) {
                 continue;
             }
             all = false;
-            let ratio = p.div(dp);
-            let mut s = C::new(0.0, 0.0);
+            // Aberth's correction w = N/(1 - N s), N = p/p', s = sum_{j != i} 1/(z_i - z_j),
+            // with s = num/den accumulated by products (one division per update instead of n):
+            // w = p den / (p' den - p num)
+            let mut num = C::new(0.0, 0.0);
+            let mut den = C::new(1.0, 0.0);
             for j in 0..n {
                 if j != i {
                     let d = z[i].sub(z[j]);
-                    let m = d.re * d.re + d.im * d.im;
-                    s = s.add(C::new(d.re / m, -d.im / m));
+                    num = num.mul(d).add(den);
+                    den = den.mul(d);
                 }
             }
-            let w = ratio.div(C::new(1.0, 0.0).sub(ratio.mul(s)));
+            let mut w = p.mul(den).div(dp.mul(den).sub(p.mul(num)));
+            if !w.is_finite() {
+                // the products left the range of f64: the sum term by term instead
+                let mut s = C::new(0.0, 0.0);
+                for j in 0..n {
+                    if j != i {
+                        s = s.add(C::new(1.0, 0.0).div(z[i].sub(z[j])));
+                    }
+                }
+                let ratio = p.div(dp);
+                w = ratio.div(C::new(1.0, 0.0).sub(ratio.mul(s)));
+            }
             if !w.is_finite() {
                 return (z, false);
             }
