@@ -446,8 +446,12 @@ fn quaternion(
             pair(best, i) / four_q
         }
     });
-    if q[0].sign() == Some(-1) {
-        q = q.map(|x| -x);
+    // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn) the
+    // exact path decides which of q, -q is reported, so the filter declines
+    match q[0].sign() {
+        Some(-1) => q = q.map(|x| -x),
+        Some(_) => {}
+        None => return Err(FilterFailure::Undecided("the sign of the quaternion's w")),
     }
     Ok(q)
 }
