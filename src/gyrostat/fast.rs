@@ -229,6 +229,17 @@ fn circle_count(f: &FloatImage, b: &[Interval; 3]) -> Result<usize, FilterFailur
         .map_err(FilterFailure::CircleQuartic)
 }
 
+/// The circle counts for `b` and for the mirror `b'` (the same circle when `a_beta = 0`).
+fn circle_counts(p: &Problem, f: &FloatImage) -> Result<(usize, usize), FilterFailure> {
+    let nb = circle_count(f, &f.b)?;
+    let nm = if p.b()[1] == 0u32 {
+        nb
+    } else {
+        circle_count(f, &[f.b[0], -f.b[1], f.b[2]])?
+    };
+    Ok((nb, nm))
+}
+
 fn idot(u: &[Interval; 3], v: &[Interval; 3]) -> Interval {
     u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }
@@ -289,7 +300,17 @@ struct Frame {
     gamma: [Interval; 3],
 }
 
-fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
+/// At a real root `y*`: `x* = -s10/s11`, `xy = x* y*` and the denominators
+/// `d1 = a.(1, y, -J21 x y)`, `d2 = a.(-J32 x y, x, 1)` of `gamma1`, `alpha3`, each certified
+/// nonzero (else the filter declines).
+struct CommonRoot {
+    x: Interval,
+    xy: Interval,
+    d1: Interval,
+    d2: Interval,
+}
+
+fn common_root(an: &Analysis, y: Interval) -> Result<CommonRoot, FilterFailure> {
     let s11 = an.s11.eval(y);
     if s11.contains(0.0) {
         return Err(FilterFailure::Undecided("s11(y*) (the common root x*)"));
@@ -297,18 +318,24 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
     let x = -(an.s10.eval(y) / s11);
     let f = &an.image;
     let [a1, a2, a3] = f.a;
-    let [aa, _, ag] = f.b;
     let xy = x * y;
     let d1 = a1 + a2 * y - a3 * f.j21 * xy;
     if d1.contains(0.0) {
         return Err(FilterFailure::Undecided("gamma1 (a.(1, y, -J21 x y))"));
     }
-    let g1 = ag / d1;
-    let gamma = [g1, g1 * y, -(f.j21 * g1 * xy)];
     let d2 = a3 + a2 * x - a1 * f.j32 * xy;
     if d2.contains(0.0) {
         return Err(FilterFailure::Undecided("alpha3 (a.(-J32 x y, x, 1))"));
     }
+    Ok(CommonRoot { x, xy, d1, d2 })
+}
+
+fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
+    let CommonRoot { x, xy, d1, d2 } = common_root(an, y)?;
+    let f = &an.image;
+    let [aa, _, ag] = f.b;
+    let g1 = ag / d1;
+    let gamma = [g1, g1 * y, -(f.j21 * g1 * xy)];
     let al3 = aa / d2;
     let alpha = [-(f.j32 * al3 * xy), al3 * x, al3];
     let beta = icross(&gamma, &alpha);
@@ -340,33 +367,21 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
 /// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
 /// (d1 d2)`, and its sign is the product of five certified signs.
 fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
-    let s11 = an.s11.eval(y);
-    if s11.contains(0.0) {
-        return Err(FilterFailure::Undecided("s11(y*) (the common root x*)"));
-    }
-    let x = -(an.s10.eval(y) / s11);
-    let f = &an.image;
-    let [a1, a2, a3] = f.a;
-    let xy = x * y;
-    let d1 = (a1 + a2 * y - a3 * f.j21 * xy)
-        .sign()
-        .filter(|s| *s != 0)
-        .ok_or(FilterFailure::Undecided("gamma1 (a.(1, y, -J21 x y))"))?;
-    let d2 = (a3 + a2 * x - a1 * f.j32 * xy)
-        .sign()
-        .filter(|s| *s != 0)
-        .ok_or(FilterFailure::Undecided("alpha3 (a.(-J32 x y, x, 1))"))?;
+    let CommonRoot { x, xy, d1, d2 } = common_root(an, y)?;
     if p.b()[1] == 0u32 {
         return Ok(Realises::Both);
     }
+    let f = &an.image;
     let u = [pt(1.0), y, -(f.j21 * xy)];
     let v = [-(f.j32 * xy), x, pt(1.0)];
     let det = idot(&f.a, &icross(&u, &v))
         .sign()
         .filter(|s| *s != 0)
         .ok_or(FilterFailure::Undecided("a.beta (b or mirror)"))?;
+    // d1, d2 exclude zero (common_root), so their signs are their endpoints' signs
+    let sign_of = |i: Interval| if i.lo > 0.0 { 1i8 } else { -1 };
     let exact_sign = |q: &Rational| if *q > 0u32 { 1i8 } else { -1 };
-    let s = exact_sign(&p.b()[2]) * exact_sign(&p.b()[0]) * d1 * d2 * det;
+    let s = exact_sign(&p.b()[2]) * exact_sign(&p.b()[0]) * sign_of(d1) * sign_of(d2) * det;
     let target = exact_sign(&p.b()[1]);
     Ok(if s == target {
         Realises::B
@@ -464,13 +479,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     let an = analyse(p)?;
     let real_roots = an.roots.real_count();
     if p.is_exactly_unit() {
-        let f = &an.image;
-        let nb = circle_count(f, &f.b)?;
-        let nm = if p.b()[1] == 0u32 {
-            nb
-        } else {
-            circle_count(f, &[f.b[0], -f.b[1], f.b[2]])?
-        };
+        let (nb, nm) = circle_counts(p, &an.image)?;
         return Ok(Counts {
             real_roots: Some(real_roots),
             orientations_b: nb,
@@ -526,13 +535,7 @@ pub fn filtered_orientations(
     let an = analyse(p)?;
     let list = orientations_of(p, &an, iv(k_beta))?;
     if p.is_exactly_unit() {
-        let f = &an.image;
-        let nb = circle_count(f, &f.b)?;
-        let nm = if p.b()[1] == 0u32 {
-            nb
-        } else {
-            circle_count(f, &[f.b[0], -f.b[1], f.b[2]])?
-        };
+        let (nb, nm) = circle_counts(p, &an.image)?;
         let gb = list
             .iter()
             .filter(|o| o.realises != Realises::Mirror)

@@ -41,10 +41,12 @@ impl Problem {
     /// The square-free part of `R` over `Z`, or `None` when the resultant branch does not
     /// apply (`a_alpha = 0`, `a_gamma = 0`, or `R = 0` identically).
     fn squarefree_resultant(&self) -> Option<ZPoly> {
-        if !self.resultant_branch_applies() {
+        // the conditions of `resultant_branch_applies`, with R computed once
+        if self.b()[0] == 0u32 || self.b()[2] == 0u32 {
             return None;
         }
-        Some(self.resultant().to_primitive_zpoly().squarefree_part())
+        let r = self.resultant();
+        (!r.is_zero()).then(|| r.to_primitive_zpoly().squarefree_part())
     }
 
     /// The number of distinct real roots of `R` in `interval` (open, closed or half-open ends

@@ -224,13 +224,20 @@ impl MidRad {
         up(up(s * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE)
     }
 
+    /// `fl(p_mid(x))` by Horner's rule at a real point (error bounded by
+    /// [`MidRad::error_bound`] with `err_real`).
+    fn eval_real(&self, x: f64) -> f64 {
+        let mut v = self.mid[self.degree()];
+        for k in (0..self.degree()).rev() {
+            v = v * x + self.mid[k];
+        }
+        v
+    }
+
     /// An upper bound on `|p(z)|` for every `p` in the box, at the point `z`.
     fn abs_value_bound(&self, z: C) -> f64 {
         if z.im == 0.0 {
-            let mut v = self.mid[self.degree()];
-            for k in (0..self.degree()).rev() {
-                v = v * z.re + self.mid[k];
-            }
+            let v = self.eval_real(z.re);
             let e = MidRad::error_bound(&self.err_real, z.re.abs());
             up(v.abs() + e)
         } else {
@@ -242,10 +249,7 @@ impl MidRad {
 
     /// The sign of every `p` in the box at the real point `x`, if it is the same for all.
     fn sign_at(&self, x: f64) -> Option<i8> {
-        let mut v = self.mid[self.degree()];
-        for k in (0..self.degree()).rev() {
-            v = v * x + self.mid[k];
-        }
+        let v = self.eval_real(x);
         let e = MidRad::error_bound(&self.err_real, x.abs());
         if !v.is_finite() || !e.is_finite() {
             None

@@ -1,6 +1,6 @@
 //! The gyrostat subcommands: `example`, `count`, `solve`, `resultant`.
 
-use crate::{CliError, OutputFormat};
+use crate::{usage, CliError, OutputFormat};
 use clap::Args;
 use resultant_toolkit::exact::{
     certified_significant, format_significant, parse_number, Rational, RationalInterval,
@@ -365,10 +365,6 @@ pub struct CountArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
     pub format: OutputFormat,
-}
-
-fn usage(e: impl std::fmt::Display) -> CliError {
-    CliError::Usage(e.to_string())
 }
 
 /// `LO,HI` as a closed interval of y (an infinite end is unbounded).

@@ -72,6 +72,11 @@ pub enum CliError {
     Internal(String),
 }
 
+/// A usage error with this message (exit code 2).
+pub fn usage(e: impl std::fmt::Display) -> CliError {
+    CliError::Usage(e.to_string())
+}
+
 fn main() -> ExitCode {
     // Behave like a Unix filter: exit quietly when the reader of stdout goes away (`| head`).
     #[cfg(unix)]

@@ -2,7 +2,7 @@
 //! resumable, shardable) and `resultant-cli plot atlas` (the map of the counts).
 
 use crate::gyrostat_cmd::split3;
-use crate::CliError;
+use crate::{usage, CliError};
 use clap::{Args, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -102,10 +102,6 @@ pub struct SweepArgs {
     /// cross-checks and timing).
     #[arg(long)]
     pub no_filter: bool,
-}
-
-fn usage(e: impl std::fmt::Display) -> CliError {
-    CliError::Usage(e.to_string())
 }
 
 impl SweepArgs {
