@@ -31,7 +31,9 @@
 use super::input::Problem;
 use super::solve::{Counts, Realises};
 use crate::exact::Rational;
-use crate::interval::{certify_roots, InclusionFailure, Interval, IntervalPoly, RootInclusion};
+use crate::interval::{
+    certify_roots_midrad, InclusionFailure, Interval, RootInclusion, Tracked,
+};
 
 /// Why the float filter declined an instance (the exact path answers instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -87,88 +89,165 @@ pub struct FloatOrientation {
     pub quaternion: [Interval; 4],
 }
 
-/// The instance carried into interval arithmetic once.
+/// The instance carried into floating point once, every quantity a [`Tracked`] value (its
+/// rounding error bounded by the running-error theorem).
 struct FloatImage {
-    j: [Interval; 3],
-    a: [Interval; 3],
-    b: [Interval; 3],
-    j21: Interval,
-    j32: Interval,
+    j: [Tracked; 3],
+    a: [Tracked; 3],
+    b: [Tracked; 3],
+    j21: Tracked,
+    j32: Tracked,
 }
 
-fn iv(q: &Rational) -> Interval {
-    Interval::from_rational(q)
+/// An exact rational input as a [`Tracked`] value (exact when it is a double, else its
+/// rounding with the depth covering it); the filter declines inputs outside the range where
+/// the bounds are claimed (subnormal or near-overflow magnitudes).
+fn tracked(q: &Rational) -> Result<Tracked, FilterFailure> {
+    Tracked::from_interval(Interval::from_rational(q)).ok_or(FilterFailure::Undecided(
+        "an input outside the normal f64 range",
+    ))
+}
+
+/// A [`Tracked`] result as an enclosure; declines when no bound is claimed.
+fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
+    t.radius()
+        .map(|_| t.to_interval())
+        .ok_or(FilterFailure::Undecided("a rounding bound (underflow or overflow)"))
+}
+
+/// The certified sign of a [`Tracked`] value, declining with `what` when undecided.
+fn sign_of(t: Tracked, what: &'static str) -> Result<i8, FilterFailure> {
+    t.sign().ok_or(FilterFailure::Undecided(what))
+}
+
+/// `1/t` for a divisor whose sign is certified, declining with `what` otherwise.
+fn recip_of(t: Tracked, what: &'static str) -> Result<Tracked, FilterFailure> {
+    t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
 impl FloatImage {
-    fn of(p: &Problem) -> FloatImage {
-        let j = p.moments().each_ref().map(iv);
-        FloatImage {
-            j,
-            a: p.a().each_ref().map(iv),
-            b: p.b().each_ref().map(iv),
-            // J21, J32 on enclosures (no rational division): a few ulps wider, much cheaper
-            j21: (j[1] - j[0]) / (j[2] - j[0]),
-            j32: (j[2] - j[1]) / (j[2] - j[0]),
-        }
+    fn of(p: &Problem) -> Result<FloatImage, FilterFailure> {
+        let ji = p.moments().each_ref().map(Interval::from_rational);
+        let track3 = |v: &[Rational; 3]| -> Result<[Tracked; 3], FilterFailure> {
+            Ok([tracked(&v[0])?, tracked(&v[1])?, tracked(&v[2])?])
+        };
+        // J21, J32 on enclosures (no rational division), then tracked
+        let from = |iv: Interval| {
+            Tracked::from_interval(iv).ok_or(FilterFailure::Undecided("J21 or J32 (J_i too close)"))
+        };
+        Ok(FloatImage {
+            j: track3(p.moments())?,
+            a: track3(p.a())?,
+            b: track3(p.b())?,
+            j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
+            j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
+        })
     }
 }
 
-fn poly(c: &[Interval]) -> IntervalPoly {
-    IntervalPoly::new(c.to_vec())
+fn exact(x: f64) -> Tracked {
+    Tracked::exact(x)
 }
 
-fn pt(x: f64) -> Interval {
-    Interval::point(x)
+const ZERO: Tracked = Tracked::ZERO;
+
+/// The product of two polynomials with [`Tracked`] coefficients (lowest degree first),
+/// `C = A + B - 1` coefficients.
+fn pmul<const A: usize, const B: usize, const C: usize>(
+    x: &[Tracked; A],
+    y: &[Tracked; B],
+) -> [Tracked; C] {
+    debug_assert_eq!(C, A + B - 1);
+    let mut out = [ZERO; C];
+    for i in 0..A {
+        for j in 0..B {
+            out[i + j] = out[i + j] + x[i] * y[j];
+        }
+    }
+    out
 }
 
-/// `F1`, `F2` as `[C, B, A]` (coefficients of `x^0, x^1, x^2`, each a polynomial in `y`).
-struct IntervalSystem {
-    f1: [IntervalPoly; 3],
-    f2: [IntervalPoly; 3],
+/// `x - y` for polynomials of (up to) `N` coefficients, the shorter padded with zeros.
+fn psub<const A: usize, const B: usize, const N: usize>(
+    x: &[Tracked; A],
+    y: &[Tracked; B],
+) -> [Tracked; N] {
+    let mut out = [ZERO; N];
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = x.get(k).copied().unwrap_or(ZERO) - y.get(k).copied().unwrap_or(ZERO);
+    }
+    out
 }
 
-impl IntervalSystem {
-    fn of(f: &FloatImage) -> IntervalSystem {
+/// Horner's rule on [`Tracked`] coefficients.
+fn peval(c: &[Tracked], y: Tracked) -> Tracked {
+    let mut acc = c[c.len() - 1];
+    for k in (0..c.len() - 1).rev() {
+        acc = acc * y + c[k];
+    }
+    acc
+}
+
+/// `F1`, `F2` as `[C, B, A]` (coefficients of `x^0, x^1, x^2`, each a polynomial in `y`, three
+/// coefficients each), the formulas of [`ReducedSystem::new`](super::ReducedSystem::new).
+struct TrackedSystem {
+    c1: [Tracked; 3],
+    b1: [Tracked; 3],
+    a1: [Tracked; 3],
+    c2: [Tracked; 1],
+    b2: [Tracked; 2],
+    a2: [Tracked; 3],
+}
+
+impl TrackedSystem {
+    fn of(f: &FloatImage) -> TrackedSystem {
         let [a1, a2, a3] = f.a;
         let [aa, _, ag] = f.b;
         let (j21, j32) = (f.j21, f.j32);
-        let two = pt(2.0);
-        let zero = pt(0.0);
         let ag2 = ag.sqr();
         let aa2 = aa.sqr();
-        let f1 = [
-            poly(&[ag2 - a1.sqr(), -(two * a1 * a2), ag2 - a2.sqr()]),
-            poly(&[zero, two * a3 * j21 * a1, two * a3 * j21 * a2]),
-            poly(&[zero, zero, j21.sqr() * (ag2 - a3.sqr())]),
-        ];
-        let f2 = [
-            poly(&[aa2 - a3.sqr()]),
-            poly(&[-(two * a3 * a2), two * a3 * a1 * j32]),
-            poly(&[
-                aa2 - a2.sqr(),
-                two * a1 * a2 * j32,
-                (aa2 - a1.sqr()) * j32.sqr(),
-            ]),
-        ];
-        IntervalSystem { f1, f2 }
+        TrackedSystem {
+            c1: [ag2 - a1.sqr(), -(a1 * a2).double(), ag2 - a2.sqr()],
+            b1: [ZERO, (a3 * j21 * a1).double(), (a3 * j21 * a2).double()],
+            a1: [ZERO, ZERO, j21.sqr() * (ag2 - a3.sqr())],
+            c2: [aa2 - a3.sqr()],
+            b2: [-(a3 * a2).double(), (a3 * a1 * j32).double()],
+            a2: [aa2 - a2.sqr(), (a1 * a2 * j32).double(), (aa2 - a1.sqr()) * j32.sqr()],
+        }
     }
 
     /// `(s11, s10)`: the first subresultant `s11 x + s10`, `s11 = A1 B2 - A2 B1`,
-    /// `s10 = A1 C2 - A2 C1`.
-    fn first_subresultant(&self) -> (IntervalPoly, IntervalPoly) {
-        let [c1, b1, a1] = &self.f1;
-        let [c2, b2, a2] = &self.f2;
-        (a1.mul(b2).sub(&a2.mul(b1)), a1.mul(c2).sub(&a2.mul(c1)))
+    /// `s10 = A1 C2 - A2 C1`, and `R = s10^2 - s11 (B1 C2 - B2 C1)`.
+    fn subresultant_and_resultant(&self) -> ([Tracked; 5], [Tracked; 5], [Tracked; 9]) {
+        let s11: [Tracked; 5] = psub(
+            &pmul::<3, 2, 4>(&self.a1, &self.b2),
+            &pmul::<3, 3, 5>(&self.a2, &self.b1),
+        );
+        let s10: [Tracked; 5] = psub(
+            &pmul::<3, 1, 3>(&self.a1, &self.c2),
+            &pmul::<3, 3, 5>(&self.a2, &self.c1),
+        );
+        let t: [Tracked; 4] = psub(
+            &pmul::<3, 1, 3>(&self.b1, &self.c2),
+            &pmul::<2, 3, 4>(&self.b2, &self.c1),
+        );
+        let r: [Tracked; 9] = psub(&pmul::<5, 5, 9>(&s10, &s10), &pmul::<5, 4, 8>(&s11, &t));
+        (s11, s10, r)
     }
+}
 
-    /// `R = s10^2 - s11 (B1 C2 - B2 C1)`.
-    fn resultant(&self, s11: &IntervalPoly, s10: &IntervalPoly) -> IntervalPoly {
-        let [c1, b1, _] = &self.f1;
-        let [c2, b2, _] = &self.f2;
-        let t = b1.mul(c2).sub(&b2.mul(c1));
-        s10.mul(s10).sub(&s11.mul(&t))
+/// Midpoints and rigorous radii of [`Tracked`] coefficients, for
+/// [`certify_roots_midrad`]; declines when a bound is not claimed.
+fn midpoint_radius<const N: usize>(c: &[Tracked; N]) -> Result<([f64; N], [f64; N]), FilterFailure> {
+    let mut mid = [0.0; N];
+    let mut rad = [0.0; N];
+    for k in 0..N {
+        mid[k] = c[k].value();
+        rad[k] = c[k]
+            .radius()
+            .ok_or(FilterFailure::Undecided("a coefficient's rounding bound"))?;
     }
+    Ok((mid, rad))
 }
 
 /// Exact test of the special-branch coincidences on the input.
@@ -181,50 +260,51 @@ fn special_branch(p: &Problem) -> bool {
 }
 
 /// The circle quartic `g(t) = N_alpha(t) . J . N_gamma(t)` for the pointing `b` (see
-/// [`Circle`](super::Circle)), with interval coefficients.
-fn circle_quartic(f: &FloatImage, b: &[Interval; 3]) -> Result<IntervalPoly, FilterFailure> {
+/// [`Circle`](super::Circle)), with tracked coefficients.
+fn circle_quartic(f: &FloatImage, b: &[Tracked; 3]) -> Result<[Tracked; 5], FilterFailure> {
     let a = &f.a;
     let u = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
     let n2 = u[0].sqr() + u[1].sqr() + u[2].sqr();
-    if n2.contains(0.0) {
-        return Err(FilterFailure::AntipodalPointing);
-    }
-    let two = pt(2.0);
+    let inv = n2.recip().ok_or(FilterFailure::AntipodalPointing)?;
     // columns alpha0 (k = 0) and gamma0 (k = 2) of the half-turn 2 u u^T / |u|^2 - I
-    let col = |k: usize| -> [Interval; 3] {
+    let col = |k: usize| -> [Tracked; 3] {
         [0, 1, 2].map(|i| {
-            let v = two * u[i] * u[k] / n2;
+            let v = (u[i] * u[k] * inv).double();
             if i == k {
-                v - pt(1.0)
+                v - exact(1.0)
             } else {
                 v
             }
         })
     };
-    let numerator = |v: &[Interval; 3]| -> [IntervalPoly; 3] {
-        let axv = icross(a, v);
-        let av = idot(a, v);
-        [0, 1, 2].map(|i| poly(&[v[i], two * axv[i], two * av * a[i] - v[i]]))
+    let numerator = |v: &[Tracked; 3]| -> [[Tracked; 3]; 3] {
+        let axv = tcross(a, v);
+        let av = tdot(a, v);
+        [0, 1, 2].map(|i| [v[i], axv[i].double(), (av * a[i]).double() - v[i]])
     };
     let na = numerator(&col(0));
     let ng = numerator(&col(2));
-    let mut g = IntervalPoly::zero();
+    let mut g = [ZERO; 5];
     for i in 0..3 {
-        g = g.add(&na[i].mul(&ng[i]).scale(f.j[i]));
+        let term: [Tracked; 5] = pmul(&na[i], &ng[i]);
+        for k in 0..5 {
+            g[k] = g[k] + term[k] * f.j[i];
+        }
     }
     Ok(g)
 }
 
 /// Orientations realising `b` on its circle: real roots of `g` plus `t = infinity` when
 /// `deg g < 4`. The filter requires `deg g = 4` certified (else the exact path decides).
-fn circle_count(f: &FloatImage, b: &[Interval; 3]) -> Result<usize, FilterFailure> {
+fn circle_count(f: &FloatImage, b: &[Tracked; 3]) -> Result<usize, FilterFailure> {
     let g = circle_quartic(f, b)?;
-    if g.formal_degree() != Some(4) {
+    if g[4].sign().is_none() {
         return Err(FilterFailure::CircleQuartic(
             InclusionFailure::LeadingCoefficientMayVanish,
         ));
     }
-    certify_roots(&g)
+    let (mid, rad) = midpoint_radius(&g)?;
+    certify_roots_midrad(&mid, &rad)
         .map(|r| r.real_count())
         .map_err(FilterFailure::CircleQuartic)
 }
@@ -240,11 +320,11 @@ fn circle_counts(p: &Problem, f: &FloatImage) -> Result<(usize, usize), FilterFa
     Ok((nb, nm))
 }
 
-fn idot(u: &[Interval; 3], v: &[Interval; 3]) -> Interval {
+fn tdot(u: &[Tracked; 3], v: &[Tracked; 3]) -> Tracked {
     u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }
 
-fn icross(u: &[Interval; 3], v: &[Interval; 3]) -> [Interval; 3] {
+fn tcross(u: &[Tracked; 3], v: &[Tracked; 3]) -> [Tracked; 3] {
     [
         u[1] * v[2] - u[2] * v[1],
         u[2] * v[0] - u[0] * v[2],
@@ -252,15 +332,15 @@ fn icross(u: &[Interval; 3], v: &[Interval; 3]) -> [Interval; 3] {
     ]
 }
 
-fn ijdot(j: &[Interval; 3], u: &[Interval; 3], v: &[Interval; 3]) -> Interval {
+fn tjdot(j: &[Tracked; 3], u: &[Tracked; 3], v: &[Tracked; 3]) -> Tracked {
     j[0] * u[0] * v[0] + j[1] * u[1] * v[1] + j[2] * u[2] * v[2]
 }
 
 /// The analysed resultant branch of one instance.
 struct Analysis {
     image: FloatImage,
-    s11: IntervalPoly,
-    s10: IntervalPoly,
+    s11: [Tracked; 5],
+    s10: [Tracked; 5],
     roots: RootInclusion,
 }
 
@@ -271,17 +351,16 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
     if special_branch(p) {
         return Err(FilterFailure::SpecialBranch);
     }
-    let image = FloatImage::of(p);
-    let system = IntervalSystem::of(&image);
-    let (s11, s10) = system.first_subresultant();
-    let r = system.resultant(&s11, &s10);
-    // an instance whose R has formal degree < 8 is special (a degree drop): exact path
-    if r.formal_degree() != Some(8) {
+    let image = FloatImage::of(p)?;
+    let (s11, s10, r) = TrackedSystem::of(&image).subresultant_and_resultant();
+    // an instance whose R may have degree < 8 is special (a degree drop): exact path
+    if r[8].sign().is_none() {
         return Err(FilterFailure::Resultant(
             InclusionFailure::LeadingCoefficientMayVanish,
         ));
     }
-    let roots = certify_roots(&r).map_err(FilterFailure::Resultant)?;
+    let (mid, rad) = midpoint_radius(&r)?;
+    let roots = certify_roots_midrad(&mid, &rad).map_err(FilterFailure::Resultant)?;
     Ok(Analysis {
         image,
         s11,
@@ -294,58 +373,52 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
 /// realises (the certified sign of `a.beta`).
 struct Frame {
     realises: Realises,
-    x: Interval,
-    alpha: [Interval; 3],
-    beta: [Interval; 3],
-    gamma: [Interval; 3],
+    y: Tracked,
+    x: Tracked,
+    alpha: [Tracked; 3],
+    beta: [Tracked; 3],
+    gamma: [Tracked; 3],
 }
 
 /// At a real root `y*`: `x* = -s10/s11`, `xy = x* y*` and the denominators
 /// `d1 = a.(1, y, -J21 x y)`, `d2 = a.(-J32 x y, x, 1)` of `gamma1`, `alpha3`, each certified
 /// nonzero (else the filter declines).
 struct CommonRoot {
-    x: Interval,
-    xy: Interval,
-    d1: Interval,
-    d2: Interval,
+    y: Tracked,
+    x: Tracked,
+    xy: Tracked,
+    d1: Tracked,
+    d2: Tracked,
 }
 
 fn common_root(an: &Analysis, y: Interval) -> Result<CommonRoot, FilterFailure> {
-    let s11 = an.s11.eval(y);
-    if s11.contains(0.0) {
-        return Err(FilterFailure::Undecided("s11(y*) (the common root x*)"));
-    }
-    let x = -(an.s10.eval(y) / s11);
+    let y = Tracked::from_interval(y)
+        .ok_or(FilterFailure::Undecided("y* (a root of R at or near 0)"))?;
+    let s11 = recip_of(peval(&an.s11, y), "s11(y*) (the common root x*)")?;
+    let x = -(peval(&an.s10, y) * s11);
     let f = &an.image;
     let [a1, a2, a3] = f.a;
     let xy = x * y;
     let d1 = a1 + a2 * y - a3 * f.j21 * xy;
-    if d1.contains(0.0) {
-        return Err(FilterFailure::Undecided("gamma1 (a.(1, y, -J21 x y))"));
-    }
+    sign_of(d1, "gamma1 (a.(1, y, -J21 x y))")?;
     let d2 = a3 + a2 * x - a1 * f.j32 * xy;
-    if d2.contains(0.0) {
-        return Err(FilterFailure::Undecided("alpha3 (a.(-J32 x y, x, 1))"));
-    }
-    Ok(CommonRoot { x, xy, d1, d2 })
+    sign_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
+    Ok(CommonRoot { y, x, xy, d1, d2 })
 }
 
 fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
-    let CommonRoot { x, xy, d1, d2 } = common_root(an, y)?;
+    let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
     let f = &an.image;
     let [aa, _, ag] = f.b;
-    let g1 = ag / d1;
+    let g1 = ag * recip_of(d1, "gamma1 (a.(1, y, -J21 x y))")?;
     let gamma = [g1, g1 * y, -(f.j21 * g1 * xy)];
-    let al3 = aa / d2;
+    let al3 = aa * recip_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
     let alpha = [-(f.j32 * al3 * xy), al3 * x, al3];
-    let beta = icross(&gamma, &alpha);
+    let beta = tcross(&gamma, &alpha);
     let realises = if p.b()[1] == 0u32 {
         Realises::Both
     } else {
-        let s = idot(&f.a, &beta)
-            .sign()
-            .filter(|s| *s != 0)
-            .ok_or(FilterFailure::Undecided("a.beta (b or mirror)"))?;
+        let s = sign_of(tdot(&f.a, &beta), "a.beta (b or mirror)")?;
         let target = if p.b()[1] > 0u32 { 1 } else { -1 };
         if s == target {
             Realises::B
@@ -355,6 +428,7 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
     };
     Ok(Frame {
         realises,
+        y,
         x,
         alpha,
         beta,
@@ -367,21 +441,21 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
 /// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
 /// (d1 d2)`, and its sign is the product of five certified signs.
 fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
-    let CommonRoot { x, xy, d1, d2 } = common_root(an, y)?;
+    let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
     if p.b()[1] == 0u32 {
         return Ok(Realises::Both);
     }
     let f = &an.image;
-    let u = [pt(1.0), y, -(f.j21 * xy)];
-    let v = [-(f.j32 * xy), x, pt(1.0)];
-    let det = idot(&f.a, &icross(&u, &v))
-        .sign()
-        .filter(|s| *s != 0)
-        .ok_or(FilterFailure::Undecided("a.beta (b or mirror)"))?;
-    // d1, d2 exclude zero (common_root), so their signs are their endpoints' signs
-    let sign_of = |i: Interval| if i.lo > 0.0 { 1i8 } else { -1 };
+    let u = [exact(1.0), y, -(f.j21 * xy)];
+    let v = [-(f.j32 * xy), x, exact(1.0)];
+    let det = sign_of(tdot(&f.a, &tcross(&u, &v)), "a.beta (b or mirror)")?;
     let exact_sign = |q: &Rational| if *q > 0u32 { 1i8 } else { -1 };
-    let s = exact_sign(&p.b()[2]) * exact_sign(&p.b()[0]) * sign_of(d1) * sign_of(d2) * det;
+    // d1, d2 have certified signs (common_root)
+    let s = exact_sign(&p.b()[2])
+        * exact_sign(&p.b()[0])
+        * sign_of(d1, "gamma1")?
+        * sign_of(d2, "alpha3")?
+        * det;
     let target = exact_sign(&p.b()[1]);
     Ok(if s == target {
         Realises::B
@@ -394,42 +468,49 @@ fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, Filt
 fn reconstruct(
     p: &Problem,
     an: &Analysis,
-    y: Interval,
-    k_beta: Interval,
+    y_root: Interval,
+    k_beta: Tracked,
 ) -> Result<FloatOrientation, FilterFailure> {
     let Frame {
-        realises,
-        x,
-        alpha,
-        beta,
-        gamma,
-    } = frame_at(p, an, y)?;
-    let j = &an.image.j;
-    let ka = -ijdot(j, &alpha, &beta);
-    let kg = pt(-4.0) * ijdot(j, &gamma, &beta);
-    let k = [0, 1, 2].map(|i| ka * alpha[i] + k_beta * beta[i] + kg * gamma[i]);
-    let quaternion = quaternion(&alpha, &beta, &gamma)?;
-    Ok(FloatOrientation {
         realises,
         y,
         x,
         alpha,
         beta,
         gamma,
-        k,
+    } = frame_at(p, an, y_root)?;
+    let j = &an.image.j;
+    let ka = -tjdot(j, &alpha, &beta);
+    let kg = exact(-4.0) * tjdot(j, &gamma, &beta);
+    let k = [0, 1, 2].map(|i| ka * alpha[i] + k_beta * beta[i] + kg * gamma[i]);
+    let quaternion = quaternion(&alpha, &beta, &gamma)?;
+    let e3 = |v: [Tracked; 3]| -> Result<[Interval; 3], FilterFailure> {
+        Ok([enclosure(v[0])?, enclosure(v[1])?, enclosure(v[2])?])
+    };
+    // y is reported as the certified root interval (tighter than its tracked form)
+    let _ = y;
+    Ok(FloatOrientation {
+        realises,
+        y: y_root,
+        x: enclosure(x)?,
+        alpha: e3(alpha)?,
+        beta: e3(beta)?,
+        gamma: e3(gamma)?,
+        k: e3(k)?,
         quaternion,
     })
 }
 
-/// Shepperd's method on enclosures (the convention of the exact path).
+/// Shepperd's method (the convention of the exact path): the sums on tracked values, the
+/// square root and the divisions on enclosures.
 fn quaternion(
-    alpha: &[Interval; 3],
-    beta: &[Interval; 3],
-    gamma: &[Interval; 3],
+    alpha: &[Tracked; 3],
+    beta: &[Tracked; 3],
+    gamma: &[Tracked; 3],
 ) -> Result<[Interval; 4], FilterFailure> {
     let col = [alpha, beta, gamma];
     let c = |i: usize, j: usize| col[j][i];
-    let one = pt(1.0);
+    let one = exact(1.0);
     let sq = [
         one + c(0, 0) + c(1, 1) + c(2, 2),
         one + c(0, 0) - c(1, 1) - c(2, 2),
@@ -437,14 +518,14 @@ fn quaternion(
         one - c(0, 0) - c(1, 1) + c(2, 2),
     ];
     let best = (0..4)
-        .max_by(|&i, &k| sq[i].mid().total_cmp(&sq[k].mid()))
+        .max_by(|&i, &k| sq[i].value().total_cmp(&sq[k].value()))
         .expect("4 candidates");
-    let two_q = sq[best]
+    let two_q = enclosure(sq[best])?
         .sqrt()
         .filter(|s| s.lo > 0.0)
         .ok_or(FilterFailure::Undecided("quaternion pivot"))?;
-    let four_q = two_q * pt(2.0);
-    let pair = |i: usize, k: usize| -> Interval {
+    let four_q = two_q * Interval::point(2.0);
+    let pair = |i: usize, k: usize| -> Tracked {
         match (i.min(k), i.max(k)) {
             (0, 1) => c(2, 1) - c(1, 2),
             (0, 2) => c(0, 2) - c(2, 0),
@@ -454,13 +535,14 @@ fn quaternion(
             _ => c(1, 2) + c(2, 1),
         }
     };
-    let mut q = [0, 1, 2, 3].map(|i| {
-        if i == best {
-            two_q * pt(0.5)
+    let mut q = [Interval::point(0.0); 4];
+    for (i, qi) in q.iter_mut().enumerate() {
+        *qi = if i == best {
+            two_q * Interval::point(0.5)
         } else {
-            pair(best, i) / four_q
-        }
-    });
+            enclosure(pair(best, i))? / four_q
+        };
+    }
     // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn) the
     // exact path decides which of q, -q is reported, so the filter declines
     match q[0].sign() {
@@ -504,7 +586,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
 fn orientations_of(
     p: &Problem,
     an: &Analysis,
-    k_beta: Interval,
+    k_beta: Tracked,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
     an.roots
         .real
@@ -533,7 +615,7 @@ pub fn filtered_orientations(
     k_beta: &Rational,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
     let an = analyse(p)?;
-    let list = orientations_of(p, &an, iv(k_beta))?;
+    let list = orientations_of(p, &an, tracked(k_beta)?)?;
     if p.is_exactly_unit() {
         let (nb, nm) = circle_counts(p, &an.image)?;
         let gb = list

@@ -37,6 +37,7 @@
 
 use super::poly::IntervalPoly;
 use super::{down, up, Interval};
+use smallvec::SmallVec;
 
 /// Unit roundoff of `f64`.
 const U: f64 = f64::EPSILON / 2.0;
@@ -119,18 +120,6 @@ impl C {
             self.re * o.im + self.im * o.re,
         )
     }
-    fn div(self, o: C) -> C {
-        // Smith's algorithm (no premature overflow); accuracy only matters for the iteration
-        if o.re.abs() >= o.im.abs() {
-            let r = o.im / o.re;
-            let d = o.re + o.im * r;
-            C::new((self.re + self.im * r) / d, (self.im - self.re * r) / d)
-        } else {
-            let r = o.re / o.im;
-            let d = o.re * r + o.im;
-            C::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
-        }
-    }
     /// `|z|` (plain float; only the iteration uses it).
     fn abs(self) -> f64 {
         (self.re * self.re + self.im * self.im).sqrt()
@@ -155,19 +144,24 @@ fn dist_down(z: C, w: C) -> f64 {
     down(down(s.sqrt())).max(0.0)
 }
 
+/// Inline capacity of the small buffers: a degree-8 resultant (9 coefficients, 8 roots) and the
+/// circle quartics never touch the heap; higher degrees spill transparently.
+const INLINE: usize = 9;
+type Buf<T> = SmallVec<[T; INLINE]>;
+
 /// Midpoints and radii of the coefficients, with the terms of the error bounds.
 struct MidRad {
-    mid: Vec<f64>,
+    mid: Buf<f64>,
     /// `up(gamma_real |m_k| + r_k)`: the terms of the rigorous bound at real points.
-    err_real: Vec<f64>,
+    err_real: Buf<f64>,
     /// `up(gamma_complex |m_k| + r_k)`: the same at complex points.
-    err_complex: Vec<f64>,
+    err_complex: Buf<f64>,
 }
 
 impl MidRad {
     fn of(p: &IntervalPoly) -> MidRad {
-        let mid: Vec<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
-        let rad: Vec<f64> = p
+        let mid: Buf<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
+        let rad: Buf<f64> = p
             .coeffs()
             .iter()
             .zip(&mid)
@@ -176,10 +170,10 @@ impl MidRad {
         MidRad::with_radii(mid, &rad)
     }
 
-    fn with_radii(mid: Vec<f64>, rad: &[f64]) -> MidRad {
+    fn with_radii(mid: Buf<f64>, rad: &[f64]) -> MidRad {
         let n1 = mid.len() as f64;
         let (gr, gc) = (3.0 * n1 * U, 5.0 * n1 * U);
-        let terms = |g: f64| -> Vec<f64> {
+        let terms = |g: f64| -> Buf<f64> {
             mid.iter()
                 .zip(rad)
                 .map(|(m, r)| up(up(g * m.abs()) + r))
@@ -204,6 +198,17 @@ impl MidRad {
         for k in (0..self.degree()).rev() {
             dp = dp.mul(z).add(p);
             p = p.mul(z).add(C::new(self.mid[k], 0.0));
+        }
+        (p, dp)
+    }
+
+    /// `(p(x), p'(x))` of the midpoint polynomial at a real point (plain floats).
+    fn eval_real_with_derivative(&self, x: f64) -> (f64, f64) {
+        let mut p = self.mid[self.degree()];
+        let mut dp = 0.0;
+        for k in (0..self.degree()).rev() {
+            dp = dp * x + p;
+            p = p * x + self.mid[k];
         }
         (p, dp)
     }
@@ -263,22 +268,61 @@ impl MidRad {
     }
 }
 
+/// `log2 |x|` to within 0.09 for finite `x != 0` (exponent plus the linear interpolation of the
+/// mantissa): the starting points only need roughly the right radii, and this avoids `libm`.
+fn rough_log2(x: f64) -> f64 {
+    let bits = x.abs().to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    if exp == 0 {
+        // subnormal: the library function (rare)
+        return x.abs().log2();
+    }
+    let mantissa = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52)); // in [1, 2)
+    (exp - 1023) as f64 + (mantissa - 1.0)
+}
+
+/// `2^x` to within 6% (the inverse of [`rough_log2`]), saturating outside the `f64` range.
+fn rough_exp2(x: f64) -> f64 {
+    let x = x.clamp(-1020.0, 1020.0);
+    let k = x.floor();
+    (1.0 + (x - k)) * f64::from_bits(((k as i64 + 1023) as u64) << 52)
+}
+
+/// The unit complex number `e^(i theta)`.
+fn unit(theta: f64) -> C {
+    let (s, c) = theta.sin_cos();
+    C::new(c, s)
+}
+
+/// `e^(2 pi i / m)` for `m = 1..=8` (`ROOTS_OF_UNITY[m - 1]`), to spare `libm` in the common case.
+const ROOTS_OF_UNITY: [(f64, f64); 8] = [
+    (1.0, 0.0),
+    (-1.0, 0.0),
+    (-0.5, 0.8660254037844386),
+    (0.0, 1.0),
+    (0.30901699437494745, 0.9510565162951535),
+    (0.5, 0.8660254037844386),
+    (0.6234898018587336, 0.7818314824680298),
+    (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+];
+
 /// Starting points on circles given by the upper convex hull of `(k, log2 |p_k|)` (the Newton
-/// polygon): roughly the right number of roots on roughly the right radius.
-fn initial_points(mid: &[f64]) -> Vec<C> {
+/// polygon): roughly the right number of roots on roughly the right radius, spread evenly on
+/// each circle with an offset that differs between circles.
+fn initial_points(mid: &[f64]) -> Buf<C> {
     let n = mid.len() - 1;
-    let logs: Vec<f64> = mid
+    let logs: Buf<f64> = mid
         .iter()
         .map(|c| {
             if *c == 0.0 {
                 f64::NEG_INFINITY
             } else {
-                c.abs().log2()
+                rough_log2(*c)
             }
         })
         .collect();
     // vertices of the upper hull (indices), among the finite points
-    let mut hull: Vec<usize> = Vec::new();
+    let mut hull: Buf<usize> = Buf::new();
     for k in 0..=n {
         if logs[k] == f64::NEG_INFINITY {
             continue;
@@ -295,94 +339,287 @@ fn initial_points(mid: &[f64]) -> Vec<C> {
         }
         hull.push(k);
     }
-    let mut points = Vec::with_capacity(n);
+    let mut points = Buf::with_capacity(n);
     let first = hull.first().copied().unwrap_or(0);
     // roots at (or very near) zero for vanishing low coefficients
     let smallest = if hull.len() >= 2 {
-        ((logs[hull[0]] - logs[hull[1]]) / (hull[1] - hull[0]) as f64).exp2()
+        rough_exp2((logs[hull[0]] - logs[hull[1]]) / (hull[1] - hull[0]) as f64)
     } else {
         1.0
     };
-    for j in 0..first {
-        let angle = 2.0 * std::f64::consts::PI * j as f64 / first as f64 + 0.3;
-        points.push(C::new(
-            1e-3 * smallest * angle.cos(),
-            1e-3 * smallest * angle.sin(),
-        ));
+    // m points on a circle of radius r: r e^(i offset) w^j, w = e^(2 pi i / m), by rotation
+    let mut circle = |m: usize, r: f64, offset: C| {
+        let w = match ROOTS_OF_UNITY.get(m - 1) {
+            Some(&(re, im)) => C::new(re, im),
+            None => unit(2.0 * std::f64::consts::PI / m as f64),
+        };
+        let mut z = offset;
+        for _ in 0..m {
+            points.push(C::new(r * z.re, r * z.im));
+            z = z.mul(w);
+        }
+    };
+    // offsets e^(0.3 i), then e^(0.7 i) turned by e^(0.25 i) per hull index
+    let (base, turn) = (C::new(0.7648421872844885, 0.644217687237691), C::new(0.9689124217106447, 0.24740395925452294));
+    if first > 0 {
+        circle(first, 1e-3 * smallest, C::new(0.955336489125606, 0.29552020666133955));
     }
+    let mut offset = base;
+    let mut at = 0;
     for w in hull.windows(2) {
         let (i, k) = (w[0], w[1]);
-        let m = k - i;
-        let r = ((logs[i] - logs[k]) / m as f64).exp2();
-        for j in 0..m {
-            let angle = 2.0 * std::f64::consts::PI * j as f64 / m as f64 + 0.7 + 0.25 * i as f64;
-            points.push(C::new(r * angle.cos(), r * angle.sin()));
+        while at < i {
+            offset = offset.mul(turn);
+            at += 1;
         }
+        let m = k - i;
+        circle(m, rough_exp2((logs[i] - logs[k]) / m as f64), offset);
     }
     points
 }
 
-/// Aberth-Ehrlich iteration (Gauss-Seidel updates) on the midpoint polynomial. Returns the
-/// approximations and whether every one met the stopping test.
-fn aberth(mr: &MidRad) -> (Vec<C>, bool) {
-    let n = mr.degree();
-    let mut z = initial_points(&mr.mid);
-    let mut done = vec![false; n];
+/// Aberth-Ehrlich iteration on the midpoint polynomial, in total-step (Jacobi) form: every
+/// sweep evaluates `p`, `p'` and `s_i = sum_{j != i} 1/(z_i - z_j)` at the active points, then
+/// corrects them, `z_i -= p / (p' - p s_i)` (Aberth's `N/(1 - N s)` with `N = p/p'`, one
+/// complex division). Since the coefficients are real, `p(z)` is evaluated by the two-term
+/// recurrence of the division by `x^2 - 2 Re(z) x + |z|^2` (4 real operations per
+/// coefficient instead of a complex Horner step), and `p'(z)` by the same recurrence on the
+/// derivative's coefficients. A point stops when its correction is below `1e-9 |z|` (Aberth's
+/// method converges cubically, so the next correction would be below the rounding level) or
+/// its value is at the level of its own rounding noise. Returns the approximations and
+/// whether every point stopped. Nothing here is trusted: [`certify_midrad`] proves.
+fn aberth(mr: &MidRad) -> (Buf<C>, bool) {
+    // constant degrees let the compiler unroll the loops and drop the bounds checks
+    match mr.degree() {
+        2 => aberth_fixed::<2>(mr),
+        3 => aberth_fixed::<3>(mr),
+        4 => aberth_fixed::<4>(mr),
+        5 => aberth_fixed::<5>(mr),
+        6 => aberth_fixed::<6>(mr),
+        7 => aberth_fixed::<7>(mr),
+        8 => aberth_fixed::<8>(mr),
+        n => {
+            let mut buf = vec![0.0; 4 * n];
+            let mut done = vec![false; n];
+            let (zr, rest) = buf.split_at_mut(n);
+            let (zi, rest) = rest.split_at_mut(n);
+            let (wr, wi) = rest.split_at_mut(n);
+            aberth_kernel(mr, zr, zi, wr, wi, &mut done)
+        }
+    }
+}
+
+/// [`aberth`] for a constant degree `N`, written across the points: every loop runs over the
+/// `N` approximations at once (independent lanes the compiler vectorises), the pairs
+/// `(i, i + s mod N)` are taken by shifts `s` (contiguous slices, no self-pair), and points
+/// that have stopped are frozen by a mask rather than skipped.
+fn aberth_fixed<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2 (checked just above)
+        return unsafe { aberth_fixed_avx2::<N>(mr) };
+    }
+    aberth_fixed_body::<N>(mr)
+}
+
+/// [`aberth_fixed_body`] compiled for AVX2 (four lanes), selected at run time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn aberth_fixed_avx2<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
+    aberth_fixed_body::<N>(mr)
+}
+
+#[inline(always)]
+fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
+    let c = &mr.mid[..N + 1];
+    let ec = &mr.err_complex[..N + 1];
+    let (mut zr, mut zi) = ([0.0; N], [0.0; N]);
+    for (i, z) in initial_points(c).iter().enumerate().take(N) {
+        zr[i] = z.re;
+        zi[i] = z.im;
+    }
+    let noise_factor = 1.0 + 4.0 * (N as f64 + 1.0) * U;
+    let mut done = [false; N];
+    let to_c = |zr: &[f64; N], zi: &[f64; N]| -> Buf<C> {
+        (0..N).map(|i| C::new(zr[i], zi[i])).collect()
+    };
+    for _ in 0..MAX_SWEEPS {
+        // p(z) = A z + B and p'(z) = A' z + B' by the two-term recurrences, at every point
+        let mut s = [0.0; N];
+        let mut t2 = [0.0; N];
+        for i in 0..N {
+            s[i] = 2.0 * zr[i];
+            t2[i] = zr[i] * zr[i] + zi[i] * zi[i];
+        }
+        let (mut a, mut b) = ([0.0; N], [c[N]; N]);
+        let (mut da, mut db) = ([0.0; N], [N as f64 * c[N]; N]);
+        for k in (1..N).rev() {
+            let (ck, dck) = (c[k], k as f64 * c[k]);
+            for i in 0..N {
+                let a1 = a[i] * s[i] + b[i];
+                b[i] = ck - a[i] * t2[i];
+                a[i] = a1;
+                let da1 = da[i] * s[i] + db[i];
+                db[i] = dck - da[i] * t2[i];
+                da[i] = da1;
+            }
+        }
+        let (mut pr, mut pi, mut dr, mut di) = ([0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+        let mut noise = [ec[N]; N];
+        let mut t = [0.0; N];
+        for i in 0..N {
+            let a1 = a[i] * s[i] + b[i];
+            let b1 = c[0] - a[i] * t2[i];
+            pr[i] = a1 * zr[i] + b1;
+            pi[i] = a1 * zi[i];
+            dr[i] = da[i] * zr[i] + db[i];
+            di[i] = da[i] * zi[i];
+            t[i] = t2[i].sqrt();
+        }
+        for k in (0..N).rev() {
+            for i in 0..N {
+                noise[i] = noise[i] * t[i] + ec[k];
+            }
+        }
+        // s_i = sum_{j != i} 1/(z_i - z_j), by shifts j = i + s mod N
+        let (mut sr, mut si) = ([0.0; N], [0.0; N]);
+        for shift in 1..N {
+            for i in 0..N {
+                let j = if i + shift < N { i + shift } else { i + shift - N };
+                let (er, ei) = (zr[i] - zr[j], zi[i] - zi[j]);
+                let m = 1.0 / (er * er + ei * ei);
+                sr[i] += er * m;
+                si[i] -= ei * m;
+            }
+        }
+        // corrections w = p / (p' - p s), frozen where stopped
+        let (mut wr, mut wi) = ([0.0; N], [0.0; N]);
+        let mut finite = true;
+        for i in 0..N {
+            let qr = dr[i] - (pr[i] * sr[i] - pi[i] * si[i]);
+            let qi = di[i] - (pr[i] * si[i] + pi[i] * sr[i]);
+            let m = 1.0 / (qr * qr + qi * qi);
+            wr[i] = (pr[i] * qr + pi[i] * qi) * m;
+            wi[i] = (pi[i] * qr - pr[i] * qi) * m;
+            let nb = noise[i] * noise_factor;
+            // the value at the level of its own rounding noise: stop here
+            done[i] |= pr[i] * pr[i] + pi[i] * pi[i] <= nb * nb;
+            if done[i] {
+                wr[i] = 0.0;
+                wi[i] = 0.0;
+            }
+            finite &= wr[i].is_finite() && wi[i].is_finite();
+        }
+        if !finite {
+            return (to_c(&zr, &zi), false);
+        }
+        let mut all = true;
+        for i in 0..N {
+            zr[i] -= wr[i];
+            zi[i] -= wi[i];
+            let z2 = zr[i] * zr[i] + zi[i] * zi[i];
+            done[i] |= wr[i] * wr[i] + wi[i] * wi[i] <= 1e-18 * z2;
+            all &= done[i];
+        }
+        if all {
+            return (to_c(&zr, &zi), true);
+        }
+    }
+    (to_c(&zr, &zi), done.iter().all(|d| *d))
+}
+
+/// The iteration of [`aberth`] on caller-provided storage of length `n` (the degree).
+#[inline(always)]
+fn aberth_kernel(
+    mr: &MidRad,
+    zr: &mut [f64],
+    zi: &mut [f64],
+    wr: &mut [f64],
+    wi: &mut [f64],
+    done: &mut [bool],
+) -> (Buf<C>, bool) {
+    let n = zr.len();
+    let c = &mr.mid[..n + 1];
+    let ec = &mr.err_complex[..n + 1];
+    let (zi, wr, wi, done) = (&mut zi[..n], &mut wr[..n], &mut wi[..n], &mut done[..n]);
+    for (i, z) in initial_points(c).iter().enumerate().take(n) {
+        zr[i] = z.re;
+        zi[i] = z.im;
+    }
+    let noise_factor = 1.0 + 4.0 * (n as f64 + 1.0) * U;
+    let to_c = |zr: &[f64], zi: &[f64]| -> Buf<C> { (0..n).map(|i| C::new(zr[i], zi[i])).collect() };
     for _ in 0..MAX_SWEEPS {
         let mut all = true;
         for i in 0..n {
+            wr[i] = 0.0;
+            wi[i] = 0.0;
             if done[i] {
                 continue;
             }
-            let (p, dp) = mr.eval_with_derivative(z[i]);
-            if !p.is_finite() || !dp.is_finite() {
-                return (z, false);
+            let (re, im) = (zr[i], zi[i]);
+            let (s, t2) = (2.0 * re, re * re + im * im);
+            // p(z) = A z + B and p'(z) = A' z + B' by the two-term recurrences, with the
+            // derivative's coefficients k c_k formed on the fly
+            let (mut a, mut b) = (0.0, c[n]);
+            let (mut da, mut db) = (0.0, n as f64 * c[n]);
+            for k in (1..n).rev() {
+                let a1 = a * s + b;
+                b = c[k] - a * t2;
+                a = a1;
+                let da1 = da * s + db;
+                db = k as f64 * c[k] - da * t2;
+                da = da1;
             }
-            // stop when the value is at the level of its own rounding noise
-            let noise = MidRad::error_bound(&mr.err_complex, z[i].abs());
-            if p.abs() <= noise {
+            let a1 = a * s + b;
+            b = c[0] - a * t2;
+            a = a1;
+            let p = C::new(a * re + b, a * im);
+            let dp = C::new(da * re + db, da * im);
+            if !p.is_finite() || !dp.is_finite() {
+                return (to_c(zr, zi), false);
+            }
+            // the value at the level of its own rounding noise: stop
+            let t = t2.sqrt();
+            let mut e = ec[n];
+            for k in (0..n).rev() {
+                e = e * t + ec[k];
+            }
+            let nb = e * noise_factor;
+            if p.re * p.re + p.im * p.im <= nb * nb {
                 done[i] = true;
                 continue;
             }
-            all = false;
-            // Aberth's correction w = N/(1 - N s), N = p/p', s = sum_{j != i} 1/(z_i - z_j),
-            // with s = num/den accumulated by products (one division per update instead of n):
-            // w = p den / (p' den - p num)
-            let mut num = C::new(0.0, 0.0);
-            let mut den = C::new(1.0, 0.0);
+            let (mut sum_re, mut sum_im) = (0.0, 0.0);
             for j in 0..n {
                 if j != i {
-                    let d = z[i].sub(z[j]);
-                    num = num.mul(d).add(den);
-                    den = den.mul(d);
+                    let (er, ei) = (re - zr[j], im - zi[j]);
+                    let m = 1.0 / (er * er + ei * ei);
+                    sum_re += er * m;
+                    sum_im -= ei * m;
                 }
             }
-            let mut w = p.mul(den).div(dp.mul(den).sub(p.mul(num)));
-            if !w.is_finite() {
-                // the products left the range of f64: the sum term by term instead
-                let mut s = C::new(0.0, 0.0);
-                for j in 0..n {
-                    if j != i {
-                        s = s.add(C::new(1.0, 0.0).div(z[i].sub(z[j])));
-                    }
-                }
-                let ratio = p.div(dp);
-                w = ratio.div(C::new(1.0, 0.0).sub(ratio.mul(s)));
+            let q = dp.sub(p.mul(C::new(sum_re, sum_im)));
+            let m = 1.0 / (q.re * q.re + q.im * q.im);
+            wr[i] = (p.re * q.re + p.im * q.im) * m;
+            wi[i] = (p.im * q.re - p.re * q.im) * m;
+            if !(wr[i].is_finite() && wi[i].is_finite()) {
+                return (to_c(zr, zi), false);
             }
-            if !w.is_finite() {
-                return (z, false);
-            }
-            z[i] = z[i].sub(w);
-            if w.abs() <= 4.0 * U * z[i].abs() {
+            all = false;
+        }
+        if all {
+            return (to_c(zr, zi), true);
+        }
+        for i in 0..n {
+            zr[i] -= wr[i];
+            zi[i] -= wi[i];
+            let z2 = zr[i] * zr[i] + zi[i] * zi[i];
+            if wr[i] * wr[i] + wi[i] * wi[i] <= 1e-18 * z2 {
                 done[i] = true;
             }
         }
-        if all {
-            return (z, true);
-        }
     }
-    let ok = done.iter().all(|d| *d);
-    (z, ok)
+    (to_c(zr, zi), done.iter().all(|d| *d))
 }
 
 /// Uncertified approximations `(re, im)` of all roots of the real polynomial with `f64`
@@ -399,7 +636,7 @@ pub fn approximate_roots(c: &[f64]) -> Vec<(f64, f64)> {
     if c.len() < 2 || c[c.len() - 1] == 0.0 {
         return Vec::new();
     }
-    let mr = MidRad::with_radii(c.to_vec(), &vec![0.0; c.len()]);
+    let mr = MidRad::with_radii(c.iter().copied().collect(), &vec![0.0; c.len()]);
     aberth(&mr).0.into_iter().map(|z| (z.re, z.im)).collect()
 }
 
@@ -442,8 +679,53 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             non_real: Vec::new(),
         });
     }
-    let mr = MidRad::of(p);
-    let (mut z, converged) = aberth(&mr);
+    certify_midrad(&MidRad::of(p), lead.mig())
+}
+
+/// Certifies all roots of every real polynomial `sum p_k x^k` with `|p_k - mid[k]| <= rad[k]`
+/// (a midpoint-radius coefficient box; `rad[k] >= 0`, lowest degree first). The same
+/// guarantee as [`certify_roots`], which it implements; this form saves building intervals
+/// when the caller already has midpoints and rigorous radii (the float filter).
+///
+/// ```
+/// use resultant_toolkit::interval::certify_roots_midrad;
+/// // x^2 - 2, the constant known to within 1e-12
+/// let roots = certify_roots_midrad(&[-2.0, 0.0, 1.0], &[1e-12, 0.0, 0.0]).unwrap();
+/// assert_eq!(roots.real_count(), 2);
+/// assert!(roots.real[1].contains(2f64.sqrt()));
+/// ```
+pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, InclusionFailure> {
+    assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
+    let p = IntervalPoly::new(
+        mid.iter()
+            .zip(rad)
+            .map(|(&m, &r)| Interval {
+                lo: down(m - r),
+                hi: up(m + r),
+            })
+            .collect(),
+    );
+    let n = match p.formal_degree() {
+        Some(n) if n >= 2 && mid.len() == n + 1 => n,
+        // degree 0 or 1, or trailing exact zeros: the general entry handles it
+        _ => return certify_roots(&p),
+    };
+    let lead = p.coeff(n);
+    if lead.contains(0.0) {
+        return Err(InclusionFailure::LeadingCoefficientMayVanish);
+    }
+    if p.has_infinite_coefficient() || rad.iter().any(|r| !r.is_finite() || *r < 0.0) {
+        return Err(InclusionFailure::NonFinite);
+    }
+    let rad_up: Buf<f64> = rad.iter().map(|&r| if r == 0.0 { 0.0 } else { up(r) }).collect();
+    certify_midrad(&MidRad::with_radii(mid.iter().copied().collect(), &rad_up), lead.mig())
+}
+
+/// The certification proper (degree `n >= 2`, leading coefficients bounded below in modulus by
+/// `lead_low > 0`, all finite).
+fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, InclusionFailure> {
+    let n = mr.degree();
+    let (mut z, converged) = aberth(mr);
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
         return Err(InclusionFailure::NotConverged);
     }
@@ -453,10 +735,9 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             c.im = 0.0;
         }
     }
-    let lead_low = lead.mig();
     let nf = n as f64;
     // lower bounds of the pairwise distances, computed once
-    let mut dist = vec![0.0f64; n * n];
+    let mut dist: SmallVec<[f64; INLINE * INLINE]> = smallvec::smallvec![0.0; n * n];
     for i in 0..n {
         for j in (i + 1)..n {
             let d = dist_down(z[i], z[j]);
@@ -464,7 +745,7 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             dist[j * n + i] = d;
         }
     }
-    let mut radius = vec![0.0f64; n];
+    let mut radius: Buf<f64> = smallvec::smallvec![0.0; n];
     for i in 0..n {
         let num = mr.abs_value_bound(z[i]);
         let mut den = lead_low;
@@ -499,11 +780,11 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             }
         }
     }
-    let mut real = Vec::new();
-    let mut non_real = Vec::new();
+    let mut real = Vec::with_capacity(n);
+    let mut non_real = Vec::with_capacity(n);
     for i in 0..n {
         if z[i].im == 0.0 {
-            real.push(tighten(&mr, z[i].re, radius[i]));
+            real.push(tighten(mr, z[i].re, radius[i]));
         } else if z[i].im.abs() > radius[i] {
             non_real.push(IncludedRoot::NonReal {
                 re: z[i].re,
@@ -531,10 +812,10 @@ fn tighten(mr: &MidRad, x: f64, rho: f64) -> Interval {
     }
     // first guess: twice the evaluation error over the slope (the width at which the signs
     // become decidable), at least 4 ulps
-    let (_, slope) = mr.eval_with_derivative(C::new(x, 0.0));
+    let (_, slope) = mr.eval_real_with_derivative(x);
     let noise = MidRad::error_bound(&mr.err_real, x.abs());
     let mut delta = (4.0 * f64::EPSILON * x.abs())
-        .max(2.0 * noise / slope.re.abs())
+        .max(2.0 * noise / slope.abs())
         .max(f64::MIN_POSITIVE);
     if !delta.is_finite() {
         return disc;

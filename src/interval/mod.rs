@@ -34,13 +34,16 @@
 mod elementary;
 mod inclusion;
 mod poly;
+mod tracked;
 
 pub use inclusion::{
-    approximate_roots, certify_roots, IncludedRoot, InclusionFailure, RootInclusion,
+    approximate_roots, certify_roots, certify_roots_midrad, IncludedRoot, InclusionFailure,
+    RootInclusion,
 };
 pub use poly::IntervalPoly;
+pub use tracked::Tracked;
 
-use crate::exact::{f64_exact, rational_to_f64_ceil, rational_to_f64_floor, Rational};
+use crate::exact::{f64_exact, rational_to_f64_bracket, Rational};
 use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -127,10 +130,8 @@ impl Interval {
     /// assert_eq!(t.lo.next_up(), t.hi);
     /// ```
     pub fn from_rational(q: &Rational) -> Interval {
-        Interval {
-            lo: rational_to_f64_floor(q),
-            hi: rational_to_f64_ceil(q),
-        }
+        let (lo, hi) = rational_to_f64_bracket(q);
+        Interval { lo, hi }
     }
 
     /// An enclosure of `n / d` for machine integers (`d != 0`; `d == 0` gives ENTIRE).

@@ -1,0 +1,350 @@
+//! Running error bounds: a double together with a bound on its distance to the exact value.
+//!
+//! A [`Tracked`] value is the result `v` of a straight-line program of `+`, `-`, `*` (and
+//! certified reciprocals) evaluated in `f64` (round to nearest, no FMA contraction), carried
+//! along with `e`, an a-posteriori bound on `|v - X|` (`X` the exact result), accumulated by
+//! the rules of midpoint-radius arithmetic (Higham, *Accuracy and Stability*, §3.3, "running
+//! error analysis"):
+//!
+//! ```text
+//! x + y:  v = fl(vx + vy),  e = ex + ey + u |v| + eta
+//! x * y:  v = fl(vx vy),    e = |vx| ey + ex |vy| + ex ey + u |v| + eta
+//! ```
+//!
+//! with `u = 2^-53` and `eta = 2^-1074`: round to nearest makes `|fl(s) - s| <= u |fl(s)|` in
+//! the normal range, and at most `eta / 2` in the subnormal range (where additions are exact
+//! anyway), so `X` stays within `e` of `v` by induction. The bounds `e` are themselves
+//! computed in round to nearest, but from nonnegative data only, so every rounding of theirs
+//! is a relative perturbation: after at most `k` roundings on any path (the *depth*, also
+//! tracked), the exact bound is at most `fl(e) / (1 - u)^k <= fl(e) (1 + 1.01 k u)` for
+//! `k u <= 1e-3`. [`Tracked::radius`] returns that, rounded up, or `None` ("undecided") when
+//! something overflowed or the depth is too large.
+//!
+//! Unlike a depth-times-magnitude bound, this is as tight as interval arithmetic (the radius
+//! grows with the actual intermediate magnitudes, so cancellations do not inflate later
+//! products), at about half the cost: no directed rounding, no endpoint comparisons and no
+//! branches in `+`, `-`, `*`. That is what makes the float filter cheap.
+
+use super::{down, up, Interval};
+
+/// Unit roundoff of `f64`.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The smallest positive subnormal: a bound on any rounding error in the subnormal range.
+const ETA: f64 = 4.9406564584124654e-324;
+
+/// The largest depth of the bounds' own computation for which a radius is claimed.
+const MAX_DEPTH: f64 = 1e-3 / U;
+
+/// An `f64` result with a running bound on its error (see the module documentation).
+///
+/// ```
+/// use resultant_toolkit::interval::{Interval, Tracked};
+/// let third = Tracked::from_interval(Interval::ratio(1, 3)).unwrap();
+/// let x = third * Tracked::exact(3.0) - Tracked::exact(1.0); // exactly 0
+/// let r = x.radius().unwrap();
+/// assert!(x.value().abs() <= r && r < 1e-15);
+/// assert_eq!(x.sign(), None); // zero is never certified by a bound
+/// assert_eq!((third - Tracked::exact(0.3)).sign(), Some(1));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tracked {
+    v: f64,
+    e: f64,
+    k: f64,
+}
+
+impl Tracked {
+    /// The exact zero.
+    pub const ZERO: Tracked = Tracked {
+        v: 0.0,
+        e: 0.0,
+        k: 0.0,
+    };
+
+    /// An exact double. NaN and infinities give a value whose radius is `None`.
+    #[inline]
+    pub fn exact(x: f64) -> Tracked {
+        Tracked {
+            v: x,
+            e: if x.is_finite() { 0.0 } else { f64::INFINITY },
+            k: 0.0,
+        }
+    }
+
+    /// Some real known only to lie in `iv`: its midpoint, with the larger distance to an
+    /// endpoint (rounded up) as the error. `None` when `iv` is not finite.
+    pub fn from_interval(iv: Interval) -> Option<Tracked> {
+        if !(iv.lo.is_finite() && iv.hi.is_finite()) {
+            return None;
+        }
+        if iv.lo == iv.hi {
+            return Some(Tracked::exact(iv.lo));
+        }
+        let m = iv.mid();
+        Some(Tracked {
+            v: m,
+            e: up(iv.hi - m).max(up(m - iv.lo)),
+            k: 0.0,
+        })
+    }
+
+    /// The computed value.
+    #[inline]
+    pub fn value(&self) -> f64 {
+        self.v
+    }
+
+    /// A rigorous bound on `|value - exact|`, or `None` when no bound is claimed (an
+    /// overflow, or a depth beyond `1e-3 / u`).
+    #[inline]
+    pub fn radius(&self) -> Option<f64> {
+        if self.e == 0.0 {
+            return Some(0.0);
+        }
+        if self.e.is_finite() && self.v.is_finite() && self.k <= MAX_DEPTH {
+            Some(up(self.e * up(1.0 + 1.01 * self.k * U)))
+        } else {
+            None
+        }
+    }
+
+    /// An enclosure of the exact value ([`Interval::ENTIRE`] when no bound is claimed).
+    pub fn to_interval(&self) -> Interval {
+        match self.radius() {
+            Some(0.0) => Interval::point(self.v),
+            Some(r) => Interval {
+                lo: down(self.v - r),
+                hi: up(self.v + r),
+            },
+            None => Interval::ENTIRE,
+        }
+    }
+
+    /// The certified sign of the exact value: `Some(+-1)` when `|value| > radius`, else
+    /// `None` (an exact zero is reported as undecided too).
+    #[inline]
+    pub fn sign(&self) -> Option<i8> {
+        let r = self.radius()?;
+        if self.v > r {
+            Some(1)
+        } else if self.v < -r {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+
+    /// `2 x` (exact: a power-of-two scaling; an overflow shows in the radius).
+    #[inline]
+    pub fn double(self) -> Tracked {
+        Tracked {
+            v: 2.0 * self.v,
+            e: 2.0 * self.e,
+            k: self.k,
+        }
+    }
+
+    /// `x^2`.
+    #[inline]
+    pub fn sqr(self) -> Tracked {
+        self * self
+    }
+
+    /// `1 / x` for a divisor whose sign is certified (`|v| > radius`; else `None`): every
+    /// `1/X` with `|X - v| <= r` is within `r / (|v| (|v| - r))` of `1/v`, and `fl(1/v)`
+    /// within `u |fl(1/v)| + eta` of `1/v`; both computed with upward rounding.
+    pub fn recip(self) -> Option<Tracked> {
+        let r = self.radius()?;
+        let m = self.v.abs();
+        if !(m > r) {
+            return None;
+        }
+        let q = 1.0 / self.v;
+        let spread = up(r / down(m * down(m - r)));
+        let e = up(up(spread + up(U * q.abs())) + ETA);
+        (q.is_finite() && e.is_finite()).then_some(Tracked { v: q, e, k: 0.0 })
+    }
+}
+
+impl std::ops::Add for Tracked {
+    type Output = Tracked;
+    #[inline]
+    fn add(self, o: Tracked) -> Tracked {
+        let v = self.v + o.v;
+        Tracked {
+            v,
+            e: self.e + o.e + (U * v.abs() + ETA),
+            k: self.k.max(o.k) + 3.0,
+        }
+    }
+}
+
+impl std::ops::Sub for Tracked {
+    type Output = Tracked;
+    #[inline]
+    fn sub(self, o: Tracked) -> Tracked {
+        let v = self.v - o.v;
+        Tracked {
+            v,
+            e: self.e + o.e + (U * v.abs() + ETA),
+            k: self.k.max(o.k) + 3.0,
+        }
+    }
+}
+
+impl std::ops::Mul for Tracked {
+    type Output = Tracked;
+    #[inline]
+    fn mul(self, o: Tracked) -> Tracked {
+        let v = self.v * o.v;
+        Tracked {
+            v,
+            e: self.v.abs() * o.e + self.e * o.v.abs() + self.e * o.e + (U * v.abs() + ETA),
+            k: self.k.max(o.k) + 5.0,
+        }
+    }
+}
+
+impl std::ops::Neg for Tracked {
+    type Output = Tracked;
+    #[inline]
+    fn neg(self) -> Tracked {
+        Tracked {
+            v: -self.v,
+            ..self
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::{f64_exact, Rational};
+    use malachite::base::num::arithmetic::traits::Abs;
+    use rand::{Rng, SeedableRng};
+
+    /// A value with the exact rational it stands for.
+    #[derive(Clone)]
+    struct Both(Tracked, Rational);
+
+    fn check(b: &Both) {
+        if let Some(r) = b.0.radius() {
+            let err = (f64_exact(b.0.value()).unwrap() - &b.1).abs();
+            assert!(
+                err <= f64_exact(r).unwrap(),
+                "error {err} beyond radius {r:e} (value {:e})",
+                b.0.value()
+            );
+        }
+    }
+
+    fn combine(rng: &mut impl Rng, x: &Both, y: &Both) -> Both {
+        match rng.random_range(0..3) {
+            0 => Both(x.0 + y.0, &x.1 + &y.1),
+            1 => Both(x.0 - y.0, &x.1 - &y.1),
+            _ => Both(x.0 * y.0, &x.1 * &y.1),
+        }
+    }
+
+    #[test]
+    fn random_programs_stay_within_the_bound() {
+        // random straight-line programs over inputs with heavy cancellation: near-equal
+        // values, rationals that are not doubles, and exact zeros
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        for _ in 0..3000 {
+            let mut pool: Vec<Both> = Vec::new();
+            for _ in 0..6 {
+                let kind = rng.random_range(0..4);
+                let b = match kind {
+                    0 => {
+                        let x: f64 = rng.random_range(-2.0..2.0);
+                        Both(Tracked::exact(x), f64_exact(x).unwrap())
+                    }
+                    1 => {
+                        let q = Rational::from_signeds(
+                            rng.random_range(-1000i64..1000),
+                            rng.random_range(1i64..999),
+                        );
+                        let t = Tracked::from_interval(Interval::from_rational(&q))
+                            .unwrap_or(Tracked::exact(0.0));
+                        if t.value() == 0.0 {
+                            Both(Tracked::exact(0.0), Rational::from(0u32))
+                        } else {
+                            Both(t, q)
+                        }
+                    }
+                    2 => {
+                        // 1 + tiny: cancels against 1
+                        let x = 1.0 + rng.random_range(-1e-12..1e-12);
+                        Both(Tracked::exact(x), f64_exact(x).unwrap())
+                    }
+                    _ => Both(Tracked::exact(1.0), Rational::from(1u32)),
+                };
+                pool.push(b);
+            }
+            for _ in 0..14 {
+                let i = rng.random_range(0..pool.len());
+                let j = rng.random_range(0..pool.len());
+                let c = combine(&mut rng, &pool[i], &pool[j]);
+                check(&c);
+                pool.push(c);
+            }
+        }
+    }
+
+    #[test]
+    fn cancellation_to_exact_zero_is_never_a_sign() {
+        let third = Tracked::from_interval(Interval::ratio(1, 3)).unwrap();
+        let z = third * Tracked::exact(3.0) - Tracked::exact(1.0);
+        assert_eq!(z.sign(), None);
+        let y = Tracked::exact(0.1) * Tracked::exact(0.1) - Tracked::exact(0.1 * 0.1);
+        // 0.1*0.1 in doubles differs from the exact square: the bound must cover it
+        let exact = f64_exact(0.1).unwrap() * f64_exact(0.1).unwrap() - f64_exact(0.1 * 0.1).unwrap();
+        assert!((f64_exact(y.value()).unwrap() - exact).abs() <= f64_exact(y.radius().unwrap()).unwrap());
+    }
+
+    #[test]
+    fn underflow_is_covered_and_overflow_refused() {
+        // 1e-200^2 underflows to 0: the radius still covers the exact 1e-400
+        let tiny = Tracked::exact(1e-200);
+        let sq = tiny * tiny;
+        assert_eq!(sq.value(), 0.0);
+        assert!(sq.radius().unwrap() > 0.0);
+        let exact = f64_exact(1e-200).unwrap() * f64_exact(1e-200).unwrap();
+        assert!(exact <= f64_exact(sq.radius().unwrap()).unwrap());
+        let huge = Tracked::exact(1e200);
+        assert_eq!((huge * huge).radius(), None);
+        assert_eq!((huge * huge * Tracked::exact(0.0)).radius(), None);
+        assert_eq!(Tracked::exact(f64::NAN).radius(), None);
+    }
+
+    #[test]
+    fn reciprocal_encloses_the_exact_reciprocal() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..2000 {
+            let q = Rational::from_signeds(rng.random_range(1i64..10_000), rng.random_range(1i64..10_000));
+            let t = Tracked::from_interval(Interval::from_rational(&q)).unwrap();
+            let s = t * t - Tracked::exact(0.5);
+            let exact = &q * &q - Rational::from_signeds(1, 2);
+            if let Some(r) = s.recip() {
+                check(&Both(r, Rational::from(1u32) / &exact));
+                // and it composes
+                check(&Both(r * t + Tracked::exact(1.0), Rational::from(1u32) / &exact * &q + Rational::from(1u32)));
+            }
+        }
+        assert_eq!(Tracked::exact(0.0).recip(), None);
+    }
+
+    #[test]
+    fn intervals_round_trip_and_infinite_ones_are_refused() {
+        assert!(Tracked::from_interval(Interval::ENTIRE).is_none());
+        for (lo, hi) in [(-1e-300, 1e-300), (1.0, 1.1), (1.0, 1.0 + 1e-12), (-3.0, -2.0)] {
+            let t = Tracked::from_interval(Interval::new(lo, hi).unwrap()).unwrap();
+            assert!(t.to_interval().contains(lo) && t.to_interval().contains(hi));
+        }
+        let z = Tracked::from_interval(Interval::new(-1.0, 2.0).unwrap()).unwrap();
+        assert_eq!(z.sign(), None);
+        assert_eq!(z.recip(), None);
+    }
+}
