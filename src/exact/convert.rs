@@ -117,7 +117,11 @@ mod tests {
         let mut x = 0.7391f64;
         for k in 0..4000 {
             // a spread of magnitudes, signs, and integers
-            let v = if k % 7 == 0 { (k as f64) - 2000.0 } else { x * 2f64.powi((k % 2090) as i32 - 1070) };
+            let v = if k % 7 == 0 {
+                (k as f64) - 2000.0
+            } else {
+                x * 2f64.powi((k % 2090) - 1070)
+            };
             x = (x * 3.7 + 0.123).fract();
             let q = f64_exact(v).unwrap();
             let fast = dyadic_to_f64(&q);

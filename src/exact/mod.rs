@@ -12,8 +12,8 @@ mod rational_interval;
 mod unit;
 
 pub use convert::{
-    dyadic_to_f64, f64_exact, rational_to_f64_bracket, rational_to_f64_ceil,
-    rational_to_f64_floor, rational_to_f64_nearest,
+    dyadic_to_f64, f64_exact, rational_to_f64_bracket, rational_to_f64_ceil, rational_to_f64_floor,
+    rational_to_f64_nearest,
 };
 pub use decimal::{certified_significant, format_significant};
 pub use malachite::{Integer, Natural, Rational};

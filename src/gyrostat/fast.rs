@@ -31,9 +31,7 @@
 use super::input::Problem;
 use super::solve::{Counts, Realises};
 use crate::exact::Rational;
-use crate::interval::{
-    certify_roots_midrad, InclusionFailure, Interval, RootInclusion, Tracked,
-};
+use crate::interval::{certify_roots_midrad, InclusionFailure, Interval, RootInclusion, Tracked};
 
 /// Why the float filter declined an instance (the exact path answers instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -112,7 +110,9 @@ fn tracked(q: &Rational) -> Result<Tracked, FilterFailure> {
 fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
     t.radius()
         .map(|_| t.to_interval())
-        .ok_or(FilterFailure::Undecided("a rounding bound (underflow or overflow)"))
+        .ok_or(FilterFailure::Undecided(
+            "a rounding bound (underflow or overflow)",
+        ))
 }
 
 /// The certified sign of a [`Tracked`] value, declining with `what` when undecided.
@@ -212,7 +212,11 @@ impl TrackedSystem {
             a1: [ZERO, ZERO, j21.sqr() * (ag2 - a3.sqr())],
             c2: [aa2 - a3.sqr()],
             b2: [-(a3 * a2).double(), (a3 * a1 * j32).double()],
-            a2: [aa2 - a2.sqr(), (a1 * a2 * j32).double(), (aa2 - a1.sqr()) * j32.sqr()],
+            a2: [
+                aa2 - a2.sqr(),
+                (a1 * a2 * j32).double(),
+                (aa2 - a1.sqr()) * j32.sqr(),
+            ],
         }
     }
 
@@ -238,7 +242,9 @@ impl TrackedSystem {
 
 /// Midpoints and rigorous radii of [`Tracked`] coefficients, for
 /// [`certify_roots_midrad`]; declines when a bound is not claimed.
-fn midpoint_radius<const N: usize>(c: &[Tracked; N]) -> Result<([f64; N], [f64; N]), FilterFailure> {
+fn midpoint_radius<const N: usize>(
+    c: &[Tracked; N],
+) -> Result<([f64; N], [f64; N]), FilterFailure> {
     let mut mid = [0.0; N];
     let mut rad = [0.0; N];
     for k in 0..N {
@@ -250,12 +256,23 @@ fn midpoint_radius<const N: usize>(c: &[Tracked; N]) -> Result<([f64; N], [f64; 
     Ok((mid, rad))
 }
 
-/// Exact test of the special-branch coincidences on the input.
-fn special_branch(p: &Problem) -> bool {
+/// Exact test of the special-branch coincidences `+-a_i = a_alpha` or `+-a_i = a_gamma` on
+/// the input. The tracked images decide most pairs at once: two reals whose enclosures of
+/// `|a_i|` and `|b_j|` are disjoint differ; only overlapping pairs are compared exactly.
+fn special_branch(p: &Problem, f: &FloatImage) -> bool {
     let b = p.b();
-    p.a().iter().any(|ai| {
-        let m = -ai.clone();
-        *ai == b[0] || m == b[0] || *ai == b[2] || m == b[2]
+    let apart = |x: Tracked, y: Tracked| {
+        let (x, y) = (x.to_interval().abs(), y.to_interval().abs());
+        x.hi < y.lo || y.hi < x.lo
+    };
+    p.a().iter().zip(&f.a).any(|(ai, &ta)| {
+        [0, 2].iter().any(|&j| {
+            if apart(ta, f.b[j]) {
+                return false;
+            }
+            let m = -ai.clone();
+            *ai == b[j] || m == b[j]
+        })
     })
 }
 
@@ -348,10 +365,10 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
     if p.b()[0] == 0u32 || p.b()[2] == 0u32 {
         return Err(FilterFailure::ResultantBranchAbsent);
     }
-    if special_branch(p) {
+    let image = FloatImage::of(p)?;
+    if special_branch(p, &image) {
         return Err(FilterFailure::SpecialBranch);
     }
-    let image = FloatImage::of(p)?;
     let (s11, s10, r) = TrackedSystem::of(&image).subresultant_and_resultant();
     // an instance whose R may have degree < 8 is special (a degree drop): exact path
     if r[8].sign().is_none() {

@@ -36,7 +36,7 @@
 //! An absolute term `4 (n+1) * 2^-1022` covers gradual underflow.
 
 use super::poly::IntervalPoly;
-use super::{down, up, Interval};
+use super::{pred as down, succ as up, Interval};
 use smallvec::SmallVec;
 
 /// Unit roundoff of `f64`.
@@ -191,15 +191,14 @@ impl MidRad {
         self.mid.len() - 1
     }
 
-    /// `(p(z), p'(z))` of the midpoint polynomial (plain floats).
-    fn eval_with_derivative(&self, z: C) -> (C, C) {
+    /// `fl(p_mid(z))` by complex Horner's rule (the evaluation whose rounding error
+    /// [`MidRad::error_bound`] with `err_complex` bounds).
+    fn eval_complex(&self, z: C) -> C {
         let mut p = C::new(self.mid[self.degree()], 0.0);
-        let mut dp = C::new(0.0, 0.0);
         for k in (0..self.degree()).rev() {
-            dp = dp.mul(z).add(p);
             p = p.mul(z).add(C::new(self.mid[k], 0.0));
         }
-        (p, dp)
+        p
     }
 
     /// `(p(x), p'(x))` of the midpoint polynomial at a real point (plain floats).
@@ -246,7 +245,7 @@ impl MidRad {
             let e = MidRad::error_bound(&self.err_real, z.re.abs());
             up(v.abs() + e)
         } else {
-            let (v, _) = self.eval_with_derivative(z);
+            let v = self.eval_complex(z);
             let e = MidRad::error_bound(&self.err_complex, abs_up(z));
             up(abs_up(v) + e)
         }
@@ -303,7 +302,10 @@ const ROOTS_OF_UNITY: [(f64, f64); 8] = [
     (0.30901699437494745, 0.9510565162951535),
     (0.5, 0.8660254037844386),
     (0.6234898018587336, 0.7818314824680298),
-    (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
+    (
+        std::f64::consts::FRAC_1_SQRT_2,
+        std::f64::consts::FRAC_1_SQRT_2,
+    ),
 ];
 
 /// Starting points on circles given by the upper convex hull of `(k, log2 |p_k|)` (the Newton
@@ -360,9 +362,16 @@ fn initial_points(mid: &[f64]) -> Buf<C> {
         }
     };
     // offsets e^(0.3 i), then e^(0.7 i) turned by e^(0.25 i) per hull index
-    let (base, turn) = (C::new(0.7648421872844885, 0.644217687237691), C::new(0.9689124217106447, 0.24740395925452294));
+    let (base, turn) = (
+        C::new(0.7648421872844885, 0.644217687237691),
+        C::new(0.9689124217106447, 0.24740395925452294),
+    );
     if first > 0 {
-        circle(first, 1e-3 * smallest, C::new(0.955336489125606, 0.29552020666133955));
+        circle(
+            first,
+            1e-3 * smallest,
+            C::new(0.955336489125606, 0.29552020666133955),
+        );
     }
     let mut offset = base;
     let mut at = 0;
@@ -440,9 +449,8 @@ fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
     }
     let noise_factor = 1.0 + 4.0 * (N as f64 + 1.0) * U;
     let mut done = [false; N];
-    let to_c = |zr: &[f64; N], zi: &[f64; N]| -> Buf<C> {
-        (0..N).map(|i| C::new(zr[i], zi[i])).collect()
-    };
+    let to_c =
+        |zr: &[f64; N], zi: &[f64; N]| -> Buf<C> { (0..N).map(|i| C::new(zr[i], zi[i])).collect() };
     for _ in 0..MAX_SWEEPS {
         // p(z) = A z + B and p'(z) = A' z + B' by the two-term recurrences, at every point
         let mut s = [0.0; N];
@@ -485,7 +493,11 @@ fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
         let (mut sr, mut si) = ([0.0; N], [0.0; N]);
         for shift in 1..N {
             for i in 0..N {
-                let j = if i + shift < N { i + shift } else { i + shift - N };
+                let j = if i + shift < N {
+                    i + shift
+                } else {
+                    i + shift - N
+                };
                 let (er, ei) = (zr[i] - zr[j], zi[i] - zi[j]);
                 let m = 1.0 / (er * er + ei * ei);
                 sr[i] += er * m;
@@ -547,7 +559,8 @@ fn aberth_kernel(
         zi[i] = z.im;
     }
     let noise_factor = 1.0 + 4.0 * (n as f64 + 1.0) * U;
-    let to_c = |zr: &[f64], zi: &[f64]| -> Buf<C> { (0..n).map(|i| C::new(zr[i], zi[i])).collect() };
+    let to_c =
+        |zr: &[f64], zi: &[f64]| -> Buf<C> { (0..n).map(|i| C::new(zr[i], zi[i])).collect() };
     for _ in 0..MAX_SWEEPS {
         let mut all = true;
         for i in 0..n {
@@ -717,8 +730,14 @@ pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, I
     if p.has_infinite_coefficient() || rad.iter().any(|r| !r.is_finite() || *r < 0.0) {
         return Err(InclusionFailure::NonFinite);
     }
-    let rad_up: Buf<f64> = rad.iter().map(|&r| if r == 0.0 { 0.0 } else { up(r) }).collect();
-    certify_midrad(&MidRad::with_radii(mid.iter().copied().collect(), &rad_up), lead.mig())
+    let rad_up: Buf<f64> = rad
+        .iter()
+        .map(|&r| if r == 0.0 { 0.0 } else { up(r) })
+        .collect();
+    certify_midrad(
+        &MidRad::with_radii(mid.iter().copied().collect(), &rad_up),
+        lead.mig(),
+    )
 }
 
 /// The certification proper (degree `n >= 2`, leading coefficients bounded below in modulus by

@@ -59,24 +59,50 @@ pub struct Interval {
     pub hi: f64,
 }
 
+/// The smallest positive subnormal: the spacing of the doubles near zero.
+const ETA: f64 = f64::from_bits(1);
+
 /// The lower endpoint of a rounded result: one ulp below (NaN becomes `-inf`).
 #[inline]
 pub(crate) fn down(x: f64) -> f64 {
-    if x.is_nan() {
-        f64::NEG_INFINITY
+    -up(-x)
+}
+
+/// The upper endpoint of a rounded result: one ulp above (NaN becomes `+inf`); the same as
+/// `f64::next_up` on the other inputs, with fewer branches.
+#[inline]
+pub(crate) fn up(x: f64) -> f64 {
+    let b = (x + 0.0).to_bits(); // -0 becomes +0
+                                 // the next double up: one more in magnitude when positive, one less when negative
+                                 // (+inf and NaN give NaN here, -inf gives -MAX)
+    let r = f64::from_bits(if (b as i64) >= 0 {
+        b.wrapping_add(1)
     } else {
-        x.next_down()
+        b.wrapping_sub(1)
+    });
+    if r.is_nan() {
+        f64::INFINITY
+    } else {
+        r
     }
 }
 
-/// The upper endpoint of a rounded result: one ulp above (NaN becomes `+inf`).
+/// A double at least one ulp below `x`, for finite `x`, in three floating-point operations:
+/// `x - (|x| 2^-52 + eta)`. The decrement is at least the spacing of the doubles at `x` (for
+/// `2^e <= |x| < 2^(e+1)` the spacing is at most `2^(e-52)`; `eta` is the subnormal spacing),
+/// so the correctly rounded difference is at or below the next double under `x` (Rump,
+/// Zimmermann, Boldo and Melquiond, "Computing predecessor and successor in rounding to
+/// nearest", BIT 2009, with the constant `2^-52`). Sometimes one ulp lower than [`down`].
+/// Non-finite inputs give NaN or infinities: callers check finiteness.
 #[inline]
-pub(crate) fn up(x: f64) -> f64 {
-    if x.is_nan() {
-        f64::INFINITY
-    } else {
-        x.next_up()
-    }
+pub(crate) fn pred(x: f64) -> f64 {
+    x - (x.abs() * f64::EPSILON + ETA)
+}
+
+/// A double at least one ulp above `x`, for finite `x` (see [`pred`]).
+#[inline]
+pub(crate) fn succ(x: f64) -> f64 {
+    x + (x.abs() * f64::EPSILON + ETA)
 }
 
 /// Endpoint product with the convention `0 * inf = 0`.

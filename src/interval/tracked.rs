@@ -25,13 +25,13 @@
 //! products), at about half the cost: no directed rounding, no endpoint comparisons and no
 //! branches in `+`, `-`, `*`. That is what makes the float filter cheap.
 
-use super::{down, up, Interval};
+use super::{pred as down, succ as up, Interval};
 
 /// Unit roundoff of `f64`.
 const U: f64 = f64::EPSILON / 2.0;
 
 /// The smallest positive subnormal: a bound on any rounding error in the subnormal range.
-const ETA: f64 = 4.9406564584124654e-324;
+use super::ETA;
 
 /// The largest depth of the bounds' own computation for which a radius is claimed.
 const MAX_DEPTH: f64 = 1e-3 / U;
@@ -157,7 +157,7 @@ impl Tracked {
     pub fn recip(self) -> Option<Tracked> {
         let r = self.radius()?;
         let m = self.v.abs();
-        if !(m > r) {
+        if m.partial_cmp(&r) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
         let q = 1.0 / self.v;
@@ -210,10 +210,7 @@ impl std::ops::Neg for Tracked {
     type Output = Tracked;
     #[inline]
     fn neg(self) -> Tracked {
-        Tracked {
-            v: -self.v,
-            ..self
-        }
+        Tracked { v: -self.v, ..self }
     }
 }
 
@@ -294,14 +291,55 @@ mod tests {
     }
 
     #[test]
+    fn branch_free_steps_pass_the_next_double() {
+        let mut x = 1.2345e-300f64;
+        let mut probes = vec![
+            0.0,
+            -0.0,
+            5e-324,
+            -5e-324,
+            2.2250738585072014e-308,
+            1.0,
+            -1.0,
+            2.0,
+            -2.0,
+            0.5,
+            f64::MAX / 4.0,
+        ];
+        for _ in 0..3000 {
+            x *= -1.7320508;
+            if x.abs() > 1e300 {
+                x = 1.234e-305;
+            }
+            probes.push(x);
+        }
+        for p in [f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX] {
+            assert_eq!(super::super::up(p), p.next_up());
+            assert_eq!(super::super::down(p), p.next_down());
+        }
+        assert_eq!(super::super::up(f64::NAN), f64::INFINITY);
+        assert_eq!(super::super::down(f64::NAN), f64::NEG_INFINITY);
+        for p in probes {
+            assert!(up(p) >= p.next_up(), "{p:e}");
+            assert!(down(p) <= p.next_down(), "{p:e}");
+            assert_eq!(super::super::up(p), p.next_up(), "{p:e}");
+            assert_eq!(super::super::down(p), p.next_down(), "{p:e}");
+        }
+    }
+
+    #[test]
     fn cancellation_to_exact_zero_is_never_a_sign() {
         let third = Tracked::from_interval(Interval::ratio(1, 3)).unwrap();
         let z = third * Tracked::exact(3.0) - Tracked::exact(1.0);
         assert_eq!(z.sign(), None);
         let y = Tracked::exact(0.1) * Tracked::exact(0.1) - Tracked::exact(0.1 * 0.1);
         // 0.1*0.1 in doubles differs from the exact square: the bound must cover it
-        let exact = f64_exact(0.1).unwrap() * f64_exact(0.1).unwrap() - f64_exact(0.1 * 0.1).unwrap();
-        assert!((f64_exact(y.value()).unwrap() - exact).abs() <= f64_exact(y.radius().unwrap()).unwrap());
+        let exact =
+            f64_exact(0.1).unwrap() * f64_exact(0.1).unwrap() - f64_exact(0.1 * 0.1).unwrap();
+        assert!(
+            (f64_exact(y.value()).unwrap() - exact).abs()
+                <= f64_exact(y.radius().unwrap()).unwrap()
+        );
     }
 
     #[test]
@@ -323,14 +361,20 @@ mod tests {
     fn reciprocal_encloses_the_exact_reciprocal() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
         for _ in 0..2000 {
-            let q = Rational::from_signeds(rng.random_range(1i64..10_000), rng.random_range(1i64..10_000));
+            let q = Rational::from_signeds(
+                rng.random_range(1i64..10_000),
+                rng.random_range(1i64..10_000),
+            );
             let t = Tracked::from_interval(Interval::from_rational(&q)).unwrap();
             let s = t * t - Tracked::exact(0.5);
             let exact = &q * &q - Rational::from_signeds(1, 2);
             if let Some(r) = s.recip() {
                 check(&Both(r, Rational::from(1u32) / &exact));
                 // and it composes
-                check(&Both(r * t + Tracked::exact(1.0), Rational::from(1u32) / &exact * &q + Rational::from(1u32)));
+                check(&Both(
+                    r * t + Tracked::exact(1.0),
+                    Rational::from(1u32) / &exact * &q + Rational::from(1u32),
+                ));
             }
         }
         assert_eq!(Tracked::exact(0.0).recip(), None);
@@ -339,7 +383,12 @@ mod tests {
     #[test]
     fn intervals_round_trip_and_infinite_ones_are_refused() {
         assert!(Tracked::from_interval(Interval::ENTIRE).is_none());
-        for (lo, hi) in [(-1e-300, 1e-300), (1.0, 1.1), (1.0, 1.0 + 1e-12), (-3.0, -2.0)] {
+        for (lo, hi) in [
+            (-1e-300, 1e-300),
+            (1.0, 1.1),
+            (1.0, 1.0 + 1e-12),
+            (-3.0, -2.0),
+        ] {
             let t = Tracked::from_interval(Interval::new(lo, hi).unwrap()).unwrap();
             assert!(t.to_interval().contains(lo) && t.to_interval().contains(hi));
         }

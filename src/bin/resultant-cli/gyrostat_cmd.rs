@@ -409,7 +409,7 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
     } else if let Some(why) = &declined {
         format!("exact (the float filter declined: {why})")
     } else {
-        "float filter (certified in f64 interval arithmetic)".to_string()
+        "float filter (certified in f64 with rigorous error bounds)".to_string()
     };
     let in_intervals: Vec<(String, Option<usize>)> = intervals
         .iter()
