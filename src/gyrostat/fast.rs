@@ -95,6 +95,8 @@ struct FloatImage {
     b: [Tracked; 3],
     j21: Tracked,
     j32: Tracked,
+    /// The exact signs of `b = (a_alpha, a_beta, a_gamma)` (-1, 0, 1), compared once.
+    b_sign: [i8; 3],
 }
 
 /// An exact rational input as a [`Tracked`] value (exact when it is a double, else its
@@ -141,6 +143,15 @@ impl FloatImage {
             b: track3(p.b())?,
             j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
             j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
+            b_sign: p.b().each_ref().map(|q| {
+                if *q > 0u32 {
+                    1
+                } else if *q < 0u32 {
+                    -1
+                } else {
+                    0
+                }
+            }),
         })
     }
 }
@@ -327,9 +338,9 @@ fn circle_count(f: &FloatImage, b: &[Tracked; 3]) -> Result<usize, FilterFailure
 }
 
 /// The circle counts for `b` and for the mirror `b'` (the same circle when `a_beta = 0`).
-fn circle_counts(p: &Problem, f: &FloatImage) -> Result<(usize, usize), FilterFailure> {
+fn circle_counts(f: &FloatImage) -> Result<(usize, usize), FilterFailure> {
     let nb = circle_count(f, &f.b)?;
-    let nm = if p.b()[1] == 0u32 {
+    let nm = if f.b_sign[1] == 0 {
         nb
     } else {
         circle_count(f, &[f.b[0], -f.b[1], f.b[2]])?
@@ -423,7 +434,7 @@ fn common_root(an: &Analysis, y: Interval) -> Result<CommonRoot, FilterFailure> 
     Ok(CommonRoot { y, x, xy, d1, d2 })
 }
 
-fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
+fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
     let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
     let f = &an.image;
     let [aa, _, ag] = f.b;
@@ -432,11 +443,11 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
     let al3 = aa * recip_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
     let alpha = [-(f.j32 * al3 * xy), al3 * x, al3];
     let beta = tcross(&gamma, &alpha);
-    let realises = if p.b()[1] == 0u32 {
+    let realises = if f.b_sign[1] == 0 {
         Realises::Both
     } else {
         let s = sign_of(tdot(&f.a, &beta), "a.beta (b or mirror)")?;
-        let target = if p.b()[1] > 0u32 { 1 } else { -1 };
+        let target = f.b_sign[1];
         if s == target {
             Realises::B
         } else {
@@ -457,23 +468,18 @@ fn frame_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Frame, FilterFail
 /// with `u = (1, y, -J21 x y)`, `v = (-J32 x y, x, 1)`, `gamma = (a_gamma/d1) u` and
 /// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
 /// (d1 d2)`, and its sign is the product of five certified signs.
-fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
+fn realises_at(an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
     let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
-    if p.b()[1] == 0u32 {
+    let f = &an.image;
+    if f.b_sign[1] == 0 {
         return Ok(Realises::Both);
     }
-    let f = &an.image;
     let u = [exact(1.0), y, -(f.j21 * xy)];
     let v = [-(f.j32 * xy), x, exact(1.0)];
     let det = sign_of(tdot(&f.a, &tcross(&u, &v)), "a.beta (b or mirror)")?;
-    let exact_sign = |q: &Rational| if *q > 0u32 { 1i8 } else { -1 };
-    // d1, d2 have certified signs (common_root)
-    let s = exact_sign(&p.b()[2])
-        * exact_sign(&p.b()[0])
-        * sign_of(d1, "gamma1")?
-        * sign_of(d2, "alpha3")?
-        * det;
-    let target = exact_sign(&p.b()[1]);
+    // d1, d2 have certified signs (common_root); a_gamma, a_alpha are nonzero (analyse)
+    let s = f.b_sign[2] * f.b_sign[0] * sign_of(d1, "gamma1")? * sign_of(d2, "alpha3")? * det;
+    let target = f.b_sign[1];
     Ok(if s == target {
         Realises::B
     } else {
@@ -483,7 +489,6 @@ fn realises_at(p: &Problem, an: &Analysis, y: Interval) -> Result<Realises, Filt
 
 /// The full orientation at a real root `y*`: the frame, `k` and the quaternion.
 fn reconstruct(
-    p: &Problem,
     an: &Analysis,
     y_root: Interval,
     k_beta: Tracked,
@@ -495,7 +500,7 @@ fn reconstruct(
         alpha,
         beta,
         gamma,
-    } = frame_at(p, an, y_root)?;
+    } = frame_at(an, y_root)?;
     let j = &an.image.j;
     let ka = -tjdot(j, &alpha, &beta);
     let kg = exact(-4.0) * tjdot(j, &gamma, &beta);
@@ -578,7 +583,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     let an = analyse(p)?;
     let real_roots = an.roots.real_count();
     if p.is_exactly_unit() {
-        let (nb, nm) = circle_counts(p, &an.image)?;
+        let (nb, nm) = circle_counts(&an.image)?;
         return Ok(Counts {
             real_roots: Some(real_roots),
             orientations_b: nb,
@@ -588,7 +593,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     }
     let (mut nb, mut nm) = (0, 0);
     for y in &an.roots.real {
-        let realises = realises_at(p, &an, *y)?;
+        let realises = realises_at(&an, *y)?;
         nb += usize::from(realises != Realises::Mirror);
         nm += usize::from(realises != Realises::B);
     }
@@ -600,15 +605,11 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     })
 }
 
-fn orientations_of(
-    p: &Problem,
-    an: &Analysis,
-    k_beta: Tracked,
-) -> Result<Vec<FloatOrientation>, FilterFailure> {
+fn orientations_of(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientation>, FilterFailure> {
     an.roots
         .real
         .iter()
-        .map(|y| reconstruct(p, an, *y, k_beta))
+        .map(|y| reconstruct(an, *y, k_beta))
         .collect()
 }
 
@@ -632,9 +633,9 @@ pub fn filtered_orientations(
     k_beta: &Rational,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
     let an = analyse(p)?;
-    let list = orientations_of(p, &an, tracked(k_beta)?)?;
+    let list = orientations_of(&an, tracked(k_beta)?)?;
     if p.is_exactly_unit() {
-        let (nb, nm) = circle_counts(p, &an.image)?;
+        let (nb, nm) = circle_counts(&an.image)?;
         let gb = list
             .iter()
             .filter(|o| o.realises != Realises::Mirror)

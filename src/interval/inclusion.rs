@@ -194,20 +194,24 @@ impl MidRad {
     /// `fl(p_mid(z))` by complex Horner's rule (the evaluation whose rounding error
     /// [`MidRad::error_bound`] with `err_complex` bounds).
     fn eval_complex(&self, z: C) -> C {
-        let mut p = C::new(self.mid[self.degree()], 0.0);
-        for k in (0..self.degree()).rev() {
-            p = p.mul(z).add(C::new(self.mid[k], 0.0));
+        let mid = &self.mid[..];
+        let n = mid.len() - 1;
+        let mut p = C::new(mid[n], 0.0);
+        for k in (0..n).rev() {
+            p = p.mul(z).add(C::new(mid[k], 0.0));
         }
         p
     }
 
     /// `(p(x), p'(x))` of the midpoint polynomial at a real point (plain floats).
     fn eval_real_with_derivative(&self, x: f64) -> (f64, f64) {
-        let mut p = self.mid[self.degree()];
+        let mid = &self.mid[..];
+        let n = mid.len() - 1;
+        let mut p = mid[n];
         let mut dp = 0.0;
-        for k in (0..self.degree()).rev() {
+        for k in (0..n).rev() {
             dp = dp * x + p;
-            p = p * x + self.mid[k];
+            p = p * x + mid[k];
         }
         (p, dp)
     }
@@ -231,9 +235,11 @@ impl MidRad {
     /// `fl(p_mid(x))` by Horner's rule at a real point (error bounded by
     /// [`MidRad::error_bound`] with `err_real`).
     fn eval_real(&self, x: f64) -> f64 {
-        let mut v = self.mid[self.degree()];
-        for k in (0..self.degree()).rev() {
-            v = v * x + self.mid[k];
+        let mid = &self.mid[..];
+        let n = mid.len() - 1;
+        let mut v = mid[n];
+        for k in (0..n).rev() {
+            v = v * x + mid[k];
         }
         v
     }
@@ -489,7 +495,7 @@ fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
                 noise[i] = noise[i] * t[i] + ec[k];
             }
         }
-        // s_i = sum_{j != i} 1/(z_i - z_j), by shifts j = i + s mod N
+        // s_i = sum_{j != i} 1/(z_i - z_j), by shifts j = i + s mod N (no self-pair)
         let (mut sr, mut si) = ([0.0; N], [0.0; N]);
         for shift in 1..N {
             for i in 0..N {
@@ -744,10 +750,61 @@ pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, I
 /// `lead_low > 0`, all finite).
 fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, InclusionFailure> {
     let n = mr.degree();
-    let (mut z, converged) = aberth(mr);
+    let (z, converged) = aberth(mr);
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
         return Err(InclusionFailure::NotConverged);
     }
+    // constant degrees: stack arrays, no bounds checks in the loops
+    match n {
+        2 => certify_fixed::<2>(mr, lead_low, &z, converged),
+        3 => certify_fixed::<3>(mr, lead_low, &z, converged),
+        4 => certify_fixed::<4>(mr, lead_low, &z, converged),
+        5 => certify_fixed::<5>(mr, lead_low, &z, converged),
+        6 => certify_fixed::<6>(mr, lead_low, &z, converged),
+        7 => certify_fixed::<7>(mr, lead_low, &z, converged),
+        8 => certify_fixed::<8>(mr, lead_low, &z, converged),
+        _ => {
+            let mut zs = z.to_vec();
+            let mut dist = vec![0.0; n * n];
+            let mut radius = vec![0.0; n];
+            certify_kernel(mr, lead_low, &mut zs, &mut dist, &mut radius, converged)
+        }
+    }
+}
+
+fn certify_fixed<const N: usize>(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &[C],
+    converged: bool,
+) -> Result<RootInclusion, InclusionFailure> {
+    let mut zs = [C::new(0.0, 0.0); N];
+    zs.copy_from_slice(&z[..N]);
+    let mut dist = [[0.0; N]; N];
+    let mut radius = [0.0; N];
+    certify_kernel(
+        mr,
+        lead_low,
+        &mut zs,
+        dist.as_flattened_mut(),
+        &mut radius,
+        converged,
+    )
+}
+
+/// The proof of [`certify_midrad`] on caller-provided storage (`z` of length `n`, `dist` of
+/// `n^2`, `radius` of `n`).
+#[inline(always)]
+fn certify_kernel(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &mut [C],
+    dist: &mut [f64],
+    radius: &mut [f64],
+    converged: bool,
+) -> Result<RootInclusion, InclusionFailure> {
+    let n = z.len();
+    let (dist, radius) = (&mut dist[..n * n], &mut radius[..n]);
     // snap nearly real approximations onto the axis (a wrong snap only makes the proof fail)
     for c in z.iter_mut() {
         if c.im.abs() <= 1e-7 * c.abs() {
@@ -756,7 +813,6 @@ fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, Inclusion
     }
     let nf = n as f64;
     // lower bounds of the pairwise distances, computed once
-    let mut dist: SmallVec<[f64; INLINE * INLINE]> = smallvec::smallvec![0.0; n * n];
     for i in 0..n {
         for j in (i + 1)..n {
             let d = dist_down(z[i], z[j]);
@@ -764,7 +820,6 @@ fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, Inclusion
             dist[j * n + i] = d;
         }
     }
-    let mut radius: Buf<f64> = smallvec::smallvec![0.0; n];
     for i in 0..n {
         let num = mr.abs_value_bound(z[i]);
         let mut den = lead_low;

@@ -51,7 +51,7 @@ const MAX_DEPTH: f64 = 1e-3 / U;
 pub struct Tracked {
     v: f64,
     e: f64,
-    k: f64,
+    k: u32,
 }
 
 impl Tracked {
@@ -59,7 +59,7 @@ impl Tracked {
     pub const ZERO: Tracked = Tracked {
         v: 0.0,
         e: 0.0,
-        k: 0.0,
+        k: 0,
     };
 
     /// An exact double. NaN and infinities give a value whose radius is `None`.
@@ -68,7 +68,7 @@ impl Tracked {
         Tracked {
             v: x,
             e: if x.is_finite() { 0.0 } else { f64::INFINITY },
-            k: 0.0,
+            k: 0,
         }
     }
 
@@ -85,7 +85,7 @@ impl Tracked {
         Some(Tracked {
             v: m,
             e: up(iv.hi - m).max(up(m - iv.lo)),
-            k: 0.0,
+            k: 0,
         })
     }
 
@@ -102,8 +102,8 @@ impl Tracked {
         if self.e == 0.0 {
             return Some(0.0);
         }
-        if self.e.is_finite() && self.v.is_finite() && self.k <= MAX_DEPTH {
-            Some(up(self.e * up(1.0 + 1.01 * self.k * U)))
+        if self.e.is_finite() && self.v.is_finite() && f64::from(self.k) <= MAX_DEPTH {
+            Some(up(self.e * up(1.0 + 1.01 * f64::from(self.k) * U)))
         } else {
             None
         }
@@ -163,7 +163,7 @@ impl Tracked {
         let q = 1.0 / self.v;
         let spread = up(r / down(m * down(m - r)));
         let e = up(up(spread + up(U * q.abs())) + ETA);
-        (q.is_finite() && e.is_finite()).then_some(Tracked { v: q, e, k: 0.0 })
+        (q.is_finite() && e.is_finite()).then_some(Tracked { v: q, e, k: 0 })
     }
 }
 
@@ -175,7 +175,7 @@ impl std::ops::Add for Tracked {
         Tracked {
             v,
             e: self.e + o.e + (U * v.abs() + ETA),
-            k: self.k.max(o.k) + 3.0,
+            k: self.k.max(o.k).saturating_add(3),
         }
     }
 }
@@ -188,7 +188,7 @@ impl std::ops::Sub for Tracked {
         Tracked {
             v,
             e: self.e + o.e + (U * v.abs() + ETA),
-            k: self.k.max(o.k) + 3.0,
+            k: self.k.max(o.k).saturating_add(3),
         }
     }
 }
@@ -201,7 +201,7 @@ impl std::ops::Mul for Tracked {
         Tracked {
             v,
             e: self.v.abs() * o.e + self.e * o.v.abs() + self.e * o.e + (U * v.abs() + ETA),
-            k: self.k.max(o.k) + 5.0,
+            k: self.k.max(o.k).saturating_add(5),
         }
     }
 }
