@@ -9,7 +9,9 @@
 //!   `|n| <= 30`, `d <= 25`;
 //! * `wide`: exact unit vectors with 53-bit stereographic parameters (~2000-bit `R`).
 //!
-//! Benchmarks: `filtered_counts`, `filtered_orientations` (the certified fast path alone),
+//! Benchmarks: `construct_problem` (float53 only: `Problem::from_numbers` from doubles, the
+//! step before every pipeline), `filtered_counts`, `filtered_orientations` (the certified fast
+//! path alone),
 //! `counts` (the library default: filter, exact fallback), `counts_exact` (filter off, the
 //! same-run baseline), and `uncertified_f64` (plain-float coefficients of `R`, Aberth roots and
 //! plain-float back-substitution: what an uncertified float pipeline costs on this machine).
@@ -193,7 +195,37 @@ fn bench_family(c: &mut Criterion, name: &str, problems: &[Problem], exact: bool
     g.finish();
 }
 
+/// Building a `Problem` from 53-bit floats (exact conversion, validation, unit check): the
+/// step before any of the pipelines above, for callers that start from doubles.
+fn bench_construction(c: &mut Criterion) {
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let inputs: Vec<([f64; 3], [f64; 3], [f64; 3])> = (0..POOL)
+        .map(|_| {
+            let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
+            j.sort_by(f64::total_cmp);
+            (j, float_unit(&mut rng), float_unit(&mut rng))
+        })
+        .collect();
+    let mut g = c.benchmark_group("filter/float53");
+    let mut i = 0usize;
+    g.bench_function("construct_problem", |b| {
+        b.iter(|| {
+            i = (i + 1) % inputs.len();
+            let (j, a, bb) = black_box(inputs[i]);
+            Problem::from_numbers(
+                j.map(Number::Float),
+                a.map(Number::Float),
+                bb.map(Number::Float),
+                InputOptions::default(),
+            )
+            .expect("valid")
+        })
+    });
+    g.finish();
+}
+
 fn benches(c: &mut Criterion) {
+    bench_construction(c);
     bench_family(c, "float53", &pool(5, float53), true);
     bench_family(c, "small", &pool(6, small), true);
     bench_family(c, "wide", &pool(7, wide), false);

@@ -1,14 +1,34 @@
 //! Exact unit-vector checks and the `normalize` option.
 
 use super::convert::{f64_exact, rational_to_f64_nearest};
+use malachite::base::num::arithmetic::traits::IsPowerOf2;
+use malachite::base::num::logic::traits::SignificantBits;
 use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
-use malachite::Rational;
+use malachite::{Natural, Rational};
 
 /// Relative tolerance on `|v|^2 - 1` for vectors given as decimals or floats.
 pub const FLOAT_UNIT_TOLERANCE: f64 = 1e-12;
 
 /// `|v|^2`, exactly.
+///
+/// When every component is dyadic (`n_i / 2^e_i`, the exact values of doubles), the sum is
+/// formed over the common denominator `2^(2E)`, `E = max e_i`, as
+/// `sum n_i^2 2^(2(E - e_i)) / 2^(2E)` with one reduction at the end, instead of three
+/// rational additions with a gcd each.
 pub fn norm_squared(v: &[Rational; 3]) -> Rational {
+    if v.iter().all(|c| c.denominator_ref().is_power_of_2()) {
+        let e = v
+            .each_ref()
+            .map(|c| c.denominator_ref().significant_bits() - 1);
+        let top = e.iter().copied().max().expect("3 components");
+        let mut num = Natural::from(0u32);
+        for (c, ei) in v.iter().zip(e) {
+            let n = c.numerator_ref();
+            num += (n * n) << (2 * (top - ei));
+        }
+        // a right shift divides by 2^(2E), cancelling common factors of 2 without a gcd
+        return Rational::from(num) >> (2 * top);
+    }
     v.iter().map(|c| c * c).sum()
 }
 
@@ -124,6 +144,25 @@ pub fn normalize_unit_vector(v: &[Rational; 3]) -> Option<Normalized> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn dyadic_norm_squared_matches_the_rational_sum() {
+        let mut x = 0.3141f64;
+        for k in 0..500 {
+            x = (x * 7.13 + 0.271).fract();
+            let v = [x, -x * 0.5 + 0.1, (k as f64) * 1e-3 - 0.25]
+                .map(|c| f64_exact(c * 2f64.powi((k % 40) - 20)).unwrap());
+            let direct: Rational = v.iter().map(|c| c * c).sum();
+            assert_eq!(norm_squared(&v), direct);
+        }
+        let mixed = [
+            Rational::from_signeds(1, 3),
+            Rational::from(2u32),
+            Rational::from_signeds(-5, 8),
+        ];
+        let direct: Rational = mixed.iter().map(|c| c * c).sum();
+        assert_eq!(norm_squared(&mixed), direct);
+    }
     use crate::exact::parse_number;
 
     fn vec3(s: [&str; 3]) -> [Rational; 3] {

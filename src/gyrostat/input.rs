@@ -56,11 +56,13 @@ impl Number {
                 let decimal = s.contains(['.', 'e', 'E']);
                 Ok((q, decimal))
             }
-            Number::Float(x) => f64_exact(*x)
-                .map(|q| (q, true))
-                .ok_or(NumberError::NotFinite {
-                    input: x.to_string(),
-                }),
+            Number::Float(x) => {
+                f64_exact(*x)
+                    .map(|q| (q, true))
+                    .ok_or_else(|| NumberError::NotFinite {
+                        input: x.to_string(),
+                    })
+            }
         }
     }
 }
