@@ -435,7 +435,9 @@ fn common_root(an: &Analysis, y: Interval) -> Result<CommonRoot, FilterFailure> 
 }
 
 fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
-    let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
+    let root = common_root(an, y)?;
+    let realises = realises_of(an, &root)?;
+    let CommonRoot { y, x, xy, d1, d2 } = root;
     let f = &an.image;
     let [aa, _, ag] = f.b;
     let g1 = ag * recip_of(d1, "gamma1 (a.(1, y, -J21 x y))")?;
@@ -443,17 +445,6 @@ fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
     let al3 = aa * recip_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
     let alpha = [-(f.j32 * al3 * xy), al3 * x, al3];
     let beta = tcross(&gamma, &alpha);
-    let realises = if f.b_sign[1] == 0 {
-        Realises::Both
-    } else {
-        let s = sign_of(tdot(&f.a, &beta), "a.beta (b or mirror)")?;
-        let target = f.b_sign[1];
-        if s == target {
-            Realises::B
-        } else {
-            Realises::Mirror
-        }
-    };
     Ok(Frame {
         realises,
         y,
@@ -464,12 +455,18 @@ fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
     })
 }
 
-/// Which pointing the orientation at a real root `y*` realises, without building the frame:
-/// with `u = (1, y, -J21 x y)`, `v = (-J32 x y, x, 1)`, `gamma = (a_gamma/d1) u` and
-/// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
-/// (d1 d2)`, and its sign is the product of five certified signs.
+/// Which pointing the orientation at a real root `y*` realises, without building the frame.
 fn realises_at(an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
-    let CommonRoot { y, x, xy, d1, d2 } = common_root(an, y)?;
+    realises_of(an, &common_root(an, y)?)
+}
+
+/// The pointing realised at a common root, by the sign of `a.beta`: with
+/// `u = (1, y, -J21 x y)`, `v = (-J32 x y, x, 1)`, `gamma = (a_gamma/d1) u` and
+/// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
+/// (d1 d2)`, and its sign is the product of five certified signs. (The determinant is decided
+/// more often than `a.beta` from the built frame, which carries the two divisions.)
+fn realises_of(an: &Analysis, root: &CommonRoot) -> Result<Realises, FilterFailure> {
+    let &CommonRoot { y, x, xy, d1, d2 } = root;
     let f = &an.image;
     if f.b_sign[1] == 0 {
         return Ok(Realises::Both);

@@ -16,6 +16,11 @@
 //! - [`Interval::sign`] decides a sign only when the interval proves it; `None` means
 //!   "undecided at this precision".
 //!
+//! [`Tracked`] is the cheaper companion for straight-line programs: a double with a running
+//! (midpoint-radius) error bound, no directed rounding per operation; the float filter uses it
+//! to build `R` and to back-substitute. [`certify_roots`] and [`certify_roots_midrad`] prove
+//! all roots of a real polynomial with interval or midpoint-radius coefficients.
+//!
 //! Elementary functions ([`Interval::sin`], [`Interval::cos`], [`Interval::tan`],
 //! [`Interval::atan`], [`Interval::pi`]) are **not** taken from the platform `libm` (whose
 //! accuracy is not specified): they are evaluated by Taylor series in interval arithmetic with a
