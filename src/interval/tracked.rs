@@ -8,12 +8,14 @@
 //!
 //! ```text
 //! x + y:  v = fl(vx + vy),  e = ex + ey + u |v| + eta
-//! x * y:  v = fl(vx vy),    e = |vx| ey + ex |vy| + ex ey + u |v| + eta
+//! x * y:  v = fl(vx vy),    e = |vx| ey + ex |vy| + ex ey + u |v| + 3 eta
 //! ```
 //!
 //! with `u = 2^-53` and `eta = 2^-1074`: round to nearest makes `|fl(s) - s| <= u |fl(s)|` in
 //! the normal range, and at most `eta / 2` in the subnormal range (where additions are exact
-//! anyway), so `X` stays within `e` of `v` by induction. The bounds `e` are themselves
+//! anyway), so `X` stays within `e` of `v` by induction. The `eta` terms also cover what the
+//! bound's own products may lose below the normal range (at most `eta / 2` each: one in a
+//! sum's `u |v|`, four in a product's terms), which the relative argument below does not. The bounds `e` are themselves
 //! computed in round to nearest, but from nonnegative data only, so every rounding of theirs
 //! is a relative perturbation: after at most `k` roundings on any path (the *depth*, also
 //! tracked), the exact bound is at most `fl(e) / (1 - u)^k <= fl(e) (1 + 1.01 k u)` for
@@ -200,7 +202,9 @@ impl std::ops::Mul for Tracked {
         let v = self.v * o.v;
         Tracked {
             v,
-            e: self.v.abs() * o.e + self.e * o.v.abs() + self.e * o.e + (U * v.abs() + ETA),
+            // three products of bounds and the value's own rounding may each lose up to
+            // eta / 2 below the normal range: 3 eta covers them
+            e: self.v.abs() * o.e + self.e * o.v.abs() + self.e * o.e + (U * v.abs() + 3.0 * ETA),
             k: self.k.max(o.k).saturating_add(5),
         }
     }
@@ -355,6 +359,26 @@ mod tests {
         assert_eq!((huge * huge).radius(), None);
         assert_eq!((huge * huge * Tracked::exact(0.0)).radius(), None);
         assert_eq!(Tracked::exact(f64::NAN).radius(), None);
+    }
+
+    #[test]
+    fn products_below_the_normal_range_are_covered() {
+        // the value's product and the bound's products all underflow
+        for (lo, hi) in [
+            (1e-170, 1.000001e-170),
+            (-3e-162, -2.9e-162),
+            (7e-155, 7.5e-155),
+        ] {
+            let x = Tracked::from_interval(Interval::new(lo, hi).unwrap()).unwrap();
+            let y = x * x * Tracked::exact(3.0) + x * x;
+            let r = f64_exact(y.radius().unwrap()).unwrap();
+            let v = f64_exact(y.value()).unwrap();
+            for end in [lo, hi] {
+                let e = f64_exact(end).unwrap();
+                let exact = &e * &e * Rational::from(4u32);
+                assert!((&v - exact).abs() <= r, "{lo:e}..{hi:e}");
+            }
+        }
     }
 
     #[test]
