@@ -268,3 +268,55 @@ fn ten_thousand_digit_rationals_get_a_clear_error_at_once() {
         );
     }
 }
+
+/// The single-case commands apply the batch lines' size limit too: a clear usage error naming
+/// the option and the component, at once, instead of hours of solving.
+#[test]
+fn single_case_inputs_over_the_digit_limit_are_refused_at_once() {
+    let huge = format!("1/{}", "7".repeat(MAX_BATCH_NUMBER_DIGITS as usize + 50));
+    for cmd in ["count", "solve"] {
+        let start = Instant::now();
+        let out = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+            .args([
+                cmd,
+                "--J",
+                &format!("1,2,{huge}"),
+                "--a",
+                "2/7,3/7,6/7",
+                "--b",
+                "1/9,4/9,8/9",
+            ])
+            .output()
+            .expect("run resultant-cli");
+        assert_eq!(out.status.code(), Some(2), "{cmd}: usage error");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("--J component 3: the exact value has a 150-digit denominator"),
+            "{cmd}: {err}"
+        );
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "{cmd}: refused at once"
+        );
+    }
+    // at the limit it is accepted (and answered)
+    let at = format!("1/{}", "7".repeat(MAX_BATCH_NUMBER_DIGITS as usize));
+    let out = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args([
+            "count",
+            "--J",
+            &format!("{at},2,3"),
+            "--a",
+            "2/7,3/7,6/7",
+            "--b",
+            "1/9,4/9,8/9",
+        ])
+        .output()
+        .expect("run resultant-cli");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

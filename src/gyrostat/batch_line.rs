@@ -350,7 +350,7 @@ fn check_size(q: &Rational) -> Result<(), String> {
     ] {
         if let Some(d) = too_many_digits(n) {
             return Err(format!(
-                "the exact value has a {d}-digit {part}; batch lines accept at most \
+                "the exact value has a {d}-digit {part}; inputs accept at most \
                  {MAX_BATCH_NUMBER_DIGITS} digits in each numerator and denominator (the solving \
                  time grows quickly with the size of the numbers)"
             ));
@@ -359,9 +359,20 @@ fn check_size(q: &Rational) -> Result<(), String> {
     Ok(())
 }
 
-/// The size check of every component of a vector, before validation (a component that does
-/// not parse is left to [`Problem::from_numbers`], which reports it).
-fn check_sizes(v: &[Number; 3]) -> Result<(), String> {
+/// The size check of every component of a vector against [`MAX_BATCH_NUMBER_DIGITS`], before
+/// validation (a component that does not parse is left to [`Problem::from_numbers`], which
+/// reports it). Batch lines and the single-case commands of `resultant-cli` apply it; the
+/// message names the component (`component 2: the exact value has a 150-digit numerator;
+/// ...`).
+///
+/// ```
+/// use resultant_toolkit::gyrostat::{batch_line::check_number_sizes, Number};
+/// let ok = ["1", "2/3", "0.5"].map(|s| Number::Text(s.into()));
+/// assert!(check_number_sizes(&ok).is_ok());
+/// let big = ["1", &"9".repeat(150), "2"].map(|s| Number::Text(s.to_string()));
+/// assert!(check_number_sizes(&big).unwrap_err().starts_with("component 2: the exact value has a 150-digit numerator"));
+/// ```
+pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
     for (i, c) in v.iter().enumerate() {
         let q = match c {
             Number::Text(s) => parse_number(s).ok(),
@@ -417,7 +428,7 @@ pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, 
         (BatchField::A, &a),
         (BatchField::B, &b),
     ] {
-        check_sizes(v).map_err(|m| fail(InputErrorKind::Parse, field, m))?;
+        check_number_sizes(v).map_err(|m| fail(InputErrorKind::Parse, field, m))?;
     }
     let problem = Problem::from_numbers(j, a, b, options)
         .map_err(|e| fail(e.kind, e.field.into(), e.message))?;

@@ -5,6 +5,7 @@ use clap::Args;
 use resultant_toolkit::exact::{
     certified_significant, format_significant, parse_number, Rational, RationalInterval,
 };
+use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
     Branch, Circle, InputOptions, Moments, Number, Orientation, Problem, RootKind, SolveOptions,
     SymbolicSystem, UnitStatus,
@@ -53,10 +54,15 @@ impl CaseArgs {
                 CliError::Usage(format!("missing --{name}: a case needs --J, --a and --b"))
             })
         };
+        // the same size limit as batch lines: a 10,000-digit input would run for hours
+        let sized = |field: &str, v: [Number; 3]| -> Result<[Number; 3], CliError> {
+            check_number_sizes(&v).map_err(|m| CliError::Usage(format!("--{field} {m}")))?;
+            Ok(v)
+        };
         Problem::from_numbers(
-            split3("J", &need(&self.j, "J")?)?,
-            split3("a", &need(&self.a, "a")?)?,
-            split3("b", &need(&self.b, "b")?)?,
+            sized("J", split3("J", &need(&self.j, "J")?)?)?,
+            sized("a", split3("a", &need(&self.a, "a")?)?)?,
+            sized("b", split3("b", &need(&self.b, "b")?)?)?,
             InputOptions {
                 normalize: self.normalize,
             },
