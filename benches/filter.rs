@@ -38,10 +38,16 @@ fn float_unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
     }
 }
 
-fn float53(rng: &mut ChaCha8Rng) -> Problem {
+/// The doubles of one `float53` instance: sorted moments in `[0.1, 10)`, two float unit vectors.
+type Floats = ([f64; 3], [f64; 3], [f64; 3]);
+
+fn float53_inputs(rng: &mut ChaCha8Rng) -> Floats {
     let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
     j.sort_by(f64::total_cmp);
-    let (a, b) = (float_unit(rng), float_unit(rng));
+    (j, float_unit(rng), float_unit(rng))
+}
+
+fn problem_of((j, a, b): Floats) -> Problem {
     Problem::from_numbers(
         j.map(Number::Float),
         a.map(Number::Float),
@@ -49,6 +55,10 @@ fn float53(rng: &mut ChaCha8Rng) -> Problem {
         InputOptions::default(),
     )
     .expect("valid")
+}
+
+fn float53(rng: &mut ChaCha8Rng) -> Problem {
+    problem_of(float53_inputs(rng))
 }
 
 fn stereo(p: Rational, q: Rational) -> [Rational; 3] {
@@ -198,27 +208,15 @@ fn bench_family(c: &mut Criterion, name: &str, problems: &[Problem], exact: bool
 /// Building a `Problem` from 53-bit floats (exact conversion, validation, unit check): the
 /// step before any of the pipelines above, for callers that start from doubles.
 fn bench_construction(c: &mut Criterion) {
+    // the same seed and draws as the float53 pool below
     let mut rng = ChaCha8Rng::seed_from_u64(5);
-    let inputs: Vec<([f64; 3], [f64; 3], [f64; 3])> = (0..POOL)
-        .map(|_| {
-            let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
-            j.sort_by(f64::total_cmp);
-            (j, float_unit(&mut rng), float_unit(&mut rng))
-        })
-        .collect();
+    let inputs: Vec<Floats> = (0..POOL).map(|_| float53_inputs(&mut rng)).collect();
     let mut g = c.benchmark_group("filter/float53");
     let mut i = 0usize;
     g.bench_function("construct_problem", |b| {
         b.iter(|| {
             i = (i + 1) % inputs.len();
-            let (j, a, bb) = black_box(inputs[i]);
-            Problem::from_numbers(
-                j.map(Number::Float),
-                a.map(Number::Float),
-                bb.map(Number::Float),
-                InputOptions::default(),
-            )
-            .expect("valid")
+            problem_of(black_box(inputs[i]))
         })
     });
     g.finish();

@@ -273,21 +273,17 @@ fn ten_thousand_digit_rationals_get_a_clear_error_at_once() {
 /// the option and the component, at once, instead of hours of solving.
 #[test]
 fn single_case_inputs_over_the_digit_limit_are_refused_at_once() {
+    // one case of the worked example, with the moments `j`
+    let case = |cmd: &str, j: &str| {
+        Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+            .args([cmd, "--J", j, "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9"])
+            .output()
+            .expect("run resultant-cli")
+    };
     let huge = format!("1/{}", "7".repeat(MAX_BATCH_NUMBER_DIGITS as usize + 50));
     for cmd in ["count", "solve"] {
         let start = Instant::now();
-        let out = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
-            .args([
-                cmd,
-                "--J",
-                &format!("1,2,{huge}"),
-                "--a",
-                "2/7,3/7,6/7",
-                "--b",
-                "1/9,4/9,8/9",
-            ])
-            .output()
-            .expect("run resultant-cli");
+        let out = case(cmd, &format!("1,2,{huge}"));
         assert_eq!(out.status.code(), Some(2), "{cmd}: usage error");
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(
@@ -301,22 +297,7 @@ fn single_case_inputs_over_the_digit_limit_are_refused_at_once() {
     }
     // at the limit it is accepted (and answered)
     let at = format!("1/{}", "7".repeat(MAX_BATCH_NUMBER_DIGITS as usize));
-    let out = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
-        .args([
-            "count",
-            "--J",
-            &format!("{at},2,3"),
-            "--a",
-            "2/7,3/7,6/7",
-            "--b",
-            "1/9,4/9,8/9",
-        ])
-        .output()
-        .expect("run resultant-cli");
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = case("count", &format!("{at},2,3"));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
 }

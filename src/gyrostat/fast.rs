@@ -99,14 +99,15 @@ struct FloatImage {
     b_sign: [i8; 3],
 }
 
-/// An exact rational input as a [`Tracked`] value (exact when it is a double, else its
-/// rounding with the depth covering it); the filter declines inputs outside the range where
-/// the bounds are claimed (subnormal or near-overflow magnitudes).
+/// An exact rational input as a [`Tracked`] value (exact when it is a double, else the
+/// midpoint of its tightest enclosure with the half-width as its error); the filter declines
+/// inputs beyond the range of `f64`.
 fn tracked(q: &Rational) -> Result<Tracked, FilterFailure> {
-    Tracked::from_interval(Interval::from_rational(q)).ok_or(FilterFailure::Undecided(
-        "an input outside the normal f64 range",
-    ))
+    Tracked::from_interval(Interval::from_rational(q)).ok_or(BEYOND_RANGE)
 }
+
+/// An input (or `J21`, `J32`) whose enclosure is not finite: beyond the range of `f64`.
+const BEYOND_RANGE: FilterFailure = FilterFailure::Undecided("an input beyond the f64 range");
 
 /// A [`Tracked`] result as an enclosure; declines when no bound is claimed.
 fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
@@ -133,14 +134,12 @@ impl FloatImage {
         let track3 = |v: &[Rational; 3]| -> Result<[Tracked; 3], FilterFailure> {
             Ok([tracked(&v[0])?, tracked(&v[1])?, tracked(&v[2])?])
         };
-        // J21, J32 on enclosures (no rational division), then tracked
-        let from = |iv: Interval| {
-            Tracked::from_interval(iv).ok_or(FilterFailure::Undecided("J21 or J32 (J_i too close)"))
-        };
+        let from = |iv: Interval| Tracked::from_interval(iv).ok_or(BEYOND_RANGE);
         Ok(FloatImage {
-            j: track3(p.moments())?,
+            j: [from(ji[0])?, from(ji[1])?, from(ji[2])?],
             a: track3(p.a())?,
             b: track3(p.b())?,
+            // J21, J32 on the enclosures of J (no rational division), then tracked
             j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
             j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
             b_sign: p.b().each_ref().map(|q| {
@@ -401,7 +400,6 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
 /// realises (the certified sign of `a.beta`).
 struct Frame {
     realises: Realises,
-    y: Tracked,
     x: Tracked,
     alpha: [Tracked; 3],
     beta: [Tracked; 3],
@@ -447,7 +445,6 @@ fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
     let beta = tcross(&gamma, &alpha);
     Ok(Frame {
         realises,
-        y,
         x,
         alpha,
         beta,
@@ -492,7 +489,6 @@ fn reconstruct(
 ) -> Result<FloatOrientation, FilterFailure> {
     let Frame {
         realises,
-        y,
         x,
         alpha,
         beta,
@@ -506,8 +502,7 @@ fn reconstruct(
     let e3 = |v: [Tracked; 3]| -> Result<[Interval; 3], FilterFailure> {
         Ok([enclosure(v[0])?, enclosure(v[1])?, enclosure(v[2])?])
     };
-    // y is reported as the certified root interval (tighter than its tracked form)
-    let _ = y;
+    // y is reported as the certified root interval itself
     Ok(FloatOrientation {
         realises,
         y: y_root,

@@ -715,25 +715,23 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
 /// ```
 pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, InclusionFailure> {
     assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
-    let p = IntervalPoly::new(
-        mid.iter()
-            .zip(rad)
-            .map(|(&m, &r)| Interval {
-                lo: down(m - r),
-                hi: up(m + r),
-            })
-            .collect(),
-    );
-    let n = match p.formal_degree() {
-        Some(n) if n >= 2 && mid.len() == n + 1 => n,
-        // degree 0 or 1, or trailing exact zeros: the general entry handles it
-        _ => return certify_roots(&p),
+    let coeff = |k: usize| Interval {
+        lo: down(mid[k] - rad[k]),
+        hi: up(mid[k] + rad[k]),
     };
-    let lead = p.coeff(n);
+    let n = match mid.len().checked_sub(1) {
+        Some(n) if n >= 2 => n,
+        // no coefficients, or degree 0 or 1: the general entry
+        _ => return certify_roots(&IntervalPoly::new((0..mid.len()).map(coeff).collect())),
+    };
+    let lead = coeff(n);
     if lead.contains(0.0) {
         return Err(InclusionFailure::LeadingCoefficientMayVanish);
     }
-    if p.has_infinite_coefficient() || rad.iter().any(|r| !r.is_finite() || *r < 0.0) {
+    if (0..=n).any(|k| {
+        let c = coeff(k);
+        !(c.lo.is_finite() && c.hi.is_finite() && rad[k].is_finite()) || rad[k] < 0.0
+    }) {
         return Err(InclusionFailure::NonFinite);
     }
     let rad_up: Buf<f64> = rad
@@ -981,6 +979,28 @@ mod tests {
         // every polynomial of the box has its root inside: the ends of the box
         assert!(inc.real[1].contains((2.0f64 + 1e-9).sqrt() - 1e-16));
         assert!(inc.real[1].width() >= 1e-10);
+    }
+
+    #[test]
+    fn degrees_above_the_constant_kernels_use_the_general_ones() {
+        // degree 10 (> 8): the run-time-degree Aberth and certification kernels
+        let roots = [-4.0, -2.5, -1.0, 0.5, 1.5, 3.0];
+        let p = from_roots(&roots)
+            .mul(&exact(&[1.0, 0.0, 1.0]))
+            .mul(&exact(&[13.0, -4.0, 1.0]));
+        assert_eq!(p.formal_degree(), Some(10));
+        let inc = certify_roots(&p).unwrap();
+        assert_eq!(inc.real_count(), 6);
+        assert_eq!(inc.non_real.len(), 4);
+        for (iv, r) in inc.real.iter().zip(roots) {
+            assert!(iv.contains(r) && iv.width() <= 1e-10, "{iv} vs {r}");
+        }
+        let m: Vec<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
+        let z = approximate_roots(&m);
+        assert_eq!(z.len(), 10);
+        assert!(roots.iter().all(|r| z
+            .iter()
+            .any(|&(re, im)| (re - r).abs() < 1e-9 && im.abs() < 1e-9)));
     }
 
     #[test]
