@@ -1,21 +1,26 @@
 //! The float filter: certified counts and orientations at `f64` speed, with an exact fallback.
 //!
-//! Everything here is a **proof in `f64` interval arithmetic** or an honest refusal:
+//! Everything here is a **proof in `f64` arithmetic with rigorous error bounds** or an honest
+//! refusal:
 //!
-//! 1. The exact inputs (`J`, `a`, `b`, `J21`, `J32`) are enclosed in [`Interval`]s (tightest
-//!    `f64` bounds; exact when the input is a double).
-//! 2. `F1`, `F2` are built with interval coefficients (the formulas of
-//!    [`ReducedSystem::new`](super::ReducedSystem::new)), and `R = Res_x(F1, F2)` from the
-//!    fraction-free closed form for two quadratics,
-//!    `R = (A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1)`, as an [`IntervalPoly`]:
-//!    no rational normalisation at all.
-//! 3. All roots of `R` are certified by Aberth approximations and Weierstrass/Gerschgorin
-//!    inclusion discs ([`certify_roots`]): exact number of real roots, each in an interval
-//!    that holds no other root.
-//! 4. At each real root `y*` the first subresultant gives `x* = -s10(y*)/s11(y*)` (certified
-//!    when the enclosure of `s11` excludes 0), then `alpha`, `gamma`, `beta = gamma x alpha`,
-//!    `k` and the quaternion in interval arithmetic; `b` versus the mirror is the certified sign
-//!    of `a.beta`.
+//! 1. The exact inputs (`J`, `a`, `b`; `J21`, `J32` on the enclosures of `J`) become
+//!    [`Tracked`] values: a double and a bound on its distance to the exact value (zero when
+//!    the input is a double).
+//! 2. `F1`, `F2` are built on tracked values (the formulas of
+//!    [`ReducedSystem::new`](super::ReducedSystem::new)), in fixed-size arrays, and
+//!    `R = Res_x(F1, F2)` from the fraction-free closed form for two quadratics,
+//!    `R = (A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1)`: no rational normalisation at
+//!    all, and every coefficient of `R` comes with a rigorous radius.
+//! 3. All roots of that coefficient box are certified by Aberth approximations and
+//!    Weierstrass/Gerschgorin inclusion discs ([`certify_roots_midrad_with`]): the exact
+//!    number of real roots, each in an interval that holds no other root. The counts use the
+//!    discs themselves and tighten them ([`tighten_real_roots`]) only when a sign at a root is
+//!    undecided; the orientations always tighten (to a few ulps).
+//! 4. At the real roots `y*` -- all of them side by side, in [`TrackedLanes`] -- the first
+//!    subresultant gives `x* = -s10(y*)/s11(y*)` (certified when `s11(y*)` has a certified
+//!    sign), then `alpha`, `gamma`, `beta = gamma x alpha` and `k` on tracked values and the
+//!    quaternion's square root and divisions on [`Interval`]s; `b` versus the mirror is the
+//!    product of five certified signs (see [`common_roots`]).
 //! 5. For exactly unit inputs the orientation counts come from the circle quartics `g_b`,
 //!    `g_b'` (as in the exact path), certified the same way, and the generic orientations must
 //!    account for all of them.
@@ -25,13 +30,16 @@
 //! coincidence `+-a_i = a_alpha` or `+-a_i = a_gamma` (decided exactly on the input), counts
 //! that do not match -- returns a [`FilterFailure`]; [`Problem::counts`](super::Problem::counts)
 //! then runs the exact path. The answer is the same either way: the filter only changes the
-//! speed. See `docs/theory.md` ("The float filter") for the inclusion theorem and the error
-//! bounds.
+//! speed. See `docs/theory.md` ("The float filter") for the inclusion theorem, and
+//! `docs/filter.md` for the error bounds and the measured decline rates.
 
 use super::input::Problem;
 use super::solve::{Counts, Realises};
 use crate::exact::Rational;
-use crate::interval::{certify_roots_midrad, InclusionFailure, Interval, RootInclusion, Tracked};
+use crate::interval::{
+    certify_roots_midrad, certify_roots_midrad_with, tighten_real_roots, InclusionFailure,
+    Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
+};
 
 /// Why the float filter declined an instance (the exact path answers instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -187,15 +195,6 @@ fn psub<const A: usize, const B: usize, const N: usize>(
         *o = x.get(k).copied().unwrap_or(ZERO) - y.get(k).copied().unwrap_or(ZERO);
     }
     out
-}
-
-/// Horner's rule on [`Tracked`] coefficients.
-fn peval(c: &[Tracked], y: Tracked) -> Tracked {
-    let mut acc = c[c.len() - 1];
-    for k in (0..c.len() - 1).rev() {
-        acc = acc * y + c[k];
-    }
-    acc
 }
 
 /// `F1`, `F2` as `[C, B, A]` (coefficients of `x^0, x^1, x^2`, each a polynomial in `y`, three
@@ -359,19 +358,26 @@ fn tcross(u: &[Tracked; 3], v: &[Tracked; 3]) -> [Tracked; 3] {
     ]
 }
 
-fn tjdot(j: &[Tracked; 3], u: &[Tracked; 3], v: &[Tracked; 3]) -> Tracked {
-    j[0] * u[0] * v[0] + j[1] * u[1] * v[1] + j[2] * u[2] * v[2]
-}
-
 /// The analysed resultant branch of one instance.
 struct Analysis {
     image: FloatImage,
     s11: [Tracked; 5],
     s10: [Tracked; 5],
+    /// The coefficient box of `R` (midpoints, radii), kept to tighten the roots later.
+    r_box: ([f64; 9], [f64; 9]),
     roots: RootInclusion,
 }
 
-fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
+impl Analysis {
+    /// Narrows the real roots from their inclusion discs to a few ulps (see
+    /// [`tighten_real_roots`]).
+    fn tighten(&mut self) {
+        tighten_real_roots(&self.r_box.0, &self.r_box.1, &mut self.roots);
+    }
+}
+
+/// The tracked system, `R` and its certified roots, the real ones as wide as `width` says.
+fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure> {
     if p.b()[0] == 0u32 || p.b()[2] == 0u32 {
         return Err(FilterFailure::ResultantBranchAbsent);
     }
@@ -386,133 +392,209 @@ fn analyse(p: &Problem) -> Result<Analysis, FilterFailure> {
             InclusionFailure::LeadingCoefficientMayVanish,
         ));
     }
-    let (mid, rad) = midpoint_radius(&r)?;
-    let roots = certify_roots_midrad(&mid, &rad).map_err(FilterFailure::Resultant)?;
+    let r_box = midpoint_radius(&r)?;
+    let roots =
+        certify_roots_midrad_with(&r_box.0, &r_box.1, width).map_err(FilterFailure::Resultant)?;
     Ok(Analysis {
         image,
         s11,
         s10,
+        r_box,
         roots,
     })
 }
 
-/// The frame at a real root `y*` of `R`: `x*`, `alpha`, `beta`, `gamma` and which pointing it
-/// realises (the certified sign of `a.beta`).
-struct Frame {
-    realises: Realises,
-    x: Tracked,
-    alpha: [Tracked; 3],
-    beta: [Tracked; 3],
-    gamma: [Tracked; 3],
+/// The real roots of `R` side by side (see [`TrackedLanes`]).
+type Lanes<const L: usize> = TrackedLanes<L>;
+
+/// The certified sign in every lane, declining with `what` when one is undecided.
+fn signs<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<[i8; L], FilterFailure> {
+    let mut out = [0; L];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = sign_of(t.lane(i), what)?;
+    }
+    Ok(out)
 }
 
-/// At a real root `y*`: `x* = -s10/s11`, `xy = x* y*` and the denominators
-/// `d1 = a.(1, y, -J21 x y)`, `d2 = a.(-J32 x y, x, 1)` of `gamma1`, `alpha3`, each certified
-/// nonzero (else the filter declines).
-struct CommonRoot {
-    y: Tracked,
-    x: Tracked,
-    xy: Tracked,
-    d1: Tracked,
-    d2: Tracked,
+/// `1/t` in every lane, each divisor's sign certified (else the filter declines).
+fn recips<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<Lanes<L>, FilterFailure> {
+    let mut out = [ZERO; L];
+    for (i, o) in out.iter_mut().enumerate() {
+        *o = recip_of(t.lane(i), what)?;
+    }
+    Ok(Lanes::from_lanes(out))
 }
 
-fn common_root(an: &Analysis, y: Interval) -> Result<CommonRoot, FilterFailure> {
-    let y = Tracked::from_interval(y)
-        .ok_or(FilterFailure::Undecided("y* (a root of R at or near 0)"))?;
-    let s11 = recip_of(peval(&an.s11, y), "s11(y*) (the common root x*)")?;
-    let x = -(peval(&an.s10, y) * s11);
+fn ldot<const L: usize>(u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+}
+
+fn lcross<const L: usize>(u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> [Lanes<L>; 3] {
+    [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ]
+}
+
+/// `sum_i j_i u_i v_i` in every lane.
+fn ljdot<const L: usize>(j: &[Tracked; 3], u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
+    u[0] * v[0] * j[0] + u[1] * v[1] * j[1] + u[2] * v[2] * j[2]
+}
+
+/// The real roots `y*` of `R`, `L` at a time, with what every later step needs: `x* =
+/// -s10/s11`, `xy = x* y*` and the denominators `d1 = a.(1, y, -J21 x y)`,
+/// `d2 = a.(-J32 x y, x, 1)` of `gamma1`, `alpha3`, each certified nonzero (else the filter
+/// declines), and which pointing each realises.
+struct CommonRoots<const L: usize> {
+    y: Lanes<L>,
+    x: Lanes<L>,
+    xy: Lanes<L>,
+    d1: Lanes<L>,
+    d2: Lanes<L>,
+    realises: [Realises; L],
+}
+
+/// The roots in `ys` (at most `L`; unused lanes repeat the first root, and their results are
+/// dropped by the callers).
+fn common_roots<const L: usize>(
+    an: &Analysis,
+    ys: &[Interval],
+) -> Result<CommonRoots<L>, FilterFailure> {
+    let mut lanes = [ZERO; L];
+    for (i, lane) in lanes.iter_mut().enumerate() {
+        *lane = Tracked::from_interval(ys[if i < ys.len() { i } else { 0 }])
+            .ok_or(FilterFailure::Undecided("y* (a root of R at or near 0)"))?;
+    }
+    let y = Lanes::from_lanes(lanes);
+    let s11 = recips(&Lanes::horner(&an.s11, y), "s11(y*) (the common root x*)")?;
+    let x = -(Lanes::horner(&an.s10, y) * s11);
     let f = &an.image;
-    let [a1, a2, a3] = f.a;
+    let [a1, a2, a3] = f.a.map(Lanes::splat);
     let xy = x * y;
-    let d1 = a1 + a2 * y - a3 * f.j21 * xy;
-    sign_of(d1, "gamma1 (a.(1, y, -J21 x y))")?;
-    let d2 = a3 + a2 * x - a1 * f.j32 * xy;
-    sign_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
-    Ok(CommonRoot { y, x, xy, d1, d2 })
+    let d1 = a1 + a2 * y - a3 * xy * f.j21;
+    let d1_sign = signs(&d1, "gamma1 (a.(1, y, -J21 x y))")?;
+    let d2 = a3 + a2 * x - a1 * xy * f.j32;
+    let d2_sign = signs(&d2, "alpha3 (a.(-J32 x y, x, 1))")?;
+    let realises = if f.b_sign[1] == 0 {
+        [Realises::Both; L]
+    } else {
+        // the sign of a.beta, without building the frame: with u = (1, y, -J21 x y),
+        // v = (-J32 x y, x, 1), gamma = (a_gamma/d1) u and alpha = (a_alpha/d2) v, so
+        // a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] / (d1 d2): the product of
+        // five certified signs (the determinant is decided more often than a.beta from the
+        // built frame, which carries the two divisions)
+        let one = Lanes::splat(exact(1.0));
+        let u = [one, y, -(xy * f.j21)];
+        let v = [-(xy * f.j32), x, one];
+        let det = signs(
+            &ldot(&[a1, a2, a3], &lcross(&u, &v)),
+            "a.beta (b or mirror)",
+        )?;
+        let mut out = [Realises::Both; L];
+        for i in 0..L {
+            let s = f.b_sign[2] * f.b_sign[0] * d1_sign[i] * d2_sign[i] * det[i];
+            out[i] = if s == f.b_sign[1] {
+                Realises::B
+            } else {
+                Realises::Mirror
+            };
+        }
+        out
+    };
+    Ok(CommonRoots {
+        y,
+        x,
+        xy,
+        d1,
+        d2,
+        realises,
+    })
 }
 
-fn frame_at(an: &Analysis, y: Interval) -> Result<Frame, FilterFailure> {
-    let root = common_root(an, y)?;
-    let realises = realises_of(an, &root)?;
-    let CommonRoot { y, x, xy, d1, d2 } = root;
+/// The lane widths: the real roots of `R` are handled in groups of 8, each group by the
+/// narrowest width that holds it (real roots of the degree-8 `R` come in even numbers, so
+/// the lanes are usually full).
+fn for_real_roots<T>(
+    ys: &[Interval],
+    f2: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
+    f4: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
+    f8: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
+) -> Result<Vec<T>, FilterFailure> {
+    let mut out = Vec::with_capacity(ys.len());
+    for group in ys.chunks(8) {
+        out.extend(match group.len() {
+            1..=2 => f2(group)?,
+            3..=4 => f4(group)?,
+            _ => f8(group)?,
+        });
+    }
+    Ok(out)
+}
+
+/// Which pointing each real root of `R` realises (in increasing `y`).
+fn realises_all(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
+    fn group<const L: usize>(
+        an: &Analysis,
+        ys: &[Interval],
+    ) -> Result<Vec<Realises>, FilterFailure> {
+        Ok(common_roots::<L>(an, ys)?.realises[..ys.len()].to_vec())
+    }
+    for_real_roots(
+        &an.roots.real,
+        |ys| group::<2>(an, ys),
+        |ys| group::<4>(an, ys),
+        |ys| group::<8>(an, ys),
+    )
+}
+
+/// The full orientations at the real roots in `ys` (at most `L`): the frame
+/// (`gamma = (a_gamma/d1)(1, y, -J21 x y)`, `alpha = (a_alpha/d2)(-J32 x y, x, 1)`,
+/// `beta = gamma x alpha`), `k` and the quaternion.
+fn reconstruct<const L: usize>(
+    an: &Analysis,
+    ys: &[Interval],
+    k_beta: Tracked,
+) -> Result<Vec<FloatOrientation>, FilterFailure> {
+    let CommonRoots {
+        y,
+        x,
+        xy,
+        d1,
+        d2,
+        realises,
+    } = common_roots::<L>(an, ys)?;
     let f = &an.image;
     let [aa, _, ag] = f.b;
-    let g1 = ag * recip_of(d1, "gamma1 (a.(1, y, -J21 x y))")?;
-    let gamma = [g1, g1 * y, -(f.j21 * g1 * xy)];
-    let al3 = aa * recip_of(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
-    let alpha = [-(f.j32 * al3 * xy), al3 * x, al3];
-    let beta = tcross(&gamma, &alpha);
-    Ok(Frame {
-        realises,
-        x,
-        alpha,
-        beta,
-        gamma,
-    })
-}
-
-/// Which pointing the orientation at a real root `y*` realises, without building the frame.
-fn realises_at(an: &Analysis, y: Interval) -> Result<Realises, FilterFailure> {
-    realises_of(an, &common_root(an, y)?)
-}
-
-/// The pointing realised at a common root, by the sign of `a.beta`: with
-/// `u = (1, y, -J21 x y)`, `v = (-J32 x y, x, 1)`, `gamma = (a_gamma/d1) u` and
-/// `alpha = (a_alpha/d2) v`, so `a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] /
-/// (d1 d2)`, and its sign is the product of five certified signs. (The determinant is decided
-/// more often than `a.beta` from the built frame, which carries the two divisions.)
-fn realises_of(an: &Analysis, root: &CommonRoot) -> Result<Realises, FilterFailure> {
-    let &CommonRoot { y, x, xy, d1, d2 } = root;
-    let f = &an.image;
-    if f.b_sign[1] == 0 {
-        return Ok(Realises::Both);
-    }
-    let u = [exact(1.0), y, -(f.j21 * xy)];
-    let v = [-(f.j32 * xy), x, exact(1.0)];
-    let det = sign_of(tdot(&f.a, &tcross(&u, &v)), "a.beta (b or mirror)")?;
-    // d1, d2 have certified signs (common_root); a_gamma, a_alpha are nonzero (analyse)
-    let s = f.b_sign[2] * f.b_sign[0] * sign_of(d1, "gamma1")? * sign_of(d2, "alpha3")? * det;
-    let target = f.b_sign[1];
-    Ok(if s == target {
-        Realises::B
-    } else {
-        Realises::Mirror
-    })
-}
-
-/// The full orientation at a real root `y*`: the frame, `k` and the quaternion.
-fn reconstruct(
-    an: &Analysis,
-    y_root: Interval,
-    k_beta: Tracked,
-) -> Result<FloatOrientation, FilterFailure> {
-    let Frame {
-        realises,
-        x,
-        alpha,
-        beta,
-        gamma,
-    } = frame_at(an, y_root)?;
-    let j = &an.image.j;
-    let ka = -tjdot(j, &alpha, &beta);
-    let kg = exact(-4.0) * tjdot(j, &gamma, &beta);
-    let k = [0, 1, 2].map(|i| ka * alpha[i] + k_beta * beta[i] + kg * gamma[i]);
-    let quaternion = quaternion(&alpha, &beta, &gamma)?;
+    let g1 = recips(&d1, "gamma1 (a.(1, y, -J21 x y))")? * ag;
+    let gamma = [g1, g1 * y, -(g1 * xy * f.j21)];
+    let al3 = recips(&d2, "alpha3 (a.(-J32 x y, x, 1))")? * aa;
+    let alpha = [-(al3 * xy * f.j32), al3 * x, al3];
+    let beta = lcross(&gamma, &alpha);
+    let j = &f.j;
+    let ka = -ljdot(j, &alpha, &beta);
+    let kg = ljdot(j, &gamma, &beta) * exact(-4.0);
+    let k = [0, 1, 2].map(|i| ka * alpha[i] + beta[i] * k_beta + kg * gamma[i]);
+    let lane3 = |v: &[Lanes<L>; 3], i: usize| [v[0].lane(i), v[1].lane(i), v[2].lane(i)];
     let e3 = |v: [Tracked; 3]| -> Result<[Interval; 3], FilterFailure> {
         Ok([enclosure(v[0])?, enclosure(v[1])?, enclosure(v[2])?])
     };
-    // y is reported as the certified root interval itself
-    Ok(FloatOrientation {
-        realises,
-        y: y_root,
-        x: enclosure(x)?,
-        alpha: e3(alpha)?,
-        beta: e3(beta)?,
-        gamma: e3(gamma)?,
-        k: e3(k)?,
-        quaternion,
-    })
+    (0..ys.len())
+        .map(|i| {
+            let (al, be, ga) = (lane3(&alpha, i), lane3(&beta, i), lane3(&gamma, i));
+            Ok(FloatOrientation {
+                realises: realises[i],
+                // y is reported as the certified root interval itself
+                y: ys[i],
+                x: enclosure(x.lane(i))?,
+                quaternion: quaternion(&al, &be, &ga)?,
+                alpha: e3(al)?,
+                beta: e3(be)?,
+                gamma: e3(ga)?,
+                k: e3(lane3(&k, i))?,
+            })
+        })
+        .collect()
 }
 
 /// Shepperd's method (the convention of the exact path): the sums on tracked values, the
@@ -572,7 +654,9 @@ fn quaternion(
 /// Same meaning and guarantee as [`Problem::counts`](super::Problem::counts) (which calls this
 /// first and falls back to the exact path on `Err`).
 pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
-    let an = analyse(p)?;
+    // the counts need the roots only in isolating intervals: the inclusion discs usually
+    // decide every sign, and the roots are tightened only when one is undecided
+    let mut an = analyse(p, RealRootWidth::Disc)?;
     let real_roots = an.roots.real_count();
     if p.is_exactly_unit() {
         let (nb, nm) = circle_counts(&an.image)?;
@@ -584,8 +668,14 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
         });
     }
     let (mut nb, mut nm) = (0, 0);
-    for y in &an.roots.real {
-        let realises = realises_at(&an, *y)?;
+    let realises = match realises_all(&an) {
+        Err(FilterFailure::Undecided(_)) => {
+            an.tighten();
+            realises_all(&an)?
+        }
+        other => other?,
+    };
+    for realises in realises {
         nb += usize::from(realises != Realises::Mirror);
         nm += usize::from(realises != Realises::B);
     }
@@ -598,11 +688,12 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
 }
 
 fn orientations_of(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientation>, FilterFailure> {
-    an.roots
-        .real
-        .iter()
-        .map(|y| reconstruct(an, *y, k_beta))
-        .collect()
+    for_real_roots(
+        &an.roots.real,
+        |ys| reconstruct::<2>(an, ys, k_beta),
+        |ys| reconstruct::<4>(an, ys, k_beta),
+        |ys| reconstruct::<8>(an, ys, k_beta),
+    )
 }
 
 /// Every orientation by the float filter (generic branch, in increasing `y`), or the reason it
@@ -624,7 +715,7 @@ pub fn filtered_orientations(
     p: &Problem,
     k_beta: &Rational,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
-    let an = analyse(p)?;
+    let an = analyse(p, RealRootWidth::Tight)?;
     let list = orientations_of(&an, tracked(k_beta)?)?;
     if p.is_exactly_unit() {
         let (nb, nm) = circle_counts(&an.image)?;

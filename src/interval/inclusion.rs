@@ -698,7 +698,7 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             non_real: Vec::new(),
         });
     }
-    certify_midrad(&MidRad::of(p), lead.mig())
+    certify_midrad(&MidRad::of(p), lead.mig(), RealRootWidth::Tight)
 }
 
 /// Certifies all roots of every real polynomial `sum p_k x^k` with `|p_k - mid[k]| <= rad[k]`
@@ -714,6 +714,39 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
 /// assert!(roots.real[1].contains(2f64.sqrt()));
 /// ```
 pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, InclusionFailure> {
+    certify_roots_midrad_with(mid, rad, RealRootWidth::Tight)
+}
+
+/// How narrow [`certify_roots_midrad_with`] makes the real roots' intervals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RealRootWidth {
+    /// The real extent of each root's inclusion disc: isolating (exactly one root of every
+    /// polynomial of the box), typically some ten times wider than [`RealRootWidth::Tight`],
+    /// and free -- enough when only the count, or signs at the roots, are needed.
+    Disc,
+    /// Narrowed inside the disc to where the certified signs of the polynomial change
+    /// (typically a few ulps for a well-conditioned root); see [`tighten_real_roots`].
+    Tight,
+}
+
+/// [`certify_roots_midrad`] with a choice of how narrow the real roots' intervals are made;
+/// every other guarantee is the same. [`tighten_real_roots`] narrows [`RealRootWidth::Disc`]
+/// results later, when they turn out to be needed.
+///
+/// ```
+/// use resultant_toolkit::interval::{certify_roots_midrad_with, tighten_real_roots, RealRootWidth};
+/// let (mid, rad) = ([-2.0, 0.0, 1.0], [1e-15, 0.0, 0.0]);
+/// let mut roots = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Disc).unwrap();
+/// let disc = roots.real[1];
+/// tighten_real_roots(&mid, &rad, &mut roots);
+/// assert!(disc.lo <= roots.real[1].lo && roots.real[1].hi <= disc.hi);
+/// assert!(roots.real[1].contains(2f64.sqrt()));
+/// ```
+pub fn certify_roots_midrad_with(
+    mid: &[f64],
+    rad: &[f64],
+    width: RealRootWidth,
+) -> Result<RootInclusion, InclusionFailure> {
     assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
     let coeff = |k: usize| Interval {
         lo: down(mid[k] - rad[k]),
@@ -734,19 +767,43 @@ pub fn certify_roots_midrad(mid: &[f64], rad: &[f64]) -> Result<RootInclusion, I
     }) {
         return Err(InclusionFailure::NonFinite);
     }
+    certify_midrad(&midrad_box(mid, rad), lead.mig(), width)
+}
+
+/// The [`MidRad`] of a finite coefficient box (each radius rounded up once more, so that the
+/// box is certainly covered whatever rounding produced `rad`).
+fn midrad_box(mid: &[f64], rad: &[f64]) -> MidRad {
     let rad_up: Buf<f64> = rad
         .iter()
         .map(|&r| if r == 0.0 { 0.0 } else { up(r) })
         .collect();
-    certify_midrad(
-        &MidRad::with_radii(mid.iter().copied().collect(), &rad_up),
-        lead.mig(),
-    )
+    MidRad::with_radii(mid.iter().copied().collect(), &rad_up)
+}
+
+/// Narrows every real root's interval in `roots` (as from [`certify_roots_midrad_with`] on
+/// the same box `mid +- rad`) to where the certified signs of every polynomial of the box
+/// change, as [`RealRootWidth::Tight`] does. Each new interval lies inside the old one, and
+/// holds its root whenever the old one isolated it (a sign change inside an interval that
+/// holds exactly one root encloses that root); an interval that cannot be narrowed is kept.
+pub fn tighten_real_roots(mid: &[f64], rad: &[f64], roots: &mut RootInclusion) {
+    assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
+    let finite = mid.iter().chain(rad).all(|x| x.is_finite());
+    if mid.len() < 3 || !finite {
+        return;
+    }
+    let mr = midrad_box(mid, rad);
+    for iv in roots.real.iter_mut() {
+        *iv = tighten(&mr, iv.mid(), *iv);
+    }
 }
 
 /// The certification proper (degree `n >= 2`, leading coefficients bounded below in modulus by
 /// `lead_low > 0`, all finite).
-fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, InclusionFailure> {
+fn certify_midrad(
+    mr: &MidRad,
+    lead_low: f64,
+    width: RealRootWidth,
+) -> Result<RootInclusion, InclusionFailure> {
     let n = mr.degree();
     let (z, converged) = aberth(mr);
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
@@ -754,18 +811,26 @@ fn certify_midrad(mr: &MidRad, lead_low: f64) -> Result<RootInclusion, Inclusion
     }
     // constant degrees: stack arrays, no bounds checks in the loops
     match n {
-        2 => certify_fixed::<2>(mr, lead_low, &z, converged),
-        3 => certify_fixed::<3>(mr, lead_low, &z, converged),
-        4 => certify_fixed::<4>(mr, lead_low, &z, converged),
-        5 => certify_fixed::<5>(mr, lead_low, &z, converged),
-        6 => certify_fixed::<6>(mr, lead_low, &z, converged),
-        7 => certify_fixed::<7>(mr, lead_low, &z, converged),
-        8 => certify_fixed::<8>(mr, lead_low, &z, converged),
+        2 => certify_fixed::<2>(mr, lead_low, &z, converged, width),
+        3 => certify_fixed::<3>(mr, lead_low, &z, converged, width),
+        4 => certify_fixed::<4>(mr, lead_low, &z, converged, width),
+        5 => certify_fixed::<5>(mr, lead_low, &z, converged, width),
+        6 => certify_fixed::<6>(mr, lead_low, &z, converged, width),
+        7 => certify_fixed::<7>(mr, lead_low, &z, converged, width),
+        8 => certify_fixed::<8>(mr, lead_low, &z, converged, width),
         _ => {
             let mut zs = z.to_vec();
             let mut dist = vec![0.0; n * n];
             let mut radius = vec![0.0; n];
-            certify_kernel(mr, lead_low, &mut zs, &mut dist, &mut radius, converged)
+            certify_kernel(
+                mr,
+                lead_low,
+                &mut zs,
+                &mut dist,
+                &mut radius,
+                converged,
+                width,
+            )
         }
     }
 }
@@ -775,6 +840,7 @@ fn certify_fixed<const N: usize>(
     lead_low: f64,
     z: &[C],
     converged: bool,
+    width: RealRootWidth,
 ) -> Result<RootInclusion, InclusionFailure> {
     let mut zs = [C::new(0.0, 0.0); N];
     zs.copy_from_slice(&z[..N]);
@@ -787,6 +853,7 @@ fn certify_fixed<const N: usize>(
         dist.as_flattened_mut(),
         &mut radius,
         converged,
+        width,
     )
 }
 
@@ -800,6 +867,7 @@ fn certify_kernel(
     dist: &mut [f64],
     radius: &mut [f64],
     converged: bool,
+    width: RealRootWidth,
 ) -> Result<RootInclusion, InclusionFailure> {
     let n = z.len();
     let (dist, radius) = (&mut dist[..n * n], &mut radius[..n]);
@@ -856,7 +924,18 @@ fn certify_kernel(
     let mut non_real = Vec::with_capacity(n);
     for i in 0..n {
         if z[i].im == 0.0 {
-            real.push(tighten(mr, z[i].re, radius[i]));
+            let disc = if radius[i] == 0.0 {
+                Interval::point(z[i].re)
+            } else {
+                Interval {
+                    lo: down(z[i].re - radius[i]),
+                    hi: up(z[i].re + radius[i]),
+                }
+            };
+            real.push(match width {
+                RealRootWidth::Disc => disc,
+                RealRootWidth::Tight => tighten(mr, z[i].re, disc),
+            });
         } else if z[i].im.abs() > radius[i] {
             non_real.push(IncludedRoot::NonReal {
                 re: z[i].re,
@@ -871,17 +950,14 @@ fn certify_kernel(
     Ok(RootInclusion { real, non_real })
 }
 
-/// The real root in the disc `[x - rho, x + rho]` (which holds exactly one root) lies in any
-/// subinterval at whose ends every polynomial of the box has opposite, certified signs; try a
-/// few widths from a few ulps upwards and keep the smallest that works.
-fn tighten(mr: &MidRad, x: f64, rho: f64) -> Interval {
-    let disc = Interval {
-        lo: down(x - rho),
-        hi: up(x + rho),
-    };
-    if rho == 0.0 {
-        return Interval::point(x);
+/// The real root in `disc` (an interval that holds exactly one root, and `x` inside it) lies
+/// in any subinterval at whose ends every polynomial of the box has opposite, certified signs;
+/// try a few widths about `x` from a few ulps upwards and keep the smallest that works.
+fn tighten(mr: &MidRad, x: f64, disc: Interval) -> Interval {
+    if disc.lo == disc.hi {
+        return disc;
     }
+    let rho = (disc.hi - x).max(x - disc.lo);
     // first guess: twice the evaluation error over the slope (the width at which the signs
     // become decidable), at least 4 ulps
     let (_, slope) = mr.eval_real_with_derivative(x);
@@ -932,6 +1008,35 @@ mod tests {
             assert!(iv.contains(r), "{iv} misses {r}");
             assert!(iv.width() <= 1e-10 * r.abs().max(1.0), "{iv} too wide");
         }
+    }
+
+    #[test]
+    fn disc_width_isolates_and_tightening_narrows_inside_it() {
+        let roots = [-3.0, -0.5, 0.25, 1.0, 2.0, 7.0, 11.0, 100.0];
+        let p = from_roots(&roots);
+        let mid: Vec<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
+        // a coefficient box a little wider than the exact one: roots stay simple
+        let rad: Vec<f64> = mid.iter().map(|m| m.abs() * 1e-14).collect();
+        let mut discs = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Disc).unwrap();
+        let tight = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Tight).unwrap();
+        assert_eq!(discs.real_count(), 8);
+        assert_eq!(tight.real_count(), 8);
+        let before = discs.real.clone();
+        for w in before.windows(2) {
+            assert!(w[0].hi < w[1].lo, "discs {} and {} overlap", w[0], w[1]);
+        }
+        tighten_real_roots(&mid, &rad, &mut discs);
+        let mut narrowed = 0;
+        for (((d, t), after), r) in before.iter().zip(&tight.real).zip(&discs.real).zip(roots) {
+            assert!(d.contains(r) && t.contains(r) && after.contains(r), "{r}");
+            assert!(d.lo <= t.lo && t.hi <= d.hi, "{t} not inside {d}");
+            assert!(
+                d.lo <= after.lo && after.hi <= d.hi,
+                "{after} not inside {d}"
+            );
+            narrowed += usize::from(after.width() < d.width());
+        }
+        assert!(narrowed >= 6, "only {narrowed} of 8 narrowed");
     }
 
     #[test]

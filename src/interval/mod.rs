@@ -42,11 +42,11 @@ mod poly;
 mod tracked;
 
 pub use inclusion::{
-    approximate_roots, certify_roots, certify_roots_midrad, IncludedRoot, InclusionFailure,
-    RootInclusion,
+    approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_with,
+    tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth, RootInclusion,
 };
 pub use poly::IntervalPoly;
-pub use tracked::Tracked;
+pub use tracked::{Tracked, TrackedLanes};
 
 use crate::exact::{f64_exact, rational_to_f64_bracket, Rational};
 use std::fmt;

@@ -169,6 +169,38 @@ impl Tracked {
     }
 }
 
+/// The rules of the module documentation, shared by [`Tracked`] and [`TrackedLanes`] (one
+/// source for the arithmetic that the proofs rest on).
+mod rules {
+    use super::{ETA, U};
+
+    /// The bound of `v = fl(x +- y)`: `ex + ey + u |v| + eta`.
+    #[inline(always)]
+    pub fn sum_bound(ex: f64, ey: f64, v: f64) -> f64 {
+        ex + ey + (U * v.abs() + ETA)
+    }
+
+    /// The bound of `v = fl(x y)`: `|vx| ey + ex |vy| + ex ey + u |v| + 3 eta` (three products
+    /// of bounds and the value's own rounding may each lose up to `eta / 2` below the normal
+    /// range: `3 eta` covers them).
+    #[inline(always)]
+    pub fn product_bound(vx: f64, ex: f64, vy: f64, ey: f64, v: f64) -> f64 {
+        vx.abs() * ey + ex * vy.abs() + ex * ey + (U * v.abs() + 3.0 * ETA)
+    }
+
+    /// The depth of a sum's bound: its inputs' plus 3 roundings.
+    #[inline(always)]
+    pub fn sum_depth(kx: u32, ky: u32) -> u32 {
+        kx.max(ky).saturating_add(3)
+    }
+
+    /// The depth of a product's bound: its inputs' plus 5 roundings.
+    #[inline(always)]
+    pub fn product_depth(kx: u32, ky: u32) -> u32 {
+        kx.max(ky).saturating_add(5)
+    }
+}
+
 impl std::ops::Add for Tracked {
     type Output = Tracked;
     #[inline]
@@ -176,8 +208,8 @@ impl std::ops::Add for Tracked {
         let v = self.v + o.v;
         Tracked {
             v,
-            e: self.e + o.e + (U * v.abs() + ETA),
-            k: self.k.max(o.k).saturating_add(3),
+            e: rules::sum_bound(self.e, o.e, v),
+            k: rules::sum_depth(self.k, o.k),
         }
     }
 }
@@ -189,8 +221,8 @@ impl std::ops::Sub for Tracked {
         let v = self.v - o.v;
         Tracked {
             v,
-            e: self.e + o.e + (U * v.abs() + ETA),
-            k: self.k.max(o.k).saturating_add(3),
+            e: rules::sum_bound(self.e, o.e, v),
+            k: rules::sum_depth(self.k, o.k),
         }
     }
 }
@@ -202,10 +234,8 @@ impl std::ops::Mul for Tracked {
         let v = self.v * o.v;
         Tracked {
             v,
-            // three products of bounds and the value's own rounding may each lose up to
-            // eta / 2 below the normal range: 3 eta covers them
-            e: self.v.abs() * o.e + self.e * o.v.abs() + self.e * o.e + (U * v.abs() + 3.0 * ETA),
-            k: self.k.max(o.k).saturating_add(5),
+            e: rules::product_bound(self.v, self.e, o.v, o.e, v),
+            k: rules::product_depth(self.k, o.k),
         }
     }
 }
@@ -215,6 +245,137 @@ impl std::ops::Neg for Tracked {
     #[inline]
     fn neg(self) -> Tracked {
         Tracked { v: -self.v, ..self }
+    }
+}
+
+/// `L` independent [`Tracked`] values operated on together, stored by component (all values,
+/// all bounds, all depths), so that each operation is a loop over the lanes that the compiler
+/// vectorises.
+///
+/// Every lane follows exactly the rules of [`Tracked`] (the same functions compute them), so
+/// [`TrackedLanes::lane`] is bit for bit the [`Tracked`] that the scalar program would give,
+/// with the same guarantee. The float filter uses it for the real roots of `R`: the per-root
+/// work is a long chain of dependent operations, and running the chains of all the roots side
+/// by side keeps the processor busy where one chain would wait on each result.
+///
+/// ```
+/// use resultant_toolkit::interval::{Tracked, TrackedLanes};
+/// let x = TrackedLanes::from_lanes([Tracked::exact(0.1), Tracked::exact(3.0)]);
+/// let y = x * x - TrackedLanes::splat(Tracked::exact(1.0));
+/// assert_eq!(y.lane(1), Tracked::exact(3.0) * Tracked::exact(3.0) - Tracked::exact(1.0));
+/// assert_eq!(y.lane(1).sign(), Some(1));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TrackedLanes<const L: usize> {
+    v: [f64; L],
+    e: [f64; L],
+    k: [u32; L],
+}
+
+impl<const L: usize> TrackedLanes<L> {
+    /// The same value in every lane.
+    #[inline]
+    pub fn splat(t: Tracked) -> Self {
+        TrackedLanes {
+            v: [t.v; L],
+            e: [t.e; L],
+            k: [t.k; L],
+        }
+    }
+
+    /// The lanes `t[0], ..., t[L - 1]`.
+    #[inline]
+    pub fn from_lanes(t: [Tracked; L]) -> Self {
+        TrackedLanes {
+            v: t.map(|x| x.v),
+            e: t.map(|x| x.e),
+            k: t.map(|x| x.k),
+        }
+    }
+
+    /// Lane `i` as a [`Tracked`] value. Panics if `i >= L`.
+    #[inline]
+    pub fn lane(&self, i: usize) -> Tracked {
+        Tracked {
+            v: self.v[i],
+            e: self.e[i],
+            k: self.k[i],
+        }
+    }
+
+    /// Horner's rule `(..(c_n y + c_(n-1)) y + ..) y + c_0` on scalar coefficients (lowest
+    /// degree first, at least one), at the lanes' points; the same operations as the scalar
+    /// rule in each lane.
+    #[inline]
+    pub fn horner(c: &[Tracked], y: Self) -> Self {
+        let (last, rest) = c.split_last().expect("at least one coefficient");
+        let mut acc = TrackedLanes::splat(*last);
+        for &ck in rest.iter().rev() {
+            acc = acc * y + TrackedLanes::splat(ck);
+        }
+        acc
+    }
+}
+
+impl<const L: usize> std::ops::Add for TrackedLanes<L> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        let mut out = self;
+        for i in 0..L {
+            out.v[i] = self.v[i] + o.v[i];
+            out.e[i] = rules::sum_bound(self.e[i], o.e[i], out.v[i]);
+            out.k[i] = rules::sum_depth(self.k[i], o.k[i]);
+        }
+        out
+    }
+}
+
+impl<const L: usize> std::ops::Sub for TrackedLanes<L> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        let mut out = self;
+        for i in 0..L {
+            out.v[i] = self.v[i] - o.v[i];
+            out.e[i] = rules::sum_bound(self.e[i], o.e[i], out.v[i]);
+            out.k[i] = rules::sum_depth(self.k[i], o.k[i]);
+        }
+        out
+    }
+}
+
+impl<const L: usize> std::ops::Mul for TrackedLanes<L> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, o: Self) -> Self {
+        let mut out = self;
+        for i in 0..L {
+            out.v[i] = self.v[i] * o.v[i];
+            out.e[i] = rules::product_bound(self.v[i], self.e[i], o.v[i], o.e[i], out.v[i]);
+            out.k[i] = rules::product_depth(self.k[i], o.k[i]);
+        }
+        out
+    }
+}
+
+/// Every lane times the same scalar.
+impl<const L: usize> std::ops::Mul<Tracked> for TrackedLanes<L> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, o: Tracked) -> Self {
+        self * TrackedLanes::splat(o)
+    }
+}
+
+impl<const L: usize> std::ops::Neg for TrackedLanes<L> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        TrackedLanes {
+            v: self.v.map(|x| -x),
+            ..self
+        }
     }
 }
 
@@ -402,6 +563,66 @@ mod tests {
             }
         }
         assert_eq!(Tracked::exact(0.0).recip(), None);
+    }
+
+    #[test]
+    fn lanes_are_the_scalar_programs_bit_for_bit() {
+        // random programs run once on four lanes and once per lane on scalars: every lane
+        // must be the scalar result exactly (value, bound and depth), so the lanes inherit
+        // the scalar guarantee checked above
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(29);
+        for _ in 0..500 {
+            let mut scalar: Vec<[Tracked; 4]> = Vec::new();
+            let mut lanes: Vec<TrackedLanes<4>> = Vec::new();
+            for _ in 0..4 {
+                let t: [Tracked; 4] = [0; 4].map(|_| {
+                    let x: f64 = rng.random_range(-3.0..3.0);
+                    Tracked::from_interval(Interval::new(x, x + 1e-13).unwrap()).unwrap()
+                });
+                scalar.push(t);
+                lanes.push(TrackedLanes::from_lanes(t));
+            }
+            let c: Vec<Tracked> = (0..5)
+                .map(|_| Tracked::from_interval(Interval::ratio(rng.random_range(-9..9), 7)))
+                .map(Option::unwrap)
+                .collect();
+            for _ in 0..12 {
+                let (i, j) = (
+                    rng.random_range(0..scalar.len()),
+                    rng.random_range(0..scalar.len()),
+                );
+                let op = rng.random_range(0..6);
+                let s: [Tracked; 4] = std::array::from_fn(|l| {
+                    let (x, y) = (scalar[i][l], scalar[j][l]);
+                    match op {
+                        0 => x + y,
+                        1 => x - y,
+                        2 => x * y,
+                        3 => x * c[0],
+                        4 => -x,
+                        _ => c[4] * x + c[3],
+                    }
+                });
+                let (x, y) = (lanes[i], lanes[j]);
+                let v = match op {
+                    0 => x + y,
+                    1 => x - y,
+                    2 => x * y,
+                    3 => x * c[0],
+                    4 => -x,
+                    _ => TrackedLanes::horner(&c[3..], x),
+                };
+                for (l, want) in s.iter().enumerate() {
+                    assert_eq!(v.lane(l), *want, "op {op}, lane {l}");
+                }
+                scalar.push(s);
+                lanes.push(v);
+            }
+        }
+        assert_eq!(
+            TrackedLanes::<3>::splat(Tracked::exact(2.5)).lane(2),
+            Tracked::exact(2.5)
+        );
     }
 
     #[test]
