@@ -409,20 +409,12 @@ type Lanes<const L: usize> = TrackedLanes<L>;
 
 /// The certified sign in every lane, declining with `what` when one is undecided.
 fn signs<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<[i8; L], FilterFailure> {
-    let mut out = [0; L];
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = sign_of(t.lane(i), what)?;
-    }
-    Ok(out)
+    t.signs().ok_or(FilterFailure::Undecided(what))
 }
 
 /// `1/t` in every lane, each divisor's sign certified (else the filter declines).
 fn recips<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<Lanes<L>, FilterFailure> {
-    let mut out = [ZERO; L];
-    for (i, o) in out.iter_mut().enumerate() {
-        *o = recip_of(t.lane(i), what)?;
-    }
-    Ok(Lanes::from_lanes(out))
+    t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
 fn ldot<const L: usize>(u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
@@ -514,22 +506,22 @@ fn common_roots<const L: usize>(
 
 /// The lane widths: the real roots of `R` are handled in groups of 8, each group by the
 /// narrowest width that holds it (real roots of the degree-8 `R` come in even numbers, so
-/// the lanes are usually full).
+/// the lanes are usually full); each group appends one result per root to `out`.
 fn for_real_roots<T>(
     ys: &[Interval],
-    f2: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
-    f4: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
-    f8: impl Fn(&[Interval]) -> Result<Vec<T>, FilterFailure>,
-) -> Result<Vec<T>, FilterFailure> {
-    let mut out = Vec::with_capacity(ys.len());
+    out: &mut Vec<T>,
+    f2: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
+    f4: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
+    f8: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
+) -> Result<(), FilterFailure> {
     for group in ys.chunks(8) {
-        out.extend(match group.len() {
-            1..=2 => f2(group)?,
-            3..=4 => f4(group)?,
-            _ => f8(group)?,
-        });
+        match group.len() {
+            1..=2 => f2(group, out)?,
+            3..=4 => f4(group, out)?,
+            _ => f8(group, out)?,
+        }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// Which pointing each real root of `R` realises (in increasing `y`).
@@ -537,25 +529,31 @@ fn realises_all(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
     fn group<const L: usize>(
         an: &Analysis,
         ys: &[Interval],
-    ) -> Result<Vec<Realises>, FilterFailure> {
-        Ok(common_roots::<L>(an, ys)?.realises[..ys.len()].to_vec())
+        out: &mut Vec<Realises>,
+    ) -> Result<(), FilterFailure> {
+        out.extend_from_slice(&common_roots::<L>(an, ys)?.realises[..ys.len()]);
+        Ok(())
     }
+    let mut out = Vec::with_capacity(an.roots.real.len());
     for_real_roots(
         &an.roots.real,
-        |ys| group::<2>(an, ys),
-        |ys| group::<4>(an, ys),
-        |ys| group::<8>(an, ys),
-    )
+        &mut out,
+        |ys, out| group::<2>(an, ys, out),
+        |ys, out| group::<4>(an, ys, out),
+        |ys, out| group::<8>(an, ys, out),
+    )?;
+    Ok(out)
 }
 
-/// The full orientations at the real roots in `ys` (at most `L`): the frame
-/// (`gamma = (a_gamma/d1)(1, y, -J21 x y)`, `alpha = (a_alpha/d2)(-J32 x y, x, 1)`,
+/// The full orientations at the real roots in `ys` (at most `L`), appended to `out`: the
+/// frame (`gamma = (a_gamma/d1)(1, y, -J21 x y)`, `alpha = (a_alpha/d2)(-J32 x y, x, 1)`,
 /// `beta = gamma x alpha`), `k` and the quaternion.
 fn reconstruct<const L: usize>(
     an: &Analysis,
     ys: &[Interval],
     k_beta: Tracked,
-) -> Result<Vec<FloatOrientation>, FilterFailure> {
+    out: &mut Vec<FloatOrientation>,
+) -> Result<(), FilterFailure> {
     let CommonRoots {
         y,
         x,
@@ -575,76 +573,87 @@ fn reconstruct<const L: usize>(
     let ka = -ljdot(j, &alpha, &beta);
     let kg = ljdot(j, &gamma, &beta) * exact(-4.0);
     let k = [0, 1, 2].map(|i| ka * alpha[i] + beta[i] * k_beta + kg * gamma[i]);
-    let lane3 = |v: &[Lanes<L>; 3], i: usize| [v[0].lane(i), v[1].lane(i), v[2].lane(i)];
-    let e3 = |v: [Tracked; 3]| -> Result<[Interval; 3], FilterFailure> {
-        Ok([enclosure(v[0])?, enclosure(v[1])?, enclosure(v[2])?])
+    let quaternion = quaternions(&alpha, &beta, &gamma, ys.len())?;
+    let e3 = |v: &[Lanes<L>; 3], i: usize| -> Result<[Interval; 3], FilterFailure> {
+        Ok([
+            enclosure(v[0].lane(i))?,
+            enclosure(v[1].lane(i))?,
+            enclosure(v[2].lane(i))?,
+        ])
     };
-    (0..ys.len())
-        .map(|i| {
-            let (al, be, ga) = (lane3(&alpha, i), lane3(&beta, i), lane3(&gamma, i));
-            Ok(FloatOrientation {
-                realises: realises[i],
-                // y is reported as the certified root interval itself
-                y: ys[i],
-                x: enclosure(x.lane(i))?,
-                quaternion: quaternion(&al, &be, &ga)?,
-                alpha: e3(al)?,
-                beta: e3(be)?,
-                gamma: e3(ga)?,
-                k: e3(lane3(&k, i))?,
-            })
-        })
-        .collect()
+    for (i, q) in quaternion.iter().enumerate().take(ys.len()) {
+        out.push(FloatOrientation {
+            realises: realises[i],
+            // y is reported as the certified root interval itself
+            y: ys[i],
+            x: enclosure(x.lane(i))?,
+            alpha: e3(&alpha, i)?,
+            beta: e3(&beta, i)?,
+            gamma: e3(&gamma, i)?,
+            k: e3(&k, i)?,
+            quaternion: [
+                enclosure(q[0])?,
+                enclosure(q[1])?,
+                enclosure(q[2])?,
+                enclosure(q[3])?,
+            ],
+        });
+    }
+    Ok(())
 }
 
-/// Shepperd's method (the convention of the exact path): the sums on tracked values, the
-/// square root and the divisions on enclosures.
-fn quaternion(
-    alpha: &[Tracked; 3],
-    beta: &[Tracked; 3],
-    gamma: &[Tracked; 3],
-) -> Result<[Interval; 4], FilterFailure> {
+/// Shepperd's method (the convention of the exact path) in the first `n` lanes: the four
+/// candidates `1 +- c00 +- c11 +- c22 = 4 q_m^2` and the six off-diagonal sums and
+/// differences side by side; per lane, the largest candidate's certified square root
+/// `2 q_m` and the other components `pair / (4 q_m)`, then `q -> -q` where needed for
+/// `w >= 0`. All on tracked values.
+fn quaternions<const L: usize>(
+    alpha: &[Lanes<L>; 3],
+    beta: &[Lanes<L>; 3],
+    gamma: &[Lanes<L>; 3],
+    n: usize,
+) -> Result<[[Tracked; 4]; L], FilterFailure> {
     let col = [alpha, beta, gamma];
     let c = |i: usize, j: usize| col[j][i];
-    let one = exact(1.0);
+    let one = Lanes::splat(exact(1.0));
     let sq = [
         one + c(0, 0) + c(1, 1) + c(2, 2),
         one + c(0, 0) - c(1, 1) - c(2, 2),
         one - c(0, 0) + c(1, 1) - c(2, 2),
         one - c(0, 0) - c(1, 1) + c(2, 2),
     ];
-    let best = (0..4)
-        .max_by(|&i, &k| sq[i].value().total_cmp(&sq[k].value()))
-        .expect("4 candidates");
-    let two_q = enclosure(sq[best])?
-        .sqrt()
-        .filter(|s| s.lo > 0.0)
-        .ok_or(FilterFailure::Undecided("quaternion pivot"))?;
-    let four_q = two_q * Interval::point(2.0);
-    let pair = |i: usize, k: usize| -> Tracked {
-        match (i.min(k), i.max(k)) {
-            (0, 1) => c(2, 1) - c(1, 2),
-            (0, 2) => c(0, 2) - c(2, 0),
-            (0, 3) => c(1, 0) - c(0, 1),
-            (1, 2) => c(0, 1) + c(1, 0),
-            (1, 3) => c(0, 2) + c(2, 0),
-            _ => c(1, 2) + c(2, 1),
+    // pair[m][i]: the numerator 4 q_m q_i of q_i when q_m is the pivot (the diagonal is
+    // never read: the pivot itself is the square root)
+    let (p01, p02, p03) = (c(2, 1) - c(1, 2), c(0, 2) - c(2, 0), c(1, 0) - c(0, 1));
+    let (p12, p13, p23) = (c(0, 1) + c(1, 0), c(0, 2) + c(2, 0), c(1, 2) + c(2, 1));
+    let pair = [
+        [p01, p01, p02, p03],
+        [p01, p01, p12, p13],
+        [p02, p12, p12, p23],
+        [p03, p13, p23, p23],
+    ];
+    let mut q = [[ZERO; 4]; L];
+    for (l, ql) in q.iter_mut().enumerate().take(n) {
+        let best = (0..4)
+            .max_by(|&i, &m| sq[i].lane(l).value().total_cmp(&sq[m].lane(l).value()))
+            .expect("4 candidates");
+        let two_q = sq[best]
+            .lane(l)
+            .sqrt()
+            .ok_or(FilterFailure::Undecided("quaternion pivot"))?;
+        let inv = recip_of(two_q * exact(2.0), "quaternion pivot")?;
+        for (i, qi) in ql.iter_mut().enumerate() {
+            *qi = if i == best {
+                two_q * exact(0.5)
+            } else {
+                pair[best][i].lane(l) * inv
+            };
         }
-    };
-    let mut q = [Interval::point(0.0); 4];
-    for (i, qi) in q.iter_mut().enumerate() {
-        *qi = if i == best {
-            two_q * Interval::point(0.5)
-        } else {
-            enclosure(pair(best, i))? / four_q
-        };
-    }
-    // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn) the
-    // exact path decides which of q, -q is reported, so the filter declines
-    match q[0].sign() {
-        Some(-1) => q = q.map(|x| -x),
-        Some(_) => {}
-        None => return Err(FilterFailure::Undecided("the sign of the quaternion's w")),
+        // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn)
+        // the exact path decides which of q, -q is reported, so the filter declines
+        if sign_of(ql[0], "the sign of the quaternion's w")? < 0 {
+            *ql = ql.map(|x| -x);
+        }
     }
     Ok(q)
 }
@@ -688,12 +697,15 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
 }
 
 fn orientations_of(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientation>, FilterFailure> {
+    let mut out = Vec::with_capacity(an.roots.real.len());
     for_real_roots(
         &an.roots.real,
-        |ys| reconstruct::<2>(an, ys, k_beta),
-        |ys| reconstruct::<4>(an, ys, k_beta),
-        |ys| reconstruct::<8>(an, ys, k_beta),
-    )
+        &mut out,
+        |ys, out| reconstruct::<2>(an, ys, k_beta, out),
+        |ys, out| reconstruct::<4>(an, ys, k_beta, out),
+        |ys, out| reconstruct::<8>(an, ys, k_beta, out),
+    )?;
+    Ok(out)
 }
 
 /// Every orientation by the float filter (generic branch, in increasing `y`), or the reason it

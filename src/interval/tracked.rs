@@ -101,14 +101,8 @@ impl Tracked {
     /// overflow, or a depth beyond `1e-3 / u`).
     #[inline]
     pub fn radius(&self) -> Option<f64> {
-        if self.e == 0.0 {
-            return Some(0.0);
-        }
-        if self.e.is_finite() && self.v.is_finite() && f64::from(self.k) <= MAX_DEPTH {
-            Some(up(self.e * up(1.0 + 1.01 * f64::from(self.k) * U)))
-        } else {
-            None
-        }
+        let (r, claimed) = rules::radius(self.v, self.e, self.k);
+        claimed.then_some(r)
     }
 
     /// An enclosure of the exact value ([`Interval::ENTIRE`] when no bound is claimed).
@@ -157,22 +151,59 @@ impl Tracked {
     /// `1/X` with `|X - v| <= r` is within `r / (|v| (|v| - r))` of `1/v`, and `fl(1/v)`
     /// within `u |fl(1/v)| + eta` of `1/v`; both computed with upward rounding.
     pub fn recip(self) -> Option<Tracked> {
+        let (q, e, ok) = rules::recip(self.v, self.radius()?);
+        ok.then_some(Tracked { v: q, e, k: 0 })
+    }
+
+    /// `sqrt(x)` for a value certified positive (`v - radius > 0`; else `None`): every
+    /// `sqrt(X)` with `|X - v| <= r` is within `r / (sqrt(v - r) + sqrt(v)) <= r / sqrt(v - r)`
+    /// of `sqrt(v)`, and the correctly rounded `fl(sqrt(v))` within `u fl(sqrt(v))` of
+    /// `sqrt(v)`; both computed with upward rounding.
+    pub fn sqrt(self) -> Option<Tracked> {
         let r = self.radius()?;
-        let m = self.v.abs();
-        if m.partial_cmp(&r) != Some(std::cmp::Ordering::Greater) {
+        let low = down(self.v - r);
+        if low.is_nan() || low <= 0.0 {
             return None;
         }
-        let q = 1.0 / self.v;
-        let spread = up(r / down(m * down(m - r)));
-        let e = up(up(spread + up(U * q.abs())) + ETA);
-        (q.is_finite() && e.is_finite()).then_some(Tracked { v: q, e, k: 0 })
+        let s = self.v.sqrt();
+        let spread = if r == 0.0 {
+            0.0
+        } else {
+            up(r / down(low.sqrt()))
+        };
+        let e = up(up(spread + up(U * s)) + ETA);
+        (s.is_finite() && e.is_finite()).then_some(Tracked { v: s, e, k: 0 })
     }
 }
 
 /// The rules of the module documentation, shared by [`Tracked`] and [`TrackedLanes`] (one
 /// source for the arithmetic that the proofs rest on).
 mod rules {
-    use super::{ETA, U};
+    use super::{down, up, ETA, MAX_DEPTH, U};
+
+    /// The radius of `(v, e, k)`: `fl(e) (1 + 1.01 k u)` rounded up (exactly 0 when `e = 0`),
+    /// and whether it is claimed (`v`, `e` finite and `k u <= 1e-3`). Branch-free, so that
+    /// the lanes' loop vectorises.
+    #[inline(always)]
+    pub fn radius(v: f64, e: f64, k: u32) -> (f64, bool) {
+        let depth = f64::from(k);
+        let r = up(e * up(1.0 + 1.01 * depth * U));
+        let exact = e == 0.0;
+        let claimed = exact | (e.is_finite() & v.is_finite() & (depth <= MAX_DEPTH));
+        (if exact { 0.0 } else { r }, claimed)
+    }
+
+    /// `1/X` for `|X - v| <= r`: the value `q = fl(1/v)`, its bound
+    /// `r / (|v| (|v| - r)) + u |q| + eta` rounded up, and whether it holds (`|v| > r`, both
+    /// finite); see [`Tracked::recip`](super::Tracked::recip).
+    #[inline(always)]
+    pub fn recip(v: f64, r: f64) -> (f64, f64, bool) {
+        let m = v.abs();
+        let q = 1.0 / v;
+        let spread = up(r / down(m * down(m - r)));
+        let e = up(up(spread + up(U * q.abs())) + ETA);
+        (q, e, (m > r) & q.is_finite() & e.is_finite())
+    }
 
     /// The bound of `v = fl(x +- y)`: `ex + ey + u |v| + eta`.
     #[inline(always)]
@@ -303,6 +334,51 @@ impl<const L: usize> TrackedLanes<L> {
         }
     }
 
+    /// Every lane's radius (as [`Tracked::radius`]), or `None` when some lane claims none.
+    #[inline]
+    pub fn radii(&self) -> Option<[f64; L]> {
+        let mut r = [0.0; L];
+        let mut claimed = true;
+        for (i, ri) in r.iter_mut().enumerate() {
+            let (radius, c) = rules::radius(self.v[i], self.e[i], self.k[i]);
+            *ri = radius;
+            claimed &= c;
+        }
+        claimed.then_some(r)
+    }
+
+    /// Every lane's certified sign (as [`Tracked::sign`]), or `None` when some lane's is
+    /// undecided.
+    #[inline]
+    pub fn signs(&self) -> Option<[i8; L]> {
+        let r = self.radii()?;
+        let mut out = [0i8; L];
+        let mut decided = true;
+        for i in 0..L {
+            let (pos, neg) = (self.v[i] > r[i], self.v[i] < -r[i]);
+            out[i] = i8::from(pos) - i8::from(neg);
+            decided &= pos | neg;
+        }
+        decided.then_some(out)
+    }
+
+    /// `1/x` in every lane (as [`Tracked::recip`]), or `None` when some divisor's sign is
+    /// not certified.
+    #[inline]
+    pub fn recip(&self) -> Option<Self> {
+        let r = self.radii()?;
+        let mut out = *self;
+        let mut ok = true;
+        for (i, &ri) in r.iter().enumerate() {
+            let (q, e, oki) = rules::recip(self.v[i], ri);
+            out.v[i] = q;
+            out.e[i] = e;
+            out.k[i] = 0;
+            ok &= oki;
+        }
+        ok.then_some(out)
+    }
+
     /// Horner's rule `(..(c_n y + c_(n-1)) y + ..) y + c_0` on scalar coefficients (lowest
     /// degree first, at least one), at the lanes' points; the same operations as the scalar
     /// rule in each lane.
@@ -319,7 +395,7 @@ impl<const L: usize> TrackedLanes<L> {
 
 impl<const L: usize> std::ops::Add for TrackedLanes<L> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: Self) -> Self {
         let mut out = self;
         for i in 0..L {
@@ -333,7 +409,7 @@ impl<const L: usize> std::ops::Add for TrackedLanes<L> {
 
 impl<const L: usize> std::ops::Sub for TrackedLanes<L> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn sub(self, o: Self) -> Self {
         let mut out = self;
         for i in 0..L {
@@ -347,7 +423,7 @@ impl<const L: usize> std::ops::Sub for TrackedLanes<L> {
 
 impl<const L: usize> std::ops::Mul for TrackedLanes<L> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn mul(self, o: Self) -> Self {
         let mut out = self;
         for i in 0..L {
@@ -615,6 +691,20 @@ mod tests {
                 for (l, want) in s.iter().enumerate() {
                     assert_eq!(v.lane(l), *want, "op {op}, lane {l}");
                 }
+                // radii, signs and reciprocals: each lane as the scalar, `None` when any is
+                let all = |f: &dyn Fn(&Tracked) -> bool| s.iter().all(f);
+                let radii: Option<Vec<f64>> = s.iter().map(Tracked::radius).collect();
+                assert_eq!(v.radii().map(|r| r.to_vec()), radii);
+                let signs: Option<Vec<i8>> = s.iter().map(Tracked::sign).collect();
+                assert_eq!(v.signs().map(|r| r.to_vec()), signs);
+                match v.recip() {
+                    Some(r) => {
+                        for (l, x) in s.iter().enumerate() {
+                            assert_eq!(Some(r.lane(l)), x.recip(), "recip, lane {l}");
+                        }
+                    }
+                    None => assert!(!all(&|x| x.recip().is_some())),
+                }
                 scalar.push(s);
                 lanes.push(v);
             }
@@ -623,6 +713,35 @@ mod tests {
             TrackedLanes::<3>::splat(Tracked::exact(2.5)).lane(2),
             Tracked::exact(2.5)
         );
+    }
+
+    #[test]
+    fn square_root_encloses_the_exact_square_root() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+        for _ in 0..2000 {
+            let q = Rational::from_signeds(
+                rng.random_range(1000i64..100_000),
+                rng.random_range(1i64..1000),
+            );
+            let t = Tracked::from_interval(Interval::from_rational(&q)).unwrap();
+            // cancellation first, so the radius is not negligible
+            let x = t * t - Tracked::exact(0.25);
+            let exact = &q * &q - Rational::from_signeds(1, 4);
+            let s = x.sqrt().expect("positive");
+            let (v, r) = (s.value(), s.radius().unwrap());
+            // the exact ends v -+ r (as rationals): sqrt(exact) must lie between them
+            let (ve, re) = (f64_exact(v).unwrap(), f64_exact(r).unwrap());
+            let (lo, hi) = (&ve - &re, &ve + &re);
+            assert!(
+                lo > 0u32 && &lo * &lo <= exact,
+                "{q}: sqrt below {v} - {r:e}"
+            );
+            assert!(&hi * &hi >= exact, "{q}: sqrt above {v} + {r:e}");
+        }
+        assert_eq!(Tracked::exact(4.0).sqrt().unwrap().value(), 2.0);
+        assert_eq!(Tracked::exact(0.0).sqrt(), None);
+        let around_zero = Tracked::from_interval(Interval::new(-1e-300, 1e-300).unwrap());
+        assert_eq!(around_zero.unwrap().sqrt(), None);
     }
 
     #[test]
