@@ -143,22 +143,23 @@ impl FloatImage {
             Ok([tracked(&v[0])?, tracked(&v[1])?, tracked(&v[2])?])
         };
         let from = |iv: Interval| Tracked::from_interval(iv).ok_or(BEYOND_RANGE);
+        let b = track3(p.b())?;
+        // the sign of a nonzero double is that of its image; only an enclosure that
+        // contains 0 (a zero, or a rational below the f64 range) needs the exact comparison
+        let b_sign = [0, 1, 2].map(|i| {
+            b[i].sign().unwrap_or_else(|| {
+                let q = &p.b()[i];
+                i8::from(*q > 0u32) - i8::from(*q < 0u32)
+            })
+        });
         Ok(FloatImage {
             j: [from(ji[0])?, from(ji[1])?, from(ji[2])?],
             a: track3(p.a())?,
-            b: track3(p.b())?,
+            b,
             // J21, J32 on the enclosures of J (no rational division), then tracked
             j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
             j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
-            b_sign: p.b().each_ref().map(|q| {
-                if *q > 0u32 {
-                    1
-                } else if *q < 0u32 {
-                    -1
-                } else {
-                    0
-                }
-            }),
+            b_sign,
         })
     }
 }

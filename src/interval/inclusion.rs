@@ -316,38 +316,44 @@ const ROOTS_OF_UNITY: [(f64, f64); 8] = [
 
 /// Starting points on circles given by the upper convex hull of `(k, log2 |p_k|)` (the Newton
 /// polygon): roughly the right number of roots on roughly the right radius, spread evenly on
-/// each circle with an offset that differs between circles.
-fn initial_points(mid: &[f64]) -> Buf<C> {
+/// each circle with an offset that differs between circles. Writes the `n = mid.len() - 1`
+/// points to `zr`, `zi`, using `logs` (`n + 1` entries) and `hull` (`n + 1`) as scratch, so
+/// that the constant-degree kernels keep everything on the stack.
+fn initial_points(
+    mid: &[f64],
+    logs: &mut [f64],
+    hull: &mut [usize],
+    zr: &mut [f64],
+    zi: &mut [f64],
+) {
     let n = mid.len() - 1;
-    let logs: Buf<f64> = mid
-        .iter()
-        .map(|c| {
-            if *c == 0.0 {
-                f64::NEG_INFINITY
-            } else {
-                rough_log2(*c)
-            }
-        })
-        .collect();
+    for (l, c) in logs.iter_mut().zip(mid) {
+        *l = if *c == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            rough_log2(*c)
+        };
+    }
     // vertices of the upper hull (indices), among the finite points
-    let mut hull: Buf<usize> = Buf::new();
+    let mut h = 0;
     for k in 0..=n {
         if logs[k] == f64::NEG_INFINITY {
             continue;
         }
-        while hull.len() >= 2 {
-            let (i, j) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+        while h >= 2 {
+            let (i, j) = (hull[h - 2], hull[h - 1]);
             // remove j if it lies on or below the segment i -> k
             let cross = (logs[j] - logs[i]) * (k - i) as f64 - (logs[k] - logs[i]) * (j - i) as f64;
             if cross <= 0.0 {
-                hull.pop();
+                h -= 1;
             } else {
                 break;
             }
         }
-        hull.push(k);
+        hull[h] = k;
+        h += 1;
     }
-    let mut points = Buf::with_capacity(n);
+    let hull = &hull[..h];
     let first = hull.first().copied().unwrap_or(0);
     // roots at (or very near) zero for vanishing low coefficients
     let smallest = if hull.len() >= 2 {
@@ -355,6 +361,7 @@ fn initial_points(mid: &[f64]) -> Buf<C> {
     } else {
         1.0
     };
+    let mut at = 0;
     // m points on a circle of radius r: r e^(i offset) w^j, w = e^(2 pi i / m), by rotation
     let mut circle = |m: usize, r: f64, offset: C| {
         let w = match ROOTS_OF_UNITY.get(m - 1) {
@@ -363,7 +370,11 @@ fn initial_points(mid: &[f64]) -> Buf<C> {
         };
         let mut z = offset;
         for _ in 0..m {
-            points.push(C::new(r * z.re, r * z.im));
+            if at < zr.len() {
+                zr[at] = r * z.re;
+                zi[at] = r * z.im;
+                at += 1;
+            }
             z = z.mul(w);
         }
     };
@@ -380,17 +391,16 @@ fn initial_points(mid: &[f64]) -> Buf<C> {
         );
     }
     let mut offset = base;
-    let mut at = 0;
+    let mut turned = 0;
     for w in hull.windows(2) {
         let (i, k) = (w[0], w[1]);
-        while at < i {
+        while turned < i {
             offset = offset.mul(turn);
-            at += 1;
+            turned += 1;
         }
         let m = k - i;
         circle(m, rough_exp2((logs[i] - logs[k]) / m as f64), offset);
     }
-    points
 }
 
 /// Aberth-Ehrlich iteration on the midpoint polynomial, in total-step (Jacobi) form: every
@@ -449,10 +459,9 @@ fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
     let c = &mr.mid[..N + 1];
     let ec = &mr.err_complex[..N + 1];
     let (mut zr, mut zi) = ([0.0; N], [0.0; N]);
-    for (i, z) in initial_points(c).iter().enumerate().take(N) {
-        zr[i] = z.re;
-        zi[i] = z.im;
-    }
+    // (N + 1 <= 9 entries of scratch: the constant degrees are at most 8)
+    let (mut logs, mut hull) = ([0.0; 9], [0usize; 9]);
+    initial_points(c, &mut logs, &mut hull, &mut zr, &mut zi);
     let noise_factor = 1.0 + 4.0 * (N as f64 + 1.0) * U;
     let mut done = [false; N];
     let to_c =
@@ -560,10 +569,8 @@ fn aberth_kernel(
     let c = &mr.mid[..n + 1];
     let ec = &mr.err_complex[..n + 1];
     let (zi, wr, wi, done) = (&mut zi[..n], &mut wr[..n], &mut wi[..n], &mut done[..n]);
-    for (i, z) in initial_points(c).iter().enumerate().take(n) {
-        zr[i] = z.re;
-        zi[i] = z.im;
-    }
+    let (mut logs, mut hull) = (vec![0.0; n + 1], vec![0usize; n + 1]);
+    initial_points(c, &mut logs, &mut hull, zr, zi);
     let noise_factor = 1.0 + 4.0 * (n as f64 + 1.0) * U;
     let to_c =
         |zr: &[f64], zi: &[f64]| -> Buf<C> { (0..n).map(|i| C::new(zr[i], zi[i])).collect() };
