@@ -186,18 +186,6 @@ fn pmul<const A: usize, const B: usize, const C: usize>(
     out
 }
 
-/// `x - y` for polynomials of (up to) `N` coefficients, the shorter padded with zeros.
-fn psub<const A: usize, const B: usize, const N: usize>(
-    x: &[Tracked; A],
-    y: &[Tracked; B],
-) -> [Tracked; N] {
-    let mut out = [ZERO; N];
-    for (k, o) in out.iter_mut().enumerate() {
-        *o = x.get(k).copied().unwrap_or(ZERO) - y.get(k).copied().unwrap_or(ZERO);
-    }
-    out
-}
-
 /// `F1`, `F2` as `[C, B, A]` (coefficients of `x^0, x^1, x^2`, each a polynomial in `y`, three
 /// coefficients each), the formulas of [`ReducedSystem::new`](super::ReducedSystem::new).
 struct TrackedSystem {
@@ -232,22 +220,58 @@ impl TrackedSystem {
 
     /// `(s11, s10)`: the first subresultant `s11 x + s10`, `s11 = A1 B2 - A2 B1`,
     /// `s10 = A1 C2 - A2 C1`, and `R = s10^2 - s11 (B1 C2 - B2 C1)`.
+    ///
+    /// The products use the shape of the system: `A1 = alpha y^2` is a monomial and
+    /// `B1 = y (b11 + b12 y)` has no constant term, so `s11` has none either, and `s10^2` is
+    /// a square (each cross term formed once and doubled exactly). That is 57 products where
+    /// the dense formulas take 81, and no products by exact zeros.
     fn subresultant_and_resultant(&self) -> ([Tracked; 5], [Tracked; 5], [Tracked; 9]) {
-        let s11: [Tracked; 5] = psub(
-            &pmul::<3, 2, 4>(&self.a1, &self.b2),
-            &pmul::<3, 3, 5>(&self.a2, &self.b1),
-        );
-        let s10: [Tracked; 5] = psub(
-            &pmul::<3, 1, 3>(&self.a1, &self.c2),
-            &pmul::<3, 3, 5>(&self.a2, &self.c1),
-        );
-        let t: [Tracked; 4] = psub(
-            &pmul::<3, 1, 3>(&self.b1, &self.c2),
-            &pmul::<2, 3, 4>(&self.b2, &self.c1),
-        );
-        let r: [Tracked; 9] = psub(&pmul::<5, 5, 9>(&s10, &s10), &pmul::<5, 4, 8>(&s11, &t));
+        let alpha = self.a1[2];
+        let b1 = [self.b1[1], self.b1[2]];
+        let (a2, b2, c1, c2) = (&self.a2, &self.b2, &self.c1, self.c2[0]);
+        // A2 B1 = y q(y)
+        let q: [Tracked; 4] = pmul(a2, &b1);
+        let s11 = [
+            ZERO,
+            -q[0],
+            alpha * b2[0] - q[1],
+            alpha * b2[1] - q[2],
+            -q[3],
+        ];
+        let w: [Tracked; 5] = pmul(a2, c1);
+        let s10 = [-w[0], -w[1], alpha * c2 - w[2], -w[3], -w[4]];
+        // t = B1 C2 - B2 C1
+        let u: [Tracked; 4] = pmul(b2, c1);
+        let t = [-u[0], c2 * b1[0] - u[1], c2 * b1[1] - u[2], -u[3]];
+        // R = s10^2 - y (s11 / y) t
+        let sq = psqr(&s10);
+        let st: [Tracked; 7] = pmul(&[s11[1], s11[2], s11[3], s11[4]], &t);
+        let mut r = sq;
+        for k in 1..8 {
+            r[k] = sq[k] - st[k - 1];
+        }
         (s11, s10, r)
     }
+}
+
+/// The square of a polynomial with [`Tracked`] coefficients (lowest degree first): each
+/// cross product `x_i x_j` (`i < j`) formed once, their sum doubled (exact), plus the square
+/// `x_(k/2)^2` for even `k`.
+fn psqr(x: &[Tracked; 5]) -> [Tracked; 9] {
+    let mut cross = [ZERO; 9];
+    for i in 0..5 {
+        for j in (i + 1)..5 {
+            cross[i + j] = cross[i + j] + x[i] * x[j];
+        }
+    }
+    let mut out = [ZERO; 9];
+    for k in 0..9 {
+        out[k] = cross[k].double();
+        if k % 2 == 0 {
+            out[k] = out[k] + x[k / 2].sqr();
+        }
+    }
+    out
 }
 
 /// Midpoints and rigorous radii of [`Tracked`] coefficients, for
