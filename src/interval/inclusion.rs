@@ -203,19 +203,6 @@ impl MidRad {
         p
     }
 
-    /// `(p(x), p'(x))` of the midpoint polynomial at a real point (plain floats).
-    fn eval_real_with_derivative(&self, x: f64) -> (f64, f64) {
-        let mid = &self.mid[..];
-        let n = mid.len() - 1;
-        let mut p = mid[n];
-        let mut dp = 0.0;
-        for k in (0..n).rev() {
-            dp = dp * x + p;
-            p = p * x + mid[k];
-        }
-        (p, dp)
-    }
-
     /// An upper bound on `|p(z) - fl(p_mid(z))|` for every `p` in the box, given the terms
     /// `up(gamma |m_k| + r_k)` of the rounding-error bound and `t >= |z|`.
     ///
@@ -257,19 +244,55 @@ impl MidRad {
         }
     }
 
-    /// The sign of every `p` in the box at the real point `x`, if it is the same for all.
-    fn sign_at(&self, x: f64) -> Option<i8> {
-        let v = self.eval_real(x);
-        let e = MidRad::error_bound(&self.err_real, x.abs());
-        if !v.is_finite() || !e.is_finite() {
-            None
-        } else if v > e {
-            Some(1)
-        } else if v < -e {
-            Some(-1)
-        } else {
-            None
+    /// The sign of every `p` in the box at each of `M` real points, as `+-1` where it is the
+    /// same for all, else 0: `fl(p_mid(x))` against [`MidRad::error_bound`] with `err_real`
+    /// (the same operations in the same order), the points side by side.
+    fn signs_at<const M: usize>(&self, x: &[f64; M]) -> [i8; M] {
+        let mid = &self.mid[..];
+        let n = mid.len() - 1;
+        let mut t = [0.0; M];
+        for i in 0..M {
+            t[i] = x[i].abs();
         }
+        let (mut v, mut s) = ([mid[n]; M], [self.err_real[n]; M]);
+        for k in (0..n).rev() {
+            for i in 0..M {
+                v[i] = v[i] * x[i] + mid[k];
+                s[i] = s[i] * t[i] + self.err_real[k];
+            }
+        }
+        let n1 = n as f64 + 1.0;
+        let mut out = [0i8; M];
+        for i in 0..M {
+            // the bound of MidRad::error_bound, per point
+            let e = up(up(s[i] * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE);
+            let ok = v[i].is_finite() && e.is_finite();
+            out[i] = i8::from(ok && v[i] > e) - i8::from(ok && v[i] < -e);
+        }
+        out
+    }
+
+    /// `p_mid'(x)` at each of `M` real points (plain floats: a heuristic's input).
+    fn derivatives_at<const M: usize>(&self, x: &[f64; M]) -> [f64; M] {
+        let mid = &self.mid[..];
+        let n = mid.len() - 1;
+        let (mut p, mut dp) = ([mid[n]; M], [0.0; M]);
+        for k in (0..n).rev() {
+            for i in 0..M {
+                dp[i] = dp[i] * x[i] + p[i];
+                p[i] = p[i] * x[i] + mid[k];
+            }
+        }
+        dp
+    }
+
+    /// [`MidRad::error_bound`] of the real evaluation at each of `M` real points.
+    fn noise_at<const M: usize>(&self, x: &[f64; M]) -> [f64; M] {
+        let mut out = [0.0; M];
+        for i in 0..M {
+            out[i] = MidRad::error_bound(&self.err_real, x[i].abs());
+        }
+        out
     }
 }
 
@@ -799,9 +822,8 @@ pub fn tighten_real_roots(mid: &[f64], rad: &[f64], roots: &mut RootInclusion) {
         return;
     }
     let mr = midrad_box(mid, rad);
-    for iv in roots.real.iter_mut() {
-        *iv = tighten(&mr, iv.mid(), *iv);
-    }
+    let centres: Vec<f64> = roots.real.iter().map(Interval::mid).collect();
+    tighten_all(&mr, &centres, &mut roots.real);
 }
 
 /// The certification proper (degree `n >= 2`, leading coefficients bounded below in modulus by
@@ -929,6 +951,7 @@ fn certify_kernel(
     }
     let mut real = Vec::with_capacity(n);
     let mut non_real = Vec::with_capacity(n);
+    let mut centres: Buf<f64> = Buf::new();
     for i in 0..n {
         if z[i].im == 0.0 {
             let disc = if radius[i] == 0.0 {
@@ -939,10 +962,8 @@ fn certify_kernel(
                     hi: up(z[i].re + radius[i]),
                 }
             };
-            real.push(match width {
-                RealRootWidth::Disc => disc,
-                RealRootWidth::Tight => tighten(mr, z[i].re, disc),
-            });
+            real.push(disc);
+            centres.push(z[i].re);
         } else if z[i].im.abs() > radius[i] {
             non_real.push(IncludedRoot::NonReal {
                 re: z[i].re,
@@ -953,41 +974,79 @@ fn certify_kernel(
             return Err(InclusionFailure::RealAxisUndecided);
         }
     }
+    if width == RealRootWidth::Tight {
+        tighten_all(mr, &centres, &mut real);
+    }
     real.sort_by(|a, b| a.lo.total_cmp(&b.lo));
     Ok(RootInclusion { real, non_real })
 }
 
-/// The real root in `disc` (an interval that holds exactly one root, and `x` inside it) lies
-/// in any subinterval at whose ends every polynomial of the box has opposite, certified signs;
-/// try a few widths about `x` from a few ulps upwards and keep the smallest that works.
-fn tighten(mr: &MidRad, x: f64, disc: Interval) -> Interval {
-    if disc.lo == disc.hi {
-        return disc;
+/// Up to this many roots are tightened side by side (two evaluation points each).
+const TIGHTEN_LANES: usize = 8;
+
+/// The real root in `discs[i]` (an interval that holds exactly one root, with `centres[i]`
+/// inside it) lies in any subinterval at whose ends every polynomial of the box has opposite,
+/// certified signs; for each root, try a few widths about its centre from a few ulps upwards
+/// and keep the smallest that works (an interval that cannot be narrowed is kept).
+///
+/// The roots are handled [`TIGHTEN_LANES`] at a time, the evaluations at both ends of every
+/// pending root in one pass ([`MidRad::signs_at`]): independent Horner chains side by side,
+/// where one root at a time would wait on each step of a single chain.
+fn tighten_all(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
+    for (cs, ds) in centres
+        .chunks(TIGHTEN_LANES)
+        .zip(discs.chunks_mut(TIGHTEN_LANES))
+    {
+        tighten_group(mr, cs, ds);
     }
-    let rho = (disc.hi - x).max(x - disc.lo);
+}
+
+fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
+    const M: usize = TIGHTEN_LANES;
+    let m = centres.len();
+    let (mut x, mut delta, mut rho) = ([0.0; M], [0.0; M], [0.0; M]);
+    let mut pending = [false; M];
+    x[..m].copy_from_slice(centres);
     // first guess: twice the evaluation error over the slope (the width at which the signs
     // become decidable), at least 4 ulps
-    let (_, slope) = mr.eval_real_with_derivative(x);
-    let noise = MidRad::error_bound(&mr.err_real, x.abs());
-    let mut delta = (4.0 * f64::EPSILON * x.abs())
-        .max(2.0 * noise / slope.abs())
-        .max(f64::MIN_POSITIVE);
-    if !delta.is_finite() {
-        return disc;
+    let (slope, noise) = (mr.derivatives_at(&x), mr.noise_at(&x));
+    for i in 0..m {
+        let d = discs[i];
+        rho[i] = (d.hi - x[i]).max(x[i] - d.lo);
+        delta[i] = (4.0 * f64::EPSILON * x[i].abs())
+            .max(2.0 * noise[i] / slope[i].abs())
+            .max(f64::MIN_POSITIVE);
+        pending[i] = d.lo != d.hi && delta[i].is_finite();
     }
-    while delta < rho {
-        let (lo, hi) = (down(x - delta), up(x + delta));
-        if lo < disc.lo || hi > disc.hi {
-            break;
-        }
-        if let (Some(sl), Some(sh)) = (mr.sign_at(lo), mr.sign_at(hi)) {
-            if sl * sh < 0 {
-                return Interval { lo, hi };
+    let (mut lo, mut hi) = ([0.0; M], [0.0; M]);
+    while pending.iter().any(|p| *p) {
+        for i in 0..m {
+            if !pending[i] {
+                continue;
+            }
+            lo[i] = down(x[i] - delta[i]);
+            hi[i] = up(x[i] + delta[i]);
+            // widths beyond the disc: keep the disc
+            if delta[i] >= rho[i] || lo[i] < discs[i].lo || hi[i] > discs[i].hi {
+                pending[i] = false;
             }
         }
-        delta *= 4.0;
+        let (sl, sh) = (mr.signs_at(&lo), mr.signs_at(&hi));
+        for i in 0..m {
+            if !pending[i] {
+                continue;
+            }
+            if sl[i] * sh[i] < 0 {
+                discs[i] = Interval {
+                    lo: lo[i],
+                    hi: hi[i],
+                };
+                pending[i] = false;
+            } else {
+                delta[i] *= 4.0;
+            }
+        }
     }
-    disc
 }
 
 #[cfg(test)]
