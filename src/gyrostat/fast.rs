@@ -537,12 +537,14 @@ fn for_real_roots<T>(
     out: &mut Vec<T>,
     f2: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
     f4: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
+    f6: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
     f8: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
 ) -> Result<(), FilterFailure> {
     for group in ys.chunks(8) {
         match group.len() {
             1..=2 => f2(group, out)?,
             3..=4 => f4(group, out)?,
+            5..=6 => f6(group, out)?,
             _ => f8(group, out)?,
         }
     }
@@ -565,6 +567,7 @@ fn realises_all(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
         &mut out,
         |ys, out| group::<2>(an, ys, out),
         |ys, out| group::<4>(an, ys, out),
+        |ys, out| group::<6>(an, ys, out),
         |ys, out| group::<8>(an, ys, out),
     )?;
     Ok(out)
@@ -728,6 +731,7 @@ fn orientations_of(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientatio
         &mut out,
         |ys, out| reconstruct::<2>(an, ys, k_beta, out),
         |ys, out| reconstruct::<4>(an, ys, k_beta, out),
+        |ys, out| reconstruct::<6>(an, ys, k_beta, out),
         |ys, out| reconstruct::<8>(an, ys, k_beta, out),
     )?;
     Ok(out)
