@@ -18,8 +18,11 @@
 //!
 //! [`Tracked`] is the cheaper companion for straight-line programs: a double with a running
 //! (midpoint-radius) error bound, no directed rounding per operation; the float filter uses it
-//! to build `R` and to back-substitute. [`certify_roots`] and [`certify_roots_midrad`] prove
-//! all roots of a real polynomial with interval or midpoint-radius coefficients.
+//! to build `R` and to back-substitute, and [`TrackedLanes`] runs the same arithmetic on many
+//! values side by side. [`certify_roots`] and [`certify_roots_midrad`] prove all roots of a
+//! real polynomial with interval or midpoint-radius coefficients
+//! ([`certify_roots_midrad_with`] leaves the real roots in their inclusion discs, and
+//! [`tighten_real_roots`] narrows them later).
 //!
 //! Elementary functions ([`Interval::sin`], [`Interval::cos`], [`Interval::tan`],
 //! [`Interval::atan`], [`Interval::pi`]) are **not** taken from the platform `libm` (whose

@@ -26,6 +26,13 @@
 //! grows with the actual intermediate magnitudes, so cancellations do not inflate later
 //! products), at about half the cost: no directed rounding, no endpoint comparisons and no
 //! branches in `+`, `-`, `*`. That is what makes the float filter cheap.
+//!
+//! [`Tracked::recip`] and [`Tracked::sqrt`] restart the bound (depth 0) from an argument whose
+//! sign is certified, with every operation of the new bound rounded up. [`TrackedLanes`] holds
+//! `L` independent tracked values by component and applies the same rules (the functions of
+//! the private `rules` module serve both types), so that a program over many values -- the
+//! float filter's per-root work at every real root of `R` -- runs as vectorised loops with
+//! the same guarantee in each lane.
 
 use super::{pred as down, succ as up, Interval};
 
