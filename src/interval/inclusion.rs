@@ -822,7 +822,18 @@ pub fn tighten_real_roots(mid: &[f64], rad: &[f64], roots: &mut RootInclusion) {
         return;
     }
     let mr = midrad_box(mid, rad);
-    let centres: Vec<f64> = roots.real.iter().map(Interval::mid).collect();
+    // an interval that is not finite gets no centre (NaN), and is kept as it is
+    let centres: Vec<f64> = roots
+        .real
+        .iter()
+        .map(|iv| {
+            if iv.lo.is_finite() && iv.hi.is_finite() {
+                iv.mid()
+            } else {
+                f64::NAN
+            }
+        })
+        .collect();
     tighten_all(&mr, &centres, &mut roots.real);
 }
 
@@ -1016,7 +1027,9 @@ fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
         delta[i] = (4.0 * f64::EPSILON * x[i].abs())
             .max(2.0 * noise[i] / slope[i].abs())
             .max(f64::MIN_POSITIVE);
-        pending[i] = d.lo != d.hi && delta[i].is_finite();
+        // (an interval with infinite or NaN ends, from a caller of tighten_real_roots, is
+        // kept as it is)
+        pending[i] = d.lo != d.hi && delta[i].is_finite() && rho[i].is_finite();
     }
     let (mut lo, mut hi) = ([0.0; M], [0.0; M]);
     while pending.iter().any(|p| *p) {
@@ -1026,8 +1039,10 @@ fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
             }
             lo[i] = down(x[i] - delta[i]);
             hi[i] = up(x[i] + delta[i]);
-            // widths beyond the disc: keep the disc
-            if delta[i] >= rho[i] || lo[i] < discs[i].lo || hi[i] > discs[i].hi {
+            // widths beyond the disc: keep the disc (delta grows by 4 each round, so every
+            // lane ends here or with a sign change)
+            let inside = delta[i] < rho[i] && lo[i] >= discs[i].lo && hi[i] <= discs[i].hi;
+            if !inside {
                 pending[i] = false;
             }
         }
@@ -1103,6 +1118,22 @@ mod tests {
             narrowed += usize::from(after.width() < d.width());
         }
         assert!(narrowed >= 6, "only {narrowed} of 8 narrowed");
+        // intervals that are not finite are kept (and do not stall the loop)
+        let mut odd = RootInclusion {
+            real: vec![
+                Interval::ENTIRE,
+                Interval {
+                    lo: f64::NAN,
+                    hi: 1.0,
+                },
+                Interval::point(2.0),
+            ],
+            non_real: Vec::new(),
+        };
+        tighten_real_roots(&mid, &rad, &mut odd);
+        assert_eq!(odd.real[0], Interval::ENTIRE);
+        assert!(odd.real[1].lo.is_nan() && odd.real[1].hi == 1.0);
+        assert_eq!(odd.real[2], Interval::point(2.0));
     }
 
     #[test]
