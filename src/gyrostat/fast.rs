@@ -37,8 +37,8 @@ use super::input::Problem;
 use super::solve::{Counts, Realises};
 use crate::exact::Rational;
 use crate::interval::{
-    certify_roots_midrad, certify_roots_midrad_with, tighten_real_roots, InclusionFailure,
-    Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
+    certify_roots_midrad_with, tighten_real_roots, InclusionFailure, Interval, RealRootWidth,
+    RootInclusion, Tracked, TrackedLanes,
 };
 
 /// Why the float filter declined an instance (the exact path answers instead).
@@ -275,7 +275,7 @@ fn psqr(x: &[Tracked; 5]) -> [Tracked; 9] {
 }
 
 /// Midpoints and rigorous radii of [`Tracked`] coefficients, for
-/// [`certify_roots_midrad`]; declines when a bound is not claimed.
+/// [`certify_roots_midrad_with`]; declines when a bound is not claimed.
 fn midpoint_radius<const N: usize>(
     c: &[Tracked; N],
 ) -> Result<([f64; N], [f64; N]), FilterFailure> {
@@ -329,8 +329,8 @@ fn circle_quartic(f: &FloatImage, b: &[Tracked; 3]) -> Result<[Tracked; 5], Filt
         })
     };
     let numerator = |v: &[Tracked; 3]| -> [[Tracked; 3]; 3] {
-        let axv = tcross(a, v);
-        let av = tdot(a, v);
+        let axv = cross(a, v);
+        let av = dot(a, v);
         [0, 1, 2].map(|i| [v[i], axv[i].double(), (av * a[i]).double() - v[i]])
     };
     let na = numerator(&col(0));
@@ -355,7 +355,8 @@ fn circle_count(f: &FloatImage, b: &[Tracked; 3]) -> Result<usize, FilterFailure
         ));
     }
     let (mid, rad) = midpoint_radius(&g)?;
-    certify_roots_midrad(&mid, &rad)
+    // only the number of real roots is needed: the discs suffice
+    certify_roots_midrad_with(&mid, &rad, RealRootWidth::Disc)
         .map(|r| r.real_count())
         .map_err(FilterFailure::CircleQuartic)
 }
@@ -371,11 +372,19 @@ fn circle_counts(f: &FloatImage) -> Result<(usize, usize), FilterFailure> {
     Ok((nb, nm))
 }
 
-fn tdot(u: &[Tracked; 3], v: &[Tracked; 3]) -> Tracked {
+/// `u . v`, for tracked values or lanes of them.
+fn dot<T>(u: &[T; 3], v: &[T; 3]) -> T
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Mul<Output = T>,
+{
     u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
 }
 
-fn tcross(u: &[Tracked; 3], v: &[Tracked; 3]) -> [Tracked; 3] {
+/// `u x v`, for tracked values or lanes of them.
+fn cross<T>(u: &[T; 3], v: &[T; 3]) -> [T; 3]
+where
+    T: Copy + std::ops::Sub<Output = T> + std::ops::Mul<Output = T>,
+{
     [
         u[1] * v[2] - u[2] * v[1],
         u[2] * v[0] - u[0] * v[2],
@@ -442,18 +451,6 @@ fn recips<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<Lanes<L>, 
     t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
-fn ldot<const L: usize>(u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-}
-
-fn lcross<const L: usize>(u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> [Lanes<L>; 3] {
-    [
-        u[1] * v[2] - u[2] * v[1],
-        u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0],
-    ]
-}
-
 /// `sum_i j_i u_i v_i` in every lane.
 fn ljdot<const L: usize>(j: &[Tracked; 3], u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
     u[0] * v[0] * j[0] + u[1] * v[1] * j[1] + u[2] * v[2] * j[2]
@@ -504,10 +501,7 @@ fn common_roots<const L: usize>(
         let one = Lanes::splat(exact(1.0));
         let u = [one, y, -(xy * f.j21)];
         let v = [-(xy * f.j32), x, one];
-        let det = signs(
-            &ldot(&[a1, a2, a3], &lcross(&u, &v)),
-            "a.beta (b or mirror)",
-        )?;
+        let det = signs(&dot(&[a1, a2, a3], &cross(&u, &v)), "a.beta (b or mirror)")?;
         let mut out = [Realises::Both; L];
         for i in 0..L {
             let s = f.b_sign[2] * f.b_sign[0] * d1_sign[i] * d2_sign[i] * det[i];
@@ -596,7 +590,7 @@ fn reconstruct<const L: usize>(
     let gamma = [g1, g1 * y, -(g1 * xy * f.j21)];
     let al3 = recips(&d2, "alpha3 (a.(-J32 x y, x, 1))")? * aa;
     let alpha = [-(al3 * xy * f.j32), al3 * x, al3];
-    let beta = lcross(&gamma, &alpha);
+    let beta = cross(&gamma, &alpha);
     let j = &f.j;
     let ka = -ljdot(j, &alpha, &beta);
     let kg = ljdot(j, &gamma, &beta) * exact(-4.0);

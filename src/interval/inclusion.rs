@@ -215,6 +215,12 @@ impl MidRad {
         for k in (0..n).rev() {
             s = s * t + terms[k];
         }
+        MidRad::inflated(s, n)
+    }
+
+    /// The rigorous bound from `fl(S)`, the Horner sum of [`MidRad::error_bound`] for degree
+    /// `n`: `fl(S) (1 + 4 (n+1) u)` plus the underflow term, rounded up.
+    fn inflated(s: f64, n: usize) -> f64 {
         let n1 = n as f64 + 1.0;
         up(up(s * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE)
     }
@@ -261,11 +267,9 @@ impl MidRad {
                 s[i] = s[i] * t[i] + self.err_real[k];
             }
         }
-        let n1 = n as f64 + 1.0;
         let mut out = [0i8; M];
         for i in 0..M {
-            // the bound of MidRad::error_bound, per point
-            let e = up(up(s[i] * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE);
+            let e = MidRad::inflated(s[i], n);
             let ok = v[i].is_finite() && e.is_finite();
             out[i] = i8::from(ok && v[i] > e) - i8::from(ok && v[i] < -e);
         }

@@ -80,9 +80,9 @@ pub(crate) fn down(x: f64) -> f64 {
 /// `f64::next_up` on the other inputs, with fewer branches.
 #[inline]
 pub(crate) fn up(x: f64) -> f64 {
-    let b = (x + 0.0).to_bits(); // -0 becomes +0
-                                 // the next double up: one more in magnitude when positive, one less when negative
-                                 // (+inf and NaN give NaN here, -inf gives -MAX)
+    // -0 becomes +0; the next double up is one more in magnitude when positive, one less
+    // when negative (+inf and NaN give NaN here, -inf gives -MAX)
+    let b = (x + 0.0).to_bits();
     let r = f64::from_bits(if (b as i64) >= 0 {
         b.wrapping_add(1)
     } else {

@@ -400,13 +400,14 @@ impl<const L: usize> TrackedLanes<L> {
     }
 }
 
-impl<const L: usize> std::ops::Add for TrackedLanes<L> {
-    type Output = Self;
+impl<const L: usize> TrackedLanes<L> {
+    /// A sum or difference in every lane: the value by `value`, the bound and depth by the
+    /// sum rules (the same for both).
     #[inline(always)]
-    fn add(self, o: Self) -> Self {
+    fn sum_with(self, o: Self, value: impl Fn(f64, f64) -> f64) -> Self {
         let mut out = self;
         for i in 0..L {
-            out.v[i] = self.v[i] + o.v[i];
+            out.v[i] = value(self.v[i], o.v[i]);
             out.e[i] = rules::sum_bound(self.e[i], o.e[i], out.v[i]);
             out.k[i] = rules::sum_depth(self.k[i], o.k[i]);
         }
@@ -414,17 +415,19 @@ impl<const L: usize> std::ops::Add for TrackedLanes<L> {
     }
 }
 
+impl<const L: usize> std::ops::Add for TrackedLanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        self.sum_with(o, |x, y| x + y)
+    }
+}
+
 impl<const L: usize> std::ops::Sub for TrackedLanes<L> {
     type Output = Self;
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        let mut out = self;
-        for i in 0..L {
-            out.v[i] = self.v[i] - o.v[i];
-            out.e[i] = rules::sum_bound(self.e[i], o.e[i], out.v[i]);
-            out.k[i] = rules::sum_depth(self.k[i], o.k[i]);
-        }
-        out
+        self.sum_with(o, |x, y| x - y)
     }
 }
 
