@@ -37,8 +37,8 @@ use super::input::Problem;
 use super::solve::{Counts, Realises};
 use crate::exact::Rational;
 use crate::interval::{
-    certify_roots_midrad_with, tighten_real_roots, InclusionFailure, Interval, RealRootWidth,
-    RootInclusion, Tracked, TrackedLanes,
+    certify_roots_midrad_from, certify_roots_midrad_with, quartic_roots, tighten_real_roots,
+    InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
 };
 
 /// Why the float filter declined an instance (the exact path answers instead).
@@ -170,14 +170,57 @@ fn exact(x: f64) -> Tracked {
 
 const ZERO: Tracked = Tracked::ZERO;
 
-/// The product of two polynomials with [`Tracked`] coefficients (lowest degree first),
-/// `C = A + B - 1` coefficients.
-fn pmul<const A: usize, const B: usize, const C: usize>(
-    x: &[Tracked; A],
-    y: &[Tracked; B],
-) -> [Tracked; C] {
+/// The arithmetic the polynomial products and the circle quartic need, on [`Tracked`] values
+/// (the certified quantities) and on plain doubles (the starting points of `R`'s roots). A
+/// program written once over it computes, on tracked values, exactly the doubles it computes
+/// on plain ones (the tracked value is the plain `f64` result, its bound rides along).
+trait Arith:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Neg<Output = Self>
+{
+    /// An exact constant.
+    fn constant(x: f64) -> Self;
+    /// `2 x` (exact).
+    fn twice(self) -> Self;
+    /// `1 / x`, or `None` when `x` may vanish (tracked: no certified sign; plain: `x = 0`).
+    fn inverse(self) -> Option<Self>;
+}
+
+impl Arith for Tracked {
+    fn constant(x: f64) -> Self {
+        Tracked::exact(x)
+    }
+    fn twice(self) -> Self {
+        self.double()
+    }
+    fn inverse(self) -> Option<Self> {
+        self.recip()
+    }
+}
+
+impl Arith for f64 {
+    fn constant(x: f64) -> Self {
+        x
+    }
+    fn twice(self) -> Self {
+        2.0 * self
+    }
+    fn inverse(self) -> Option<Self> {
+        let q = 1.0 / self;
+        (self != 0.0 && q.is_finite()).then_some(q)
+    }
+}
+
+/// The product of two polynomials (lowest degree first), `C = A + B - 1` coefficients.
+fn pmul<T: Arith, const A: usize, const B: usize, const C: usize>(
+    x: &[T; A],
+    y: &[T; B],
+) -> [T; C] {
     debug_assert_eq!(C, A + B - 1);
-    let mut out = [ZERO; C];
+    let mut out = [T::constant(0.0); C];
     for i in 0..A {
         for j in 0..B {
             out[i + j] = out[i + j] + x[i] * y[j];
@@ -311,44 +354,77 @@ fn special_branch(p: &Problem, f: &FloatImage) -> bool {
 }
 
 /// The circle quartic `g(t) = N_alpha(t) . J . N_gamma(t)` for the pointing `b` (see
-/// [`Circle`](super::Circle)), with tracked coefficients.
-fn circle_quartic(f: &FloatImage, b: &[Tracked; 3]) -> Result<[Tracked; 5], FilterFailure> {
-    let a = &f.a;
+/// [`Circle`](super::Circle)), and the numerator `N_gamma(t)` (three components, each three
+/// coefficients in `t`); `None` when `|a + b|^2` may vanish (`b = -a`).
+fn circle_quartic<T: Arith>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<([T; 5], [[T; 3]; 3])> {
     let u = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-    let n2 = u[0].sqr() + u[1].sqr() + u[2].sqr();
-    let inv = n2.recip().ok_or(FilterFailure::AntipodalPointing)?;
+    let inv = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).inverse()?;
     // columns alpha0 (k = 0) and gamma0 (k = 2) of the half-turn 2 u u^T / |u|^2 - I
-    let col = |k: usize| -> [Tracked; 3] {
+    let col = |k: usize| -> [T; 3] {
         [0, 1, 2].map(|i| {
-            let v = (u[i] * u[k] * inv).double();
+            let v = (u[i] * u[k] * inv).twice();
             if i == k {
-                v - exact(1.0)
+                v - T::constant(1.0)
             } else {
                 v
             }
         })
     };
-    let numerator = |v: &[Tracked; 3]| -> [[Tracked; 3]; 3] {
+    let numerator = |v: &[T; 3]| -> [[T; 3]; 3] {
         let axv = cross(a, v);
         let av = dot(a, v);
-        [0, 1, 2].map(|i| [v[i], axv[i].double(), (av * a[i]).double() - v[i]])
+        [0, 1, 2].map(|i| [v[i], axv[i].twice(), (av * a[i]).twice() - v[i]])
     };
     let na = numerator(&col(0));
     let ng = numerator(&col(2));
-    let mut g = [ZERO; 5];
+    let mut g = [T::constant(0.0); 5];
     for i in 0..3 {
-        let term: [Tracked; 5] = pmul(&na[i], &ng[i]);
+        let term: [T; 5] = pmul(&na[i], &ng[i]);
         for k in 0..5 {
-            g[k] = g[k] + term[k] * f.j[i];
+            g[k] = g[k] + term[k] * j[i];
         }
     }
-    Ok(g)
+    Some((g, ng))
+}
+
+/// Starting points for the Aberth iteration on `R`: the images `y = N_gamma2(t) /
+/// N_gamma1(t)` of the roots `t` of the circle quartics `g_b`, `g_b'` (Ferrari's method,
+/// [`quartic_roots`]), in plain doubles. For exactly unit inputs `R = c Q_b Q_b'` and these are
+/// `R`'s roots up to rounding (`Q_b` is the image of `g_b`, `docs/theory.md`); for inputs unit
+/// to within rounding, nearly so. Nothing here is trusted: the inclusion proves whatever the
+/// iteration finds, and restarts from its default points when these lead nowhere. `None` when
+/// `b` is its own mirror (`R` is then a square, whose roots the filter cannot separate), or a
+/// step fails.
+fn resultant_starts(f: &FloatImage) -> Option<[(f64, f64); 8]> {
+    if f.b_sign[1] == 0 {
+        return None;
+    }
+    let a = f.a.map(|t| t.value());
+    let j = f.j.map(|t| t.value());
+    let b = f.b.map(|t| t.value());
+    let mut out = [(0.0, 0.0); 8];
+    for (half, pointing) in [b, [b[0], -b[1], b[2]]].iter().enumerate() {
+        let (g, ng) = circle_quartic(&a, &j, pointing)?;
+        for (k, (tr, ti)) in quartic_roots(&g)?.into_iter().enumerate() {
+            // N(t) = n0 + n1 t + n2 t^2 at complex t, for the components 1 and 2 of gamma
+            let (t2r, t2i) = (tr * tr - ti * ti, 2.0 * tr * ti);
+            let at = |n: &[f64; 3]| (n[0] + n[1] * tr + n[2] * t2r, n[1] * ti + n[2] * t2i);
+            let ((pr, pi), (qr, qi)) = (at(&ng[1]), at(&ng[0]));
+            let m = 1.0 / (qr * qr + qi * qi);
+            let y = ((pr * qr + pi * qi) * m, (pi * qr - pr * qi) * m);
+            if !(y.0.is_finite() && y.1.is_finite()) {
+                return None;
+            }
+            out[4 * half + k] = y;
+        }
+    }
+    Some(out)
 }
 
 /// Orientations realising `b` on its circle: real roots of `g` plus `t = infinity` when
 /// `deg g < 4`. The filter requires `deg g = 4` certified (else the exact path decides).
 fn circle_count(f: &FloatImage, b: &[Tracked; 3]) -> Result<usize, FilterFailure> {
-    let g = circle_quartic(f, b)?;
+    let (g, _) = circle_quartic(&f.a, &f.j, b).ok_or(FilterFailure::AntipodalPointing)?;
     if g[4].sign().is_none() {
         return Err(FilterFailure::CircleQuartic(
             InclusionFailure::LeadingCoefficientMayVanish,
@@ -427,8 +503,11 @@ fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure>
         ));
     }
     let r_box = midpoint_radius(&r)?;
-    let roots =
-        certify_roots_midrad_with(&r_box.0, &r_box.1, width).map_err(FilterFailure::Resultant)?;
+    let roots = match resultant_starts(&image) {
+        Some(starts) => certify_roots_midrad_from(&r_box.0, &r_box.1, width, &starts),
+        None => certify_roots_midrad_with(&r_box.0, &r_box.1, width),
+    }
+    .map_err(FilterFailure::Resultant)?;
     Ok(Analysis {
         image,
         s11,
@@ -764,4 +843,108 @@ pub fn filtered_orientations(
         }
     }
     Ok(list)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gyrostat::{InputOptions, Number};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn stereo(p: Rational, q: Rational) -> [Rational; 3] {
+        let one = Rational::from(1u32);
+        let s2 = &p * &p + &q * &q;
+        let d = &one + &s2;
+        [
+            Rational::from(2u32) * &p / &d,
+            Rational::from(2u32) * &q / &d,
+            (&one - &s2) / &d,
+        ]
+    }
+
+    fn float_unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
+        let v: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-3);
+        v.map(|c| c / n)
+    }
+
+    /// Every certified root of `R` (default starting points, tight intervals) has one of the
+    /// circle's starting points within `tol` relative, and no start is left over: the starts
+    /// are `R`'s roots up to the closed form's accuracy (`quartic_roots` keeps about 1e-7 of a
+    /// small root next to a large one, and the map to `y` may amplify it; the first Aberth
+    /// sweep repairs that), where a wrong correspondence would be off by order one.
+    fn assert_starts_are_roots(p: &Problem, tol: f64) -> bool {
+        let image = FloatImage::of(p).unwrap();
+        let (_, _, r) = TrackedSystem::of(&image).subresultant_and_resultant();
+        let Ok((mid, rad)) = midpoint_radius(&r) else {
+            return false;
+        };
+        let Ok(roots) = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Tight) else {
+            return false;
+        };
+        let starts = resultant_starts(&image).expect("starting points");
+        let mut centres: Vec<(f64, f64)> = roots.real.iter().map(|iv| (iv.mid(), 0.0)).collect();
+        for z in &roots.non_real {
+            if let crate::interval::IncludedRoot::NonReal { re, im, .. } = *z {
+                centres.push((re, im));
+            }
+        }
+        assert_eq!(centres.len(), 8);
+        let mut used = [false; 8];
+        for (re, im) in centres {
+            let dist = |k: usize| f64::hypot(starts[k].0 - re, starts[k].1 - im);
+            let best = (0..8)
+                .filter(|&k| !used[k])
+                .min_by(|&i, &k| dist(i).total_cmp(&dist(k)))
+                .unwrap();
+            assert!(
+                dist(best) <= tol * (1.0 + f64::hypot(re, im)),
+                "root {re} + {im}i: nearest start {:?} ({p:?})",
+                starts[best]
+            );
+            used[best] = true;
+        }
+        true
+    }
+
+    #[test]
+    fn circle_starting_points_are_the_roots_of_r() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        let r = |rng: &mut ChaCha8Rng| {
+            Rational::from_signeds(rng.random_range(-30i64..=30), rng.random_range(1i64..=25))
+        };
+        let (mut unit, mut float) = (0, 0);
+        while unit < 200 {
+            let (a, b) = (
+                stereo(r(&mut rng), r(&mut rng)),
+                stereo(r(&mut rng), r(&mut rng)),
+            );
+            let j = [1u32, 2, 3].map(Rational::from);
+            if b[0] == 0u32 || b[1] == 0u32 || b[2] == 0u32 {
+                continue;
+            }
+            let Ok(p) = Problem::new(j, a, b) else {
+                continue;
+            };
+            if special_branch(&p, &FloatImage::of(&p).unwrap()) {
+                continue;
+            }
+            unit += usize::from(assert_starts_are_roots(&p, 1e-5));
+        }
+        while float < 200 {
+            let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
+            j.sort_by(f64::total_cmp);
+            let (a, b) = (float_unit(&mut rng), float_unit(&mut rng));
+            let p = Problem::from_numbers(
+                j.map(Number::Float),
+                a.map(Number::Float),
+                b.map(Number::Float),
+                InputOptions::default(),
+            );
+            if let Ok(p) = p {
+                float += usize::from(assert_starts_are_roots(&p, 1e-5));
+            }
+        }
+    }
 }

@@ -5,7 +5,8 @@
 //!
 //! 1. **Approximate** all `n` roots of the midpoint polynomial by the Aberth-Ehrlich
 //!    simultaneous iteration (starting points from the Newton polygon of the coefficient
-//!    moduli), in plain `f64` complex arithmetic. Nothing is trusted yet.
+//!    moduli, or the caller's: [`certify_roots_midrad_from`]), in plain `f64` complex
+//!    arithmetic. Nothing is trusted yet.
 //! 2. **Snap** approximations with a negligible imaginary part onto the real axis.
 //! 3. **Prove** with the Weierstrass corrections
 //!    `W_i = p(z_i) / (p_n prod_{j != i} (z_i - z_j))`. By Lagrange interpolation,
@@ -440,23 +441,49 @@ fn initial_points(
 /// method converges cubically, so the next correction would be below the rounding level) or
 /// its value is at the level of its own rounding noise. Returns the approximations and
 /// whether every point stopped. Nothing here is trusted: [`certify_midrad`] proves.
-fn aberth(mr: &MidRad) -> (Buf<C>, bool) {
+fn aberth(mr: &MidRad, starts: Option<&[C]>) -> (Buf<C>, bool) {
     // constant degrees let the compiler unroll the loops and drop the bounds checks
     match mr.degree() {
-        2 => aberth_fixed::<2>(mr),
-        3 => aberth_fixed::<3>(mr),
-        4 => aberth_fixed::<4>(mr),
-        5 => aberth_fixed::<5>(mr),
-        6 => aberth_fixed::<6>(mr),
-        7 => aberth_fixed::<7>(mr),
-        8 => aberth_fixed::<8>(mr),
+        2 => aberth_fixed::<2>(mr, starts),
+        3 => aberth_fixed::<3>(mr, starts),
+        4 => aberth_fixed::<4>(mr, starts),
+        5 => aberth_fixed::<5>(mr, starts),
+        6 => aberth_fixed::<6>(mr, starts),
+        7 => aberth_fixed::<7>(mr, starts),
+        8 => aberth_fixed::<8>(mr, starts),
         n => {
             let mut buf = vec![0.0; 4 * n];
             let mut done = vec![false; n];
             let (zr, rest) = buf.split_at_mut(n);
             let (zi, rest) = rest.split_at_mut(n);
             let (wr, wi) = rest.split_at_mut(n);
-            aberth_kernel(mr, zr, zi, wr, wi, &mut done)
+            aberth_kernel(mr, starts, zr, zi, wr, wi, &mut done)
+        }
+    }
+}
+
+/// The starting points: the caller's, or the Newton polygon's ([`initial_points`]).
+fn starting_points(mid: &[f64], starts: Option<&[C]>, zr: &mut [f64], zi: &mut [f64]) {
+    match starts {
+        Some(s) => {
+            for (k, z) in s.iter().enumerate().take(zr.len()) {
+                zr[k] = z.re;
+                zi[k] = z.im;
+            }
+        }
+        None => {
+            // (at most 9 entries of scratch on the stack for the constant degrees)
+            let n1 = mid.len();
+            let (mut logs, mut hull) = ([0.0; INLINE], [0usize; INLINE]);
+            let (mut logs_heap, mut hull_heap) = (Vec::new(), Vec::new());
+            let (logs, hull) = if n1 <= INLINE {
+                (&mut logs[..n1], &mut hull[..n1])
+            } else {
+                logs_heap.resize(n1, 0.0);
+                hull_heap.resize(n1, 0);
+                (&mut logs_heap[..], &mut hull_heap[..])
+            };
+            initial_points(mid, logs, hull, zr, zi);
         }
     }
 }
@@ -465,30 +492,28 @@ fn aberth(mr: &MidRad) -> (Buf<C>, bool) {
 /// `N` approximations at once (independent lanes the compiler vectorises), the pairs
 /// `(i, i + s mod N)` are taken by shifts `s` (contiguous slices, no self-pair), and points
 /// that have stopped are frozen by a mask rather than skipped.
-fn aberth_fixed<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
+fn aberth_fixed<const N: usize>(mr: &MidRad, starts: Option<&[C]>) -> (Buf<C>, bool) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2 (checked just above)
-        return unsafe { aberth_fixed_avx2::<N>(mr) };
+        return unsafe { aberth_fixed_avx2::<N>(mr, starts) };
     }
-    aberth_fixed_body::<N>(mr)
+    aberth_fixed_body::<N>(mr, starts)
 }
 
 /// [`aberth_fixed_body`] compiled for AVX2 (four lanes), selected at run time.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn aberth_fixed_avx2<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
-    aberth_fixed_body::<N>(mr)
+unsafe fn aberth_fixed_avx2<const N: usize>(mr: &MidRad, starts: Option<&[C]>) -> (Buf<C>, bool) {
+    aberth_fixed_body::<N>(mr, starts)
 }
 
 #[inline(always)]
-fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
+fn aberth_fixed_body<const N: usize>(mr: &MidRad, starts: Option<&[C]>) -> (Buf<C>, bool) {
     let c = &mr.mid[..N + 1];
     let ec = &mr.err_complex[..N + 1];
     let (mut zr, mut zi) = ([0.0; N], [0.0; N]);
-    // (N + 1 <= 9 entries of scratch: the constant degrees are at most 8)
-    let (mut logs, mut hull) = ([0.0; 9], [0usize; 9]);
-    initial_points(c, &mut logs, &mut hull, &mut zr, &mut zi);
+    starting_points(c, starts, &mut zr, &mut zi);
     let noise_factor = 1.0 + 4.0 * (N as f64 + 1.0) * U;
     let mut done = [false; N];
     let to_c =
@@ -586,6 +611,7 @@ fn aberth_fixed_body<const N: usize>(mr: &MidRad) -> (Buf<C>, bool) {
 #[inline(always)]
 fn aberth_kernel(
     mr: &MidRad,
+    starts: Option<&[C]>,
     zr: &mut [f64],
     zi: &mut [f64],
     wr: &mut [f64],
@@ -596,8 +622,7 @@ fn aberth_kernel(
     let c = &mr.mid[..n + 1];
     let ec = &mr.err_complex[..n + 1];
     let (zi, wr, wi, done) = (&mut zi[..n], &mut wr[..n], &mut wi[..n], &mut done[..n]);
-    let (mut logs, mut hull) = (vec![0.0; n + 1], vec![0usize; n + 1]);
-    initial_points(c, &mut logs, &mut hull, zr, zi);
+    starting_points(c, starts, zr, zi);
     let noise_factor = 1.0 + 4.0 * (n as f64 + 1.0) * U;
     let to_c =
         |zr: &[f64], zi: &[f64]| -> Buf<C> { (0..n).map(|i| C::new(zr[i], zi[i])).collect() };
@@ -690,7 +715,11 @@ pub fn approximate_roots(c: &[f64]) -> Vec<(f64, f64)> {
         return Vec::new();
     }
     let mr = MidRad::with_radii(c.iter().copied().collect(), &vec![0.0; c.len()]);
-    aberth(&mr).0.into_iter().map(|z| (z.re, z.im)).collect()
+    aberth(&mr, None)
+        .0
+        .into_iter()
+        .map(|z| (z.re, z.im))
+        .collect()
 }
 
 /// Certifies all roots of `p` (see the module documentation).
@@ -732,7 +761,7 @@ pub fn certify_roots(p: &IntervalPoly) -> Result<RootInclusion, InclusionFailure
             non_real: Vec::new(),
         });
     }
-    certify_midrad(&MidRad::of(p), lead.mig(), RealRootWidth::Tight)
+    certify_midrad(&MidRad::of(p), lead.mig(), RealRootWidth::Tight, None)
 }
 
 /// Certifies all roots of every real polynomial `sum p_k x^k` with `|p_k - mid[k]| <= rad[k]`
@@ -781,6 +810,50 @@ pub fn certify_roots_midrad_with(
     rad: &[f64],
     width: RealRootWidth,
 ) -> Result<RootInclusion, InclusionFailure> {
+    certify_box(mid, rad, width, None)
+}
+
+/// [`certify_roots_midrad_with`] with the Aberth iteration started from `starts`, one
+/// approximation `(re, im)` per root (for instance the closed-form roots of factors the
+/// polynomial nearly has, [`quartic_roots`](super::quartic_roots)), instead of the Newton
+/// polygon's circles. Good starting points save most of the iteration (a sweep or two instead
+/// of about nine for a degree-8 polynomial); bad ones cost at most a restart from the default
+/// points, when the iteration does not converge from them. Every guarantee is the same: the
+/// starting points are never trusted, only the proof.
+///
+/// Panics when `starts` does not hold one point per root (`mid.len() - 1`).
+///
+/// ```
+/// use resultant_toolkit::interval::{certify_roots_midrad_from, RealRootWidth};
+/// // (x^2 - 2)(x^2 + 1), started near its roots
+/// let (mid, rad) = ([-2.0, 0.0, -1.0, 0.0, 1.0], [0.0; 5]);
+/// let starts = [(1.4, 0.0), (-1.4, 0.0), (0.0, 1.1), (0.0, -1.1)];
+/// let roots = certify_roots_midrad_from(&mid, &rad, RealRootWidth::Tight, &starts).unwrap();
+/// assert_eq!(roots.real_count(), 2);
+/// assert!(roots.real[1].contains(2f64.sqrt()));
+/// ```
+pub fn certify_roots_midrad_from(
+    mid: &[f64],
+    rad: &[f64],
+    width: RealRootWidth,
+    starts: &[(f64, f64)],
+) -> Result<RootInclusion, InclusionFailure> {
+    assert_eq!(
+        starts.len() + 1,
+        mid.len(),
+        "one starting point per root (the degree)"
+    );
+    let z: Buf<C> = starts.iter().map(|&(re, im)| C::new(re, im)).collect();
+    certify_box(mid, rad, width, Some(&z))
+}
+
+/// The body of [`certify_roots_midrad_with`] and [`certify_roots_midrad_from`].
+fn certify_box(
+    mid: &[f64],
+    rad: &[f64],
+    width: RealRootWidth,
+    starts: Option<&[C]>,
+) -> Result<RootInclusion, InclusionFailure> {
     assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
     let coeff = |k: usize| Interval {
         lo: down(mid[k] - rad[k]),
@@ -801,7 +874,7 @@ pub fn certify_roots_midrad_with(
     }) {
         return Err(InclusionFailure::NonFinite);
     }
-    certify_midrad(&midrad_box(mid, rad), lead.mig(), width)
+    certify_midrad(&midrad_box(mid, rad), lead.mig(), width, starts)
 }
 
 /// The [`MidRad`] of a finite coefficient box (each radius rounded up once more, so that the
@@ -847,9 +920,14 @@ fn certify_midrad(
     mr: &MidRad,
     lead_low: f64,
     width: RealRootWidth,
+    starts: Option<&[C]>,
 ) -> Result<RootInclusion, InclusionFailure> {
     let n = mr.degree();
-    let (z, converged) = aberth(mr);
+    let (mut z, mut converged) = aberth(mr, starts);
+    if starts.is_some() && !(converged && z.iter().all(|c| c.is_finite())) {
+        // the caller's points led nowhere (coincident, or far off): the default ones
+        (z, converged) = aberth(mr, None);
+    }
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
         return Err(InclusionFailure::NotConverged);
     }
@@ -1138,6 +1216,53 @@ mod tests {
         assert_eq!(odd.real[0], Interval::ENTIRE);
         assert!(odd.real[1].lo.is_nan() && odd.real[1].hi == 1.0);
         assert_eq!(odd.real[2], Interval::point(2.0));
+    }
+
+    #[test]
+    fn starting_points_change_the_work_not_the_answer() {
+        // (x - 1)(x + 2)(x - 3.5)(x - 0.25)(x^2 + 1)(x^2 - 2x + 5): 4 real roots, 2 pairs
+        let p = from_roots(&[1.0, -2.0, 3.5, 0.25])
+            .mul(&exact(&[1.0, 0.0, 1.0]))
+            .mul(&exact(&[5.0, -2.0, 1.0]));
+        let mid: Vec<f64> = p.coeffs().iter().map(|c| c.mid()).collect();
+        let rad = vec![1e-14; mid.len()];
+        let default = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Tight).unwrap();
+        let near = [
+            (1.01, 0.0),
+            (-2.01, 0.0),
+            (3.49, 0.0),
+            (0.26, 0.0),
+            (0.01, 1.01),
+            (0.01, -1.01),
+            (1.01, 2.01),
+            (1.01, -2.01),
+        ];
+        // good points, all points at one place (the iteration cannot start: a restart), and
+        // points far off: the same certified roots every time
+        let bad = [(7.0, 0.0); 8];
+        let far: Vec<(f64, f64)> = (0..8).map(|k| (1e6 * (k as f64 + 1.0), 1e5)).collect();
+        for starts in [&near[..], &bad[..], &far[..]] {
+            let got = certify_roots_midrad_from(&mid, &rad, RealRootWidth::Tight, starts).unwrap();
+            assert_eq!(got.real_count(), 4);
+            assert_eq!(got.non_real.len(), 4);
+            for (g, d) in got.real.iter().zip(&default.real) {
+                assert!(g.lo <= d.hi && d.lo <= g.hi, "{g:?} and {d:?} are apart");
+            }
+            for (root, iv) in [-2.0, 0.25, 1.0, 3.5].iter().zip(&got.real) {
+                assert!(iv.contains(*root));
+            }
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "one starting point per root")]
+    fn starting_points_must_match_the_degree() {
+        let _ = certify_roots_midrad_from(
+            &[-2.0, 0.0, 1.0],
+            &[0.0; 3],
+            RealRootWidth::Disc,
+            &[(1.0, 0.0)],
+        );
     }
 
     #[test]

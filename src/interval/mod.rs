@@ -22,7 +22,8 @@
 //! values side by side. [`certify_roots`] and [`certify_roots_midrad`] prove all roots of a
 //! real polynomial with interval or midpoint-radius coefficients
 //! ([`certify_roots_midrad_with`] leaves the real roots in their inclusion discs, and
-//! [`tighten_real_roots`] narrows them later).
+//! [`tighten_real_roots`] narrows them later; [`certify_roots_midrad_from`] starts the
+//! iteration from the caller's approximations, such as the closed-form [`quartic_roots`]).
 //!
 //! Elementary functions ([`Interval::sin`], [`Interval::cos`], [`Interval::tan`],
 //! [`Interval::atan`], [`Interval::pi`]) are **not** taken from the platform `libm` (whose
@@ -42,13 +43,16 @@
 mod elementary;
 mod inclusion;
 mod poly;
+mod quartic;
 mod tracked;
 
 pub use inclusion::{
-    approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_with,
-    tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth, RootInclusion,
+    approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_from,
+    certify_roots_midrad_with, tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth,
+    RootInclusion,
 };
 pub use poly::IntervalPoly;
+pub use quartic::quartic_roots;
 pub use tracked::{Tracked, TrackedLanes};
 
 use crate::exact::{f64_exact, rational_to_f64_bracket, Rational};
