@@ -119,11 +119,9 @@ const BEYOND_RANGE: FilterFailure = FilterFailure::Undecided("an input beyond th
 
 /// A [`Tracked`] result as an enclosure; declines when no bound is claimed.
 fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
-    t.radius()
-        .map(|_| t.to_interval())
-        .ok_or(FilterFailure::Undecided(
-            "a rounding bound (underflow or overflow)",
-        ))
+    t.enclosure().ok_or(FilterFailure::Undecided(
+        "a rounding bound (underflow or overflow)",
+    ))
 }
 
 /// The certified sign of a [`Tracked`] value, declining with `what` when undecided.

@@ -277,27 +277,29 @@ impl MidRad {
         out
     }
 
-    /// `p_mid'(x)` at each of `M` real points (plain floats: a heuristic's input).
-    fn derivatives_at<const M: usize>(&self, x: &[f64; M]) -> [f64; M] {
+    /// At each of `M` real points, `p_mid'(x)` (plain floats: a heuristic's input) and
+    /// [`MidRad::error_bound`] of the real evaluation (the same operations in the same order,
+    /// so the same bound), in one pass with the points side by side.
+    fn slopes_and_noise_at<const M: usize>(&self, x: &[f64; M]) -> ([f64; M], [f64; M]) {
         let mid = &self.mid[..];
         let n = mid.len() - 1;
-        let (mut p, mut dp) = ([mid[n]; M], [0.0; M]);
+        let mut t = [0.0; M];
+        for i in 0..M {
+            t[i] = x[i].abs();
+        }
+        let (mut p, mut dp, mut s) = ([mid[n]; M], [0.0; M], [self.err_real[n]; M]);
         for k in (0..n).rev() {
             for i in 0..M {
                 dp[i] = dp[i] * x[i] + p[i];
                 p[i] = p[i] * x[i] + mid[k];
+                s[i] = s[i] * t[i] + self.err_real[k];
             }
         }
-        dp
-    }
-
-    /// [`MidRad::error_bound`] of the real evaluation at each of `M` real points.
-    fn noise_at<const M: usize>(&self, x: &[f64; M]) -> [f64; M] {
-        let mut out = [0.0; M];
+        let mut noise = [0.0; M];
         for i in 0..M {
-            out[i] = MidRad::error_bound(&self.err_real, x[i].abs());
+            noise[i] = MidRad::inflated(s[i], n);
         }
-        out
+        (dp, noise)
     }
 }
 
@@ -1102,7 +1104,7 @@ fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     x[..m].copy_from_slice(centres);
     // first guess: twice the evaluation error over the slope (the width at which the signs
     // become decidable), at least 4 ulps
-    let (slope, noise) = (mr.derivatives_at(&x), mr.noise_at(&x));
+    let (slope, noise) = mr.slopes_and_noise_at(&x);
     for i in 0..m {
         let d = discs[i];
         rho[i] = (d.hi - x[i]).max(x[i] - d.lo);

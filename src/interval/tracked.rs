@@ -114,14 +114,22 @@ impl Tracked {
 
     /// An enclosure of the exact value ([`Interval::ENTIRE`] when no bound is claimed).
     pub fn to_interval(&self) -> Interval {
-        match self.radius() {
-            Some(0.0) => Interval::point(self.v),
-            Some(r) => Interval {
+        self.enclosure().unwrap_or(Interval::ENTIRE)
+    }
+
+    /// An enclosure of the exact value, `[v - r, v + r]` rounded outwards (the point `v` when
+    /// `r = 0`), or `None` when no bound is claimed.
+    #[inline]
+    pub fn enclosure(&self) -> Option<Interval> {
+        let r = self.radius()?;
+        Some(if r == 0.0 {
+            Interval::point(self.v)
+        } else {
+            Interval {
                 lo: down(self.v - r),
                 hi: up(self.v + r),
-            },
-            None => Interval::ENTIRE,
-        }
+            }
+        })
     }
 
     /// The certified sign of the exact value: `Some(+-1)` when `|value| > radius`, else
