@@ -13,8 +13,10 @@
 //! step before every pipeline), `filtered_counts`, `filtered_orientations` (the certified fast
 //! path alone),
 //! `counts` (the library default: filter, exact fallback), `counts_exact` (filter off, the
-//! same-run baseline), and `uncertified_f64` (plain-float coefficients of `R`, Aberth roots and
-//! plain-float back-substitution: what an uncertified float pipeline costs on this machine).
+//! same-run baseline), `uncertified_f64` (plain-float coefficients of `R`, Aberth roots and
+//! plain-float back-substitution: what an uncertified float pipeline costs on this machine) and
+//! `uncertified_companion` (the same with the roots as companion-matrix eigenvalues, the
+//! uncertified pipeline of issue 5's table).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
@@ -103,6 +105,37 @@ fn pool(seed: u64, make: fn(&mut ChaCha8Rng) -> Problem) -> Vec<Problem> {
 
 /// The uncertified float pipeline: `R` in plain doubles, Aberth roots, back-substitution.
 fn uncertified(p: &Problem) -> usize {
+    uncertified_with(p, approximate_roots)
+}
+
+/// The uncertified pipeline of issue 5's table: `R` in plain doubles, its roots as the
+/// eigenvalues of the companion matrix (nalgebra's Hessenberg-Schur QR, the algorithm of LAPACK's
+/// `dhseqr` behind `numpy.roots`), back-substitution.
+fn uncertified_companion(p: &Problem) -> usize {
+    uncertified_with(p, companion_roots)
+}
+
+/// The eigenvalues `(re, im)` of the companion matrix of `c` (lowest degree first,
+/// `c[n] != 0`).
+fn companion_roots(c: &[f64]) -> Vec<(f64, f64)> {
+    let n = c.len() - 1;
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, k| {
+        if i == 0 {
+            -c[n - 1 - k] / c[n]
+        } else if i == k + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
+    m.complex_eigenvalues()
+        .iter()
+        .map(|z| (z.re, z.im))
+        .collect()
+}
+
+/// [`uncertified`] with the root finder `roots`.
+fn uncertified_with(p: &Problem, roots: fn(&[f64]) -> Vec<(f64, f64)>) -> usize {
     let f = |q: &Rational| rational_to_f64_nearest(q);
     let [a1, a2, a3] = p.a().each_ref().map(f);
     let [aa, ab, ag] = p.b().each_ref().map(f);
@@ -142,7 +175,7 @@ fn uncertified(p: &Problem) -> usize {
     let r = s(&m(&s10, &s10), &m(&s11, &s(&m(&b1, &c2), &m(&b2, &c1))));
     let ev = |c: &[f64], y: f64| c.iter().rev().fold(0.0, |acc, k| acc * y + k);
     let mut count = 0;
-    for (y, im) in approximate_roots(&r) {
+    for (y, im) in roots(&r) {
         if im.abs() > 1e-8 * y.abs().max(1.0) {
             continue;
         }
@@ -185,6 +218,12 @@ fn bench_family(c: &mut Criterion, name: &str, problems: &[Problem], exact: bool
         b.iter(|| {
             i = (i + 1) % problems.len();
             black_box(uncertified(black_box(&problems[i])))
+        })
+    });
+    g.bench_function("uncertified_companion", |b| {
+        b.iter(|| {
+            i = (i + 1) % problems.len();
+            black_box(uncertified_companion(black_box(&problems[i])))
         })
     });
     g.bench_function("counts", |b| {
