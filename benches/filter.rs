@@ -116,10 +116,13 @@ fn uncertified_companion(p: &Problem) -> usize {
 }
 
 /// The eigenvalues `(re, im)` of the companion matrix of `c` (lowest degree first,
-/// `c[n] != 0`).
+/// `c[n] != 0`), balanced first by powers of two (Parlett-Reinsch, as LAPACK's `dgeev` does by
+/// default), then nalgebra's Schur decomposition with LAPACK's iteration limit (30 per
+/// eigenvalue). Empty when the QR iteration does not converge: like LAPACK's `info > 0`, an
+/// uncertified pipeline simply has no answer then.
 fn companion_roots(c: &[f64]) -> Vec<(f64, f64)> {
     let n = c.len() - 1;
-    let m = nalgebra::DMatrix::from_fn(n, n, |i, k| {
+    let mut m = nalgebra::DMatrix::from_fn(n, n, |i, k| {
         if i == 0 {
             -c[n - 1 - k] / c[n]
         } else if i == k + 1 {
@@ -128,10 +131,53 @@ fn companion_roots(c: &[f64]) -> Vec<(f64, f64)> {
             0.0
         }
     });
-    m.complex_eigenvalues()
-        .iter()
-        .map(|z| (z.re, z.im))
-        .collect()
+    // balancing: scale row and column i by 2^k until their off-diagonal norms are within 2x
+    for _ in 0..20 {
+        let mut changed = false;
+        for i in 0..n {
+            let (mut col, mut row) = (0.0, 0.0);
+            for k in 0..n {
+                if k != i {
+                    col += m[(k, i)].abs();
+                    row += m[(i, k)].abs();
+                }
+            }
+            if col == 0.0 || row == 0.0 {
+                continue;
+            }
+            let mut f = 1.0;
+            let s = col + row;
+            let (mut cs, mut rs) = (col, row);
+            while cs < rs / 2.0 {
+                cs *= 2.0;
+                rs /= 2.0;
+                f *= 2.0;
+            }
+            while cs >= rs * 2.0 {
+                cs /= 2.0;
+                rs *= 2.0;
+                f /= 2.0;
+            }
+            if (cs + rs) < 0.95 * s {
+                changed = true;
+                for k in 0..n {
+                    m[(i, k)] /= f;
+                    m[(k, i)] *= f;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    match nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 30 * n) {
+        Some(schur) => schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|z| (z.re, z.im))
+            .collect(),
+        None => Vec::new(),
+    }
 }
 
 /// [`uncertified`] with the root finder `roots`.
@@ -200,6 +246,16 @@ fn uncertified_with(p: &Problem, roots: fn(&[f64]) -> Vec<(f64, f64)>) -> usize 
 }
 
 fn bench_family(c: &mut Criterion, name: &str, problems: &[Problem], exact: bool) {
+    // the two uncertified pipelines should agree with each other (and usually with the
+    // certified counts): say where they do not
+    let differ = problems
+        .iter()
+        .filter(|p| uncertified(p) != uncertified_companion(p))
+        .count();
+    eprintln!(
+        "filter/{name}: the Aberth and companion uncertified pipelines differ on {differ} of {}",
+        problems.len()
+    );
     let mut g = c.benchmark_group(format!("filter/{name}"));
     let mut i = 0usize;
     g.bench_function("filtered_counts", |b| {
