@@ -12,14 +12,17 @@
 //!    `R = (A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1)`: no rational normalisation at
 //!    all, and every coefficient of `R` comes with a rigorous radius.
 //! 3. All roots of that coefficient box are certified by Aberth approximations and
-//!    Weierstrass/Gerschgorin inclusion discs ([`certify_roots_midrad_with`]): the exact
-//!    number of real roots, each in an interval that holds no other root. The counts use the
-//!    discs themselves and tighten them ([`tighten_real_roots`]) only when a sign at a root is
-//!    undecided; the orientations always tighten (to a few ulps).
+//!    Weierstrass/Gerschgorin inclusion discs ([`certify_roots_midrad_from`]): the exact
+//!    number of real roots, each in an interval that holds no other root. The iteration starts
+//!    at the closed-form roots ([`quartic_roots`]) of the circle quartics `g_b`, `g_b'`, mapped
+//!    to `y` (`R = c Q_b Q_b'` for unit inputs, so these are `R`'s roots up to rounding, and
+//!    one sweep finishes them). The counts use the discs themselves and tighten them
+//!    ([`tighten_real_roots`]) only when a sign at a root is undecided; the orientations
+//!    always tighten (to a few ulps).
 //! 4. At the real roots `y*` -- all of them side by side, in [`TrackedLanes`] -- the first
 //!    subresultant gives `x* = -s10(y*)/s11(y*)` (certified when `s11(y*)` has a certified
-//!    sign), then `alpha`, `gamma`, `beta = gamma x alpha` and `k` on tracked values and the
-//!    quaternion's square root and divisions on [`Interval`]s; `b` versus the mirror is the
+//!    sign), then `alpha`, `gamma`, `beta = gamma x alpha`, `k` and the quaternion (its
+//!    pivot's square root and reciprocal certified) on tracked values; `b` versus the mirror is the
 //!    product of five certified signs (see [`common_roots`]).
 //! 5. For exactly unit inputs the orientation counts come from the circle quartics `g_b`,
 //!    `g_b'` (as in the exact path), certified the same way, and the generic orientations must
