@@ -820,8 +820,9 @@ pub fn certify_roots_midrad_with(
 /// polynomial nearly has, [`quartic_roots`](super::quartic_roots)), instead of the Newton
 /// polygon's circles. Good starting points save most of the iteration (a sweep or two instead
 /// of about nine for a degree-8 polynomial); bad ones cost at most a restart from the default
-/// points, when the iteration does not converge from them. Every guarantee is the same: the
-/// starting points are never trusted, only the proof.
+/// points, when the iteration does not converge from them or the proof fails at the points it
+/// reaches. Every guarantee is the same: the starting points are never trusted, only the
+/// proof.
 ///
 /// Panics when `starts` does not hold one point per root (`mid.len() - 1`).
 ///
@@ -924,24 +925,41 @@ fn certify_midrad(
     width: RealRootWidth,
     starts: Option<&[C]>,
 ) -> Result<RootInclusion, InclusionFailure> {
-    let n = mr.degree();
-    let (mut z, mut converged) = aberth(mr, starts);
-    if starts.is_some() && !(converged && z.iter().all(|c| c.is_finite())) {
-        // the caller's points led nowhere (coincident, or far off): the default ones
-        (z, converged) = aberth(mr, None);
+    if starts.is_some() {
+        let (z, converged) = aberth(mr, starts);
+        if converged {
+            if let Ok(roots) = prove(mr, lead_low, &z, converged, width) {
+                return Ok(roots);
+            }
+        }
+        // the caller's points led nowhere (coincident, far off), or to points the proof
+        // rejects (two of them on one root): the default ones decide
     }
+    let (z, converged) = aberth(mr, None);
+    prove(mr, lead_low, &z, converged, width)
+}
+
+/// The proof of [`certify_midrad`] at the approximations `z` (one per root).
+fn prove(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &[C],
+    converged: bool,
+    width: RealRootWidth,
+) -> Result<RootInclusion, InclusionFailure> {
+    let n = mr.degree();
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
         return Err(InclusionFailure::NotConverged);
     }
     // constant degrees: stack arrays, no bounds checks in the loops
     match n {
-        2 => certify_fixed::<2>(mr, lead_low, &z, converged, width),
-        3 => certify_fixed::<3>(mr, lead_low, &z, converged, width),
-        4 => certify_fixed::<4>(mr, lead_low, &z, converged, width),
-        5 => certify_fixed::<5>(mr, lead_low, &z, converged, width),
-        6 => certify_fixed::<6>(mr, lead_low, &z, converged, width),
-        7 => certify_fixed::<7>(mr, lead_low, &z, converged, width),
-        8 => certify_fixed::<8>(mr, lead_low, &z, converged, width),
+        2 => certify_fixed::<2>(mr, lead_low, z, converged, width),
+        3 => certify_fixed::<3>(mr, lead_low, z, converged, width),
+        4 => certify_fixed::<4>(mr, lead_low, z, converged, width),
+        5 => certify_fixed::<5>(mr, lead_low, z, converged, width),
+        6 => certify_fixed::<6>(mr, lead_low, z, converged, width),
+        7 => certify_fixed::<7>(mr, lead_low, z, converged, width),
+        8 => certify_fixed::<8>(mr, lead_low, z, converged, width),
         _ => {
             let mut zs = z.to_vec();
             let mut dist = vec![0.0; n * n];
@@ -1239,11 +1257,16 @@ mod tests {
             (1.01, 2.01),
             (1.01, -2.01),
         ];
-        // good points, all points at one place (the iteration cannot start: a restart), and
-        // points far off: the same certified roots every time
+        // good points, all points at one place (the iteration cannot start: a restart),
+        // points far off, two points on one root: the same certified roots every time
         let bad = [(7.0, 0.0); 8];
         let far: Vec<(f64, f64)> = (0..8).map(|k| (1e6 * (k as f64 + 1.0), 1e5)).collect();
-        for starts in [&near[..], &bad[..], &far[..]] {
+        // two points exactly on the root 1 and none near -2: both stop at once (their values
+        // vanish), the iteration ends, and the proof fails at the points it reached (a restart)
+        let mut twice = near;
+        twice[0] = (1.0, 0.0);
+        twice[1] = (1.0, 0.0);
+        for starts in [&near[..], &bad[..], &far[..], &twice[..]] {
             let got = certify_roots_midrad_from(&mid, &rad, RealRootWidth::Tight, starts).unwrap();
             assert_eq!(got.real_count(), 4);
             assert_eq!(got.non_real.len(), 4);
