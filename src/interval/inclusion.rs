@@ -251,36 +251,13 @@ impl MidRad {
         }
     }
 
-    /// The sign of every `p` in the box at each of `M` real points, as `+-1` where it is the
-    /// same for all, else 0: `fl(p_mid(x))` against [`MidRad::error_bound`] with `err_real`
-    /// (the same operations in the same order), the points side by side.
-    fn signs_at<const M: usize>(&self, x: &[f64; M]) -> [i8; M] {
-        let mid = &self.mid[..];
-        let n = mid.len() - 1;
-        let mut t = [0.0; M];
-        for i in 0..M {
-            t[i] = x[i].abs();
-        }
-        let (mut v, mut s) = ([mid[n]; M], [self.err_real[n]; M]);
-        for k in (0..n).rev() {
-            for i in 0..M {
-                v[i] = v[i] * x[i] + mid[k];
-                s[i] = s[i] * t[i] + self.err_real[k];
-            }
-        }
-        let mut out = [0i8; M];
-        for i in 0..M {
-            let e = MidRad::inflated(s[i], n);
-            let ok = v[i].is_finite() && e.is_finite();
-            out[i] = i8::from(ok && v[i] > e) - i8::from(ok && v[i] < -e);
-        }
-        out
-    }
-
-    /// At each of `M` real points, `p_mid'(x)` (plain floats: a heuristic's input) and
-    /// [`MidRad::error_bound`] of the real evaluation (the same operations in the same order,
-    /// so the same bound), in one pass with the points side by side.
-    fn slopes_and_noise_at<const M: usize>(&self, x: &[f64; M]) -> ([f64; M], [f64; M]) {
+    /// At each of `M` real points, side by side: `fl(p_mid(x))`, `p_mid'(x)` when `SLOPE`
+    /// (plain floats, else zeros), and [`MidRad::error_bound`] of the real evaluation (the
+    /// same operations in the same order as there, so the same bound).
+    fn real_horner_at<const M: usize, const SLOPE: bool>(
+        &self,
+        x: &[f64; M],
+    ) -> ([f64; M], [f64; M], [f64; M]) {
         let mid = &self.mid[..];
         let n = mid.len() - 1;
         let mut t = [0.0; M];
@@ -290,7 +267,9 @@ impl MidRad {
         let (mut p, mut dp, mut s) = ([mid[n]; M], [0.0; M], [self.err_real[n]; M]);
         for k in (0..n).rev() {
             for i in 0..M {
-                dp[i] = dp[i] * x[i] + p[i];
+                if SLOPE {
+                    dp[i] = dp[i] * x[i] + p[i];
+                }
                 p[i] = p[i] * x[i] + mid[k];
                 s[i] = s[i] * t[i] + self.err_real[k];
             }
@@ -299,7 +278,20 @@ impl MidRad {
         for i in 0..M {
             noise[i] = MidRad::inflated(s[i], n);
         }
-        (dp, noise)
+        (p, dp, noise)
+    }
+
+    /// The sign of every `p` in the box at each of `M` real points, as `+-1` where it is the
+    /// same for all, else 0: `fl(p_mid(x))` against [`MidRad::error_bound`] with `err_real`,
+    /// the points side by side.
+    fn signs_at<const M: usize>(&self, x: &[f64; M]) -> [i8; M] {
+        let (v, _, e) = self.real_horner_at::<M, false>(x);
+        let mut out = [0i8; M];
+        for i in 0..M {
+            let ok = v[i].is_finite() && e[i].is_finite();
+            out[i] = i8::from(ok && v[i] > e[i]) - i8::from(ok && v[i] < -e[i]);
+        }
+        out
     }
 }
 
@@ -474,18 +466,10 @@ fn starting_points(mid: &[f64], starts: Option<&[C]>, zr: &mut [f64], zi: &mut [
             }
         }
         None => {
-            // (at most 9 entries of scratch on the stack for the constant degrees)
-            let n1 = mid.len();
-            let (mut logs, mut hull) = ([0.0; INLINE], [0usize; INLINE]);
-            let (mut logs_heap, mut hull_heap) = (Vec::new(), Vec::new());
-            let (logs, hull) = if n1 <= INLINE {
-                (&mut logs[..n1], &mut hull[..n1])
-            } else {
-                logs_heap.resize(n1, 0.0);
-                hull_heap.resize(n1, 0);
-                (&mut logs_heap[..], &mut hull_heap[..])
-            };
-            initial_points(mid, logs, hull, zr, zi);
+            // scratch on the stack up to degree 8 (the small buffers' inline capacity)
+            let mut logs: Buf<f64> = SmallVec::from_elem(0.0, mid.len());
+            let mut hull: Buf<usize> = SmallVec::from_elem(0, mid.len());
+            initial_points(mid, &mut logs, &mut hull, zr, zi);
         }
     }
 }
@@ -1122,7 +1106,7 @@ fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     x[..m].copy_from_slice(centres);
     // first guess: twice the evaluation error over the slope (the width at which the signs
     // become decidable), at least 4 ulps
-    let (slope, noise) = mr.slopes_and_noise_at(&x);
+    let (_, slope, noise) = mr.real_horner_at::<M, true>(&x);
     for i in 0..m {
         let d = discs[i];
         rho[i] = (d.hi - x[i]).max(x[i] - d.lo);
