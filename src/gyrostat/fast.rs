@@ -388,25 +388,29 @@ fn circle_quartic<T: Arith>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<([T; 5
     Some((g, ng))
 }
 
+/// The circle quartic `g` and the numerator `N_gamma` for `b` and for the mirror `b'`.
+type Circles<T> = [([T; 5], [[T; 3]; 3]); 2];
+
+/// [`circle_quartic`] for `b` and for the mirror `b' = (a_alpha, -a_beta, a_gamma)`; `None`
+/// when either `|a + b|^2` may vanish.
+fn circle_pair<T: Arith>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<Circles<T>> {
+    Some([
+        circle_quartic(a, j, b)?,
+        circle_quartic(a, j, &[b[0], -b[1], b[2]])?,
+    ])
+}
+
 /// Starting points for the Aberth iteration on `R`: the images `y = N_gamma2(t) /
 /// N_gamma1(t)` of the roots `t` of the circle quartics `g_b`, `g_b'` (Ferrari's method,
 /// [`quartic_roots`]), in plain doubles. For exactly unit inputs `R = c Q_b Q_b'` and these are
 /// `R`'s roots up to rounding (`Q_b` is the image of `g_b`, `docs/theory.md`); for inputs unit
 /// to within rounding, nearly so. Nothing here is trusted: the inclusion proves whatever the
 /// iteration finds, and restarts from its default points when these lead nowhere. `None` when
-/// `b` is its own mirror (`R` is then a square, whose roots the filter cannot separate), or a
-/// step fails.
-fn resultant_starts(f: &FloatImage) -> Option<[(f64, f64); 8]> {
-    if f.b_sign[1] == 0 {
-        return None;
-    }
-    let a = f.a.map(|t| t.value());
-    let j = f.j.map(|t| t.value());
-    let b = f.b.map(|t| t.value());
+/// a step fails.
+fn resultant_starts(circles: &Circles<f64>) -> Option<[(f64, f64); 8]> {
     let mut out = [(0.0, 0.0); 8];
-    for (half, pointing) in [b, [b[0], -b[1], b[2]]].iter().enumerate() {
-        let (g, ng) = circle_quartic(&a, &j, pointing)?;
-        for (k, (tr, ti)) in quartic_roots(&g)?.into_iter().enumerate() {
+    for (half, (g, ng)) in circles.iter().enumerate() {
+        for (k, (tr, ti)) in quartic_roots(g)?.into_iter().enumerate() {
             // N(t) = n0 + n1 t + n2 t^2 at complex t, for the components 1 and 2 of gamma
             let (t2r, t2i) = (tr * tr - ti * ti, 2.0 * tr * ti);
             let at = |n: &[f64; 3]| (n[0] + n[1] * tr + n[2] * t2r, n[1] * ti + n[2] * t2i);
@@ -422,29 +426,39 @@ fn resultant_starts(f: &FloatImage) -> Option<[(f64, f64); 8]> {
     Some(out)
 }
 
-/// Orientations realising `b` on its circle: real roots of `g` plus `t = infinity` when
-/// `deg g < 4`. The filter requires `deg g = 4` certified (else the exact path decides).
-fn circle_count(f: &FloatImage, b: &[Tracked; 3]) -> Result<usize, FilterFailure> {
-    let (g, _) = circle_quartic(&f.a, &f.j, b).ok_or(FilterFailure::AntipodalPointing)?;
+/// The values of tracked circle quartics: the plain-double program's results, bit for bit.
+fn circle_values(c: &Circles<Tracked>) -> Circles<f64> {
+    c.map(|(g, ng)| (g.map(|t| t.value()), ng.map(|n| n.map(|t| t.value()))))
+}
+
+/// Orientations realising a pointing on its circle: real roots of its quartic `g` plus
+/// `t = infinity` when `deg g < 4`. The filter requires `deg g = 4` certified (else the exact
+/// path decides).
+fn circle_count(g: &[Tracked; 5]) -> Result<usize, FilterFailure> {
     if g[4].sign().is_none() {
         return Err(FilterFailure::CircleQuartic(
             InclusionFailure::LeadingCoefficientMayVanish,
         ));
     }
-    let (mid, rad) = midpoint_radius(&g)?;
+    let (mid, rad) = midpoint_radius(g)?;
     // only the number of real roots is needed: the discs suffice
     certify_roots_midrad_with(&mid, &rad, RealRootWidth::Disc)
         .map(|r| r.real_count())
         .map_err(FilterFailure::CircleQuartic)
 }
 
-/// The circle counts for `b` and for the mirror `b'` (the same circle when `a_beta = 0`).
-fn circle_counts(f: &FloatImage) -> Result<(usize, usize), FilterFailure> {
-    let nb = circle_count(f, &f.b)?;
+/// The circle counts for `b` and for the mirror `b'` (the same circle when `a_beta = 0`), from
+/// the tracked circles of an exactly unit instance (`None`: `b = -a` or its mirror).
+fn circle_counts(
+    f: &FloatImage,
+    circles: Option<&Circles<Tracked>>,
+) -> Result<(usize, usize), FilterFailure> {
+    let [(gb, _), (gm, _)] = circles.ok_or(FilterFailure::AntipodalPointing)?;
+    let nb = circle_count(gb)?;
     let nm = if f.b_sign[1] == 0 {
         nb
     } else {
-        circle_count(f, &[f.b[0], -f.b[1], f.b[2]])?
+        circle_count(gm)?
     };
     Ok((nb, nm))
 }
@@ -472,6 +486,8 @@ where
 /// The analysed resultant branch of one instance.
 struct Analysis {
     image: FloatImage,
+    /// The tracked circle quartics, for exactly unit inputs (their counts are needed too).
+    circles: Option<Circles<Tracked>>,
     s11: [Tracked; 5],
     s10: [Tracked; 5],
     /// The coefficient box of `R` (midpoints, radii), kept to tighten the roots later.
@@ -504,13 +520,31 @@ fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure>
         ));
     }
     let r_box = midpoint_radius(&r)?;
-    let roots = match resultant_starts(&image) {
+    // the circles are built once: tracked when their counts are needed (exactly unit
+    // inputs), else in plain doubles for the starting points alone; none when b is its own
+    // mirror (R is then a square, whose double roots the filter cannot separate)
+    let circles = if p.is_exactly_unit() {
+        circle_pair(&image.a, &image.j, &image.b)
+    } else {
+        None
+    };
+    let starts = if image.b_sign[1] == 0 {
+        None
+    } else if let Some(c) = &circles {
+        resultant_starts(&circle_values(c))
+    } else {
+        let value = |v: &[Tracked; 3]| v.map(|t| t.value());
+        circle_pair(&value(&image.a), &value(&image.j), &value(&image.b))
+            .and_then(|c| resultant_starts(&c))
+    };
+    let roots = match starts {
         Some(starts) => certify_roots_midrad_from(&r_box.0, &r_box.1, width, &starts),
         None => certify_roots_midrad_with(&r_box.0, &r_box.1, width),
     }
     .map_err(FilterFailure::Resultant)?;
     Ok(Analysis {
         image,
+        circles,
         s11,
         s10,
         r_box,
@@ -770,7 +804,7 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     let mut an = analyse(p, RealRootWidth::Disc)?;
     let real_roots = an.roots.real_count();
     if p.is_exactly_unit() {
-        let (nb, nm) = circle_counts(&an.image)?;
+        let (nb, nm) = circle_counts(&an.image, an.circles.as_ref())?;
         return Ok(Counts {
             real_roots: Some(real_roots),
             orientations_b: nb,
@@ -833,7 +867,7 @@ pub fn filtered_orientations(
     let an = analyse(p, RealRootWidth::Tight)?;
     let list = orientations_of(&an, tracked(k_beta)?)?;
     if p.is_exactly_unit() {
-        let (nb, nm) = circle_counts(&an.image)?;
+        let (nb, nm) = circle_counts(&an.image, an.circles.as_ref())?;
         let gb = list
             .iter()
             .filter(|o| o.realises != Realises::Mirror)
@@ -884,7 +918,13 @@ mod tests {
         let Ok(roots) = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Tight) else {
             return false;
         };
-        let starts = resultant_starts(&image).expect("starting points");
+        let value = |v: &[Tracked; 3]| v.map(|t| t.value());
+        let plain = circle_pair(&value(&image.a), &value(&image.j), &value(&image.b)).unwrap();
+        let starts = resultant_starts(&plain).expect("starting points");
+        // the tracked circles' values are the plain program's doubles, bit for bit
+        if let Some(tracked) = circle_pair(&image.a, &image.j, &image.b) {
+            assert_eq!(circle_values(&tracked), plain);
+        }
         let mut centres: Vec<(f64, f64)> = roots.real.iter().map(|iv| (iv.mid(), 0.0)).collect();
         for z in &roots.non_real {
             if let crate::interval::IncludedRoot::NonReal { re, im, .. } = *z {
