@@ -41,7 +41,7 @@ use super::solve::{Counts, Realises};
 use crate::exact::Rational;
 use crate::interval::{
     certify_roots_midrad_from, certify_roots_midrad_with, quartic_roots, tighten_real_roots,
-    InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
+    with_avx2, InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
 };
 
 /// Why the float filter declined an instance (the exact path answers instead).
@@ -121,6 +121,7 @@ fn tracked(q: &Rational) -> Result<Tracked, FilterFailure> {
 const BEYOND_RANGE: FilterFailure = FilterFailure::Undecided("an input beyond the f64 range");
 
 /// A [`Tracked`] result as an enclosure; declines when no bound is claimed.
+#[inline(always)]
 fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
     t.enclosure().ok_or(FilterFailure::Undecided(
         "a rounding bound (underflow or overflow)",
@@ -128,13 +129,9 @@ fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
 }
 
 /// The certified sign of a [`Tracked`] value, declining with `what` when undecided.
+#[inline(always)]
 fn sign_of(t: Tracked, what: &'static str) -> Result<i8, FilterFailure> {
     t.sign().ok_or(FilterFailure::Undecided(what))
-}
-
-/// `1/t` for a divisor whose sign is certified, declining with `what` otherwise.
-fn recip_of(t: Tracked, what: &'static str) -> Result<Tracked, FilterFailure> {
-    t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
 impl FloatImage {
@@ -464,6 +461,7 @@ fn circle_counts(
 }
 
 /// `u . v`, for tracked values or lanes of them.
+#[inline(always)]
 fn dot<T>(u: &[T; 3], v: &[T; 3]) -> T
 where
     T: Copy + std::ops::Add<Output = T> + std::ops::Mul<Output = T>,
@@ -472,6 +470,7 @@ where
 }
 
 /// `u x v`, for tracked values or lanes of them.
+#[inline(always)]
 fn cross<T>(u: &[T; 3], v: &[T; 3]) -> [T; 3]
 where
     T: Copy + std::ops::Sub<Output = T> + std::ops::Mul<Output = T>,
@@ -556,16 +555,19 @@ fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure>
 type Lanes<const L: usize> = TrackedLanes<L>;
 
 /// The certified sign in every lane, declining with `what` when one is undecided.
+#[inline(always)]
 fn signs<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<[i8; L], FilterFailure> {
     t.signs().ok_or(FilterFailure::Undecided(what))
 }
 
 /// `1/t` in every lane, each divisor's sign certified (else the filter declines).
+#[inline(always)]
 fn recips<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<Lanes<L>, FilterFailure> {
     t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
 /// `sum_i j_i u_i v_i` in every lane.
+#[inline(always)]
 fn ljdot<const L: usize>(j: &[Tracked; 3], u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
     u[0] * v[0] * j[0] + u[1] * v[1] * j[1] + u[2] * v[2] * j[2]
 }
@@ -585,6 +587,7 @@ struct CommonRoots<const L: usize> {
 
 /// The roots in `ys` (at most `L`; unused lanes repeat the first root, and their results are
 /// dropped by the callers).
+#[inline(always)]
 fn common_roots<const L: usize>(
     an: &Analysis,
     ys: &[Interval],
@@ -637,53 +640,84 @@ fn common_roots<const L: usize>(
     })
 }
 
-/// The lane widths: the real roots of `R` are handled in groups of 8, each group by the
-/// narrowest width that holds it (real roots of the degree-8 `R` come in even numbers, so
-/// the lanes are usually full); each group appends one result per root to `out`.
-fn for_real_roots<T>(
-    ys: &[Interval],
-    out: &mut Vec<T>,
-    f2: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
-    f4: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
-    f6: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
-    f8: impl Fn(&[Interval], &mut Vec<T>) -> Result<(), FilterFailure>,
-) -> Result<(), FilterFailure> {
-    for group in ys.chunks(8) {
-        match group.len() {
-            1..=2 => f2(group, out)?,
-            3..=4 => f4(group, out)?,
-            5..=6 => f6(group, out)?,
-            _ => f8(group, out)?,
-        }
-    }
-    Ok(())
+/// The work at one group of real roots of `R` (at most `L` of them, `L` the lane width),
+/// one result per root appended to `out`.
+trait PerGroup {
+    type Out;
+    fn group<const L: usize>(
+        &self,
+        ys: &[Interval],
+        out: &mut Vec<Self::Out>,
+    ) -> Result<(), FilterFailure>;
 }
 
-/// Which pointing each real root of `R` realises (in increasing `y`).
-fn realises_all(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
+/// `work` at every real root of `R`, in increasing `y`: the roots are handled in groups of 8,
+/// each group by the narrowest lane width that holds it (real roots of the degree-8 `R`
+/// come in even numbers, so the lanes are usually full).
+#[inline(always)]
+fn for_real_roots<W: PerGroup>(an: &Analysis, work: &W) -> Result<Vec<W::Out>, FilterFailure> {
+    let ys = &an.roots.real;
+    let mut out = Vec::with_capacity(ys.len());
+    for group in ys.chunks(8) {
+        match group.len() {
+            1..=2 => work.group::<2>(group, &mut out)?,
+            3..=4 => work.group::<4>(group, &mut out)?,
+            5..=6 => work.group::<6>(group, &mut out)?,
+            _ => work.group::<8>(group, &mut out)?,
+        }
+    }
+    Ok(out)
+}
+
+/// Which pointing each root realises ([`common_roots`]).
+struct Realising<'a>(&'a Analysis);
+
+impl PerGroup for Realising<'_> {
+    type Out = Realises;
+    #[inline(always)]
     fn group<const L: usize>(
-        an: &Analysis,
+        &self,
         ys: &[Interval],
         out: &mut Vec<Realises>,
     ) -> Result<(), FilterFailure> {
-        out.extend_from_slice(&common_roots::<L>(an, ys)?.realises[..ys.len()]);
+        out.extend_from_slice(&common_roots::<L>(self.0, ys)?.realises[..ys.len()]);
         Ok(())
     }
-    let mut out = Vec::with_capacity(an.roots.real.len());
-    for_real_roots(
-        &an.roots.real,
-        &mut out,
-        |ys, out| group::<2>(an, ys, out),
-        |ys, out| group::<4>(an, ys, out),
-        |ys, out| group::<6>(an, ys, out),
-        |ys, out| group::<8>(an, ys, out),
-    )?;
-    Ok(out)
+}
+
+/// The full orientation at each root ([`reconstruct`]).
+struct Reconstructing<'a> {
+    an: &'a Analysis,
+    k_beta: Tracked,
+}
+
+impl PerGroup for Reconstructing<'_> {
+    type Out = FloatOrientation;
+    #[inline(always)]
+    fn group<const L: usize>(
+        &self,
+        ys: &[Interval],
+        out: &mut Vec<FloatOrientation>,
+    ) -> Result<(), FilterFailure> {
+        reconstruct::<L>(self.an, ys, self.k_beta, out)
+    }
+}
+
+/// Which pointing each real root of `R` realises (in increasing `y`), compiled for AVX2
+/// where the processor has it (see [`with_avx2`]).
+fn realises_all(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
+    with_avx2!(realises_all_body(an: &Analysis) -> Result<Vec<Realises>, FilterFailure>)
+}
+
+#[inline(always)]
+fn realises_all_body(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
+    for_real_roots(an, &Realising(an))
 }
 
 /// The full orientations at the real roots in `ys` (at most `L`), appended to `out`: the
 /// frame (`gamma = (a_gamma/d1)(1, y, -J21 x y)`, `alpha = (a_alpha/d2)(-J32 x y, x, 1)`,
 /// `beta = gamma x alpha`), `k` and the quaternion.
+#[inline(always)]
 fn reconstruct<const L: usize>(
     an: &Analysis,
     ys: &[Interval],
@@ -710,13 +744,14 @@ fn reconstruct<const L: usize>(
     let kg = ljdot(j, &gamma, &beta) * exact(-4.0);
     let k = [0, 1, 2].map(|i| ka * alpha[i] + beta[i] * k_beta + kg * gamma[i]);
     let quaternion = quaternions(&alpha, &beta, &gamma, ys.len())?;
-    let e3 = |v: &[Lanes<L>; 3], i: usize| -> Result<[Interval; 3], FilterFailure> {
+    #[inline(always)]
+    fn e3<const L: usize>(v: &[Lanes<L>; 3], i: usize) -> Result<[Interval; 3], FilterFailure> {
         Ok([
             enclosure(v[0].lane(i))?,
             enclosure(v[1].lane(i))?,
             enclosure(v[2].lane(i))?,
         ])
-    };
+    }
     for (i, q) in quaternion.iter().enumerate().take(ys.len()) {
         out.push(FloatOrientation {
             realises: realises[i],
@@ -743,6 +778,7 @@ fn reconstruct<const L: usize>(
 /// differences side by side; per lane, the largest candidate's certified square root
 /// `2 q_m` and the other components `pair / (4 q_m)`, then `q -> -q` where needed for
 /// `w >= 0`. All on tracked values.
+#[inline(always)]
 fn quaternions<const L: usize>(
     alpha: &[Lanes<L>; 3],
     beta: &[Lanes<L>; 3],
@@ -768,21 +804,36 @@ fn quaternions<const L: usize>(
         [p02, p12, p12, p23],
         [p03, p13, p23, p23],
     ];
-    let mut q = [[ZERO; 4]; L];
-    for (l, ql) in q.iter_mut().enumerate().take(n) {
-        let best = (0..4)
+    // per lane, the largest candidate is the pivot (unused lanes repeat the first root, so
+    // they succeed or fail with it); its certified square root and reciprocal in lanes
+    let mut best = [0usize; L];
+    let mut pivot = [ZERO; L];
+    for l in 0..L {
+        best[l] = (0..4)
             .max_by(|&i, &m| sq[i].lane(l).value().total_cmp(&sq[m].lane(l).value()))
             .expect("4 candidates");
-        let two_q = sq[best]
-            .lane(l)
-            .sqrt()
-            .ok_or(FilterFailure::Undecided("quaternion pivot"))?;
-        let inv = recip_of(two_q * exact(2.0), "quaternion pivot")?;
+        pivot[l] = sq[best[l]].lane(l);
+    }
+    let two_q = Lanes::from_lanes(pivot)
+        .sqrt()
+        .ok_or(FilterFailure::Undecided("quaternion pivot"))?;
+    let inv = recips(&(two_q * exact(2.0)), "quaternion pivot")?;
+    let half = two_q * exact(0.5);
+    let component = |i: usize| {
+        let mut num = [ZERO; L];
+        for l in 0..L {
+            num[l] = pair[best[l]][i].lane(l);
+        }
+        Lanes::from_lanes(num) * inv
+    };
+    let parts = [component(0), component(1), component(2), component(3)];
+    let mut q = [[ZERO; 4]; L];
+    for (l, ql) in q.iter_mut().enumerate().take(n) {
         for (i, qi) in ql.iter_mut().enumerate() {
-            *qi = if i == best {
-                two_q * exact(0.5)
+            *qi = if i == best[l] {
+                half.lane(l)
             } else {
-                pair[best][i].lane(l) * inv
+                parts[i].lane(l)
             };
         }
         // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn)
@@ -832,17 +883,18 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     })
 }
 
+/// The orientations at every real root of `R`: [`reconstruct`] over the groups of
+/// [`for_real_roots`], compiled for AVX2 where the processor has it (see [`with_avx2`]).
 fn orientations_of(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientation>, FilterFailure> {
-    let mut out = Vec::with_capacity(an.roots.real.len());
-    for_real_roots(
-        &an.roots.real,
-        &mut out,
-        |ys, out| reconstruct::<2>(an, ys, k_beta, out),
-        |ys, out| reconstruct::<4>(an, ys, k_beta, out),
-        |ys, out| reconstruct::<6>(an, ys, k_beta, out),
-        |ys, out| reconstruct::<8>(an, ys, k_beta, out),
-    )?;
-    Ok(out)
+    with_avx2!(orientations_of_body(an: &Analysis, k_beta: Tracked) -> Result<Vec<FloatOrientation>, FilterFailure>)
+}
+
+#[inline(always)]
+fn orientations_of_body(
+    an: &Analysis,
+    k_beta: Tracked,
+) -> Result<Vec<FloatOrientation>, FilterFailure> {
+    for_real_roots(an, &Reconstructing { an, k_beta })
 }
 
 /// Every orientation by the float filter (generic branch, in increasing `y`), or the reason it

@@ -106,15 +106,19 @@ struct C {
 }
 
 impl C {
+    #[inline(always)]
     fn new(re: f64, im: f64) -> C {
         C { re, im }
     }
+    #[inline(always)]
     fn add(self, o: C) -> C {
         C::new(self.re + o.re, self.im + o.im)
     }
+    #[inline(always)]
     fn sub(self, o: C) -> C {
         C::new(self.re - o.re, self.im - o.im)
     }
+    #[inline(always)]
     fn mul(self, o: C) -> C {
         C::new(
             self.re * o.re - self.im * o.im,
@@ -122,20 +126,24 @@ impl C {
         )
     }
     /// `|z|` (plain float; only the iteration uses it).
+    #[inline(always)]
     fn abs(self) -> f64 {
         (self.re * self.re + self.im * self.im).sqrt()
     }
+    #[inline(always)]
     fn is_finite(self) -> bool {
         self.re.is_finite() && self.im.is_finite()
     }
 }
 
 /// `|z|` rounded up.
+#[inline(always)]
 fn abs_up(z: C) -> f64 {
     up(up(up(z.re * z.re) + up(z.im * z.im)).sqrt())
 }
 
 /// `|z - w|` rounded down (a lower bound on the exact distance of the two points).
+#[inline(always)]
 fn dist_down(z: C, w: C) -> f64 {
     // fl(a - b) = (a - b)(1 + d), |d| <= u: the exact difference is >= |fl| (1 - u); one
     // next_down after the correctly rounded sqrt covers the sqrt, a second the (1 - u)
@@ -194,6 +202,7 @@ impl MidRad {
 
     /// `fl(p_mid(z))` by complex Horner's rule (the evaluation whose rounding error
     /// [`MidRad::error_bound`] with `err_complex` bounds).
+    #[inline(always)]
     fn eval_complex(&self, z: C) -> C {
         let mid = &self.mid[..];
         let n = mid.len() - 1;
@@ -210,6 +219,7 @@ impl MidRad {
     /// The nonnegative sum `S = sum term_k t^k` is evaluated by Horner's rule in round to
     /// nearest; with nonnegative data every rounding is a relative perturbation, so
     /// `S <= fl(S) / (1 - u)^(2n) <= fl(S) (1 + 4 (n+1) u)`, and the final product is rounded up.
+    #[inline(always)]
     fn error_bound(terms: &[f64], t: f64) -> f64 {
         let n = terms.len() - 1;
         let mut s = terms[n];
@@ -221,6 +231,7 @@ impl MidRad {
 
     /// The rigorous bound from `fl(S)`, the Horner sum of [`MidRad::error_bound`] for degree
     /// `n`: `fl(S) (1 + 4 (n+1) u)` plus the underflow term, rounded up.
+    #[inline(always)]
     fn inflated(s: f64, n: usize) -> f64 {
         let n1 = n as f64 + 1.0;
         up(up(s * (1.0 + 4.0 * n1 * U)) + 4.0 * n1 * f64::MIN_POSITIVE)
@@ -228,6 +239,7 @@ impl MidRad {
 
     /// `fl(p_mid(x))` by Horner's rule at a real point (error bounded by
     /// [`MidRad::error_bound`] with `err_real`).
+    #[inline(always)]
     fn eval_real(&self, x: f64) -> f64 {
         let mid = &self.mid[..];
         let n = mid.len() - 1;
@@ -239,6 +251,7 @@ impl MidRad {
     }
 
     /// An upper bound on `|p(z)|` for every `p` in the box, at the point `z`.
+    #[inline(always)]
     fn abs_value_bound(&self, z: C) -> f64 {
         if z.im == 0.0 {
             let v = self.eval_real(z.re);
@@ -254,6 +267,7 @@ impl MidRad {
     /// At each of `M` real points, side by side: `fl(p_mid(x))`, `p_mid'(x)` when `SLOPE`
     /// (plain floats, else zeros), and [`MidRad::error_bound`] of the real evaluation (the
     /// same operations in the same order as there, so the same bound).
+    #[inline(always)]
     fn real_horner_at<const M: usize, const SLOPE: bool>(
         &self,
         x: &[f64; M],
@@ -284,6 +298,7 @@ impl MidRad {
     /// The sign of every `p` in the box at each of `M` real points, as `+-1` where it is the
     /// same for all, else 0: `fl(p_mid(x))` against [`MidRad::error_bound`] with `err_real`,
     /// the points side by side.
+    #[inline(always)]
     fn signs_at<const M: usize>(&self, x: &[f64; M]) -> [i8; M] {
         let (v, _, e) = self.real_horner_at::<M, false>(x);
         let mut out = [0i8; M];
@@ -923,8 +938,20 @@ fn certify_midrad(
     prove(mr, lead_low, &z, converged, width)
 }
 
-/// The proof of [`certify_midrad`] at the approximations `z` (one per root).
+/// The proof of [`certify_midrad`] at the approximations `z` (one per root), compiled for
+/// AVX2 where the processor has it (see [`with_avx2`]).
 fn prove(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &[C],
+    converged: bool,
+    width: RealRootWidth,
+) -> Result<RootInclusion, InclusionFailure> {
+    with_avx2!(prove_body(mr: &MidRad, lead_low: f64, z: &[C], converged: bool, width: RealRootWidth) -> Result<RootInclusion, InclusionFailure>)
+}
+
+#[inline(always)]
+fn prove_body(
     mr: &MidRad,
     lead_low: f64,
     z: &[C],
@@ -961,6 +988,7 @@ fn prove(
     }
 }
 
+#[inline(always)]
 fn certify_fixed<const N: usize>(
     mr: &MidRad,
     lead_low: f64,
@@ -1089,6 +1117,7 @@ const TIGHTEN_LANES: usize = 8;
 /// The roots are handled [`TIGHTEN_LANES`] at a time, the evaluations at both ends of every
 /// pending root in one pass ([`MidRad::signs_at`]): independent Horner chains side by side,
 /// where one root at a time would wait on each step of a single chain.
+#[inline(always)]
 fn tighten_all(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     for (cs, ds) in centres
         .chunks(TIGHTEN_LANES)
@@ -1098,6 +1127,7 @@ fn tighten_all(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     }
 }
 
+#[inline(always)]
 fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     const M: usize = TIGHTEN_LANES;
     let m = centres.len();

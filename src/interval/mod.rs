@@ -40,6 +40,32 @@
 //! assert!(s.contains(0.0) && s.sign().is_none());
 //! ```
 
+/// Calls `body(args)`, compiled for AVX2 when the processor has it (checked at run time),
+/// else for the baseline target. Meant for loops over independent lanes (the float
+/// filter's per-root work on [`TrackedLanes`], the proof of the inclusion discs): AVX2 runs
+/// four `f64` lanes per instruction where the baseline's SSE2 runs two. Only the width of the vectors changes, never an operation (Rust does not
+/// contract `a * b + c` into a fused multiply-add), so both give the same doubles bit for bit,
+/// and the same guarantee. The body and what it calls must be `#[inline(always)]` to be
+/// compiled into the AVX2 copy.
+macro_rules! with_avx2 {
+    ($body:ident($($arg:ident: $ty:ty),*) -> $ret:ty) => {{
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            unsafe fn avx2($($arg: $ty),*) -> $ret {
+                $body($($arg),*)
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the processor supports AVX2 (checked just above)
+                return unsafe { avx2($($arg),*) };
+            }
+        }
+        $body($($arg),*)
+    }};
+}
+
+pub(crate) use with_avx2;
+
 mod elementary;
 mod inclusion;
 mod poly;
@@ -75,14 +101,14 @@ pub struct Interval {
 const ETA: f64 = f64::from_bits(1);
 
 /// The lower endpoint of a rounded result: one ulp below (NaN becomes `-inf`).
-#[inline]
+#[inline(always)]
 pub(crate) fn down(x: f64) -> f64 {
     -up(-x)
 }
 
 /// The upper endpoint of a rounded result: one ulp above (NaN becomes `+inf`); the same as
 /// `f64::next_up` on the other inputs, with fewer branches.
-#[inline]
+#[inline(always)]
 pub(crate) fn up(x: f64) -> f64 {
     // -0 becomes +0; the next double up is one more in magnitude when positive, one less
     // when negative (+inf and NaN give NaN here, -inf gives -MAX)
@@ -106,13 +132,13 @@ pub(crate) fn up(x: f64) -> f64 {
 /// Zimmermann, Boldo and Melquiond, "Computing predecessor and successor in rounding to
 /// nearest", BIT 2009, with the constant `2^-52`). Sometimes one ulp lower than [`down`].
 /// Non-finite inputs give NaN or infinities: callers check finiteness.
-#[inline]
+#[inline(always)]
 pub(crate) fn pred(x: f64) -> f64 {
     x - (x.abs() * f64::EPSILON + ETA)
 }
 
 /// A double at least one ulp above `x`, for finite `x` (see [`pred`]).
-#[inline]
+#[inline(always)]
 pub(crate) fn succ(x: f64) -> f64 {
     x + (x.abs() * f64::EPSILON + ETA)
 }

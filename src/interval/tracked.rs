@@ -72,7 +72,7 @@ impl Tracked {
     };
 
     /// An exact double. NaN and infinities give a value whose radius is `None`.
-    #[inline]
+    #[inline(always)]
     pub fn exact(x: f64) -> Tracked {
         Tracked {
             v: x,
@@ -99,14 +99,14 @@ impl Tracked {
     }
 
     /// The computed value.
-    #[inline]
+    #[inline(always)]
     pub fn value(&self) -> f64 {
         self.v
     }
 
     /// A rigorous bound on `|value - exact|`, or `None` when no bound is claimed (an
     /// overflow, or a depth beyond `1e-3 / u`).
-    #[inline]
+    #[inline(always)]
     pub fn radius(&self) -> Option<f64> {
         let (r, claimed) = rules::radius(self.v, self.e, self.k);
         claimed.then_some(r)
@@ -119,7 +119,7 @@ impl Tracked {
 
     /// An enclosure of the exact value, `[v - r, v + r]` rounded outwards (the point `v` when
     /// `r = 0`), or `None` when no bound is claimed.
-    #[inline]
+    #[inline(always)]
     pub fn enclosure(&self) -> Option<Interval> {
         let r = self.radius()?;
         Some(if r == 0.0 {
@@ -134,7 +134,7 @@ impl Tracked {
 
     /// The certified sign of the exact value: `Some(+-1)` when `|value| > radius`, else
     /// `None` (an exact zero is reported as undecided too).
-    #[inline]
+    #[inline(always)]
     pub fn sign(&self) -> Option<i8> {
         let r = self.radius()?;
         if self.v > r {
@@ -147,7 +147,7 @@ impl Tracked {
     }
 
     /// `2 x` (exact: a power-of-two scaling; an overflow shows in the radius).
-    #[inline]
+    #[inline(always)]
     pub fn double(self) -> Tracked {
         Tracked {
             v: 2.0 * self.v,
@@ -157,7 +157,7 @@ impl Tracked {
     }
 
     /// `x^2`.
-    #[inline]
+    #[inline(always)]
     pub fn sqr(self) -> Tracked {
         self * self
     }
@@ -165,29 +165,20 @@ impl Tracked {
     /// `1 / x` for a divisor whose sign is certified (`|v| > radius`; else `None`): every
     /// `1/X` with `|X - v| <= r` is within `r / (|v| (|v| - r))` of `1/v`, and `fl(1/v)`
     /// within `u |fl(1/v)| + eta` of `1/v`; both computed with upward rounding.
+    #[inline(always)]
     pub fn recip(self) -> Option<Tracked> {
         let (q, e, ok) = rules::recip(self.v, self.radius()?);
         ok.then_some(Tracked { v: q, e, k: 0 })
     }
 
     /// `sqrt(x)` for a value certified positive (`v - radius > 0`; else `None`): every
-    /// `sqrt(X)` with `|X - v| <= r` is within `r / (sqrt(v - r) + sqrt(v)) <= r / sqrt(v - r)`
+    /// `sqrt(X)` with `|X - v| <= r` is within `|X - v| / (sqrt(X) + sqrt(v)) <= r / sqrt(v)`
     /// of `sqrt(v)`, and the correctly rounded `fl(sqrt(v))` within `u fl(sqrt(v))` of
     /// `sqrt(v)`; both computed with upward rounding.
+    #[inline(always)]
     pub fn sqrt(self) -> Option<Tracked> {
-        let r = self.radius()?;
-        let low = down(self.v - r);
-        if low.is_nan() || low <= 0.0 {
-            return None;
-        }
-        let s = self.v.sqrt();
-        let spread = if r == 0.0 {
-            0.0
-        } else {
-            up(r / down(low.sqrt()))
-        };
-        let e = up(up(spread + up(U * s)) + ETA);
-        (s.is_finite() && e.is_finite()).then_some(Tracked { v: s, e, k: 0 })
+        let (s, e, ok) = rules::sqrt(self.v, self.radius()?);
+        ok.then_some(Tracked { v: s, e, k: 0 })
     }
 }
 
@@ -220,6 +211,20 @@ mod rules {
         (q, e, (m > r) & q.is_finite() & e.is_finite())
     }
 
+    /// `sqrt(X)` for `|X - v| <= r`: the value `s = fl(sqrt(v))`, its bound
+    /// `r / down(s) + u s + eta` rounded up, and whether it holds (`down(v - r) > 0`, so that
+    /// every such `X` is positive, `down(s) > 0`, all finite); see
+    /// [`Tracked::sqrt`](super::Tracked::sqrt). `down(s)` is below `sqrt(v)` (correct
+    /// rounding is within half an ulp), so `r / down(s)` bounds `r / sqrt(v)`.
+    #[inline(always)]
+    pub fn sqrt(v: f64, r: f64) -> (f64, f64, bool) {
+        let s = v.sqrt();
+        let s_low = down(s);
+        let e = up(up(up(r / s_low) + up(U * s)) + ETA);
+        let ok = (down(v - r) > 0.0) & (s_low > 0.0) & s.is_finite() & e.is_finite();
+        (s, e, ok)
+    }
+
     /// The bound of `v = fl(x +- y)`: `ex + ey + u |v| + eta`.
     #[inline(always)]
     pub fn sum_bound(ex: f64, ey: f64, v: f64) -> f64 {
@@ -249,7 +254,7 @@ mod rules {
 
 impl std::ops::Add for Tracked {
     type Output = Tracked;
-    #[inline]
+    #[inline(always)]
     fn add(self, o: Tracked) -> Tracked {
         let v = self.v + o.v;
         Tracked {
@@ -262,7 +267,7 @@ impl std::ops::Add for Tracked {
 
 impl std::ops::Sub for Tracked {
     type Output = Tracked;
-    #[inline]
+    #[inline(always)]
     fn sub(self, o: Tracked) -> Tracked {
         let v = self.v - o.v;
         Tracked {
@@ -275,7 +280,7 @@ impl std::ops::Sub for Tracked {
 
 impl std::ops::Mul for Tracked {
     type Output = Tracked;
-    #[inline]
+    #[inline(always)]
     fn mul(self, o: Tracked) -> Tracked {
         let v = self.v * o.v;
         Tracked {
@@ -288,7 +293,7 @@ impl std::ops::Mul for Tracked {
 
 impl std::ops::Neg for Tracked {
     type Output = Tracked;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Tracked {
         Tracked { v: -self.v, ..self }
     }
@@ -320,7 +325,7 @@ pub struct TrackedLanes<const L: usize> {
 
 impl<const L: usize> TrackedLanes<L> {
     /// The same value in every lane.
-    #[inline]
+    #[inline(always)]
     pub fn splat(t: Tracked) -> Self {
         TrackedLanes {
             v: [t.v; L],
@@ -330,7 +335,7 @@ impl<const L: usize> TrackedLanes<L> {
     }
 
     /// The lanes `t[0], ..., t[L - 1]`.
-    #[inline]
+    #[inline(always)]
     pub fn from_lanes(t: [Tracked; L]) -> Self {
         TrackedLanes {
             v: t.map(|x| x.v),
@@ -340,7 +345,7 @@ impl<const L: usize> TrackedLanes<L> {
     }
 
     /// Lane `i` as a [`Tracked`] value. Panics if `i >= L`.
-    #[inline]
+    #[inline(always)]
     pub fn lane(&self, i: usize) -> Tracked {
         Tracked {
             v: self.v[i],
@@ -350,7 +355,7 @@ impl<const L: usize> TrackedLanes<L> {
     }
 
     /// Every lane's radius (as [`Tracked::radius`]), or `None` when some lane claims none.
-    #[inline]
+    #[inline(always)]
     pub fn radii(&self) -> Option<[f64; L]> {
         let mut r = [0.0; L];
         let mut claimed = true;
@@ -364,7 +369,7 @@ impl<const L: usize> TrackedLanes<L> {
 
     /// Every lane's certified sign (as [`Tracked::sign`]), or `None` when some lane's is
     /// undecided.
-    #[inline]
+    #[inline(always)]
     pub fn signs(&self) -> Option<[i8; L]> {
         let r = self.radii()?;
         let mut out = [0i8; L];
@@ -379,7 +384,7 @@ impl<const L: usize> TrackedLanes<L> {
 
     /// `1/x` in every lane (as [`Tracked::recip`]), or `None` when some divisor's sign is
     /// not certified.
-    #[inline]
+    #[inline(always)]
     pub fn recip(&self) -> Option<Self> {
         let r = self.radii()?;
         let mut out = *self;
@@ -394,10 +399,27 @@ impl<const L: usize> TrackedLanes<L> {
         ok.then_some(out)
     }
 
+    /// `sqrt(x)` in every lane (as [`Tracked::sqrt`]), or `None` when some lane is not
+    /// certified positive.
+    #[inline(always)]
+    pub fn sqrt(&self) -> Option<Self> {
+        let r = self.radii()?;
+        let mut out = *self;
+        let mut ok = true;
+        for (i, &ri) in r.iter().enumerate() {
+            let (s, e, oki) = rules::sqrt(self.v[i], ri);
+            out.v[i] = s;
+            out.e[i] = e;
+            out.k[i] = 0;
+            ok &= oki;
+        }
+        ok.then_some(out)
+    }
+
     /// Horner's rule `(..(c_n y + c_(n-1)) y + ..) y + c_0` on scalar coefficients (lowest
     /// degree first, at least one), at the lanes' points; the same operations as the scalar
     /// rule in each lane.
-    #[inline]
+    #[inline(always)]
     pub fn horner(c: &[Tracked], y: Self) -> Self {
         let (last, rest) = c.split_last().expect("at least one coefficient");
         let mut acc = TrackedLanes::splat(*last);
@@ -456,7 +478,7 @@ impl<const L: usize> std::ops::Mul for TrackedLanes<L> {
 /// Every lane times the same scalar.
 impl<const L: usize> std::ops::Mul<Tracked> for TrackedLanes<L> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn mul(self, o: Tracked) -> Self {
         self * TrackedLanes::splat(o)
     }
@@ -464,7 +486,7 @@ impl<const L: usize> std::ops::Mul<Tracked> for TrackedLanes<L> {
 
 impl<const L: usize> std::ops::Neg for TrackedLanes<L> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn neg(self) -> Self {
         TrackedLanes {
             v: self.v.map(|x| -x),
@@ -723,6 +745,14 @@ mod tests {
                     }
                     None => assert!(!all(&|x| x.recip().is_some())),
                 }
+                match v.sqrt() {
+                    Some(r) => {
+                        for (l, x) in s.iter().enumerate() {
+                            assert_eq!(Some(r.lane(l)), x.sqrt(), "sqrt, lane {l}");
+                        }
+                    }
+                    None => assert!(!all(&|x| x.sqrt().is_some())),
+                }
                 scalar.push(s);
                 lanes.push(v);
             }
@@ -755,6 +785,24 @@ mod tests {
                 "{q}: sqrt below {v} - {r:e}"
             );
             assert!(&hi * &hi >= exact, "{q}: sqrt above {v} + {r:e}");
+        }
+        // wide arguments: the bound holds for every X within the radius, both ends included
+        for _ in 0..2000 {
+            let lo = Rational::from_signeds(rng.random_range(1i64..10_000), 1000);
+            let hi = &lo + Rational::from_signeds(rng.random_range(1i64..10_000), 997);
+            let iv = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+            let x = Tracked::from_interval(iv).unwrap();
+            let Some(s) = x.sqrt() else {
+                continue;
+            };
+            let (v, r) = (s.value(), s.radius().unwrap());
+            let (ve, re) = (f64_exact(v).unwrap(), f64_exact(r).unwrap());
+            let (slo, shi) = (&ve - &re, &ve + &re);
+            assert!(
+                slo <= 0u32 || &slo * &slo <= lo,
+                "sqrt of [{lo}, {hi}]: low end"
+            );
+            assert!(&shi * &shi >= hi, "sqrt of [{lo}, {hi}]: high end");
         }
         assert_eq!(Tracked::exact(4.0).sqrt().unwrap().value(), 2.0);
         assert_eq!(Tracked::exact(0.0).sqrt(), None);
