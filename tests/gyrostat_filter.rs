@@ -30,8 +30,9 @@ fn meets(i: &Interval, r: &resultant_toolkit::exact::RationalInterval) -> bool {
     !(hi < r.lo || r.hi < lo)
 }
 
-/// Returns (filtered, declined).
-fn check(p: &Problem, with_orientations: bool) -> (bool, bool) {
+/// Returns (filtered, declined). With `k_beta`, the orientations are compared too, for that
+/// free component of the gyrostatic moment.
+fn check(p: &Problem, k_beta: Option<Rational>) -> (bool, bool) {
     let exact = p.counts_exact();
     match filtered_counts(p) {
         Err(why) => {
@@ -40,9 +41,13 @@ fn check(p: &Problem, with_orientations: bool) -> (bool, bool) {
         }
         Ok(fast) => {
             assert_eq!(fast, exact, "filtered and exact counts differ for {p:?}");
-            if with_orientations {
-                if let Ok(list) = filtered_orientations(p, &Rational::from(0u32)) {
-                    let (ex, _) = p.orientations(&SolveOptions::for_digits(20));
+            if let Some(k_beta) = k_beta {
+                if let Ok(list) = filtered_orientations(p, &k_beta) {
+                    let options = SolveOptions {
+                        k_beta,
+                        ..SolveOptions::for_digits(20)
+                    };
+                    let (ex, _) = p.orientations(&options);
                     assert_eq!(list.len(), ex.len(), "orientation lists differ for {p:?}");
                     for f in &list {
                         let twin: Vec<_> = ex
@@ -50,6 +55,7 @@ fn check(p: &Problem, with_orientations: bool) -> (bool, bool) {
                             .filter(|e| {
                                 (0..3).all(|i| {
                                     meets(&f.alpha[i], &e.alpha[i])
+                                        && meets(&f.beta[i], &e.beta[i])
                                         && meets(&f.gamma[i], &e.gamma[i])
                                         && meets(&f.k[i], &e.k[i])
                                 })
@@ -83,7 +89,13 @@ fn run_family(
         .map(|i| {
             let mut rng = ChaCha8Rng::seed_from_u64(seed * 1_000_003 + i as u64);
             let p = make(&mut rng);
-            check(&p, i % 25 == 0)
+            // orientations on every 25th, alternately with k.beta = 0 and a non-dyadic one
+            let k_beta = match i % 50 {
+                0 => Some(Rational::from(0u32)),
+                25 => Some(Rational::from_signeds(-5, 3)),
+                _ => None,
+            };
+            check(&p, k_beta)
         })
         .collect();
     let filtered = results.iter().filter(|r| r.0).count();
@@ -211,7 +223,12 @@ fn near_degenerate_family_agrees_when_answered() {
         .map(|i| {
             let mut rng = ChaCha8Rng::seed_from_u64(4_000_000 + i as u64);
             let p = near_degenerate(&mut rng);
-            usize::from(check(&p, i % 10 == 0).0)
+            let k_beta = match i % 20 {
+                0 => Some(Rational::from(0u32)),
+                10 => Some(Rational::from_signeds(7, 9)),
+                _ => None,
+            };
+            usize::from(check(&p, k_beta).0)
         })
         .sum();
     eprintln!("near-degenerate: {n} instances, filter answered {answered}");

@@ -120,19 +120,9 @@ fn tracked(q: &Rational) -> Result<Tracked, FilterFailure> {
 /// An input (or `J21`, `J32`) whose enclosure is not finite: beyond the range of `f64`.
 const BEYOND_RANGE: FilterFailure = FilterFailure::Undecided("an input beyond the f64 range");
 
-/// A [`Tracked`] result as an enclosure; declines when no bound is claimed.
-#[inline(always)]
-fn enclosure(t: Tracked) -> Result<Interval, FilterFailure> {
-    t.enclosure().ok_or(FilterFailure::Undecided(
-        "a rounding bound (underflow or overflow)",
-    ))
-}
-
-/// The certified sign of a [`Tracked`] value, declining with `what` when undecided.
-#[inline(always)]
-fn sign_of(t: Tracked, what: &'static str) -> Result<i8, FilterFailure> {
-    t.sign().ok_or(FilterFailure::Undecided(what))
-}
+/// A result whose rounding bound is not claimed (an underflow or overflow on the way).
+const UNBOUNDED: FilterFailure =
+    FilterFailure::Undecided("a rounding bound (underflow or overflow)");
 
 impl FloatImage {
     fn of(p: &Problem) -> Result<FloatImage, FilterFailure> {
@@ -573,13 +563,16 @@ fn ljdot<const L: usize>(j: &[Tracked; 3], u: &[Lanes<L>; 3], v: &[Lanes<L>; 3])
 }
 
 /// The real roots `y*` of `R`, `L` at a time, with what every later step needs: `x* =
-/// -s10/s11`, `xy = x* y*` and the denominators `d1 = a.(1, y, -J21 x y)`,
-/// `d2 = a.(-J32 x y, x, 1)` of `gamma1`, `alpha3`, each certified nonzero (else the filter
-/// declines), and which pointing each realises.
+/// -s10/s11`; `p = J21 x* y*` and `m = J32 x* y*`, so that `gamma` is along
+/// `u = (1, y, -p)` and `alpha` along `v = (-m, x, 1)`; `w = u x v = (y + p x, p m - 1,
+/// x + m y)`; the denominators `d1 = a.u`, `d2 = a.v` of `gamma1`, `alpha3`, each certified
+/// nonzero (else the filter declines); and which pointing each realises.
 struct CommonRoots<const L: usize> {
     y: Lanes<L>,
     x: Lanes<L>,
-    xy: Lanes<L>,
+    p: Lanes<L>,
+    m: Lanes<L>,
+    w: [Lanes<L>; 3],
     d1: Lanes<L>,
     d2: Lanes<L>,
     realises: [Realises; L],
@@ -601,24 +594,26 @@ fn common_roots<const L: usize>(
     let s11 = recips(&Lanes::horner(&an.s11, y), "s11(y*) (the common root x*)")?;
     let x = -(Lanes::horner(&an.s10, y) * s11);
     let f = &an.image;
-    let [a1, a2, a3] = f.a.map(Lanes::splat);
+    let (a1, a2, a3) = (
+        Lanes::splat(f.a[0]),
+        Lanes::splat(f.a[1]),
+        Lanes::splat(f.a[2]),
+    );
     let xy = x * y;
-    let d1 = a1 + a2 * y - a3 * xy * f.j21;
+    let (p, m) = (xy * f.j21, xy * f.j32);
+    let d1 = a1 + a2 * y - a3 * p;
     let d1_sign = signs(&d1, "gamma1 (a.(1, y, -J21 x y))")?;
-    let d2 = a3 + a2 * x - a1 * xy * f.j32;
+    let d2 = a3 + a2 * x - a1 * m;
     let d2_sign = signs(&d2, "alpha3 (a.(-J32 x y, x, 1))")?;
+    let w = [y + p * x, p * m - Lanes::splat(exact(1.0)), x + m * y];
     let realises = if f.b_sign[1] == 0 {
         [Realises::Both; L]
     } else {
-        // the sign of a.beta, without building the frame: with u = (1, y, -J21 x y),
-        // v = (-J32 x y, x, 1), gamma = (a_gamma/d1) u and alpha = (a_alpha/d2) v, so
-        // a.beta = a.(gamma x alpha) = a_gamma a_alpha det[a; u; v] / (d1 d2): the product of
-        // five certified signs (the determinant is decided more often than a.beta from the
-        // built frame, which carries the two divisions)
-        let one = Lanes::splat(exact(1.0));
-        let u = [one, y, -(xy * f.j21)];
-        let v = [-(xy * f.j32), x, one];
-        let det = signs(&dot(&[a1, a2, a3], &cross(&u, &v)), "a.beta (b or mirror)")?;
+        // the sign of a.beta, without building the frame: gamma = (a_gamma/d1) u and
+        // alpha = (a_alpha/d2) v, so a.beta = a.(gamma x alpha) = a_gamma a_alpha (a.w) /
+        // (d1 d2): the product of five certified signs (a.w is decided more often than
+        // a.beta from the built frame, which carries the two divisions)
+        let det = signs(&dot(&[a1, a2, a3], &w), "a.beta (b or mirror)")?;
         let mut out = [Realises::Both; L];
         for i in 0..L {
             let s = f.b_sign[2] * f.b_sign[0] * d1_sign[i] * d2_sign[i] * det[i];
@@ -633,7 +628,9 @@ fn common_roots<const L: usize>(
     Ok(CommonRoots {
         y,
         x,
-        xy,
+        p,
+        m,
+        w,
         d1,
         d2,
         realises,
@@ -715,8 +712,9 @@ fn realises_all_body(an: &Analysis) -> Result<Vec<Realises>, FilterFailure> {
 }
 
 /// The full orientations at the real roots in `ys` (at most `L`), appended to `out`: the
-/// frame (`gamma = (a_gamma/d1)(1, y, -J21 x y)`, `alpha = (a_alpha/d2)(-J32 x y, x, 1)`,
-/// `beta = gamma x alpha`), `k` and the quaternion.
+/// frame (`gamma = (a_gamma/d1) u`, `alpha = (a_alpha/d2) v`, `beta = gamma x alpha =
+/// (a_gamma/d1)(a_alpha/d2) w`, see [`CommonRoots`]), `k` and the quaternion, every quantity
+/// enclosed lane by lane.
 #[inline(always)]
 fn reconstruct<const L: usize>(
     an: &Analysis,
@@ -727,7 +725,9 @@ fn reconstruct<const L: usize>(
     let CommonRoots {
         y,
         x,
-        xy,
+        p,
+        m,
+        w,
         d1,
         d2,
         realises,
@@ -735,45 +735,64 @@ fn reconstruct<const L: usize>(
     let f = &an.image;
     let [aa, _, ag] = f.b;
     let g1 = recips(&d1, "gamma1 (a.(1, y, -J21 x y))")? * ag;
-    let gamma = [g1, g1 * y, -(g1 * xy * f.j21)];
+    let gamma = [g1, g1 * y, -(g1 * p)];
     let al3 = recips(&d2, "alpha3 (a.(-J32 x y, x, 1))")? * aa;
-    let alpha = [-(al3 * xy * f.j32), al3 * x, al3];
-    let beta = cross(&gamma, &alpha);
+    let alpha = [-(al3 * m), al3 * x, al3];
+    let g1_al3 = g1 * al3;
+    let beta = [w[0] * g1_al3, w[1] * g1_al3, w[2] * g1_al3];
     let j = &f.j;
     let ka = -ljdot(j, &alpha, &beta);
     let kg = ljdot(j, &gamma, &beta) * exact(-4.0);
-    let k = [0, 1, 2].map(|i| ka * alpha[i] + beta[i] * k_beta + kg * gamma[i]);
-    let quaternion = quaternions(&alpha, &beta, &gamma, ys.len())?;
-    #[inline(always)]
-    fn e3<const L: usize>(v: &[Lanes<L>; 3], i: usize) -> Result<[Interval; 3], FilterFailure> {
-        Ok([
-            enclosure(v[0].lane(i))?,
-            enclosure(v[1].lane(i))?,
-            enclosure(v[2].lane(i))?,
-        ])
+    let mut k = [Lanes::<L>::splat(ZERO); 3];
+    for i in 0..3 {
+        k[i] = ka * alpha[i] + kg * gamma[i];
+        // the free component (zero unless the caller chose one) only where it is nonzero
+        if k_beta != ZERO {
+            k[i] = k[i] + beta[i] * k_beta;
+        }
     }
-    for (i, q) in quaternion.iter().enumerate().take(ys.len()) {
+    let quaternion = quaternions(&alpha, &beta, &gamma)?;
+    // every quantity's enclosures, lane by lane: x, alpha, beta, gamma, k, the quaternion
+    let quantities = [
+        &x,
+        &alpha[0],
+        &alpha[1],
+        &alpha[2],
+        &beta[0],
+        &beta[1],
+        &beta[2],
+        &gamma[0],
+        &gamma[1],
+        &gamma[2],
+        &k[0],
+        &k[1],
+        &k[2],
+        &quaternion[0],
+        &quaternion[1],
+        &quaternion[2],
+        &quaternion[3],
+    ];
+    let mut e = [[Interval::point(0.0); L]; 17];
+    for (ei, q) in e.iter_mut().zip(quantities) {
+        *ei = q.enclosures().ok_or(UNBOUNDED)?;
+    }
+    for (i, &y) in ys.iter().enumerate() {
         out.push(FloatOrientation {
             realises: realises[i],
             // y is reported as the certified root interval itself
-            y: ys[i],
-            x: enclosure(x.lane(i))?,
-            alpha: e3(&alpha, i)?,
-            beta: e3(&beta, i)?,
-            gamma: e3(&gamma, i)?,
-            k: e3(&k, i)?,
-            quaternion: [
-                enclosure(q[0])?,
-                enclosure(q[1])?,
-                enclosure(q[2])?,
-                enclosure(q[3])?,
-            ],
+            y,
+            x: e[0][i],
+            alpha: [e[1][i], e[2][i], e[3][i]],
+            beta: [e[4][i], e[5][i], e[6][i]],
+            gamma: [e[7][i], e[8][i], e[9][i]],
+            k: [e[10][i], e[11][i], e[12][i]],
+            quaternion: [e[13][i], e[14][i], e[15][i], e[16][i]],
         });
     }
     Ok(())
 }
 
-/// Shepperd's method (the convention of the exact path) in the first `n` lanes: the four
+/// Shepperd's method (the convention of the exact path) in every lane: the four
 /// candidates `1 +- c00 +- c11 +- c22 = 4 q_m^2` and the six off-diagonal sums and
 /// differences side by side; per lane, the largest candidate's certified square root
 /// `2 q_m` and the other components `pair / (4 q_m)`, then `q -> -q` where needed for
@@ -783,8 +802,7 @@ fn quaternions<const L: usize>(
     alpha: &[Lanes<L>; 3],
     beta: &[Lanes<L>; 3],
     gamma: &[Lanes<L>; 3],
-    n: usize,
-) -> Result<[[Tracked; 4]; L], FilterFailure> {
+) -> Result<[Lanes<L>; 4], FilterFailure> {
     let col = [alpha, beta, gamma];
     let c = |i: usize, j: usize| col[j][i];
     let one = Lanes::splat(exact(1.0));
@@ -827,22 +845,29 @@ fn quaternions<const L: usize>(
         Lanes::from_lanes(num) * inv
     };
     let parts = [component(0), component(1), component(2), component(3)];
-    let mut q = [[ZERO; 4]; L];
-    for (l, ql) in q.iter_mut().enumerate().take(n) {
-        for (i, qi) in ql.iter_mut().enumerate() {
-            *qi = if i == best[l] {
+    let mut q = [[ZERO; L]; 4];
+    for l in 0..L {
+        for (i, qi) in q.iter_mut().enumerate() {
+            qi[l] = if i == best[l] {
                 half.lane(l)
             } else {
                 parts[i].lane(l)
             };
         }
-        // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn)
-        // the exact path decides which of q, -q is reported, so the filter declines
-        if sign_of(ql[0], "the sign of the quaternion's w")? < 0 {
-            *ql = ql.map(|x| -x);
-        }
     }
-    Ok(q)
+    // the convention w >= 0 needs the sign of w; when w may vanish (a near half-turn)
+    // the exact path decides which of q, -q is reported, so the filter declines
+    let w_sign = signs(&Lanes::from_lanes(q[0]), "the sign of the quaternion's w")?;
+    let mut out = [Lanes::<L>::splat(ZERO); 4];
+    for (o, qi) in out.iter_mut().zip(&mut q) {
+        for l in 0..L {
+            if w_sign[l] < 0 {
+                qi[l] = -qi[l];
+            }
+        }
+        *o = Lanes::from_lanes(*qi);
+    }
+    Ok(out)
 }
 
 /// Certified counts by the float filter, or the reason it declined.

@@ -231,12 +231,13 @@ mod rules {
         ex + ey + (U * v.abs() + ETA)
     }
 
-    /// The bound of `v = fl(x y)`: `|vx| ey + ex |vy| + ex ey + u |v| + 3 eta` (three products
-    /// of bounds and the value's own rounding may each lose up to `eta / 2` below the normal
-    /// range: `3 eta` covers them).
+    /// The bound of `v = fl(x y)`: `|vx| ey + ex |vy| + ex ey + u |v| + 3 eta`, computed as
+    /// `(|vx| + ex) ey + ex |vy| + (u |v| + 3 eta)` (one product fewer; at most 4 roundings
+    /// on any path; three products of bounds and the value's own rounding may each lose up
+    /// to `eta / 2` below the normal range: `3 eta` covers them).
     #[inline(always)]
     pub fn product_bound(vx: f64, ex: f64, vy: f64, ey: f64, v: f64) -> f64 {
-        vx.abs() * ey + ex * vy.abs() + ex * ey + (U * v.abs() + 3.0 * ETA)
+        (vx.abs() + ex) * ey + ex * vy.abs() + (U * v.abs() + 3.0 * ETA)
     }
 
     /// The depth of a sum's bound: its inputs' plus 3 roundings.
@@ -380,6 +381,22 @@ impl<const L: usize> TrackedLanes<L> {
             decided &= pos | neg;
         }
         decided.then_some(out)
+    }
+
+    /// Every lane's enclosure (as [`Tracked::enclosure`]), or `None` when some lane claims
+    /// no bound.
+    #[inline(always)]
+    pub fn enclosures(&self) -> Option<[Interval; L]> {
+        let r = self.radii()?;
+        let mut out = [Interval::point(0.0); L];
+        for (i, o) in out.iter_mut().enumerate() {
+            let (v, exact) = (self.v[i], r[i] == 0.0);
+            *o = Interval {
+                lo: if exact { v } else { down(v - r[i]) },
+                hi: if exact { v } else { up(v + r[i]) },
+            };
+        }
+        Some(out)
     }
 
     /// `1/x` in every lane (as [`Tracked::recip`]), or `None` when some divisor's sign is
@@ -745,6 +762,8 @@ mod tests {
                     }
                     None => assert!(!all(&|x| x.recip().is_some())),
                 }
+                let enclosures: Option<Vec<Interval>> = s.iter().map(Tracked::enclosure).collect();
+                assert_eq!(v.enclosures().map(|e| e.to_vec()), enclosures);
                 match v.sqrt() {
                     Some(r) => {
                         for (l, x) in s.iter().enumerate() {
