@@ -153,6 +153,16 @@ fn dist_down(z: C, w: C) -> f64 {
     down(down(s.sqrt())).max(0.0)
 }
 
+/// `|z - w|^2` rounded down, from `dr = fl(z.re - w.re)`, `di = fl(z.im - w.im)`: each
+/// computed difference is within a factor `1 + u` of the exact one (and exact below the
+/// normal range), so the exact square is at least `(dr^2 + di^2)(1 - u)^2`. The downward
+/// steps on the two squares and on their sum bound `dr^2 + di^2` from below, and two more
+/// (each at least a factor `1 - u`) the `(1 - u)^2`.
+#[inline(always)]
+fn dist2_down(dr: f64, di: f64) -> f64 {
+    down(down(down(down(dr * dr) + down(di * di)))).max(0.0)
+}
+
 /// Inline capacity of the small buffers: a degree-8 resultant (9 coefficients, 8 roots) and the
 /// circle quartics never touch the heap; higher degrees spill transparently.
 const INLINE: usize = 9;
@@ -962,77 +972,61 @@ fn prove_body(
     if z.len() != n || z.iter().any(|c| !c.is_finite()) {
         return Err(InclusionFailure::NotConverged);
     }
-    // constant degrees: stack arrays, no bounds checks in the loops
-    match n {
-        2 => certify_fixed::<2>(mr, lead_low, z, converged, width),
-        3 => certify_fixed::<3>(mr, lead_low, z, converged, width),
-        4 => certify_fixed::<4>(mr, lead_low, z, converged, width),
-        5 => certify_fixed::<5>(mr, lead_low, z, converged, width),
-        6 => certify_fixed::<6>(mr, lead_low, z, converged, width),
-        7 => certify_fixed::<7>(mr, lead_low, z, converged, width),
-        8 => certify_fixed::<8>(mr, lead_low, z, converged, width),
-        _ => {
-            let mut zs = z.to_vec();
-            let mut dist = vec![0.0; n * n];
-            let mut radius = vec![0.0; n];
-            certify_kernel(
-                mr,
-                lead_low,
-                &mut zs,
-                &mut dist,
-                &mut radius,
-                converged,
-                width,
-            )
-        }
-    }
-}
-
-#[inline(always)]
-fn certify_fixed<const N: usize>(
-    mr: &MidRad,
-    lead_low: f64,
-    z: &[C],
-    converged: bool,
-    width: RealRootWidth,
-) -> Result<RootInclusion, InclusionFailure> {
-    let mut zs = [C::new(0.0, 0.0); N];
-    zs.copy_from_slice(&z[..N]);
-    let mut dist = [[0.0; N]; N];
-    let mut radius = [0.0; N];
-    certify_kernel(
-        mr,
-        lead_low,
-        &mut zs,
-        dist.as_flattened_mut(),
-        &mut radius,
-        converged,
-        width,
-    )
-}
-
-/// The proof of [`certify_midrad`] on caller-provided storage (`z` of length `n`, `dist` of
-/// `n^2`, `radius` of `n`).
-#[inline(always)]
-fn certify_kernel(
-    mr: &MidRad,
-    lead_low: f64,
-    z: &mut [C],
-    dist: &mut [f64],
-    radius: &mut [f64],
-    converged: bool,
-    width: RealRootWidth,
-) -> Result<RootInclusion, InclusionFailure> {
-    let n = z.len();
-    let (dist, radius) = (&mut dist[..n * n], &mut radius[..n]);
+    let mut z: Buf<C> = z.iter().copied().collect();
     // snap nearly real approximations onto the axis (a wrong snap only makes the proof fail)
     for c in z.iter_mut() {
         if c.im.abs() <= 1e-7 * c.abs() {
             c.im = 0.0;
         }
     }
+    let failure = if converged {
+        InclusionFailure::DiscsOverlap
+    } else {
+        InclusionFailure::NotConverged
+    };
+    // constant degrees: the points side by side in stack arrays
+    let radius: Buf<f64> = match n {
+        2 => radii_fixed::<2>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        3 => radii_fixed::<3>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        4 => radii_fixed::<4>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        5 => radii_fixed::<5>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        6 => radii_fixed::<6>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        7 => radii_fixed::<7>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        8 => radii_fixed::<8>(mr, lead_low, &z, failure)?
+            .into_iter()
+            .collect(),
+        _ => radii_general(mr, lead_low, &z, failure)?,
+    };
+    classify(mr, &z, &radius, width)
+}
+
+/// The inclusion radii `n |p(z_i)| / (|c_n| prod_{j != i} |z_i - z_j|)` (every bound
+/// rounded the safe way: `|p(z_i)|` up over the whole box, the distances and the product
+/// down), after checking that the discs are pairwise disjoint; `failure` when they are not
+/// or a denominator is not positive. One point at a time: the reference for
+/// [`radii_fixed`], and the path for degrees above 8.
+fn radii_general(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &[C],
+    failure: InclusionFailure,
+) -> Result<Buf<f64>, InclusionFailure> {
+    let n = z.len();
     let nf = n as f64;
     // lower bounds of the pairwise distances, computed once
+    let mut dist = vec![0.0; n * n];
     for i in 0..n {
         for j in (i + 1)..n {
             let d = dist_down(z[i], z[j]);
@@ -1040,6 +1034,7 @@ fn certify_kernel(
             dist[j * n + i] = d;
         }
     }
+    let mut radius: Buf<f64> = SmallVec::from_elem(0.0, n);
     for i in 0..n {
         let num = mr.abs_value_bound(z[i]);
         let mut den = lead_low;
@@ -1052,11 +1047,7 @@ fn certify_kernel(
             return Err(InclusionFailure::NonFinite);
         }
         if den <= 0.0 {
-            return Err(if converged {
-                InclusionFailure::DiscsOverlap
-            } else {
-                InclusionFailure::NotConverged
-            });
+            return Err(failure);
         }
         radius[i] = up(nf * up(num / den));
         if !radius[i].is_finite() {
@@ -1066,14 +1057,137 @@ fn certify_kernel(
     for i in 0..n {
         for j in (i + 1)..n {
             if dist[i * n + j] <= up(radius[i] + radius[j]) {
-                return Err(if converged {
-                    InclusionFailure::DiscsOverlap
-                } else {
-                    InclusionFailure::NotConverged
-                });
+                return Err(failure);
             }
         }
     }
+    Ok(radius)
+}
+
+/// [`radii_general`] for a constant degree `N`, written across the points (as
+/// [`aberth_fixed`]): `|p(z_i)|` bounded at all points at once (complex Horner's rule, which
+/// at a real point computes exactly the real rule's values, with the real or the complex
+/// error terms lane by lane), and the pairs `(i, i + s mod N)` taken by shifts `s`. The
+/// product of the distances is formed in the order of the shifts rather than of `j`, so the
+/// radii may differ from [`radii_general`]'s in the last bits; both are rigorous.
+#[inline(always)]
+fn radii_fixed<const N: usize>(
+    mr: &MidRad,
+    lead_low: f64,
+    z: &[C],
+    failure: InclusionFailure,
+) -> Result<[f64; N], InclusionFailure> {
+    let (c, er, ec) = (
+        &mr.mid[..N + 1],
+        &mr.err_real[..N + 1],
+        &mr.err_complex[..N + 1],
+    );
+    let (mut zr, mut zi, mut real) = ([0.0; N], [0.0; N], [false; N]);
+    for i in 0..N {
+        zr[i] = z[i].re;
+        zi[i] = z[i].im;
+        real[i] = z[i].im == 0.0;
+    }
+    // |p(z_i)| over the box: Horner's rule and the bound of its error (MidRad::abs_value_bound)
+    let (mut pr, mut pi) = ([c[N]; N], [0.0; N]);
+    let (mut t, mut s) = ([0.0; N], [0.0; N]);
+    for i in 0..N {
+        t[i] = if real[i] {
+            zr[i].abs()
+        } else {
+            abs_up(C::new(zr[i], zi[i]))
+        };
+        s[i] = if real[i] { er[N] } else { ec[N] };
+    }
+    for k in (0..N).rev() {
+        for i in 0..N {
+            let re = pr[i] * zr[i] - pi[i] * zi[i];
+            let im = pr[i] * zi[i] + pi[i] * zr[i];
+            pr[i] = re + c[k];
+            pi[i] = im + 0.0;
+            s[i] = s[i] * t[i] + if real[i] { er[k] } else { ec[k] };
+        }
+    }
+    let mut num = [0.0; N];
+    let mut finite = true;
+    for i in 0..N {
+        let e = MidRad::inflated(s[i], N);
+        let value = if real[i] {
+            pr[i].abs()
+        } else {
+            abs_up(C::new(pr[i], pi[i]))
+        };
+        num[i] = up(value + e);
+        finite &= num[i].is_finite();
+    }
+    if !finite {
+        return Err(InclusionFailure::NonFinite);
+    }
+    // the squared distances to the point `shift` places on (mod N: the points twice over, so
+    // that every shift is a contiguous slice), rounded down, and their product: then one
+    // square root per point instead of one per pair
+    let (mut zr2, mut zi2) = ([0.0; 16], [0.0; 16]);
+    zr2[..N].copy_from_slice(&zr);
+    zr2[N..2 * N].copy_from_slice(&zr);
+    zi2[..N].copy_from_slice(&zi);
+    zi2[N..2 * N].copy_from_slice(&zi);
+    let mut den2 = [down(lead_low * lead_low); N];
+    let mut dist2 = [[0.0; N]; N];
+    for (shift, d2) in dist2.iter_mut().enumerate().skip(1) {
+        let (wr, wi) = (&zr2[shift..shift + N], &zi2[shift..shift + N]);
+        for i in 0..N {
+            d2[i] = dist2_down(zr[i] - wr[i], zi[i] - wi[i]);
+            den2[i] = down(den2[i] * d2[i]);
+        }
+    }
+    let (mut radius, mut radius2) = ([0.0; N], [0.0; 16]);
+    let (mut positive, mut nan) = (true, false);
+    for i in 0..N {
+        // the correctly rounded square root, one step down
+        let den = down(den2[i].max(0.0).sqrt());
+        nan |= den2[i].is_nan();
+        positive &= den > 0.0;
+        radius[i] = up(N as f64 * up(num[i] / den));
+    }
+    if nan {
+        return Err(InclusionFailure::NonFinite);
+    }
+    if !positive {
+        return Err(failure);
+    }
+    if radius.iter().any(|r| !r.is_finite()) {
+        return Err(InclusionFailure::NotConverged);
+    }
+    radius2[..N].copy_from_slice(&radius);
+    radius2[N..2 * N].copy_from_slice(&radius);
+    // disjoint: |z_i - z_j|^2 > (r_i + r_j)^2, both sides rounded the safe way
+    let mut apart = true;
+    for (shift, d2) in dist2.iter().enumerate().skip(1) {
+        let rj = &radius2[shift..shift + N];
+        for i in 0..N {
+            let sum = up(radius[i] + rj[i]);
+            apart &= d2[i] > up(sum * sum);
+        }
+    }
+    if apart {
+        Ok(radius)
+    } else {
+        Err(failure)
+    }
+}
+
+/// The certified roots from disjoint inclusion discs: a disc centred on the real axis holds a
+/// real root (the polynomials are real, so a non-real root's conjugate would be a second root
+/// in the same disc), a disc clear of the axis a non-real one; a disc centred off the axis
+/// that touches it is undecided. The real ones are tightened when `width` asks for it.
+#[inline(always)]
+fn classify(
+    mr: &MidRad,
+    z: &[C],
+    radius: &[f64],
+    width: RealRootWidth,
+) -> Result<RootInclusion, InclusionFailure> {
+    let n = z.len();
     let mut real = Vec::with_capacity(n);
     let mut non_real = Vec::with_capacity(n);
     let mut centres: Buf<f64> = Buf::new();
@@ -1194,6 +1308,79 @@ mod tests {
             p = p.mul(&exact(&[-r, 1.0]));
         }
         p
+    }
+
+    /// The side-by-side radii (constant degrees) against the one-point-at-a-time reference,
+    /// at Aberth's approximations of random polynomials with planted real roots and complex
+    /// pairs, some nearly coincident: the same verdict, and radii equal up to the rounding of
+    /// the different orders of operations.
+    #[test]
+    fn fixed_degree_radii_are_the_general_ones() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+        let (mut agreed_ok, mut agreed_err) = (0, 0);
+        for _ in 0..3000 {
+            let n = rng.random_range(2..=8usize);
+            let mut p = exact(&[rng.random_range(0.5..4.0)]);
+            let (mut k, mut last) = (0, 0.0);
+            while k < n {
+                let re: f64 = rng.random_range(-3.0..3.0);
+                if n - k >= 2 && rng.random_bool(0.4) {
+                    let im: f64 = rng.random_range(0.01..2.0);
+                    p = p.mul(&exact(&[re * re + im * im, -2.0 * re, 1.0]));
+                    k += 2;
+                } else {
+                    // now and then a root at 1e-9, 1e-13 or 0 from the previous one
+                    let r = if k > 0 && rng.random_bool(0.15) {
+                        last + [1e-9, 1e-13, 0.0][rng.random_range(0..3)]
+                    } else {
+                        re
+                    };
+                    last = r;
+                    p = p.mul(&exact(&[-r, 1.0]));
+                    k += 1;
+                }
+            }
+            let mr = MidRad::of(&p);
+            let lead_low = p.coeffs()[n].mig();
+            let (z, converged) = aberth(&mr, None);
+            if z.iter().any(|c| !c.is_finite()) {
+                continue;
+            }
+            let failure = if converged {
+                InclusionFailure::DiscsOverlap
+            } else {
+                InclusionFailure::NotConverged
+            };
+            let general = radii_general(&mr, lead_low, &z, failure);
+            let fixed: Result<Vec<f64>, _> = match n {
+                2 => radii_fixed::<2>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                3 => radii_fixed::<3>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                4 => radii_fixed::<4>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                5 => radii_fixed::<5>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                6 => radii_fixed::<6>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                7 => radii_fixed::<7>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+                _ => radii_fixed::<8>(&mr, lead_low, &z, failure).map(|r| r.to_vec()),
+            };
+            match (general, fixed) {
+                (Ok(g), Ok(f)) => {
+                    for (a, b) in g.iter().zip(&f) {
+                        assert!((a - b).abs() <= 1e-12 * a.abs(), "radius {a} vs {b}");
+                    }
+                    agreed_ok += 1;
+                }
+                (Err(g), Err(f)) => {
+                    assert_eq!(g, f);
+                    agreed_err += 1;
+                }
+                (g, f) => panic!("verdicts differ: {g:?} vs {f:?} for {z:?}"),
+            }
+        }
+        // both verdicts occur (the close pairs make some discs overlap)
+        assert!(
+            agreed_ok > 1500 && agreed_err > 100,
+            "{agreed_ok} / {agreed_err}"
+        );
     }
 
     #[test]
