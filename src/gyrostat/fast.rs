@@ -556,12 +556,6 @@ fn recips<const L: usize>(t: &Lanes<L>, what: &'static str) -> Result<Lanes<L>, 
     t.recip().ok_or(FilterFailure::Undecided(what))
 }
 
-/// `sum_i j_i u_i v_i` in every lane.
-#[inline(always)]
-fn ljdot<const L: usize>(j: &[Tracked; 3], u: &[Lanes<L>; 3], v: &[Lanes<L>; 3]) -> Lanes<L> {
-    u[0] * v[0] * j[0] + u[1] * v[1] * j[1] + u[2] * v[2] * j[2]
-}
-
 /// The real roots `y*` of `R`, `L` at a time, with what every later step needs: `x* =
 /// -s10/s11`; `p = J21 x* y*` and `m = J32 x* y*`, so that `gamma` is along
 /// `u = (1, y, -p)` and `alpha` along `v = (-m, x, 1)`; `w = u x v = (y + p x, p m - 1,
@@ -741,8 +735,10 @@ fn reconstruct<const L: usize>(
     let g1_al3 = g1 * al3;
     let beta = [w[0] * g1_al3, w[1] * g1_al3, w[2] * g1_al3];
     let j = &f.j;
-    let ka = -ljdot(j, &alpha, &beta);
-    let kg = ljdot(j, &gamma, &beta) * exact(-4.0);
+    // J beta once for both products
+    let jb = [beta[0] * j[0], beta[1] * j[1], beta[2] * j[2]];
+    let ka = -dot(&alpha, &jb);
+    let kg = dot(&gamma, &jb) * exact(-4.0);
     let mut k = [Lanes::<L>::splat(ZERO); 3];
     for i in 0..3 {
         k[i] = ka * alpha[i] + kg * gamma[i];
@@ -752,41 +748,39 @@ fn reconstruct<const L: usize>(
         }
     }
     let quaternion = quaternions(&alpha, &beta, &gamma)?;
-    // every quantity's enclosures, lane by lane: x, alpha, beta, gamma, k, the quaternion
-    let quantities = [
-        &x,
-        &alpha[0],
-        &alpha[1],
-        &alpha[2],
-        &beta[0],
-        &beta[1],
-        &beta[2],
-        &gamma[0],
-        &gamma[1],
-        &gamma[2],
-        &k[0],
-        &k[1],
-        &k[2],
-        &quaternion[0],
-        &quaternion[1],
-        &quaternion[2],
-        &quaternion[3],
-    ];
-    let mut e = [[Interval::point(0.0); L]; 17];
-    for (ei, q) in e.iter_mut().zip(quantities) {
-        *ei = q.enclosures().ok_or(UNBOUNDED)?;
+    // every quantity's enclosures, lane by lane
+    #[inline(always)]
+    fn enc<const L: usize>(t: &Lanes<L>) -> Result<[Interval; L], FilterFailure> {
+        t.enclosures().ok_or(UNBOUNDED)
     }
+    #[inline(always)]
+    fn enc3<const L: usize>(v: &[Lanes<L>; 3]) -> Result<[[Interval; L]; 3], FilterFailure> {
+        Ok([enc(&v[0])?, enc(&v[1])?, enc(&v[2])?])
+    }
+    let (ex, ea, eb, eg, ek) = (
+        enc(&x)?,
+        enc3(&alpha)?,
+        enc3(&beta)?,
+        enc3(&gamma)?,
+        enc3(&k)?,
+    );
+    let eq = [
+        enc(&quaternion[0])?,
+        enc(&quaternion[1])?,
+        enc(&quaternion[2])?,
+        enc(&quaternion[3])?,
+    ];
     for (i, &y) in ys.iter().enumerate() {
         out.push(FloatOrientation {
             realises: realises[i],
             // y is reported as the certified root interval itself
             y,
-            x: e[0][i],
-            alpha: [e[1][i], e[2][i], e[3][i]],
-            beta: [e[4][i], e[5][i], e[6][i]],
-            gamma: [e[7][i], e[8][i], e[9][i]],
-            k: [e[10][i], e[11][i], e[12][i]],
-            quaternion: [e[13][i], e[14][i], e[15][i], e[16][i]],
+            x: ex[i],
+            alpha: [ea[0][i], ea[1][i], ea[2][i]],
+            beta: [eb[0][i], eb[1][i], eb[2][i]],
+            gamma: [eg[0][i], eg[1][i], eg[2][i]],
+            k: [ek[0][i], ek[1][i], ek[2][i]],
+            quaternion: [eq[0][i], eq[1][i], eq[2][i], eq[3][i]],
         });
     }
     Ok(())
@@ -806,12 +800,9 @@ fn quaternions<const L: usize>(
     let col = [alpha, beta, gamma];
     let c = |i: usize, j: usize| col[j][i];
     let one = Lanes::splat(exact(1.0));
-    let sq = [
-        one + c(0, 0) + c(1, 1) + c(2, 2),
-        one + c(0, 0) - c(1, 1) - c(2, 2),
-        one - c(0, 0) + c(1, 1) - c(2, 2),
-        one - c(0, 0) - c(1, 1) + c(2, 2),
-    ];
+    let (plus, minus) = (one + c(0, 0), one - c(0, 0));
+    let (sum, diff) = (c(1, 1) + c(2, 2), c(1, 1) - c(2, 2));
+    let sq = [plus + sum, plus - sum, minus + diff, minus - diff];
     // pair[m][i]: the numerator 4 q_m q_i of q_i when q_m is the pivot (the diagonal is
     // never read: the pivot itself is the square root)
     let (p01, p02, p03) = (c(2, 1) - c(1, 2), c(0, 2) - c(2, 0), c(1, 0) - c(0, 1));
