@@ -19,11 +19,12 @@
 //!    one sweep finishes them). The counts use the discs themselves and tighten them
 //!    ([`tighten_real_roots`]) only when a sign at a root is undecided; the orientations
 //!    always tighten (to a few ulps).
-//! 4. At the real roots `y*` -- all of them side by side, in [`TrackedLanes`] -- the first
+//! 4. At the real roots `y*` -- all of them side by side, in [`TrackedLanes`], compiled for
+//!    AVX2 where the processor has it (the same doubles either way) -- the first
 //!    subresultant gives `x* = -s10(y*)/s11(y*)` (certified when `s11(y*)` has a certified
 //!    sign), then `alpha`, `gamma`, `beta = gamma x alpha`, `k` and the quaternion (its
-//!    pivot's square root and reciprocal certified) on tracked values; `b` versus the mirror is the
-//!    product of five certified signs (see [`common_roots`]).
+//!    pivots' square roots and reciprocals certified) on tracked values; `b` versus the mirror
+//!    is the product of five certified signs (see [`common_roots`]).
 //! 5. For exactly unit inputs the orientation counts come from the circle quartics `g_b`,
 //!    `g_b'` (as in the exact path), certified the same way, and the generic orientations must
 //!    account for all of them.
