@@ -14,7 +14,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use resultant_toolkit::exact::{f64_exact, Rational};
-use resultant_toolkit::gyrostat::{filtered_counts, filtered_orientations, Problem, SolveOptions};
+use resultant_toolkit::gyrostat::{
+    filtered_counts, filtered_orientations, InputOptions, Number, Problem, SolveOptions,
+};
 use resultant_toolkit::interval::Interval;
 
 fn instances(default: usize) -> usize {
@@ -128,6 +130,44 @@ fn wide_rational_family() {
         )
         .unwrap()
     });
+}
+
+/// Instance 20 of the peer benchmarks' `float53` file: the roots of `R` come in close pairs,
+/// which `f64` pins only to ~5e-9, and `x* = -s10/s11` with `s11(y*) ~ 1e-7` magnifies that
+/// until the sign of the quaternion's `w` is undecided. The second tier (exact signs of `R`
+/// at doubles) narrows the roots and the filter answers; every orientation must meet its
+/// exact twin, with counts equal to the exact path's.
+#[test]
+#[allow(clippy::excessive_precision)] // the peer file's literals, verbatim
+fn close_root_pairs_are_narrowed_by_exact_signs() {
+    let p = Problem::from_numbers(
+        [
+            4.3456711673554702e0,
+            4.3890593630004568e0,
+            8.1869905328362265e0,
+        ]
+        .map(Number::Float),
+        [
+            6.7440853363900777e-1,
+            5.5711555735555107e-1,
+            -4.8455689604761287e-1,
+        ]
+        .map(Number::Float),
+        [
+            -4.5684978975302267e-3,
+            -9.9321646784420314e-1,
+            1.1619026133908666e-1,
+        ]
+        .map(Number::Float),
+        InputOptions::default(),
+    )
+    .unwrap();
+    assert!(filtered_orientations(&p, &Rational::from(0u32)).is_ok());
+    assert_eq!(check(&p, Some(Rational::from(0u32))), (true, false));
+    assert_eq!(
+        check(&p, Some(Rational::from_signeds(-5, 3))),
+        (true, false)
+    );
 }
 
 #[test]

@@ -28,6 +28,8 @@
 //! 5. For exactly unit inputs the orientation counts come from the circle quartics `g_b`,
 //!    `g_b'` (as in the exact path), certified the same way, and the generic orientations must
 //!    account for all of them.
+//! 6. When a sign of step 4 stays undecided, the real roots are narrowed once more by exact
+//!    signs of the rational `R` at doubles ([`tighten_exactly`]), and step 4 runs again.
 //!
 //! Any sign that the enclosures do not decide -- a leading coefficient that may vanish, roots
 //! too close for `f64`, `s11(y*)` or `a.beta` not bounded away from zero, a special-branch
@@ -862,6 +864,107 @@ fn quaternions<const L: usize>(
     Ok(out)
 }
 
+/// The second tier of the filter: the real roots of `R` narrowed by **exact** signs of the
+/// rational resultant at doubles, for an instance whose reconstruction the `f64` enclosures
+/// of the roots left undecided.
+///
+/// `f64` pins a root of `R` only to the evaluation noise of `R`'s coefficient box over the
+/// slope of `R` there, which is wide where roots come in close pairs; a quotient such as
+/// `x* = -s10/s11` near a small `s11(y*)` then magnifies that width. Each certified root
+/// interval holds exactly one root of every polynomial of the box, the exact `R` among them,
+/// so two points of it where the exact `R` has opposite signs bracket that root. Newton's
+/// method on the exact values of `R` and `R'` (rounded to doubles: a proposal only) gives the
+/// root to about an ulp, and the exact signs a few ulps either side certify the bracket
+/// (exact evaluation at dyadic points, no rational normalisation). An interval where this does
+/// not work out is kept as it was. Cost: the exact `R` and about ten exact evaluations per
+/// root, some 10^2 us, where the exact path's full solve takes milliseconds.
+fn tighten_exactly(p: &Problem, an: &mut Analysis) {
+    use crate::roots::dyadic::{bits, sign_dyadic};
+    use malachite::Integer;
+    let (r, _) = p.resultant().to_zpoly_with_denominator();
+    let dr = r.derivative();
+    let (rc, dc) = (r.coeffs(), dr.coeffs());
+    if rc.is_empty() || dc.is_empty() {
+        return;
+    }
+    // x = c / 2^k exactly (c an integer of at most 53 bits)
+    let dyadic = |x: f64| -> (Integer, i64) {
+        let b = x.to_bits();
+        let exp = ((b >> 52) & 0x7ff) as i64;
+        let frac = b & ((1u64 << 52) - 1);
+        let (m, e) = if exp == 0 {
+            (frac, -1074)
+        } else {
+            (frac | (1u64 << 52), exp - 1075)
+        };
+        let c = Integer::from(m);
+        (if x < 0.0 { -c } else { c }, -e)
+    };
+    let sign = |x: f64| {
+        let (c, k) = dyadic(x);
+        sign_dyadic(rc, &c, k)
+    };
+    // an integer as (f64 of its top bits, the power of two they stand for)
+    let scaled = |a: &Integer| -> (f64, i64) {
+        let shift = bits(a).saturating_sub(62);
+        let top = i64::try_from(&(a >> shift)).unwrap_or(0) as f64;
+        (top, shift as i64)
+    };
+    // R(x)/R'(x) as a double: 2^(k n) R(x) / (2^(k (n - 1)) R'(x) 2^k)
+    let newton_step = |x: f64| -> Option<f64> {
+        let (c, k) = dyadic(x);
+        let (v, ev) = scaled(&crate::roots::dyadic::eval_dyadic(rc, &c, k));
+        let (d, ed) = scaled(&crate::roots::dyadic::eval_dyadic(dc, &c, k));
+        let q = v / d * 2f64.powi((ev - ed - k.max(0)).clamp(-1100, 1100) as i32);
+        q.is_finite().then_some(q)
+    };
+    for iv in an.roots.real.iter_mut() {
+        let (lo, hi) = (iv.lo, iv.hi);
+        if !(lo.is_finite() && hi.is_finite()) || lo == hi {
+            continue;
+        }
+        let (s_lo, s_hi) = (sign(lo), sign(hi));
+        if s_lo == 0 {
+            *iv = Interval::point(lo);
+            continue;
+        }
+        if s_hi == 0 {
+            *iv = Interval::point(hi);
+            continue;
+        }
+        if s_lo == s_hi {
+            continue;
+        }
+        let mut x = iv.mid();
+        for _ in 0..4 {
+            match newton_step(x) {
+                Some(q) => x = (x - q).clamp(lo, hi),
+                None => break,
+            }
+        }
+        for ulps in [2.0, 16.0, 256.0, 65536.0] {
+            let d = ulps * f64::EPSILON * x.abs() + f64::MIN_POSITIVE;
+            let (a, b) = ((x - d).max(lo), (x + d).min(hi));
+            if a.is_nan() || b.is_nan() || a >= b || (a, b) == (lo, hi) {
+                break;
+            }
+            let (sa, sb) = (sign(a), sign(b));
+            if sa == 0 {
+                *iv = Interval::point(a);
+                break;
+            }
+            if sb == 0 {
+                *iv = Interval::point(b);
+                break;
+            }
+            if sa == s_lo && sb == s_hi {
+                *iv = Interval { lo: a, hi: b };
+                break;
+            }
+        }
+    }
+}
+
 /// Certified counts by the float filter, or the reason it declined.
 ///
 /// Same meaning and guarantee as [`Problem::counts`](super::Problem::counts) (which calls this
@@ -884,7 +987,14 @@ pub fn filtered_counts(p: &Problem) -> Result<Counts, FilterFailure> {
     let realises = match realises_all(&an) {
         Err(FilterFailure::Undecided(_)) => {
             an.tighten();
-            realises_all(&an)?
+            match realises_all(&an) {
+                // still undecided in f64: the exact signs of R narrow the roots further
+                Err(FilterFailure::Undecided(_)) => {
+                    tighten_exactly(p, &mut an);
+                    realises_all(&an)?
+                }
+                other => other?,
+            }
         }
         other => other?,
     };
@@ -933,8 +1043,17 @@ pub fn filtered_orientations(
     p: &Problem,
     k_beta: &Rational,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
-    let an = analyse(p, RealRootWidth::Tight)?;
-    let list = orientations_of(&an, tracked(k_beta)?)?;
+    let mut an = analyse(p, RealRootWidth::Tight)?;
+    let k_beta = tracked(k_beta)?;
+    let list = match orientations_of(&an, k_beta) {
+        // the roots' f64 enclosures left a sign of the reconstruction undecided: narrow them
+        // by exact signs of R and try once more
+        Err(FilterFailure::Undecided(_)) => {
+            tighten_exactly(p, &mut an);
+            orientations_of(&an, k_beta)?
+        }
+        other => other?,
+    };
     if p.is_exactly_unit() {
         let (nb, nm) = circle_counts(&an.image, an.circles.as_ref())?;
         let gb = list
@@ -1016,6 +1135,55 @@ mod tests {
             used[best] = true;
         }
         true
+    }
+
+    /// The second tier on instance 20 of the peers' `float53` file (close pairs of roots of
+    /// `R`): every narrowed interval lies inside its `f64` one, the exact `R` has opposite
+    /// signs at its ends (checked here on rationals, independently of the dyadic evaluation),
+    /// and it is a few ulps wide where the `f64` one was ~5e-9.
+    #[test]
+    #[allow(clippy::excessive_precision)] // the peer file's literals, verbatim
+    fn exact_signs_narrow_the_roots_to_a_few_ulps() {
+        let p = Problem::from_numbers(
+            [
+                4.3456711673554702e0,
+                4.3890593630004568e0,
+                8.1869905328362265e0,
+            ]
+            .map(Number::Float),
+            [
+                6.7440853363900777e-1,
+                5.5711555735555107e-1,
+                -4.8455689604761287e-1,
+            ]
+            .map(Number::Float),
+            [
+                -4.5684978975302267e-3,
+                -9.9321646784420314e-1,
+                1.1619026133908666e-1,
+            ]
+            .map(Number::Float),
+            InputOptions::default(),
+        )
+        .unwrap();
+        let mut an = analyse(&p, RealRootWidth::Tight).unwrap();
+        let before = an.roots.real.clone();
+        assert_eq!(before.len(), 8);
+        assert!(before.iter().any(|iv| iv.width() > 1e-9));
+        tighten_exactly(&p, &mut an);
+        let r = p.resultant();
+        let exact_sign = |x: f64| {
+            let v = r.eval(&crate::exact::f64_exact(x).unwrap());
+            i8::from(v > 0u32) - i8::from(v < 0u32)
+        };
+        for (old, new) in before.iter().zip(&an.roots.real) {
+            assert!(
+                old.lo <= new.lo && new.hi <= old.hi,
+                "{new:?} outside {old:?}"
+            );
+            assert!(exact_sign(new.lo) * exact_sign(new.hi) < 0, "{new:?}");
+            assert!(new.width() <= 64.0 * f64::EPSILON * new.hi.abs(), "{new:?}");
+        }
     }
 
     #[test]

@@ -23,7 +23,7 @@
 
 mod algebraic;
 mod descartes;
-mod dyadic;
+pub(crate) mod dyadic;
 mod habicht;
 mod interval;
 mod isolate;
