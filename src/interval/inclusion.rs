@@ -985,28 +985,25 @@ fn prove_body(
         InclusionFailure::NotConverged
     };
     // constant degrees: the points side by side in stack arrays
-    let radius: Buf<f64> = match n {
-        2 => radii_fixed::<2>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        3 => radii_fixed::<3>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        4 => radii_fixed::<4>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        5 => radii_fixed::<5>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        6 => radii_fixed::<6>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        7 => radii_fixed::<7>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
-        8 => radii_fixed::<8>(mr, lead_low, &z, failure)?
-            .into_iter()
-            .collect(),
+    #[inline(always)]
+    fn fixed<const N: usize>(
+        mr: &MidRad,
+        lead_low: f64,
+        z: &[C],
+        failure: InclusionFailure,
+    ) -> Result<Buf<f64>, InclusionFailure> {
+        Ok(Buf::from_slice(&radii_fixed::<N>(
+            mr, lead_low, z, failure,
+        )?))
+    }
+    let radius = match n {
+        2 => fixed::<2>(mr, lead_low, &z, failure)?,
+        3 => fixed::<3>(mr, lead_low, &z, failure)?,
+        4 => fixed::<4>(mr, lead_low, &z, failure)?,
+        5 => fixed::<5>(mr, lead_low, &z, failure)?,
+        6 => fixed::<6>(mr, lead_low, &z, failure)?,
+        7 => fixed::<7>(mr, lead_low, &z, failure)?,
+        8 => fixed::<8>(mr, lead_low, &z, failure)?,
         _ => radii_general(mr, lead_low, &z, failure)?,
     };
     classify(mr, &z, &radius, width)
