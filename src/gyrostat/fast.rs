@@ -924,15 +924,11 @@ fn tighten_exactly(p: &Problem, an: &mut Analysis) {
             continue;
         }
         let (s_lo, s_hi) = (sign(lo), sign(hi));
-        if s_lo == 0 {
-            *iv = Interval::point(lo);
-            continue;
-        }
-        if s_hi == 0 {
-            *iv = Interval::point(hi);
-            continue;
-        }
-        if s_lo == s_hi {
+        if s_lo * s_hi >= 0 {
+            // a zero at an end is the root; equal signs cannot occur (one simple root inside)
+            if let Some(&(end, _)) = [(lo, s_lo), (hi, s_hi)].iter().find(|e| e.1 == 0) {
+                *iv = Interval::point(end);
+            }
             continue;
         }
         let mut x = iv.mid();
@@ -942,6 +938,8 @@ fn tighten_exactly(p: &Problem, an: &mut Analysis) {
                 None => break,
             }
         }
+        // a bracket 2, 16, 256, 65536 ulps either side of x, proven by its exact signs: a zero
+        // at an end, or the signs of the interval's own ends
         for ulps in [2.0, 16.0, 256.0, 65536.0] {
             let d = ulps * f64::EPSILON * x.abs() + f64::MIN_POSITIVE;
             let (a, b) = ((x - d).max(lo), (x + d).min(hi));
@@ -949,16 +947,15 @@ fn tighten_exactly(p: &Problem, an: &mut Analysis) {
                 break;
             }
             let (sa, sb) = (sign(a), sign(b));
-            if sa == 0 {
-                *iv = Interval::point(a);
-                break;
-            }
-            if sb == 0 {
-                *iv = Interval::point(b);
-                break;
-            }
-            if sa == s_lo && sb == s_hi {
-                *iv = Interval { lo: a, hi: b };
+            let proven = if sa == 0 {
+                Some(Interval::point(a))
+            } else if sb == 0 {
+                Some(Interval::point(b))
+            } else {
+                ((sa, sb) == (s_lo, s_hi)).then_some(Interval { lo: a, hi: b })
+            };
+            if let Some(narrow) = proven {
+                *iv = narrow;
                 break;
             }
         }
