@@ -134,8 +134,8 @@ fn wide_rational_family() {
 
 /// Instance 20 of the peer benchmarks' `float53` file: the roots of `R` come in close pairs,
 /// which `f64` pins only to ~5e-9, and `x* = -s10/s11` with `s11(y*) ~ 1e-7` magnifies that
-/// until the sign of the quaternion's `w` is undecided. The second tier (exact signs of `R`
-/// at doubles) narrows the roots and the filter answers; every orientation must meet its
+/// until the sign of the quaternion's `w` is undecided. The second tier (the exact `R`'s roots,
+/// isolated and refined exactly) narrows the roots and the filter answers; every orientation must meet its
 /// exact twin, with counts equal to the exact path's.
 #[test]
 #[allow(clippy::excessive_precision)] // the peer file's literals, verbatim

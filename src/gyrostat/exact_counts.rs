@@ -161,7 +161,7 @@ impl Params {
 }
 
 /// An enclosure of the dyadic cell (outward rounded).
-fn cell_interval(cell: &RootInterval) -> Interval {
+pub(crate) fn cell_interval(cell: &RootInterval) -> Interval {
     Interval {
         lo: Interval::from_rational(&cell.lo()).lo,
         hi: Interval::from_rational(&cell.hi()).hi,

@@ -28,8 +28,8 @@
 //! 5. For exactly unit inputs the orientation counts come from the circle quartics `g_b`,
 //!    `g_b'` (as in the exact path), certified the same way, and the generic orientations must
 //!    account for all of them.
-//! 6. When a sign of step 4 stays undecided, the real roots are narrowed once more by exact
-//!    signs of the rational `R` at doubles ([`tighten_exactly`]), and step 4 runs again.
+//! 6. When a sign of step 4 stays undecided, the real roots are narrowed once more with the
+//!    exact rational `R` ([`tighten_exactly`]), and step 4 runs again.
 //!
 //! Any sign that the enclosures do not decide -- a leading coefficient that may vanish, roots
 //! too close for `f64`, `s11(y*)` or `a.beta` not bounded away from zero, a special-branch
@@ -41,11 +41,13 @@
 
 use super::input::Problem;
 use super::solve::{Counts, Realises};
+use super::system::exact_counts::cell_interval;
 use crate::exact::Rational;
 use crate::interval::{
     certify_roots_midrad_from, certify_roots_midrad_with, quartic_roots, tighten_real_roots,
     with_avx2, InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
 };
+use crate::roots::isolate_if_squarefree;
 
 /// Why the float filter declined an instance (the exact path answers instead).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -864,100 +866,42 @@ fn quaternions<const L: usize>(
     Ok(out)
 }
 
-/// The second tier of the filter: the real roots of `R` narrowed by **exact** signs of the
-/// rational resultant at doubles, for an instance whose reconstruction the `f64` enclosures
-/// of the roots left undecided.
+/// The second tier of the filter: the real roots of `R` narrowed with the **exact** rational
+/// resultant, for an instance whose reconstruction the `f64` enclosures of the roots left
+/// undecided.
 ///
 /// `f64` pins a root of `R` only to the evaluation noise of `R`'s coefficient box over the
 /// slope of `R` there, which is wide where roots come in close pairs; a quotient such as
-/// `x* = -s10/s11` near a small `s11(y*)` then magnifies that width. Each certified root
-/// interval holds exactly one root of every polynomial of the box, the exact `R` among them,
-/// so two points of it where the exact `R` has opposite signs bracket that root. Newton's
-/// method on the exact values of `R` and `R'` (rounded to doubles: a proposal only) gives the
-/// root to about an ulp, and the exact signs a few ulps either side certify the bracket
-/// (exact evaluation at dyadic points, no rational normalisation). An interval where this does
-/// not work out is kept as it was. Cost: the exact `R` and about ten exact evaluations per
-/// root, some 10^2 us, where the exact path's full solve takes milliseconds.
+/// `x* = -s10/s11` near a small `s11(y*)` then magnifies that width. The exact path's own
+/// pieces narrow them: the real roots of the exact `R` isolated exactly
+/// ([`isolate_if_squarefree`]) and refined by exact signs to 60 relative bits
+/// ([`RootInterval::refine_relative`](crate::roots::RootInterval::refine_relative)). The filter's intervals are disjoint, sorted, and hold
+/// exactly one root of every polynomial of the box each, the exact `R` among them; when the
+/// exact isolation finds as many real roots, the `i`-th interval holds the `i`-th root, which
+/// then lies in the intersection of the two enclosures. Otherwise (or if the isolation does not
+/// apply) the intervals are kept as they are. Cost: the exact `R`, its isolation and the
+/// refinement, a few hundred microseconds, where the exact path's full solve takes
+/// milliseconds.
 fn tighten_exactly(p: &Problem, an: &mut Analysis) {
-    use crate::roots::dyadic::{bits, sign_dyadic};
-    use malachite::Integer;
-    let (r, _) = p.resultant().to_zpoly_with_denominator();
-    let dr = r.derivative();
-    let (rc, dc) = (r.coeffs(), dr.coeffs());
-    if rc.is_empty() || dc.is_empty() {
+    let rz = p.resultant().to_primitive_zpoly();
+    let Some(mut cells) = isolate_if_squarefree(&rz) else {
+        return;
+    };
+    if cells.len() != an.roots.real.len() {
         return;
     }
-    // x = c / 2^k exactly (c an integer of at most 53 bits)
-    let dyadic = |x: f64| -> (Integer, i64) {
-        let b = x.to_bits();
-        let exp = ((b >> 52) & 0x7ff) as i64;
-        let frac = b & ((1u64 << 52) - 1);
-        let (m, e) = if exp == 0 {
-            (frac, -1074)
-        } else {
-            (frac | (1u64 << 52), exp - 1075)
+    cells.sort_by_key(|c| c.lo());
+    for (iv, cell) in an.roots.real.iter_mut().zip(&mut cells) {
+        if cell.refine_relative(&rz, 60).is_err() {
+            continue;
+        }
+        let exact = cell_interval(cell);
+        let meet = Interval {
+            lo: iv.lo.max(exact.lo),
+            hi: iv.hi.min(exact.hi),
         };
-        let c = Integer::from(m);
-        (if x < 0.0 { -c } else { c }, -e)
-    };
-    let sign = |x: f64| {
-        let (c, k) = dyadic(x);
-        sign_dyadic(rc, &c, k)
-    };
-    // an integer as (f64 of its top bits, the power of two they stand for)
-    let scaled = |a: &Integer| -> (f64, i64) {
-        let shift = bits(a).saturating_sub(62);
-        let top = i64::try_from(&(a >> shift)).unwrap_or(0) as f64;
-        (top, shift as i64)
-    };
-    // R(x)/R'(x) as a double: 2^(k n) R(x) / (2^(k (n - 1)) R'(x) 2^k)
-    let newton_step = |x: f64| -> Option<f64> {
-        let (c, k) = dyadic(x);
-        let (v, ev) = scaled(&crate::roots::dyadic::eval_dyadic(rc, &c, k));
-        let (d, ed) = scaled(&crate::roots::dyadic::eval_dyadic(dc, &c, k));
-        let q = v / d * 2f64.powi((ev - ed - k.max(0)).clamp(-1100, 1100) as i32);
-        q.is_finite().then_some(q)
-    };
-    for iv in an.roots.real.iter_mut() {
-        let (lo, hi) = (iv.lo, iv.hi);
-        if !(lo.is_finite() && hi.is_finite()) || lo == hi {
-            continue;
-        }
-        let (s_lo, s_hi) = (sign(lo), sign(hi));
-        if s_lo * s_hi >= 0 {
-            // a zero at an end is the root; equal signs cannot occur (one simple root inside)
-            if let Some(&(end, _)) = [(lo, s_lo), (hi, s_hi)].iter().find(|e| e.1 == 0) {
-                *iv = Interval::point(end);
-            }
-            continue;
-        }
-        let mut x = iv.mid();
-        for _ in 0..4 {
-            match newton_step(x) {
-                Some(q) => x = (x - q).clamp(lo, hi),
-                None => break,
-            }
-        }
-        // a bracket 2, 16, 256, 65536 ulps either side of x, proven by its exact signs: a zero
-        // at an end, or the signs of the interval's own ends
-        for ulps in [2.0, 16.0, 256.0, 65536.0] {
-            let d = ulps * f64::EPSILON * x.abs() + f64::MIN_POSITIVE;
-            let (a, b) = ((x - d).max(lo), (x + d).min(hi));
-            if a.is_nan() || b.is_nan() || a >= b || (a, b) == (lo, hi) {
-                break;
-            }
-            let (sa, sb) = (sign(a), sign(b));
-            let proven = if sa == 0 {
-                Some(Interval::point(a))
-            } else if sb == 0 {
-                Some(Interval::point(b))
-            } else {
-                ((sa, sb) == (s_lo, s_hi)).then_some(Interval { lo: a, hi: b })
-            };
-            if let Some(narrow) = proven {
-                *iv = narrow;
-                break;
-            }
+        if meet.lo <= meet.hi {
+            *iv = meet;
         }
     }
 }

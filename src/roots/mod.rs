@@ -23,7 +23,7 @@
 
 mod algebraic;
 mod descartes;
-pub(crate) mod dyadic;
+mod dyadic;
 mod habicht;
 mod interval;
 mod isolate;
