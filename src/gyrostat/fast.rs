@@ -984,6 +984,21 @@ pub fn filtered_orientations(
     p: &Problem,
     k_beta: &Rational,
 ) -> Result<Vec<FloatOrientation>, FilterFailure> {
+    filtered_solution(p, k_beta).map(|(_, list)| list)
+}
+
+/// The certified counts and every orientation from one analysis by the float filter, or the
+/// reason it declined: what [`filtered_counts`] and [`filtered_orientations`] give, without
+/// certifying the roots of `R` twice.
+///
+/// When the filter answers, `R` has degree 8 and 8 distinct roots (each in its own inclusion
+/// disc), every real root yields exactly one generic-branch orientation, and (exactly unit
+/// inputs) the circle method counts the same orientations: there is no spurious root, no
+/// special-branch orientation and no continuum.
+pub(crate) fn filtered_solution(
+    p: &Problem,
+    k_beta: &Rational,
+) -> Result<(Counts, Vec<FloatOrientation>), FilterFailure> {
     let mut an = analyse(p, RealRootWidth::Tight)?;
     let k_beta = tracked(k_beta)?;
     let list = match orientations_of(&an, k_beta) {
@@ -1006,7 +1021,16 @@ pub fn filtered_orientations(
             return Err(FilterFailure::OutsideGenericBranch);
         }
     }
-    Ok(list)
+    let counts = Counts {
+        real_roots: Some(an.roots.real_count()),
+        orientations_b: list
+            .iter()
+            .filter(|o| o.realises != Realises::Mirror)
+            .count(),
+        orientations_mirror: list.iter().filter(|o| o.realises != Realises::B).count(),
+        continuum: false,
+    };
+    Ok((counts, list))
 }
 
 #[cfg(test)]

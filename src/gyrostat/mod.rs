@@ -23,7 +23,9 @@ mod fast;
 mod frame;
 mod input;
 mod regions;
+pub mod report;
 mod roots_bridge;
+mod solution;
 mod solve;
 mod sweep;
 mod symbolic;
@@ -34,6 +36,13 @@ pub use circle::Circle;
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
+pub use report::{
+    count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,
+    OrientationReport, ReportOptions, ResultantDetail, ResultantReport, SolveReport,
+};
+pub use solution::{
+    PrintedOrientation, ProvedBy, Solution, SolvePath, SolveRequest, SolvedOrientation,
+};
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
 pub use sweep::{
     exact_direction, split_csv_line, Cell, ExactDirection, Grid, GridKind, RowError, Shard,

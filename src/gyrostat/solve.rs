@@ -749,7 +749,17 @@ impl Problem {
     /// group label if the exact test on the circle puts them in one). The second value flags
     /// a continuum of equilibria.
     pub fn orientations(&self, options: &SolveOptions) -> (Vec<Orientation>, bool) {
-        let mut list = self.generic_orientations(options);
+        let (list, continuum, _) = self.orientations_and_roots(options);
+        (list, continuum)
+    }
+
+    /// [`Problem::orientations`], together with the real roots of `R` as the resultant
+    /// pipeline classified them ([`Problem::resultant_pipeline`]), from one pass.
+    pub fn orientations_and_roots(
+        &self,
+        options: &SolveOptions,
+    ) -> (Vec<Orientation>, bool, Vec<RootOfR>) {
+        let (mut list, roots) = self.resultant_pipeline(options);
         // groups 1-4 have alpha3 = 0 or gamma1 = 0: never among the generic ones
         let (mut special, mut continuum) = self.special_orientations(options);
         list.append(&mut special);
@@ -777,7 +787,7 @@ impl Problem {
                 }
             }
         }
-        (list, continuum)
+        (list, continuum, roots)
     }
 }
 

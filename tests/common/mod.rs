@@ -145,3 +145,75 @@ pub fn check_against_circle(p: &Problem, opts: &SolveOptions, label: &str) {
         assert!(o.residual < tiny, "{label}: residual");
     }
 }
+
+/// Near-degenerate instances: nearly equal moments, `b` close to a special-branch coincidence
+/// (`a_alpha` or `a_gamma` within `1e-12 .. 1e-6` of `+-a_i`), `b` close to `+-a`. The filter
+/// may decline any of them; whenever it answers, it must agree with the exact path.
+pub fn near_degenerate(rng: &mut ChaCha8Rng) -> Problem {
+    use rand::Rng;
+    let eps = Rational::from_signeds(1, 10i64.pow(rng.random_range(6..=12)));
+    let one = Rational::from(1u32);
+    let a = random_unit(rng);
+    let kind = rng.random_range(0..3);
+    let j = if kind == 0 {
+        // J2 within eps of J1 or of J3
+        let j1 = Rational::from(rng.random_range(1i64..=5));
+        let j3 = &j1 + Rational::from(rng.random_range(1i64..=5));
+        let j2 = if rng.random_bool(0.5) {
+            &j1 + &eps
+        } else {
+            &j3 - &eps
+        };
+        [j1, j2, j3]
+    } else {
+        random_moments(rng)
+    };
+    let b = match kind {
+        1 => {
+            // a_gamma (or a_alpha) = +-a_i + eps, the rest of b on the circle of that height
+            let i = rng.random_range(0..3);
+            let sign = if rng.random_bool(0.5) {
+                one.clone()
+            } else {
+                -one.clone()
+            };
+            let h = &sign * &a[i] + &eps;
+            let (c, s) = circle_point(rng);
+            // the exact unit vector with stereographic parameter rho (c, s), where
+            // rho = sqrt((1 - h)/(1 + h)) in f64: third component h + O(1e-16), far below eps
+            let hf = resultant_toolkit::exact::rational_to_f64_nearest(&h).clamp(-0.999, 0.999);
+            let rho = resultant_toolkit::exact::f64_exact(((1.0 - hf) / (1.0 + hf)).sqrt())
+                .expect("finite");
+            let (p, q) = (&rho * &c, &rho * &s);
+            let s2 = &p * &p + &q * &q;
+            let d = &one + &s2;
+            let two = Rational::from(2u32);
+            let v = [&two * &p / &d, &two * &q / &d, (&one - &s2) / &d];
+            if rng.random_bool(0.5) {
+                [v[2].clone(), v[1].clone(), v[0].clone()]
+            } else {
+                v
+            }
+        }
+        _ => {
+            // b within ~eps of +-a
+            let sign = if rng.random_bool(0.5) {
+                one.clone()
+            } else {
+                -one.clone()
+            };
+            let v = [0, 1, 2].map(|i| {
+                &sign * &a[i]
+                    + if i == 0 {
+                        eps.clone()
+                    } else {
+                        Rational::from(0u32)
+                    }
+            });
+            resultant_toolkit::exact::normalize_unit_vector(&v)
+                .map(|n| n.vector)
+                .unwrap_or(v)
+        }
+    };
+    Problem::new(j, a, b).unwrap_or_else(|_| random_problem(rng))
+}

@@ -1,11 +1,16 @@
-//! `solve --batch FILE|-`: one JSON object per line in, one JSON line per input out, in input
-//! order, streaming, optionally in parallel.
+//! `solve --batch` and `count --batch`: one JSON object per line in, one JSON line per input
+//! out, in input order, streaming, optionally in parallel.
+//!
+//! Lines travel in chunks (up to [`CHUNK_LINES`] lines or [`CHUNK_BYTES`] bytes, and never
+//! waiting for more input than is already buffered), so that the per-line cost of the channels,
+//! the locks and the `write` calls is shared by a chunk: the work of one line is ~10 us, the
+//! same order as one round trip through a channel. At most `4 * jobs` chunks are in flight, so
+//! memory stays bounded whatever the input's length (each line is at most
+//! [`MAX_LINE_BYTES`]).
 
-use crate::gyrostat_cmd::solve_json;
 use crate::CliError;
 use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
-use resultant_toolkit::gyrostat::InputOptions;
-use serde_json::Value;
+use resultant_toolkit::gyrostat::{BatchCase, InputOptions};
 use std::collections::BTreeMap;
 use std::io::{BufReader, Read, Write};
 use std::sync::{mpsc, Arc, Condvar, Mutex};
@@ -13,52 +18,56 @@ use std::sync::{mpsc, Arc, Condvar, Mutex};
 /// Capacity of the input buffer: overlong lines are skipped in chunks of this size.
 const READ_BUFFER_BYTES: usize = 1 << 16;
 
-/// Solves one batch line (parsed and validated by the library); always returns the output
-/// object: the solution with `"id"` first, or the error line.
-fn solve_line(line_no: usize, line: &BatchLine, digits: usize, normalize: bool) -> Value {
-    match line.parse(InputOptions { normalize }) {
-        Err(e) => e.to_json(line_no),
-        Ok(case) => {
-            let mut v = solve_json(&case.problem, digits, &case.k_beta);
-            let mut ordered = serde_json::Map::new();
-            ordered.insert("id".into(), case.id);
-            if let Value::Object(m) = &mut v {
-                for (k, val) in std::mem::take(m) {
-                    ordered.insert(k, val);
-                }
-            }
-            Value::Object(ordered)
-        }
-    }
-}
+/// Most lines in one chunk of work.
+const CHUNK_LINES: usize = 64;
 
-/// Runs a batch from `input` to `output`, with `jobs` worker threads, writing each result as
-/// soon as it and all before it are known.
-pub fn run_batch(
+/// A chunk is closed once its lines hold this many bytes.
+const CHUNK_BYTES: usize = 1 << 16;
+
+/// One chunk: the physical line numbers and the lines (blank lines are never sent).
+type Chunk = Vec<(usize, BatchLine)>;
+
+/// Runs a batch from `input` to `output` with `jobs` worker threads: each non-blank line is
+/// parsed and validated by the library ([`BatchLine::parse`]); a valid case goes to `answer`,
+/// which returns its output line, and an invalid one becomes its error line. Each chunk's
+/// output is written as soon as it and every chunk before it are known.
+pub fn run_batch<F>(
     input: Box<dyn Read + Send>,
     output: &mut dyn Write,
     jobs: usize,
-    digits: usize,
+    answer: F,
     normalize: bool,
-) -> Result<(), CliError> {
+) -> Result<(), CliError>
+where
+    F: Fn(&BatchCase) -> String + Sync,
+{
     let jobs = jobs.max(1);
     let window = 4 * jobs;
     let mut reader = BufReader::with_capacity(READ_BUFFER_BYTES, input);
-    let (work_tx, work_rx) = mpsc::sync_channel::<(usize, usize, BatchLine)>(window);
+    let (work_tx, work_rx) = mpsc::sync_channel::<(usize, Chunk)>(window);
     let work_rx = Arc::new(Mutex::new(work_rx));
-    let (done_tx, done_rx) = mpsc::channel::<(usize, Value)>();
+    let (done_tx, done_rx) = mpsc::channel::<(usize, String)>();
     let written = Arc::new((Mutex::new(0usize), Condvar::new()));
+    let answer = &answer;
+    let options = InputOptions { normalize };
     std::thread::scope(|scope| -> Result<(), CliError> {
         for _ in 0..jobs {
             let rx = Arc::clone(&work_rx);
             let tx = done_tx.clone();
             scope.spawn(move || loop {
                 let next = rx.lock().map(|r| r.recv());
-                let Ok(Ok((idx, line_no, line))) = next else {
+                let Ok(Ok((idx, chunk))) = next else {
                     break;
                 };
-                let value = solve_line(line_no, &line, digits, normalize);
-                if tx.send((idx, value)).is_err() {
+                let mut text = String::with_capacity(chunk.len() * 256);
+                for (line_no, line) in &chunk {
+                    match line.parse(options) {
+                        Ok(case) => text.push_str(&answer(&case)),
+                        Err(e) => text.push_str(&e.to_json(*line_no).to_string()),
+                    }
+                    text.push('\n');
+                }
+                if tx.send((idx, text)).is_err() {
                     break;
                 }
             });
@@ -66,43 +75,59 @@ pub fn run_batch(
         drop(done_tx);
         let written_r = Arc::clone(&written);
         let reader_thread = scope.spawn(move || -> std::io::Result<()> {
-            // idx counts the non-blank lines (the output sequence), line_no the physical lines
+            // idx counts the chunks (the output sequence), line_no the physical lines
             let mut idx = 0usize;
             let mut line_no = 0usize;
-            while let Some(line) = read_bounded_line(&mut reader, MAX_LINE_BYTES)? {
-                line_no += 1;
-                if line.is_blank() {
-                    continue;
-                }
-                // bound the number of lines in flight: wait until the writer catches up
+            let mut chunk: Chunk = Vec::new();
+            let mut bytes = 0usize;
+            let send = |chunk: Chunk, idx: &mut usize| -> bool {
+                // bound the number of chunks in flight: wait until the writer catches up
                 let (lock, cv) = &*written_r;
                 let mut w = lock.lock().expect("no poisoning");
-                while idx >= *w + window {
+                while *idx >= *w + window {
                     w = cv.wait(w).expect("no poisoning");
                 }
                 drop(w);
-                if work_tx.send((idx, line_no, line)).is_err() {
-                    break;
+                let ok = work_tx.send((*idx, chunk)).is_ok();
+                *idx += 1;
+                ok
+            };
+            while let Some(line) = read_bounded_line(&mut reader, MAX_LINE_BYTES)? {
+                line_no += 1;
+                if !line.is_blank() {
+                    if let BatchLine::Text(t) = &line {
+                        bytes += t.len();
+                    }
+                    chunk.push((line_no, line));
                 }
-                idx += 1;
+                // close the chunk when full, or when the next line is not buffered yet (an
+                // interactive stream gets each answer at once)
+                let full = chunk.len() >= CHUNK_LINES || bytes >= CHUNK_BYTES;
+                if !chunk.is_empty() && (full || reader.buffer().is_empty()) {
+                    bytes = 0;
+                    if !send(std::mem::take(&mut chunk), &mut idx) {
+                        return Ok(());
+                    }
+                }
+            }
+            if !chunk.is_empty() {
+                send(chunk, &mut idx);
             }
             Ok(())
         });
-        let mut pending: BTreeMap<usize, Value> = BTreeMap::new();
+        let mut pending: BTreeMap<usize, String> = BTreeMap::new();
         let mut next = 0usize;
-        for (idx, value) in done_rx {
-            pending.insert(idx, value);
-            while let Some(v) = pending.remove(&next) {
-                writeln!(output, "{v}")
-                    .map_err(|e| CliError::Internal(format!("writing output: {e}")))?;
-                output
-                    .flush()
-                    .map_err(|e| CliError::Internal(format!("writing output: {e}")))?;
+        let failed = |e: std::io::Error| CliError::Internal(format!("writing output: {e}"));
+        for (idx, text) in done_rx {
+            pending.insert(idx, text);
+            while let Some(text) = pending.remove(&next) {
+                output.write_all(text.as_bytes()).map_err(failed)?;
                 next += 1;
                 let (lock, cv) = &*written;
                 *lock.lock().expect("no poisoning") = next;
                 cv.notify_all();
             }
+            output.flush().map_err(failed)?;
         }
         reader_thread
             .join()

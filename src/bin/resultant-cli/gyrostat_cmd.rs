@@ -1,14 +1,16 @@
 //! The gyrostat subcommands: `example`, `count`, `solve`, `resultant`.
+//!
+//! Solving and the JSON contract live in the library ([`Problem::solve`],
+//! [`resultant_toolkit::gyrostat::report`]); this file parses arguments and prints text.
 
 use crate::{usage, CliError, OutputFormat};
-use clap::Args;
-use resultant_toolkit::exact::{
-    certified_significant, format_significant, parse_number, Rational, RationalInterval,
-};
+use clap::{Args, ValueEnum};
+use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
-    Branch, Circle, InputOptions, Moments, Number, Orientation, Problem, RootKind, SolveOptions,
-    SymbolicSystem, UnitStatus,
+    count_report, solve_report, Branch, Circle, InputOptions, Moments, Number, Problem,
+    ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
+    UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
 use resultant_toolkit::roots::{Bound, Interval as RootInterval};
@@ -30,7 +32,8 @@ pub struct CaseArgs {
         value_name = "a_alpha,a_beta,a_gamma"
     )]
     pub b: Option<String>,
-    /// Replace a vector that is not exactly unit by a nearby exact rational unit vector.
+    /// Replace a vector that is not exactly unit by a nearby exact rational unit vector (the
+    /// vector used and its deviation are printed).
     #[arg(long)]
     pub normalize: bool,
 }
@@ -71,136 +74,80 @@ impl CaseArgs {
     }
 }
 
-/// Orientations with every printed value certified to `digits` significant digits where the
-/// enclosures allow it (the root enclosures are refined up to three times to get there).
-pub fn certified_orientations(
+/// The output formats of `count` and `solve` (LaTeX is `resultant`'s only).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum CaseFormat {
+    /// Human-readable text.
+    Text,
+    /// JSON (`docs/solve.schema.json`).
+    Json,
+}
+
+/// `--resultant`: how much of R a solve report carries.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ResultantArg {
+    /// Degrees and the exact coefficients (hundreds of digits each for float inputs).
+    Exact,
+    /// degree, squarefree_degree and factor_degrees, without coeffs.
+    Summary,
+    /// "resultant": null.
+    None,
+}
+
+impl From<ResultantArg> for ResultantDetail {
+    fn from(r: ResultantArg) -> Self {
+        match r {
+            ResultantArg::Exact => ResultantDetail::Exact,
+            ResultantArg::Summary => ResultantDetail::Summary,
+            ResultantArg::None => ResultantDetail::None,
+        }
+    }
+}
+
+/// `--path`: which algorithm may answer.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PathArg {
+    /// The float filter first, exact arithmetic where it declines or cannot certify the digits.
+    Auto,
+    /// Exact arithmetic only (same answers, slower).
+    Exact,
+}
+
+impl From<PathArg> for SolvePath {
+    fn from(p: PathArg) -> Self {
+        match p {
+            PathArg::Auto => SolvePath::Auto,
+            PathArg::Exact => SolvePath::Exact,
+        }
+    }
+}
+
+/// What one solve prints: the request and the report options.
+#[derive(Clone, Debug)]
+pub struct SolveSettings {
+    pub digits: usize,
+    pub path: SolvePath,
+    pub resultant: ResultantDetail,
+}
+
+/// Solves `p` and arranges the report (`id` first in batch mode).
+pub fn solve_case(
     p: &Problem,
-    digits: usize,
     k_beta: &Rational,
-) -> (Vec<Orientation>, bool) {
-    let mut opts = SolveOptions::for_digits(digits);
-    opts.k_beta = k_beta.clone();
-    let mut last = p.orientations(&opts);
-    for _ in 0..3 {
-        if last.0.iter().all(|o| all_decided(o, digits)) {
-            break;
-        }
-        opts.bits *= 2;
-        last = p.orientations(&opts);
-    }
-    last
-}
-
-fn all_decided(o: &Orientation, digits: usize) -> bool {
-    let mut ivs: Vec<&RationalInterval> = Vec::new();
-    ivs.extend(
-        o.alpha
-            .iter()
-            .chain(&o.beta)
-            .chain(&o.gamma)
-            .chain(&o.k)
-            .chain(&o.quaternion),
-    );
-    ivs.extend(o.y.iter().chain(o.x.iter()));
-    ivs.iter()
-        .all(|iv| certified_significant(&iv.lo, &iv.hi, digits).is_some())
-}
-
-/// The certified rounding of an enclosure, or (if still undecided) its midpoint.
-pub fn show(iv: &RationalInterval, digits: usize) -> String {
-    certified_significant(&iv.lo, &iv.hi, digits)
-        .unwrap_or_else(|| format_significant(&iv.midpoint(), digits))
-}
-
-fn show3(v: &[RationalInterval], digits: usize) -> Vec<String> {
-    v.iter().map(|c| show(c, digits)).collect()
-}
-
-pub fn resultant_json(p: &Problem) -> Value {
-    if !p.resultant_branch_applies() {
-        return Value::Null;
-    }
-    let r = p.resultant();
-    let rz = r.to_primitive_zpoly();
-    let factor_degrees: Vec<usize> = if p.is_exactly_unit() {
-        [Circle::new(p), Circle::new(&p.mirror())]
-            .into_iter()
-            .filter_map(|c| c.ok())
-            .map(|c| c.quartic_in_y().degree().unwrap_or(0))
-            .collect()
-    } else {
-        vec![rz.degree().unwrap_or(0)]
+    settings: &SolveSettings,
+    id: Option<Value>,
+) -> SolveReport {
+    let request = SolveRequest {
+        k_beta: k_beta.clone(),
+        digits: settings.digits,
+        path: settings.path,
     };
-    json!({
-        "degree": r.degree(),
-        "coeffs": r.coeffs().iter().map(|c| c.to_string()).collect::<Vec<_>>(),
-        "squarefree_degree": rz.squarefree_part().degree(),
-        "factor_degrees": factor_degrees,
-    })
-}
-
-pub fn solve_json(p: &Problem, digits: usize, k_beta: &Rational) -> Value {
-    let counts = p.counts();
-    let (list, continuum) = certified_orientations(p, digits, k_beta);
-    let orientations: Vec<Value> = list
-        .iter()
-        .map(|o| {
-            json!({
-                "branch": o.branch.as_str(),
-                "realises": o.realises.as_str(),
-                "y": o.y.as_ref().map(|v| show(v, digits)),
-                "x": o.x.as_ref().map(|v| show(v, digits)),
-                "multiplicity": o.multiplicity,
-                "alpha": show3(&o.alpha, digits),
-                "beta": show3(&o.beta, digits),
-                "gamma": show3(&o.gamma, digits),
-                "k": show3(&o.k, digits),
-                "quaternion": show3(&o.quaternion, digits),
-                "residual": format_significant(&o.residual, 3),
-            })
-        })
-        .collect();
-    let mut out = json!({
-        "ok": true,
-        "resultant": resultant_json(p),
-        "counts": {
-            "real_roots": counts.real_roots,
-            "orientations_b": counts.orientations_b,
-            "orientations_mirror": counts.orientations_mirror,
-        },
-        "orientations": orientations,
-    });
-    let mut notes: Vec<String> = Vec::new();
-    if !p.resultant_branch_applies() {
-        notes.push("the resultant branch does not apply (a_alpha = 0, a_gamma = 0 or R = 0); orientations come from the circle method".into());
-    }
-    for (name, st) in [("a", p.a_status()), ("b", p.b_status())] {
-        match st {
-            UnitStatus::Approximate { .. } => notes.push(format!(
-                "{name} is not exactly unit; equations (1) are solved for the values as given"
-            )),
-            UnitStatus::Normalized { deviation } => notes.push(format!(
-                "{name} was replaced by an exact unit vector (deviation {deviation:.3e})"
-            )),
-            UnitStatus::Exact => {}
-        }
-    }
-    if continuum {
-        notes.push("a continuum of equilibria exists on the circle of frames with C b = a".into());
-    }
-    for r in p.resultant_pipeline(&SolveOptions::for_digits(digits)).1 {
-        if let RootKind::Spurious(reason) = r.kind {
-            notes.push(format!(
-                "R has a real root y = {} (multiplicity {}) that gives no generic-branch orientation: {reason}",
-                show(&r.y, digits.min(20)),
-                r.multiplicity
-            ));
-        }
-    }
-    if !notes.is_empty() {
-        out["note"] = json!(notes.join("; "));
-    }
-    out
+    let solution = p.solve(&request);
+    let options = ReportOptions {
+        resultant: settings.resultant,
+        id,
+    };
+    solve_report(p, &solution, k_beta, &options)
 }
 
 /// The text-output description of a `branch` name of the JSON output.
@@ -218,83 +165,150 @@ fn branch_description(name: &str) -> &'static str {
     .map_or("", |b| b.describe())
 }
 
-fn print_text(p: &Problem, digits: usize, k_beta: &Rational, show_resultant: bool) {
-    let v = solve_json(p, digits, k_beta);
+/// The vectors replaced by `--normalize`, as lines `a = (..) (exact), deviation ..`.
+fn normalized_lines(p: &Problem) -> Vec<String> {
+    let mut lines = Vec::new();
+    for (name, v, st) in [("a", p.a(), p.a_status()), ("b", p.b(), p.b_status())] {
+        if let UnitStatus::Normalized { deviation } = st {
+            lines.push(format!(
+                "{name} used = ({}, {}, {}) (exactly unit; deviation from the input {deviation:.3e})",
+                v[0], v[1], v[2]
+            ));
+        }
+    }
+    lines
+}
+
+fn print_text(p: &Problem, report: &SolveReport, show_resultant: bool) {
     if show_resultant {
         let r = p.resultant();
         println!("R(y) = Res_x(F1, F2), lowest degree first:");
         for (i, c) in r.coeffs().iter().enumerate() {
             println!("  y^{i}: {c}");
         }
-        if let Some(fd) = v["resultant"]["factor_degrees"].as_array() {
+        if let Some(res) = &report.resultant {
             println!(
                 "square-free degree {}, factor degrees {:?}",
-                v["resultant"]["squarefree_degree"],
-                fd.iter()
-                    .map(|d| d.as_u64().unwrap_or(0))
-                    .collect::<Vec<_>>()
+                res.squarefree_degree
+                    .map_or("-".to_string(), |d| d.to_string()),
+                res.factor_degrees
             );
         }
         println!();
     }
-    let c = &v["counts"];
+    for line in normalized_lines(p) {
+        println!("{line}");
+    }
+    let c = &report.counts;
     println!(
         "certified counts: distinct real roots of R = {}, orientations for b = {}, for the mirror = {}",
-        c["real_roots"], c["orientations_b"], c["orientations_mirror"]
+        c.real_roots.map_or("not applicable".to_string(), |n| n.to_string()),
+        c.orientations_b,
+        c.orientations_mirror
     );
-    if let Some(n) = v.get("note") {
-        println!("note: {}", n.as_str().unwrap_or(""));
+    if let Some(n) = &report.note {
+        println!("note: {n}");
     }
-    for (i, o) in v["orientations"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .enumerate()
-    {
+    for (i, o) in report.orientations.iter().enumerate() {
         println!();
-        let branch = o["branch"].as_str().unwrap_or("");
+        let branch = o.branch;
         println!(
             "orientation {} ({branch} branch, realises {}): y = {}, x = {}{}{}",
             i + 1,
-            o["realises"].as_str().unwrap_or(""),
-            o["y"].as_str().unwrap_or("-"),
-            o["x"].as_str().unwrap_or("-"),
+            o.realises,
+            o.y.as_deref().unwrap_or("-"),
+            o.x.as_deref().unwrap_or("-"),
             if branch.starts_with("group") {
                 format!(" [{}]", branch_description(branch))
             } else {
                 String::new()
             },
-            match o["multiplicity"].as_u64() {
-                Some(m) if m >= 2 => format!(" (y is a root of R of multiplicity {m})"),
-                _ => String::new(),
+            if o.multiplicity >= 2 {
+                format!(" (y is a root of R of multiplicity {})", o.multiplicity)
+            } else {
+                String::new()
             }
         );
-        for key in ["alpha", "beta", "gamma", "k", "quaternion"] {
-            let vals: Vec<&str> = o[key]
-                .as_array()
-                .into_iter()
-                .flatten()
-                .filter_map(|s| s.as_str())
-                .collect();
+        let rows: [(&str, &[String]); 5] = [
+            ("alpha", &o.alpha),
+            ("beta", &o.beta),
+            ("gamma", &o.gamma),
+            ("k", &o.k),
+            ("quaternion", &o.quaternion),
+        ];
+        for (key, vals) in rows {
             println!("  {key:<10} = ({})", vals.join(", "));
         }
-        println!("  residual   = {}", o["residual"].as_str().unwrap_or(""));
+        println!("  residual   = {}", o.residual);
     }
 }
 
-/// `resultant-cli example`.
-pub fn run_example() -> Result<(), CliError> {
-    let p = Problem::from_numbers(
+/// The worked example of the reference notes.
+fn example_problem() -> Result<Problem, CliError> {
+    Problem::from_numbers(
         ["1", "2", "3"].map(Into::into),
         ["2/7", "3/7", "6/7"].map(Into::into),
         ["1/9", "4/9", "8/9"].map(Into::into),
         InputOptions::default(),
     )
-    .map_err(|e| CliError::Internal(e.to_string()))?;
-    println!("Worked example: J = (1, 2, 3), a = (2/7, 3/7, 6/7), b = (1/9, 4/9, 8/9), k.beta = 0");
-    println!();
-    print_text(&p, 20, &Rational::from(0u32), true);
+    .map_err(|e| CliError::Internal(e.to_string()))
+}
+
+/// Options of `example`.
+#[derive(Args, Debug)]
+pub struct ExampleArgs {
+    /// Output format: text for a person, json for a machine (the `solve --format json` object
+    /// of the worked example, at 20 digits, with the exact resultant).
+    #[arg(long, value_enum, default_value_t = CaseFormat::Text)]
+    pub format: CaseFormat,
+}
+
+/// `resultant-cli example`.
+pub fn run_example(args: &ExampleArgs) -> Result<(), CliError> {
+    let p = example_problem()?;
+    let settings = SolveSettings {
+        digits: 20,
+        path: SolvePath::Auto,
+        resultant: ResultantDetail::Exact,
+    };
+    let zero = Rational::from(0u32);
+    let report = solve_case(&p, &zero, &settings, None);
+    match args.format {
+        CaseFormat::Json => println!("{}", to_json_line(&report)?),
+        CaseFormat::Text => {
+            println!(
+                "Worked example: J = (1, 2, 3), a = (2/7, 3/7, 6/7), b = (1/9, 4/9, 8/9), k.beta = 0"
+            );
+            println!();
+            print_text(&p, &report, true);
+        }
+    }
     Ok(())
+}
+
+/// One JSON line of a serde value.
+pub fn to_json_line<T: serde::Serialize>(v: &T) -> Result<String, CliError> {
+    serde_json::to_string(v).map_err(|e| CliError::Internal(format!("serialising JSON: {e}")))
+}
+
+/// Checks `--digits` (1..=1000).
+fn check_digits(digits: usize) -> Result<(), CliError> {
+    if digits == 0 || digits > 1000 {
+        return Err(CliError::Usage(format!(
+            "--digits must be between 1 and 1000, got {digits}"
+        )));
+    }
+    Ok(())
+}
+
+/// Opens `--batch FILE` (`-` for standard input).
+fn batch_input(file: &str) -> Result<Box<dyn std::io::Read + Send>, CliError> {
+    if file == "-" {
+        return Ok(Box::new(std::io::stdin()));
+    }
+    std::fs::File::open(file)
+        .map(|f| Box::new(f) as Box<dyn std::io::Read + Send>)
+        .map_err(|e| CliError::Usage(format!("--batch {file}: {e}")))
 }
 
 /// Options of `solve`.
@@ -312,46 +326,58 @@ pub struct SolveArgs {
     /// The free component k.beta of the gyrostatic moment.
     #[arg(long = "k-beta", default_value = "0", allow_hyphen_values = true)]
     pub k_beta: String,
-    /// Significant digits of every printed value.
+    /// Significant digits of every printed value (each certified from its enclosure).
     #[arg(long, default_value_t = 20)]
     pub digits: usize,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
-    pub format: OutputFormat,
+    /// How much of R the JSON output carries: exact (degrees and exact coefficients), summary
+    /// (degrees only) or none ("resultant": null).
+    #[arg(long, value_enum, default_value_t = ResultantArg::Exact)]
+    pub resultant: ResultantArg,
+    /// Which algorithm may answer: auto (the float filter first) or exact (filter off; the
+    /// same output, slower).
+    #[arg(long, value_enum, default_value_t = PathArg::Auto)]
+    pub path: PathArg,
+    /// Output format: text for a person, json for a machine (--batch always writes JSON lines).
+    #[arg(long, value_enum, default_value_t = CaseFormat::Text)]
+    pub format: CaseFormat,
 }
 
 pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
-    if args.digits == 0 || args.digits > 1000 {
-        return Err(CliError::Usage(format!(
-            "--digits must be between 1 and 1000, got {}",
-            args.digits
-        )));
-    }
+    check_digits(args.digits)?;
+    let settings = SolveSettings {
+        digits: args.digits,
+        path: args.path.into(),
+        resultant: args.resultant.into(),
+    };
     if let Some(file) = &args.batch {
-        let input: Box<dyn std::io::Read + Send> = if file == "-" {
-            Box::new(std::io::stdin())
-        } else {
-            Box::new(
-                std::fs::File::open(file)
-                    .map_err(|e| CliError::Usage(format!("--batch {file}: {e}")))?,
-            )
-        };
         let stdout = std::io::stdout();
         let mut out = stdout.lock();
+        let normalize = args.case.normalize;
         return crate::batch::run_batch(
-            input,
+            batch_input(file)?,
             &mut out,
             args.jobs,
-            args.digits,
-            args.case.normalize,
+            |case| {
+                let report = solve_case(
+                    &case.problem,
+                    &case.k_beta,
+                    &settings,
+                    Some(case.id.clone()),
+                );
+                serde_json::to_string(&report).unwrap_or_else(|e| {
+                json!({"id": case.id, "ok": false, "error": {"kind": "internal", "field": null, "message": e.to_string()}}).to_string()
+            })
+            },
+            normalize,
         );
     }
     let p = args.case.problem()?;
-    let k_beta = resultant_toolkit::exact::parse_number(&args.k_beta)
-        .map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
+    let k_beta =
+        parse_number(&args.k_beta).map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
+    let report = solve_case(&p, &k_beta, &settings, None);
     match args.format {
-        OutputFormat::Json => println!("{}", solve_json(&p, args.digits, &k_beta)),
-        _ => print_text(&p, args.digits, &k_beta, false),
+        CaseFormat::Json => println!("{}", to_json_line(&report)?),
+        CaseFormat::Text => print_text(&p, &report, false),
     }
     Ok(())
 }
@@ -361,6 +387,14 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
 pub struct CountArgs {
     #[command(flatten)]
     pub case: CaseArgs,
+    /// Count many cases: the JSON-lines input of `solve --batch` from FILE (`-` for standard
+    /// input); one line out per input, in input order:
+    /// {"id", "ok": true, "counts": {..}, "continuum", "proved_by": "filter"|"exact"}.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "intervals", "no_filter"])]
+    pub batch: Option<String>,
+    /// Worker threads for --batch (output order is unchanged).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
     /// Also count the distinct real roots of R with LO <= y <= HI (exact rationals or
     /// decimals; `-inf` / `inf` for an unbounded end). Repeatable.
     #[arg(long = "interval", value_name = "LO,HI", allow_hyphen_values = true)]
@@ -368,9 +402,9 @@ pub struct CountArgs {
     /// Exact arithmetic only: switch the float filter off (same counts, slower).
     #[arg(long)]
     pub no_filter: bool,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
-    pub format: OutputFormat,
+    /// Output format: text for a person, json for a machine.
+    #[arg(long, value_enum, default_value_t = CaseFormat::Text)]
+    pub format: CaseFormat,
 }
 
 /// `LO,HI` as a closed interval of y (an infinite end is unbounded).
@@ -399,6 +433,22 @@ fn parse_interval(text: &str) -> Result<(RootInterval, String), CliError> {
 }
 
 pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
+    if let Some(file) = &args.batch {
+        let stdout = std::io::stdout();
+        let mut out = stdout.lock();
+        return crate::batch::run_batch(
+            batch_input(file)?,
+            &mut out,
+            args.jobs,
+            |case| {
+                let report = count_report(&case.problem, Some(case.id.clone()));
+                serde_json::to_string(&report).unwrap_or_else(|e| {
+                    json!({"id": case.id, "ok": false, "error": {"kind": "internal", "field": null, "message": e.to_string()}}).to_string()
+                })
+            },
+            args.case.normalize,
+        );
+    }
     let p = args.case.problem()?;
     let intervals = args
         .intervals
@@ -423,21 +473,29 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
         .collect();
     let condition4 = p.real_roots_in_condition4();
     match args.format {
-        OutputFormat::Json => {
+        CaseFormat::Json => {
             let ivs: Vec<_> = in_intervals
                 .iter()
                 .map(|(label, n)| json!({"interval": label, "real_roots": n}))
                 .collect();
-            println!(
-                "{}",
-                json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b,
-                       "orientations_mirror": c.orientations_mirror, "continuum": c.continuum,
-                       "real_roots_in_condition4": condition4, "intervals": ivs,
-                       "path": if args.no_filter || declined.is_some() { "exact" } else { "filter" },
-                       "filter_declined": declined.map(|w| w.to_string())})
-            )
+            let zero = Rational::from(0u32);
+            let input = resultant_toolkit::gyrostat::InputEcho::of(&p, &zero);
+            let mut out = json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b,
+                   "orientations_mirror": c.orientations_mirror, "continuum": c.continuum,
+                   "real_roots_in_condition4": condition4, "intervals": ivs,
+                   "path": if args.no_filter || declined.is_some() { "exact" } else { "filter" },
+                   "filter_declined": declined.map(|w| w.to_string()),
+                   "input": {"J": input.j, "a": input.a, "b": input.b}});
+            let normalized = normalized_lines(&p);
+            if !normalized.is_empty() {
+                out["note"] = json!(normalized.join("; "));
+            }
+            println!("{out}");
         }
-        _ => {
+        CaseFormat::Text => {
+            for line in normalized_lines(&p) {
+                println!("{line}");
+            }
             match c.real_roots {
                 Some(n) => println!("distinct real roots of R: {n}"),
                 None => println!("distinct real roots of R: not applicable (the resultant branch does not apply)"),

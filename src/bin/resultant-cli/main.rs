@@ -37,7 +37,7 @@ pub enum OutputFormat {
 #[derive(Subcommand)]
 enum Command {
     /// The worked example: J = (1,2,3), a = (2/7,3/7,6/7), b = (1/9,4/9,8/9): R, certified counts, every orientation.
-    Example,
+    Example(gyrostat_cmd::ExampleArgs),
     /// Certified counts for one case: real roots of R, orientations for b and for the mirror.
     Count(gyrostat_cmd::CountArgs),
     /// Every equilibrium orientation for one case, with alpha, beta, gamma, k, quaternion and residual.
@@ -86,7 +86,7 @@ fn main() -> ExitCode {
     }
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Example => gyrostat_cmd::run_example(),
+        Command::Example(a) => gyrostat_cmd::run_example(&a),
         Command::Count(a) => gyrostat_cmd::run_count(&a),
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),

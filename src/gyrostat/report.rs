@@ -1,0 +1,325 @@
+//! The machine-readable answers of the gyrostat commands, as serde types: one home for the JSON
+//! contract of `resultant-cli solve --format json`, `solve --batch` and `count --batch`
+//! (`docs/solve.schema.json`), shared by the command line and the Python package.
+//!
+//! The types only arrange what [`Problem::solve`] proved; every decimal string in them comes
+//! from [`PrintedOrientation`] (certified roundings) or from exact values.
+
+use super::circle::Circle;
+use super::input::{Problem, UnitStatus};
+use super::solution::{PrintedOrientation, ProvedBy, Solution, SolveRequest};
+use super::solve::{Counts, RootKind};
+use crate::exact::{certified_significant, format_significant, Rational};
+use serde::Serialize;
+use serde_json::Value;
+
+/// How much of the resultant `R` a solve report carries (`--resultant`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ResultantDetail {
+    /// Degrees and the exact coefficients (the default; hundreds of digits each for
+    /// floating-point inputs).
+    #[default]
+    Exact,
+    /// `degree`, `squarefree_degree` and `factor_degrees`, without `coeffs`.
+    Summary,
+    /// `"resultant": null`.
+    None,
+}
+
+/// What a solve report shows besides the solution.
+#[derive(Clone, Debug, Default)]
+pub struct ReportOptions {
+    /// How much of `R`.
+    pub resultant: ResultantDetail,
+    /// The batch line's `"id"`, printed first (`None` for a single case: no `"id"` key).
+    pub id: Option<Value>,
+}
+
+/// The inputs of a case as exact strings (`"input"`), so that an output line can be read
+/// without its input line.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct InputEcho {
+    /// The principal moments, exactly (`"3/2"`).
+    #[serde(rename = "J")]
+    pub j: [String; 3],
+    /// `a` as solved (after `--normalize`, the replacement).
+    pub a: [String; 3],
+    /// `b` as solved.
+    pub b: [String; 3],
+    /// The free component `k.beta`.
+    pub k_beta: String,
+}
+
+impl InputEcho {
+    /// The exact values of `problem`'s vectors and of `k_beta`.
+    pub fn of(problem: &Problem, k_beta: &Rational) -> Self {
+        let s = |v: &[Rational; 3]| [0, 1, 2].map(|i| v[i].to_string());
+        InputEcho {
+            j: s(problem.moments()),
+            a: s(problem.a()),
+            b: s(problem.b()),
+            k_beta: k_beta.to_string(),
+        }
+    }
+}
+
+/// The resultant's part of a solve report.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct ResultantReport {
+    /// The degree of `R` in `y`.
+    pub degree: Option<usize>,
+    /// The exact coefficients, lowest degree first ([`ResultantDetail::Exact`] only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub coeffs: Option<Vec<String>>,
+    /// The degree of the square-free part of `R`.
+    pub squarefree_degree: Option<usize>,
+    /// The degrees of the quartic factors `Q_b`, `Q_b'` (exactly unit inputs), else `[deg R]`.
+    pub factor_degrees: Vec<usize>,
+}
+
+/// The certified counts of a report (`"counts"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct CountsReport {
+    /// Distinct real roots of `R` (`null` where the resultant branch does not apply).
+    pub real_roots: Option<usize>,
+    /// Orientations realising `b`.
+    pub orientations_b: usize,
+    /// Orientations realising the mirror.
+    pub orientations_mirror: usize,
+}
+
+impl From<&Counts> for CountsReport {
+    fn from(c: &Counts) -> Self {
+        CountsReport {
+            real_roots: c.real_roots,
+            orientations_b: c.orientations_b,
+            orientations_mirror: c.orientations_mirror,
+        }
+    }
+}
+
+/// One orientation of a report: [`PrintedOrientation`] with the JSON spelling of its enums.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct OrientationReport {
+    /// `generic`, `circle`, `group1` .. `group4`.
+    pub branch: &'static str,
+    /// `b`, `mirror` or `both`.
+    pub realises: &'static str,
+    /// `y = gamma2/gamma1`, or `null`.
+    pub y: Option<String>,
+    /// `x = alpha2/alpha3`, or `null`.
+    pub x: Option<String>,
+    /// Multiplicity of `y` as a root of `R`.
+    pub multiplicity: usize,
+    /// `alpha`, body frame.
+    pub alpha: [String; 3],
+    /// `beta`, body frame.
+    pub beta: [String; 3],
+    /// `gamma`, body frame.
+    pub gamma: [String; 3],
+    /// The gyrostatic moment `k`.
+    pub k: [String; 3],
+    /// `(w, x, y, z)`, scalar first, orbital -> body.
+    pub quaternion: [String; 4],
+    /// The residual of equations (1) at the printed values.
+    pub residual: String,
+}
+
+impl From<&PrintedOrientation> for OrientationReport {
+    fn from(o: &PrintedOrientation) -> Self {
+        OrientationReport {
+            branch: o.branch.as_str(),
+            realises: o.realises.as_str(),
+            y: o.y.clone(),
+            x: o.x.clone(),
+            multiplicity: o.multiplicity,
+            alpha: o.alpha.clone(),
+            beta: o.beta.clone(),
+            gamma: o.gamma.clone(),
+            k: o.k.clone(),
+            quaternion: o.quaternion.clone(),
+            residual: o.residual.clone(),
+        }
+    }
+}
+
+/// The answer of `solve --format json` (and of one `solve --batch` line).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SolveReport {
+    /// The batch line's id (batch mode only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub id: Option<Value>,
+    /// Always `true` (failures are [`BatchLineError`](super::BatchLineError) lines).
+    pub ok: bool,
+    /// The inputs as solved.
+    pub input: InputEcho,
+    /// `R`, as much as asked for; `null` if the resultant branch does not apply or with
+    /// [`ResultantDetail::None`].
+    pub resultant: Option<ResultantReport>,
+    /// The certified counts.
+    pub counts: CountsReport,
+    /// Every isolated orientation.
+    pub orientations: Vec<OrientationReport>,
+    /// Notes: inputs not exactly unit or replaced, continua, spurious roots of `R`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+/// The resultant part of a report. When the float filter proved the counts it also proved that
+/// `R` has degree 8 with 8 distinct roots, so only the coefficients need the exact `R`.
+fn resultant_report(
+    p: &Problem,
+    solution: &Solution,
+    detail: ResultantDetail,
+) -> Option<ResultantReport> {
+    if detail == ResultantDetail::None {
+        return None;
+    }
+    let unit = p.is_exactly_unit();
+    if solution.proved_by == ProvedBy::Filter {
+        let coeffs = (detail == ResultantDetail::Exact).then(|| {
+            p.resultant()
+                .coeffs()
+                .iter()
+                .map(|c| c.to_string())
+                .collect()
+        });
+        return Some(ResultantReport {
+            degree: Some(8),
+            coeffs,
+            squarefree_degree: Some(8),
+            factor_degrees: if unit { vec![4, 4] } else { vec![8] },
+        });
+    }
+    if !p.resultant_branch_applies() {
+        return None;
+    }
+    let r = p.resultant();
+    let rz = r.to_primitive_zpoly();
+    let factor_degrees: Vec<usize> = if unit {
+        [Circle::new(p), Circle::new(&p.mirror())]
+            .into_iter()
+            .filter_map(|c| c.ok())
+            .map(|c| c.quartic_in_y().degree().unwrap_or(0))
+            .collect()
+    } else {
+        vec![rz.degree().unwrap_or(0)]
+    };
+    Some(ResultantReport {
+        degree: r.degree(),
+        coeffs: (detail == ResultantDetail::Exact)
+            .then(|| r.coeffs().iter().map(|c| c.to_string()).collect()),
+        squarefree_degree: rz.squarefree_part().degree(),
+        factor_degrees,
+    })
+}
+
+/// The notes of a report, `;`-separated.
+fn notes(p: &Problem, solution: &Solution) -> Option<String> {
+    let mut notes: Vec<String> = Vec::new();
+    if solution.proved_by == ProvedBy::Exact && !p.resultant_branch_applies() {
+        notes.push("the resultant branch does not apply (a_alpha = 0, a_gamma = 0 or R = 0); orientations come from the circle method".into());
+    }
+    for (name, st) in [("a", p.a_status()), ("b", p.b_status())] {
+        match st {
+            UnitStatus::Approximate { .. } => notes.push(format!(
+                "{name} is not exactly unit; equations (1) are solved for the values as given"
+            )),
+            UnitStatus::Normalized { deviation } => notes.push(format!(
+                "{name} was replaced by an exact unit vector (deviation {deviation:.3e})"
+            )),
+            UnitStatus::Exact => {}
+        }
+    }
+    if solution.continuum {
+        notes.push("a continuum of equilibria exists on the circle of frames with C b = a".into());
+    }
+    let digits = solution.digits.min(20);
+    for r in &solution.spurious_roots {
+        if let RootKind::Spurious(reason) = r.kind {
+            let y = certified_significant(&r.y.lo, &r.y.hi, digits)
+                .unwrap_or_else(|| format_significant(&r.y.midpoint(), digits));
+            notes.push(format!(
+                "R has a real root y = {y} (multiplicity {}) that gives no generic-branch orientation: {reason}",
+                r.multiplicity
+            ));
+        }
+    }
+    (!notes.is_empty()).then(|| notes.join("; "))
+}
+
+/// The solve report of `solution` (of `problem`, for `k_beta`).
+pub fn solve_report(
+    problem: &Problem,
+    solution: &Solution,
+    k_beta: &Rational,
+    options: &ReportOptions,
+) -> SolveReport {
+    SolveReport {
+        id: options.id.clone(),
+        ok: true,
+        input: InputEcho::of(problem, k_beta),
+        resultant: resultant_report(problem, solution, options.resultant),
+        counts: CountsReport::from(&solution.counts),
+        orientations: solution
+            .printed
+            .iter()
+            .map(OrientationReport::from)
+            .collect(),
+        note: notes(problem, solution),
+    }
+}
+
+/// `resultant-cli solve --format json` for one case, as a JSON value: [`Problem::solve`] with
+/// `digits` and `k_beta`, and [`solve_report`] with the exact resultant.
+///
+/// ```
+/// use resultant_toolkit::gyrostat::{solve_json, InputOptions, Problem};
+/// use resultant_toolkit::exact::Rational;
+/// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
+///     ["1/9", "4/9", "8/9"].map(Into::into), InputOptions::default()).unwrap();
+/// let v = solve_json(&p, 12, &Rational::from(0u32));
+/// assert_eq!(v["counts"]["orientations_b"], 2);
+/// assert_eq!(v["orientations"][0]["y"], "0.505859893739");
+/// ```
+pub fn solve_json(problem: &Problem, digits: usize, k_beta: &Rational) -> Value {
+    let request = SolveRequest {
+        k_beta: k_beta.clone(),
+        ..SolveRequest::digits(digits)
+    };
+    let solution = problem.solve(&request);
+    let report = solve_report(problem, &solution, k_beta, &ReportOptions::default());
+    serde_json::to_value(report).expect("a solve report serialises")
+}
+
+/// The counts of `count --batch` (and `count --format json`'s core).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CountReport {
+    /// The batch line's id (batch mode only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub id: Option<Value>,
+    /// Always `true`.
+    pub ok: bool,
+    /// The certified counts.
+    pub counts: CountsReport,
+    /// `true` if a continuum of equilibria exists (then the counts are of the isolated ones).
+    pub continuum: bool,
+    /// `"filter"` or `"exact"`.
+    pub proved_by: &'static str,
+}
+
+/// [`Problem::counts`] as a count report, with what proved it.
+pub fn count_report(problem: &Problem, id: Option<Value>) -> CountReport {
+    let (counts, declined) = problem.counts_traced();
+    CountReport {
+        id,
+        ok: true,
+        counts: CountsReport::from(&counts),
+        continuum: counts.continuum,
+        proved_by: if declined.is_some() {
+            ProvedBy::Exact.as_str()
+        } else {
+            ProvedBy::Filter.as_str()
+        },
+    }
+}
