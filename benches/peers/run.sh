@@ -62,7 +62,7 @@ for fam in $FAMILIES; do
     python3 "$here/to_gp.py" "$inst" "$OUT/$fam.gp"
     rm -f "$OUT/$fam.pari.jsonl"
     t0=$(date +%s)
-    echo "datafile=\"$OUT/$fam.gp\"; outfile=\"$OUT/$fam.pari.jsonl\"; blk=$PARI_BLOCK; read(\"$here/peer.gp\")" \
+    echo "here=\"$here\"; datafile=\"$OUT/$fam.gp\"; outfile=\"$OUT/$fam.pari.jsonl\"; blk=$PARI_BLOCK; read(\"$here/peer.gp\")" \
       | gp -q -s 512M -D echo=0
     echo "   PARI/GP done in $(( $(date +%s) - t0 )) s"
   else
