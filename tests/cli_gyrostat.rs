@@ -396,3 +396,172 @@ fn count_with_intervals_condition_4_and_both_paths() {
     assert_eq!(code, 2);
     assert!(err.contains("--interval") && err.contains("empty"), "{err}");
 }
+
+/// Runs `args` with `input` on standard input; the exit code and the stdout lines as JSON.
+fn run_piped(args: &[&str], input: &str) -> (i32, Vec<serde_json::Value>) {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let lines = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    (out.status.code().unwrap_or(-1), lines)
+}
+
+/// `count --batch`: the input of `solve --batch`, one line out per non-blank line in order,
+/// the same error lines, counts equal to `solve`'s, and the same bytes with two threads.
+#[test]
+fn count_batch_matches_solve_batch_and_keeps_order() {
+    let (code, counts) = run_piped(&["count", "--batch", "-"], BATCH);
+    assert_eq!(code, 0);
+    let (_, solved) = run_batch(BATCH, &[]);
+    assert_eq!(counts.len(), solved.len());
+    assert_eq!(counts.len(), 7);
+    for (c, s) in counts.iter().zip(&solved) {
+        assert_eq!(c["id"], s["id"]);
+        assert_eq!(c["ok"], s["ok"]);
+        if c["ok"] == true {
+            assert_eq!(c["counts"], s["counts"]);
+            assert!(c["proved_by"] == "filter" || c["proved_by"] == "exact");
+            assert_eq!(c["continuum"], false);
+        } else {
+            assert_eq!(c["error"], s["error"]);
+            assert_eq!(c["line"], s["line"]);
+        }
+    }
+    assert_eq!(counts[0]["proved_by"], "filter");
+    assert_eq!(counts[0]["counts"]["orientations_b"], 2);
+    let many: String = (0..300)
+        .map(|i| format!("{{\"id\": {i}, \"J\": [1, 2, {}], \"a\": [\"2/7\", \"3/7\", \"6/7\"], \"b\": [\"1/9\", \"4/9\", \"8/9\"]}}\n", 3 + i))
+        .collect();
+    let (_, one) = run_piped(&["count", "--batch", "-", "--jobs", "1"], &many);
+    let (_, two) = run_piped(&["count", "--batch", "-", "--jobs", "2"], &many);
+    assert_eq!(one.len(), 300);
+    assert_eq!(one, two);
+    for (i, v) in one.iter().enumerate() {
+        assert_eq!(v["id"], i);
+    }
+}
+
+/// `--resultant summary` omits the coefficients, `none` prints null, `exact` is the default,
+/// and nothing else changes.
+#[test]
+fn resultant_detail_levels() {
+    let mut base = vec!["solve"];
+    base.extend(CASE);
+    base.extend(["--format", "json", "--digits", "10"]);
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let mut args = base.clone();
+        args.extend(extra);
+        let (code, out, _) = cli(&args);
+        assert_eq!(code, 0);
+        serde_json::from_str(&out).unwrap()
+    };
+    let exact = run(&[]);
+    assert_eq!(exact, run(&["--resultant", "exact"]));
+    let summary = run(&["--resultant", "summary"]);
+    let none = run(&["--resultant", "none"]);
+    assert_eq!(
+        exact["resultant"]["coeffs"][0],
+        "3656355865600/248155780267521"
+    );
+    assert!(summary["resultant"].get("coeffs").is_none());
+    for key in ["degree", "squarefree_degree", "factor_degrees"] {
+        assert_eq!(summary["resultant"][key], exact["resultant"][key], "{key}");
+    }
+    assert!(none["resultant"].is_null());
+    for key in ["counts", "orientations", "input"] {
+        assert_eq!(summary[key], exact[key]);
+        assert_eq!(none[key], exact[key]);
+    }
+    // batch lines take the flag too
+    let (_, lines) = run_batch(BATCH.lines().next().unwrap(), &["--resultant", "none"]);
+    assert!(lines[0]["resultant"].is_null());
+    assert_eq!(lines[0]["counts"], exact["counts"]);
+}
+
+/// `count` and `solve` refuse `--format latex` (exit 2) instead of printing text under that
+/// name; `example --format json` is the worked example's solve object.
+#[test]
+fn formats_do_what_they_say() {
+    for cmd in ["count", "solve"] {
+        let mut args = vec![cmd];
+        args.extend(CASE);
+        args.extend(["--format", "latex"]);
+        let (code, out, err) = cli(&args);
+        assert_eq!(code, 2, "{cmd}: {out}");
+        assert!(err.contains("latex"), "{cmd}: {err}");
+    }
+    let (code, out, _) = cli(&["example", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["input"]["a"], serde_json::json!(["2/7", "3/7", "6/7"]));
+    assert_eq!(v["counts"]["orientations_b"], 2);
+    assert_eq!(v["orientations"][0]["y"], "0.50585989373915968847");
+}
+
+/// JSON answers echo their inputs exactly, and `--normalize` shows the vector it used, in
+/// text and JSON, for `count` and `solve`.
+#[test]
+fn inputs_are_echoed_and_normalize_shows_the_vector_used() {
+    let case = [
+        "--J",
+        "1,2,3",
+        "--a",
+        "0.6,0.8,0.001",
+        "--b",
+        "1/9,4/9,8/9",
+        "--normalize",
+    ];
+    let mut solve = vec!["solve"];
+    solve.extend(case);
+    let (code, text, _) = cli(&solve);
+    assert_eq!(code, 0);
+    let used = text
+        .lines()
+        .find(|l| l.starts_with("a used = ("))
+        .unwrap_or_else(|| panic!("no vector shown: {text}"));
+    assert!(used.contains("deviation"), "{used}");
+    solve.extend(["--format", "json"]);
+    let (_, json_out, _) = cli(&solve);
+    let v: serde_json::Value = serde_json::from_str(&json_out).unwrap();
+    let a: Vec<String> = v["input"]["a"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap().to_string())
+        .collect();
+    // the echoed vector is exactly unit and is the one the text shows
+    let q: Vec<resultant_toolkit::exact::Rational> = a
+        .iter()
+        .map(|c| resultant_toolkit::exact::parse_number(c).unwrap())
+        .collect();
+    assert_eq!(&q[0] * &q[0] + &q[1] * &q[1] + &q[2] * &q[2], 1u32);
+    assert!(
+        used.contains(&format!("({}, {}, {})", a[0], a[1], a[2])),
+        "{used}"
+    );
+    assert_eq!(v["input"]["b"], serde_json::json!(["1/9", "4/9", "8/9"]));
+    assert_eq!(v["input"]["k_beta"], "0");
+    let mut count = vec!["count"];
+    count.extend(case);
+    let (_, text, _) = cli(&count);
+    assert!(text.contains(used), "{text}");
+    count.extend(["--format", "json"]);
+    let (_, json_out, _) = cli(&count);
+    let c: serde_json::Value = serde_json::from_str(&json_out).unwrap();
+    assert_eq!(c["input"]["a"], v["input"]["a"]);
+    assert!(c["note"].as_str().unwrap().contains("a used = ("));
+}
