@@ -24,6 +24,7 @@ pub mod gyrostat;
 pub mod interval;
 pub mod magnetic;
 pub mod ode;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod poly;
 pub mod resultant;

@@ -32,6 +32,7 @@ pub mod force;
 pub mod geometry;
 pub mod intervals;
 pub mod lyapunov;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod polar;
 pub mod precise;
