@@ -66,12 +66,14 @@ macro_rules! with_avx2 {
 
 pub(crate) use with_avx2;
 
+mod dd;
 mod elementary;
 mod inclusion;
 mod poly;
 mod quartic;
 mod tracked;
 
+pub use dd::Dd;
 pub use inclusion::{
     approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_from,
     certify_roots_midrad_with, tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth,
