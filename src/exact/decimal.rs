@@ -74,7 +74,14 @@ pub fn format_significant(q: &Rational, digits: usize) -> String {
     let Some((m, e)) = round_significant(q, digits) else {
         return "0".to_string();
     };
-    let sign = if *q < 0u32 { "-" } else { "" };
+    layout(*q < 0u32, &m, e, digits)
+}
+
+/// The string of `format_significant` for the rounded magnitude `0.m * 10^(e+1)` (`m` the
+/// `digits` significant digits, `d1.d2... * 10^e`) and its sign: fixed notation for
+/// `-5 <= e < digits`, else scientific.
+pub(super) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
+    let sign = if negative { "-" } else { "" };
     if e >= -5 && e < digits as i64 {
         if e >= 0 {
             let (int, frac) = m.split_at(e as usize + 1);

@@ -20,6 +20,7 @@
 pub mod batch_line;
 mod circle;
 mod fast;
+mod fast_precise;
 mod frame;
 mod input;
 mod regions;
@@ -32,6 +33,7 @@ mod system;
 pub use batch_line::{parse_batch_line, BatchCase, BatchLineError};
 pub use circle::Circle;
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
+pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};

@@ -127,6 +127,17 @@ impl Dd {
         Dd { hi, lo, rad: 0.0 }
     }
 
+    /// The enclosure of every real within `rad` of `hi + lo` (the caller vouches for the
+    /// claim: this is how a bound proved elsewhere enters). A negative or NaN `rad` claims
+    /// nothing.
+    pub fn with_radius(hi: f64, lo: f64, rad: f64) -> Dd {
+        Dd {
+            hi,
+            lo,
+            rad: if rad >= 0.0 { rad } else { f64::NAN },
+        }
+    }
+
     /// An enclosure of an exact rational: the nearest double `h`, the nearest double `l` to
     /// `q - h` (exact rational arithmetic; skipped when `q` is a double), and the radius
     /// `u |l| + eta / 2` (finished) bounding `|q - h - l|`. `None` beyond the `f64` range
@@ -328,6 +339,21 @@ impl Dd {
             lo: sl,
             rad,
         })
+    }
+
+    /// An enclosure of the segment between the midpoints of `a` and `b` (taken as exact
+    /// points, in either order): its computed centre `c` (radius `rc`) and half-width `h`
+    /// (radius `rh`) give every point within `|h| + rh + rc` of `c`.
+    #[inline(always)]
+    pub fn between(a: Dd, b: Dd) -> Dd {
+        let (a, b) = (Dd::exact_sum(a.hi, a.lo), Dd::exact_sum(b.hi, b.lo));
+        let c = (a + b) * 0.5;
+        let h = (b - a) * 0.5;
+        Dd {
+            hi: c.hi,
+            lo: c.lo,
+            rad: finish((h.mag_mid() + h.rad) + c.rad),
+        }
     }
 
     /// `p(x)` by Horner's rule (coefficients lowest degree first).

@@ -74,6 +74,7 @@ mod quartic;
 mod tracked;
 
 pub use dd::Dd;
+pub(crate) use dd::{two_prod as dd_two_prod, two_sum as dd_two_sum};
 pub use inclusion::{
     approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_from,
     certify_roots_midrad_with, tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth,

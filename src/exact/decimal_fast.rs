@@ -1,0 +1,417 @@
+//! Certified decimal output of `f64` and double-double enclosures without rational arithmetic
+//! in the common case: the same strings as [`certified_significant`] on the exact ends.
+//!
+//! To round a number `v > 0` to `d` significant digits is to find `e = floor(log10 v)` and the
+//! integer nearest to `S = v 10^(d-1-e)` (ties to even), `10^(d-1) <= S < 10^d`. Here `S` is
+//! computed as a double-double enclosure ([`Dd`]: `v` times the exact double-double `10^k`,
+//! `0 <= k <= 90`, or divided by it), with its rigorous radius `rS`. Writing the computed
+//! midpoint as `n + f`, `n` an integer and `|f| <= 1/2` (both found exactly from the two
+//! doubles of the midpoint), every `S'` within `rS` of it rounds to `n` when
+//! `|f| + rS < 1/2`: no rounding boundary (a half-integer) and no tie is within reach. The
+//! exponent is right when `10^(d-1) < n < 10^d`; at `n = 10^(d-1)` or `n = 10^d` both
+//! possible exponents give the same string (see [`round_enclosure`]). Anything else -- a
+//! value within the enclosure's width of a tie or a boundary, more than 30 digits, a
+//! magnitude beyond `10^(+-60)` of the digits' scale, a sign not certified -- falls back to
+//! the exact formatter. So the result is **always** the exact formatter's, and fast when the
+//! value is not within about `1e-30` relative of a rounding boundary.
+
+use super::decimal::layout;
+use super::{certified_significant, f64_exact, format_significant, Rational};
+use crate::interval::Dd;
+
+/// The most digits the fast path handles (a double-double carries about 32).
+const MAX_FAST_DIGITS: usize = 30;
+
+/// `10^k` for `0 <= k <= 45` as an exact double-double (`5^k < 2^105` splits into two
+/// doubles exactly; the power of two is an exact scaling).
+fn pow10_exact(k: u32) -> Dd {
+    debug_assert!(k <= 45);
+    let n = 5u128.pow(k);
+    let hi = n as f64;
+    let lo = (n as i128 - hi as i128) as f64; // |rest| <= 2^52: exact
+    let two_k = f64::from_bits(((1023 + k) as u64) << 52);
+    Dd::exact_sum(hi * two_k, lo * two_k)
+}
+
+/// `v 10^k` as an enclosure (`|k| <= 90`; `None` beyond, or when a division is refused).
+fn scale10(v: Dd, k: i64) -> Option<Dd> {
+    let m = k.unsigned_abs();
+    if m > 90 {
+        return None;
+    }
+    let (a, b) = ((m.min(45)) as u32, (m - m.min(45)) as u32);
+    if k >= 0 {
+        let mut s = v * pow10_exact(a);
+        if b > 0 {
+            s = s * pow10_exact(b);
+        }
+        Some(s)
+    } else {
+        let mut s = v.checked_div(pow10_exact(a))?;
+        if b > 0 {
+            s = s.checked_div(pow10_exact(b))?;
+        }
+        Some(s)
+    }
+}
+
+/// `x` rounded to the nearest integer, ties to even (`x` itself when `|x| >= 2^52`, where
+/// every double is an integer): `(x + 2^52) - 2^52` with the sign of `x`, whose sum is
+/// rounded to an integer in round to nearest even (no call to `rint`).
+#[inline(always)]
+fn round_even(x: f64) -> f64 {
+    const TWO52: f64 = 4503599627370496.0;
+    if x.abs() >= TWO52 {
+        x
+    } else {
+        let c = TWO52.copysign(x);
+        (x + c) - c
+    }
+}
+
+/// Approximate powers `10^k`, `-100 <= k <= 100` (only to estimate an exponent).
+static POW10: [f64; 201] = {
+    let mut t = [1.0; 201];
+    let mut k = 101;
+    while k <= 200 {
+        t[k] = t[k - 1] * 10.0;
+        t[200 - k] = t[200 - k + 1] / 10.0;
+        k += 1;
+    }
+    t
+};
+
+/// `floor(log10 x)` for a positive normal `x`, or one less (the caller corrects): from the
+/// binary exponent `b` (`floor(b log10 2)`, in integers) and one comparison.
+#[inline(always)]
+fn exponent_estimate(x: f64) -> i64 {
+    let b = ((x.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let e0 = (b * 78913) >> 18; // floor(b log10 2) for |b| < 2^11
+    if (-100..100).contains(&e0) && x >= POW10[(e0 + 101) as usize] {
+        e0 + 1
+    } else {
+        e0
+    }
+}
+
+/// The common rounding of every point of an enclosure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rounded {
+    /// The exact zero.
+    Zero,
+    /// `-+ m 10^(e-d+1)`, `10^(d-1) <= m < 10^d`.
+    Digits { negative: bool, m: u128, e: i64 },
+}
+
+/// The rounding to `d` significant digits (`1 <= d <= 30`) that every point of `x` has, when
+/// the double-double arithmetic proves it; `None` when undecided (the caller asks the exact
+/// formatter).
+///
+/// With `S` the scaled magnitude at the trial exponent `e`, `lower = 10^(d-1)`,
+/// `upper = 10^d`, and every true `S'` in `(n - 1/2, n + 1/2)`:
+/// * `lower < n < upper`: `e` is the true exponent and `n` the rounding;
+/// * `n = upper`: either `S' < upper` (exponent `e`, rounding `upper`, carried to
+///   `lower` at `e + 1`) or `S' >= upper` (exponent `e + 1`, `S'/10` within `0.05` of
+///   `lower`, rounding `lower`): `lower` at `e + 1` either way;
+/// * `n = lower`: if every `S' >= lower - 0.04`, either `S' >= lower` (rounding `lower` at
+///   `e`) or `S' < lower` (exponent `e - 1`, `10 S'` within `0.4` below `upper`, rounding
+///   `upper`, carried to `lower` at `e`): `lower` at `e` either way; if every `S' < lower`,
+///   the exponent is `e - 1`;
+/// * `n < lower` or `n > upper`: the trial exponent was off by one.
+fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
+    if x.hi() == 0.0 && x.lo() == 0.0 && x.radius() == Some(0.0) {
+        return Some(Rounded::Zero);
+    }
+    let sign = x.sign()?;
+    if d > MAX_FAST_DIGITS {
+        return None;
+    }
+    let a = x.abs();
+    let lower = 10u128.pow(d as u32 - 1) as i128;
+    let upper = lower * 10;
+    let mut e = exponent_estimate(a.hi());
+    for _ in 0..3 {
+        let s = scale10(a, d as i64 - 1 - e)?;
+        let rs = s.radius()?;
+        let (sh, sl) = (s.hi(), s.lo());
+        if !(sh < 1e33) {
+            return None;
+        }
+        // n + f = sh + sl exactly up to the rounding of t (|t| < 2^52 when f1 != 0)
+        let nh = round_even(sh);
+        let f1 = sh - nh; // exact: 0 when |sh| >= 2^52, else |f1| <= 1/2 in sh's binade
+        let t = f1 + sl; // error <= u |t| (exact when f1 = 0)
+        let nl = round_even(t);
+        let f = t - nl;
+        let n = nh as i128 + nl as i128;
+        // every S' lies within err of n + f
+        let err = (rs + t.abs() * f64::EPSILON) * (1.0 + 1e-10);
+        if !(f.abs() + err < 0.5 - 1e-12) {
+            return None;
+        }
+        let negative = sign < 0;
+        if n < lower {
+            e -= 1;
+            continue;
+        }
+        if n > upper {
+            e += 1;
+            continue;
+        }
+        if n == upper {
+            return Some(Rounded::Digits {
+                negative,
+                m: lower as u128,
+                e: e + 1,
+            });
+        }
+        if n == lower {
+            if f - err >= -0.04 {
+                return Some(Rounded::Digits {
+                    negative,
+                    m: lower as u128,
+                    e,
+                });
+            }
+            if f + err < 0.0 {
+                e -= 1;
+                continue;
+            }
+            return None;
+        }
+        return Some(Rounded::Digits {
+            negative,
+            m: n as u128,
+            e,
+        });
+    }
+    None
+}
+
+/// The string of a proved rounding (the layout of [`format_significant`]).
+fn to_string(r: Rounded, d: usize) -> String {
+    match r {
+        Rounded::Zero => "0".to_string(),
+        Rounded::Digits { negative, m, e } => layout(negative, &m.to_string(), e, d),
+    }
+}
+
+/// `x` (a double) rounded to `digits` significant digits: exactly
+/// [`format_significant`]`(x, digits)`, computed without rational arithmetic unless `x` is
+/// within about `1e-30` relative of a tie. `None` for a non-finite `x`.
+///
+/// ```
+/// use resultant_toolkit::exact::format_significant_f64;
+/// assert_eq!(format_significant_f64(0.125, 2).unwrap(), "0.12"); // a tie: to even
+/// assert_eq!(format_significant_f64(9.9951, 3).unwrap(), "10.0");
+/// assert_eq!(format_significant_f64(-1.5e-300, 2).unwrap(), "-1.5e-300");
+/// ```
+pub fn format_significant_f64(x: f64, digits: usize) -> Option<String> {
+    let d = digits.max(1);
+    if !x.is_finite() {
+        return None;
+    }
+    match round_enclosure(Dd::exact(x), d) {
+        Some(r) => Some(to_string(r, d)),
+        None => Some(format_significant(&f64_exact(x)?, d)),
+    }
+}
+
+/// The certified rounding of the `f64` interval `[lo, hi]` to `digits` significant digits:
+/// exactly [`certified_significant`] on the exact values of `lo` and `hi` (`Some(s)` when both
+/// ends round to `s`, so that every point between does), in a few dozen floating-point
+/// operations per end when neither end is within about `1e-30` relative of a tie (else the
+/// exact formatter decides). `None` also when an end is not finite.
+///
+/// ```
+/// use resultant_toolkit::exact::certified_significant_f64;
+/// assert_eq!(certified_significant_f64(0.3332, 0.3334, 3), Some("0.333".into()));
+/// assert_eq!(certified_significant_f64(0.3334, 0.3336, 3), None);
+/// ```
+pub fn certified_significant_f64(lo: f64, hi: f64, digits: usize) -> Option<String> {
+    let d = digits.max(1);
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    // the whole interval at once (then both ends share the rounding), else end by end
+    if lo <= hi {
+        if let Some(a) = round_enclosure(Dd::between(Dd::exact(lo), Dd::exact(hi)), d) {
+            return Some(to_string(a, d));
+        }
+    }
+    match (
+        round_enclosure(Dd::exact(lo), d),
+        round_enclosure(Dd::exact(hi), d),
+    ) {
+        (Some(a), Some(b)) => (a == b).then(|| to_string(a, d)),
+        _ => certified_significant(&f64_exact(lo)?, &f64_exact(hi)?, d),
+    }
+}
+
+/// The certified rounding of a double-double enclosure to `digits` significant digits:
+/// exactly [`certified_significant`]`(m - r, m + r, digits)` for its exact ends (`m = hi + lo`,
+/// `r` its radius), so the string holds for every point of the enclosure. Each end is
+/// enclosed in double-double (`m -+ r`, width about `1e-32` relative) and rounded by
+/// [`round_enclosure`]; when either is undecided (within that width of a tie, more than 30
+/// digits) the exact formatter decides on the exact ends. `None` when the ends round
+/// differently or the enclosure claims nothing.
+///
+/// ```
+/// use resultant_toolkit::exact::certified_significant_dd;
+/// use resultant_toolkit::interval::Dd;
+/// let third = Dd::exact(1.0).checked_div(Dd::exact(3.0)).unwrap();
+/// assert_eq!(certified_significant_dd(&third, 25).unwrap(), "0.3333333333333333333333333");
+/// ```
+pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
+    let d = digits.max(1);
+    let r = x.radius()?;
+    // the whole enclosure at once (then both ends share the rounding), else end by end
+    if let Some(a) = round_enclosure(*x, d) {
+        return Some(to_string(a, d));
+    }
+    let m = Dd::exact_sum(x.hi(), x.lo());
+    let (a, b) = if r == 0.0 {
+        (None, None)
+    } else {
+        let dr = Dd::exact(r);
+        (round_enclosure(m - dr, d), round_enclosure(m + dr, d))
+    };
+    match (a, b) {
+        (Some(a), Some(b)) => (a == b).then(|| to_string(a, d)),
+        _ => {
+            let (lo, hi): (Rational, Rational) = x.bounds_rational()?;
+            certified_significant(&lo, &hi, d)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::ratio;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn exact_f64(x: f64, d: usize) -> String {
+        format_significant(&f64_exact(x).unwrap(), d)
+    }
+
+    /// Doubles of every kind: random magnitudes `1e-300 .. 1e300`, near powers of ten, decimal
+    /// ties (`k / 2^j` with few bits), 9.995-like carries, integers.
+    fn hostile_f64(rng: &mut ChaCha8Rng) -> f64 {
+        let s = if rng.random_bool(0.5) { -1.0 } else { 1.0 };
+        s * match rng.random_range(0..7) {
+            0 => rng.random_range(0.0..1.0) * 10f64.powi(rng.random_range(-300..300)),
+            1 => 10f64.powi(rng.random_range(-40..40)),
+            2 => {
+                let p = 10f64.powi(rng.random_range(-20..20));
+                let x: f64 = p * (1.0 - 10f64.powi(-rng.random_range(1..17)));
+                x
+            }
+            3 => rng.random_range(1i64..100_000) as f64 / 2f64.powi(rng.random_range(0..20)),
+            4 => 9.995 * 10f64.powi(rng.random_range(-8..8)),
+            5 => rng.random_range(-1e6..1e6f64).round(),
+            _ => rng.random_range(0.5..2.0),
+        }
+    }
+
+    #[test]
+    fn f64_rounding_is_the_exact_formatters() {
+        let mut rng = ChaCha8Rng::seed_from_u64(71);
+        for _ in 0..20_000 {
+            let x = hostile_f64(&mut rng);
+            let d = rng.random_range(1..=32);
+            assert_eq!(format_significant_f64(x, d).unwrap(), exact_f64(x, d), "{x:e} at {d}");
+        }
+        for (x, d, s) in [
+            (0.125, 2, "0.12"),
+            (0.375, 2, "0.38"),
+            (2.5, 1, "2"),
+            (-2.5, 1, "-2"),
+            (9.995, 3, "9.99"), // 9.995 is below the tie as a double
+            (9.9951, 3, "10.0"),
+            (999.5, 3, "1.00e3"),
+            (0.0, 5, "0"),
+            (-0.0, 5, "0"),
+            (1e-5, 2, "0.000010"),
+            (1e-6, 2, "1.0e-6"),
+            (1.0, 3, "1.00"),
+            (f64::MAX, 4, "1.798e308"),
+            (f64::from_bits(1), 3, "4.94e-324"),
+        ] {
+            assert_eq!(format_significant_f64(x, d).unwrap(), s);
+            assert_eq!(exact_f64(x, d), s);
+        }
+        assert!(format_significant_f64(f64::NAN, 3).is_none());
+    }
+
+    #[test]
+    fn certified_f64_intervals_agree_with_the_exact_formatter() {
+        let mut rng = ChaCha8Rng::seed_from_u64(72);
+        let mut some = 0;
+        for i in 0..20_000 {
+            let x = hostile_f64(&mut rng);
+            let w = x.abs() * 10f64.powi(-rng.random_range(1..20)) * rng.random_range(0.0..1.0);
+            let (lo, hi) = if i % 5 == 0 { (x, x) } else { (x - w, x + w) };
+            let d = rng.random_range(1..=28);
+            let want = certified_significant(&f64_exact(lo).unwrap(), &f64_exact(hi).unwrap(), d);
+            let got = certified_significant_f64(lo, hi, d);
+            assert_eq!(got, want, "[{lo:e}, {hi:e}] at {d}");
+            some += usize::from(got.is_some());
+        }
+        assert!(some > 5_000 && some < 20_000, "{some}");
+        // intervals across zero, and ties at an end
+        assert_eq!(certified_significant_f64(-1e-3, 1e-3, 2), None);
+        assert_eq!(certified_significant_f64(0.0, 0.0, 2), Some("0".into()));
+        assert_eq!(certified_significant_f64(0.125, 0.12501, 2), None);
+        assert_eq!(certified_significant_f64(0.1249, 0.125, 2), Some("0.12".into()));
+    }
+
+    #[test]
+    fn dd_enclosures_agree_with_the_exact_formatter() {
+        let mut rng = ChaCha8Rng::seed_from_u64(73);
+        let mut some = 0;
+        for i in 0..20_000 {
+            let x = hostile_f64(&mut rng);
+            // a trailing part: random, none, or one that makes the sum a decimal tie
+            let lo = match i % 4 {
+                0 => 0.0,
+                1 => x * 1e-17 * rng.random_range(-1.0..1.0),
+                2 => x * f64::EPSILON * 0.5,
+                _ => x * 1e-25 * rng.random_range(-1.0..1.0),
+            };
+            // two_sum through an exact dd addition: hi + lo = x + lo exactly
+            let sum = Dd::exact(x) + Dd::exact(lo);
+            let (hi, lo) = (sum.hi(), sum.lo());
+            let r = match i % 3 {
+                0 => 0.0,
+                1 => x.abs() * 10f64.powi(-rng.random_range(5..33)),
+                _ => x.abs() * 1e-32,
+            };
+            let dd = Dd::with_radius(hi, lo, r);
+            let d = rng.random_range(1..=32);
+            let (a, b) = dd.bounds_rational().unwrap();
+            let want = certified_significant(&a, &b, d);
+            let got = certified_significant_dd(&dd, d);
+            assert_eq!(got, want, "{dd:?} at {d}");
+            some += usize::from(got.is_some());
+        }
+        assert!(some > 5_000, "{some}");
+        // 1/3 and 2/3 to 28 digits, a dd that is exactly a tie at 20 digits
+        let third = Dd::exact(1.0).checked_div(Dd::exact(3.0)).unwrap();
+        let (a, b) = third.bounds_rational().unwrap();
+        assert_eq!(
+            certified_significant_dd(&third, 28),
+            certified_significant(&a, &b, 28)
+        );
+        assert!(certified_significant_dd(&third, 28).is_some());
+        let tie = Dd::exact_sum(1.0, 2f64.powi(-60)); // 1 + 2^-60: many digits, exactly
+        let exact = ratio(1, 1) + crate::exact::f64_exact(2f64.powi(-60)).unwrap();
+        for d in 1..=32 {
+            assert_eq!(
+                certified_significant_dd(&tie, d).unwrap(),
+                format_significant(&exact, d)
+            );
+        }
+    }
+}
