@@ -135,7 +135,8 @@ fn main() {
     let t_tier = time(&mut || {
         for (c, f) in cases.iter().zip(&filtered) {
             if let Some(list) = f {
-                sink += precise_orientations_from(&c.problem, &c.k_beta, list).map_or(0, |l| l.len());
+                sink +=
+                    precise_orientations_from(&c.problem, &c.k_beta, list).map_or(0, |l| l.len());
             }
         }
     });
@@ -155,9 +156,10 @@ fn main() {
         let (mut compared, mut bad) = (0, 0);
         for (c, p) in cases.iter().zip(&precise).take(exact_n) {
             let Some(list) = p else { continue };
-            let mut opts = SolveOptions::default();
-            opts.bits = 300;
-            opts.k_beta = c.k_beta.clone();
+            let opts = SolveOptions {
+                bits: 300,
+                k_beta: c.k_beta.clone(),
+            };
             let (exact, _) = c.problem.orientations(&opts);
             for o in list {
                 let (ylo, yhi) = o.y.bounds_rational().unwrap();
@@ -166,7 +168,14 @@ fn main() {
                     .find(|e| e.y.as_ref().is_some_and(|y| y.lo <= yhi && ylo <= y.hi))
                     .expect("a matching exact orientation");
                 let mut ev = vec![e.y.clone().unwrap(), e.x.clone().unwrap()];
-                ev.extend(e.alpha.iter().chain(&e.beta).chain(&e.gamma).chain(&e.k).cloned());
+                ev.extend(
+                    e.alpha
+                        .iter()
+                        .chain(&e.beta)
+                        .chain(&e.gamma)
+                        .chain(&e.k)
+                        .cloned(),
+                );
                 ev.extend(e.quaternion.iter().cloned());
                 for (x, iv) in dd_values(o).iter().zip(&ev) {
                     for &d in &digits {

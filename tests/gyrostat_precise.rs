@@ -75,7 +75,14 @@ fn dd_values(o: &PreciseOrientation) -> Vec<Dd> {
 
 fn exact_values(o: &Orientation) -> Vec<RationalInterval> {
     let mut v = vec![o.y.clone().unwrap(), o.x.clone().unwrap()];
-    v.extend(o.alpha.iter().chain(&o.beta).chain(&o.gamma).chain(&o.k).cloned());
+    v.extend(
+        o.alpha
+            .iter()
+            .chain(&o.beta)
+            .chain(&o.gamma)
+            .chain(&o.k)
+            .cloned(),
+    );
     v.extend(o.quaternion.iter().cloned());
     v
 }
@@ -148,8 +155,8 @@ fn check(p: &Problem, k_beta: &Rational, t: &mut Tally) {
             }
         }
     }
-    for i in 0..5 {
-        t.all_certified[i] += usize::from(all[i]);
+    for (n, ok) in t.all_certified.iter_mut().zip(all) {
+        *n += usize::from(ok);
     }
 }
 

@@ -22,15 +22,37 @@ use crate::interval::Dd;
 /// The most digits the fast path handles (a double-double carries about 32).
 const MAX_FAST_DIGITS: usize = 30;
 
-/// `10^k` for `0 <= k <= 45` as an exact double-double (`5^k < 2^105` splits into two
-/// doubles exactly; the power of two is an exact scaling).
+/// `10^k` for `0 <= k <= 45` as exact double-doubles (`5^k < 2^105` splits into two
+/// doubles exactly; the power of two is an exact scaling), and `10^k` for `0 <= k <= 38` as
+/// integers: computed once.
+struct Tables {
+    dd: [(f64, f64); 46],
+    int: [u128; 39],
+}
+
+static TABLES: std::sync::LazyLock<Tables> = std::sync::LazyLock::new(|| {
+    let mut dd = [(0.0, 0.0); 46];
+    for (k, slot) in dd.iter_mut().enumerate() {
+        let n = 5u128.pow(k as u32);
+        let hi = n as f64;
+        let lo = (n as i128 - hi as i128) as f64; // |rest| <= 2^52: exact
+        let two_k = f64::from_bits(((1023 + k) as u64) << 52);
+        *slot = (hi * two_k, lo * two_k);
+    }
+    let mut int = [1u128; 39];
+    let mut power = 1u128;
+    for slot in int.iter_mut() {
+        *slot = power;
+        power = power.saturating_mul(10);
+    }
+    Tables { dd, int }
+});
+
+/// `10^k` for `0 <= k <= 45` as an exact double-double.
+#[inline(always)]
 fn pow10_exact(k: u32) -> Dd {
-    debug_assert!(k <= 45);
-    let n = 5u128.pow(k);
-    let hi = n as f64;
-    let lo = (n as i128 - hi as i128) as f64; // |rest| <= 2^52: exact
-    let two_k = f64::from_bits(((1023 + k) as u64) << 52);
-    Dd::exact_sum(hi * two_k, lo * two_k)
+    let (hi, lo) = TABLES.dd[k as usize];
+    Dd::exact_sum(hi, lo)
 }
 
 /// `v 10^k` as an enclosure (`|k| <= 90`; `None` beyond, or when a division is refused).
@@ -127,14 +149,14 @@ fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
         return None;
     }
     let a = x.abs();
-    let lower = 10u128.pow(d as u32 - 1) as i128;
+    let lower = TABLES.int[d - 1] as i128;
     let upper = lower * 10;
     let mut e = exponent_estimate(a.hi());
     for _ in 0..3 {
         let s = scale10(a, d as i64 - 1 - e)?;
         let rs = s.radius()?;
         let (sh, sl) = (s.hi(), s.lo());
-        if !(sh < 1e33) {
+        if sh.is_nan() || sh >= 1e33 {
             return None;
         }
         // n + f = sh + sl exactly up to the rounding of t (|t| < 2^52 when f1 != 0)
@@ -146,7 +168,7 @@ fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
         let n = nh as i128 + nl as i128;
         // every S' lies within err of n + f
         let err = (rs + t.abs() * f64::EPSILON) * (1.0 + 1e-10);
-        if !(f.abs() + err < 0.5 - 1e-12) {
+        if f.is_nan() || f.abs() + err >= 0.5 - 1e-12 {
             return None;
         }
         let negative = sign < 0;
@@ -188,11 +210,44 @@ fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
     None
 }
 
+/// The decimal digits of `m` (at most 39), without `u128` formatting (one `u128` division,
+/// then `u64` arithmetic).
+fn digits_of(m: u128) -> String {
+    let mut buf = [0u8; 40];
+    let mut i = buf.len();
+    let (mut high, mut low) = (
+        (m / 10_000_000_000_000_000_000) as u64,
+        (m % 10_000_000_000_000_000_000) as u64,
+    );
+    if high == 0 {
+        loop {
+            i -= 1;
+            buf[i] = b'0' + (low % 10) as u8;
+            low /= 10;
+            if low == 0 {
+                break;
+            }
+        }
+    } else {
+        for _ in 0..19 {
+            i -= 1;
+            buf[i] = b'0' + (low % 10) as u8;
+            low /= 10;
+        }
+        while high > 0 {
+            i -= 1;
+            buf[i] = b'0' + (high % 10) as u8;
+            high /= 10;
+        }
+    }
+    String::from_utf8_lossy(&buf[i..]).into_owned()
+}
+
 /// The string of a proved rounding (the layout of [`format_significant`]).
 fn to_string(r: Rounded, d: usize) -> String {
     match r {
         Rounded::Zero => "0".to_string(),
-        Rounded::Digits { negative, m, e } => layout(negative, &m.to_string(), e, d),
+        Rounded::Digits { negative, m, e } => layout(negative, &digits_of(m), e, d),
     }
 }
 
@@ -321,7 +376,11 @@ mod tests {
         for _ in 0..20_000 {
             let x = hostile_f64(&mut rng);
             let d = rng.random_range(1..=32);
-            assert_eq!(format_significant_f64(x, d).unwrap(), exact_f64(x, d), "{x:e} at {d}");
+            assert_eq!(
+                format_significant_f64(x, d).unwrap(),
+                exact_f64(x, d),
+                "{x:e} at {d}"
+            );
         }
         for (x, d, s) in [
             (0.125, 2, "0.12"),
@@ -364,7 +423,10 @@ mod tests {
         assert_eq!(certified_significant_f64(-1e-3, 1e-3, 2), None);
         assert_eq!(certified_significant_f64(0.0, 0.0, 2), Some("0".into()));
         assert_eq!(certified_significant_f64(0.125, 0.12501, 2), None);
-        assert_eq!(certified_significant_f64(0.1249, 0.125, 2), Some("0.12".into()));
+        assert_eq!(
+            certified_significant_f64(0.1249, 0.125, 2),
+            Some("0.12".into())
+        );
     }
 
     #[test]

@@ -17,7 +17,9 @@ pub use convert::{
     rational_to_f64_nearest,
 };
 pub use decimal::{certified_significant, format_significant};
-pub use decimal_fast::{certified_significant_dd, certified_significant_f64, format_significant_f64};
+pub use decimal_fast::{
+    certified_significant_dd, certified_significant_f64, format_significant_f64,
+};
 pub use malachite::{Integer, Natural, Rational};
 pub use parse::{parse_number, NumberError, MAX_DECIMAL_EXPONENT, MAX_NUMBER_CHARS};
 pub use rational_interval::RationalInterval;

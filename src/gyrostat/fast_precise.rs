@@ -27,6 +27,8 @@
 //! time): [`f64::mul_add`] is correctly rounded either way, so both copies compute the same
 //! doubles bit for bit.
 
+#![allow(clippy::needless_range_loop)] // lane loops read best with the lane index
+
 use super::fast::{filtered_orientations, FilterFailure, FloatOrientation};
 use super::input::Problem;
 use super::solve::Realises;
@@ -66,6 +68,69 @@ const UNBOUNDED: FilterFailure = FilterFailure::Undecided("a double-double bound
 /// An exact input as a [`Dd`] enclosure, or the tier declines.
 fn dd(q: &Rational) -> Result<Dd, FilterFailure> {
     Dd::from_rational(q).ok_or(UNBOUNDED)
+}
+
+/// `N` independent enclosures side by side (the real roots of `R`, as in the filter's
+/// lanes): every operation is a loop over the lanes, so the dependent chains of different
+/// roots overlap in the processor (and the compiler may vectorise them).
+#[derive(Clone, Copy)]
+struct Lanes<const N: usize>([Dd; N]);
+
+impl<const N: usize> Lanes<N> {
+    #[inline(always)]
+    fn splat(x: Dd) -> Self {
+        Lanes([x; N])
+    }
+    #[inline(always)]
+    fn horner(c: &[Dd], y: Self) -> Self {
+        let mut acc = Lanes::splat(*c.last().unwrap_or(&Dd::ZERO));
+        for k in (0..c.len().saturating_sub(1)).rev() {
+            acc = acc * y + Lanes::splat(c[k]);
+        }
+        acc
+    }
+    /// `num / den` lane by lane, each divisor's sign certified (else the tier declines).
+    #[inline(always)]
+    fn div(self, den: Self, what: &'static str) -> Result<Self, FilterFailure> {
+        let mut out = [Dd::ZERO; N];
+        for l in 0..N {
+            out[l] = self.0[l]
+                .checked_div(den.0[l])
+                .ok_or(FilterFailure::Undecided(what))?;
+        }
+        Ok(Lanes(out))
+    }
+    #[inline(always)]
+    fn scale(self, c: f64) -> Self {
+        self * Lanes::splat(Dd::exact(c))
+    }
+}
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident) => {
+        impl<const N: usize> std::ops::$tr for Lanes<N> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                let mut out = [Dd::ZERO; N];
+                for l in 0..N {
+                    out[l] = std::ops::$tr::$f(self.0[l], o.0[l]);
+                }
+                Lanes(out)
+            }
+        }
+    };
+}
+lane_op!(Add, add);
+lane_op!(Sub, sub);
+lane_op!(Mul, mul);
+
+impl<const N: usize> std::ops::Neg for Lanes<N> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Lanes(self.0.map(|x| -x))
+    }
 }
 
 /// The instance in double-double: `J`, `a`, `b`, `J21`, `J32`, `k_beta`.
@@ -171,10 +236,10 @@ fn value_and_slope(r: &[(f64, f64); 9], (yh, yl): (f64, f64)) -> (f64, f64) {
     (v.0 + v.1, d.0 + d.1)
 }
 
-/// The exact root `y*` of `R` in the filter's isolating interval `iv`, enclosed in double
-/// double (step 2 of the module documentation).
+/// Newton's iteration on `R` in plain double-double from the middle of `iv` (not trusted:
+/// the bracket proves the root); the middle itself if the iterate leaves `iv`.
 #[inline(always)]
-fn refine_root(r: &[Dd; 9], mids: &[(f64, f64); 9], iv: Interval) -> Result<Dd, FilterFailure> {
+fn newton(mids: &[(f64, f64); 9], iv: Interval) -> (f64, f64) {
     let mut y = (iv.mid(), 0.0);
     for _ in 0..6 {
         let (v, d) = value_and_slope(mids, y);
@@ -188,35 +253,57 @@ fn refine_root(r: &[Dd; 9], mids: &[(f64, f64); 9], iv: Interval) -> Result<Dd, 
             break;
         }
     }
-    if !(iv.lo <= y.0 && y.0 <= iv.hi) {
-        y = (iv.mid(), 0.0);
+    if iv.lo <= y.0 && y.0 <= iv.hi {
+        y
+    } else {
+        (iv.mid(), 0.0)
     }
-    // the bracket's half-width from the rigorous value at y: |R(y)| + its radius over the
-    // slope (R is nearly linear that close to a simple root), with room to spare
-    let ym = Dd::exact_sum(y.0, y.1);
-    let at_y = Dd::horner(r, ym);
+}
+
+/// The bracket's first half-width, from the rigorous value `at_y` of `R` at the iterate:
+/// `|R(y)|` plus its radius over the slope (`R` is nearly linear that close to a simple
+/// root), doubled, plus `2^-104 |y|`; the width of `iv` if that is not finite.
+#[inline(always)]
+fn first_delta(mids: &[(f64, f64); 9], y: (f64, f64), at_y: Dd, iv: Interval) -> f64 {
     let slope = value_and_slope(mids, y).1.abs();
     let noise = (at_y.hi().abs() + at_y.radius().unwrap_or(f64::INFINITY)) / slope;
-    let mut delta = 2.0 * noise + y.0.abs() * 2f64.powi(-104) + f64::from_bits(1 << 40);
-    if !delta.is_finite() {
-        delta = iv.width();
+    let delta = 2.0 * noise + y.0.abs() * 2f64.powi(-104) + f64::from_bits(1 << 40);
+    if delta.is_finite() {
+        delta
+    } else {
+        iv.width()
     }
+}
+
+/// The exact dd points `y -+ delta`, each replaced by the end of `iv` where it would leave
+/// it: a normalised dd point `p` (`|p.lo|` at most half an ulp of `p.hi`, as `two_sum`
+/// leaves it) with `p.hi > iv.lo` is at least the double below `p.hi`, so at least `iv.lo`
+/// (and likewise at the upper end).
+#[inline(always)]
+fn bracket(y: Dd, delta: f64, iv: Interval) -> (Dd, Dd) {
+    let lo = y - Dd::exact(delta);
+    let hi = y + Dd::exact(delta);
+    let lo = if lo.hi() > iv.lo {
+        Dd::exact_sum(lo.hi(), lo.lo())
+    } else {
+        Dd::exact(iv.lo)
+    };
+    let hi = if hi.hi() < iv.hi {
+        Dd::exact_sum(hi.hi(), hi.lo())
+    } else {
+        Dd::exact(iv.hi)
+    };
+    (lo, hi)
+}
+
+/// The exact root `y*` of `R` in the filter's isolating interval `iv`, enclosed in double
+/// double (step 2 of the module documentation), root by root, with up to three brackets.
+fn refine_root(r: &[Dd; 9], mids: &[(f64, f64); 9], iv: Interval) -> Result<Dd, FilterFailure> {
+    let y = newton(mids, iv);
+    let ym = Dd::exact_sum(y.0, y.1);
+    let mut delta = first_delta(mids, y, Dd::horner(r, ym), iv);
     for _ in 0..3 {
-        // the ends, inside the isolating interval: a normalised dd point p (|p.lo| at most
-        // half an ulp of p.hi, as two_sum leaves it) with p.hi > iv.lo is at least the double
-        // below p.hi, so at least iv.lo (and likewise at the upper end); else the end itself
-        let lo = ym - Dd::exact(delta);
-        let hi = ym + Dd::exact(delta);
-        let lo = if lo.hi() > iv.lo {
-            Dd::exact_sum(lo.hi(), lo.lo())
-        } else {
-            Dd::exact(iv.lo)
-        };
-        let hi = if hi.hi() < iv.hi {
-            Dd::exact_sum(hi.hi(), hi.lo())
-        } else {
-            Dd::exact(iv.hi)
-        };
+        let (lo, hi) = bracket(ym, delta, iv);
         let (sl, sh) = (Dd::horner(r, lo).sign(), Dd::horner(r, hi).sign());
         if let (Some(a), Some(b)) = (sl, sh) {
             if a != b {
@@ -228,69 +315,60 @@ fn refine_root(r: &[Dd; 9], mids: &[(f64, f64); 9], iv: Interval) -> Result<Dd, 
     Err(FilterFailure::Undecided("a root of R in double-double"))
 }
 
-/// `u . v`.
+/// The orientations at the enclosed roots `y` (at most `N`; step 3 of the module
+/// documentation), appended to `out` (unused lanes repeat the first root and are dropped).
 #[inline(always)]
-fn dot(u: &[Dd; 3], v: &[Dd; 3]) -> Dd {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-}
-
-/// `num / den`, the divisor's sign certified (else the tier declines with `what`).
-#[inline(always)]
-fn div(num: Dd, den: Dd, what: &'static str) -> Result<Dd, FilterFailure> {
-    num.checked_div(den).ok_or(FilterFailure::Undecided(what))
-}
-
-/// The orientation at the enclosed root `y` (step 3 of the module documentation).
-#[inline(always)]
-fn reconstruct(
+fn reconstruct<const N: usize>(
     f: &DdImage,
     s11: &[Dd; 5],
     s10: &[Dd; 5],
-    y: Dd,
-    realises: Realises,
-) -> Result<PreciseOrientation, FilterFailure> {
-    let x = -div(
-        Dd::horner(s10, y),
-        Dd::horner(s11, y),
-        "s11(y*) (the common root x*)",
-    )?;
-    let [a1, a2, a3] = f.a;
+    y: Lanes<N>,
+    realises: &[Realises],
+    out: &mut Vec<PreciseOrientation>,
+) -> Result<(), FilterFailure> {
+    let sp = Lanes::<N>::splat;
+    let x = -Lanes::horner(s10, y).div(Lanes::horner(s11, y), "s11(y*) (the common root x*)")?;
+    let [a1, a2, a3] = f.a.map(sp);
     let xy = x * y;
-    let (p, m) = (xy * f.j21, xy * f.j32);
+    let (p, m) = (xy * sp(f.j21), xy * sp(f.j32));
     let d1 = a1 + a2 * y - a3 * p;
     let d2 = a3 + a2 * x - a1 * m;
-    let w = [y + p * x, p * m - Dd::exact(1.0), x + m * y];
-    let [aa, _, ag] = f.b;
-    let g1 = div(ag, d1, "gamma1 (a.(1, y, -J21 x y))")?;
+    let w = [y + p * x, p * m - sp(Dd::exact(1.0)), x + m * y];
+    let [aa, _, ag] = f.b.map(sp);
+    let g1 = ag.div(d1, "gamma1 (a.(1, y, -J21 x y))")?;
     let gamma = [g1, g1 * y, -(g1 * p)];
-    let al3 = div(aa, d2, "alpha3 (a.(-J32 x y, x, 1))")?;
+    let al3 = aa.div(d2, "alpha3 (a.(-J32 x y, x, 1))")?;
     let alpha = [-(al3 * m), al3 * x, al3];
     let g1_al3 = g1 * al3;
     let beta = [w[0] * g1_al3, w[1] * g1_al3, w[2] * g1_al3];
-    let j = &f.j;
+    let j = f.j.map(sp);
     let jb = [beta[0] * j[0], beta[1] * j[1], beta[2] * j[2]];
+    let dot = |u: &[Lanes<N>; 3], v: &[Lanes<N>; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let ka = -dot(&alpha, &jb);
-    let kg = dot(&gamma, &jb) * -4.0;
+    let kg = dot(&gamma, &jb).scale(-4.0);
     let free = f.k_beta != Dd::ZERO;
-    let k = [0, 1, 2].map(|i| {
-        let v = ka * alpha[i] + kg * gamma[i];
+    let mut k = [sp(Dd::ZERO); 3];
+    for i in 0..3 {
+        k[i] = ka * alpha[i] + kg * gamma[i];
         if free {
-            v + beta[i] * f.k_beta
-        } else {
-            v
+            k[i] = k[i] + beta[i] * sp(f.k_beta);
         }
-    });
-    let quaternion = shepperd(&alpha, &beta, &gamma)?;
-    Ok(PreciseOrientation {
-        realises,
-        y,
-        x,
-        alpha,
-        beta,
-        gamma,
-        k,
-        quaternion,
-    })
+    }
+    for (l, &realises) in realises.iter().enumerate() {
+        let lane = |v: &[Lanes<N>; 3]| [v[0].0[l], v[1].0[l], v[2].0[l]];
+        let (al, be, ga) = (lane(&alpha), lane(&beta), lane(&gamma));
+        out.push(PreciseOrientation {
+            realises,
+            y: y.0[l],
+            x: x.0[l],
+            alpha: al,
+            beta: be,
+            gamma: ga,
+            k: lane(&k),
+            quaternion: shepperd(&al, &be, &ga)?,
+        });
+    }
+    Ok(())
 }
 
 /// Shepperd's method, as in the filter: the largest of the four candidates
@@ -341,23 +419,76 @@ fn shepperd(alpha: &[Dd; 3], beta: &[Dd; 3], gamma: &[Dd; 3]) -> Result<[Dd; 4],
     }
 }
 
-/// The whole tier on one instance (compiled twice, see [`precise_orientations_from`]).
+/// The roots in `ivs` (at most `N`) refined side by side: Newton's iteration root by root
+/// (plain double-double), then the rigorous values of `R` at the iterates and at the two
+/// ends of each bracket in lanes; a root whose first bracket fails goes through
+/// [`refine_root`] alone (with its wider retries).
+#[inline(always)]
+fn refine_roots<const N: usize>(
+    r: &[Dd; 9],
+    mids: &[(f64, f64); 9],
+    ivs: &[Interval],
+) -> Result<Lanes<N>, FilterFailure> {
+    let iv = |l: usize| ivs[if l < ivs.len() { l } else { 0 }];
+    let mut ys = [(0.0, 0.0); N];
+    for (l, y) in ys.iter_mut().enumerate() {
+        *y = newton(mids, iv(l));
+    }
+    let ym = Lanes(ys.map(|(h, l)| Dd::exact_sum(h, l)));
+    let at_y = Lanes::horner(r, ym);
+    let (mut lo, mut hi) = ([Dd::ZERO; N], [Dd::ZERO; N]);
+    for l in 0..N {
+        let delta = first_delta(mids, ys[l], at_y.0[l], iv(l));
+        (lo[l], hi[l]) = bracket(ym.0[l], delta, iv(l));
+    }
+    let (rl, rh) = (Lanes::horner(r, Lanes(lo)), Lanes::horner(r, Lanes(hi)));
+    let mut out = [Dd::ZERO; N];
+    for l in 0..N {
+        out[l] = match (rl.0[l].sign(), rh.0[l].sign()) {
+            (Some(a), Some(b)) if a != b => Dd::between(lo[l], hi[l]),
+            _ => refine_root(r, mids, iv(l))?,
+        };
+    }
+    Ok(Lanes(out))
+}
+
+/// The orientations at the real roots in `group` (at most `N` of them), appended to `out`.
+#[inline(always)]
+fn group<const N: usize>(
+    f: &DdImage,
+    sys: &([Dd; 5], [Dd; 5], [Dd; 9]),
+    mids: &[(f64, f64); 9],
+    group: &[FloatOrientation],
+    out: &mut Vec<PreciseOrientation>,
+) -> Result<(), FilterFailure> {
+    let ivs: Vec<Interval> = group.iter().map(|o| o.y).collect();
+    let y = refine_roots::<N>(&sys.2, mids, &ivs)?;
+    let realises: Vec<Realises> = group.iter().map(|o| o.realises).collect();
+    reconstruct::<N>(f, &sys.0, &sys.1, y, &realises, out)
+}
+
+/// The whole tier on one instance (compiled twice, see [`precise_orientations_from`]): the
+/// roots in groups of at most 8, each group in the narrowest lanes that hold it.
 #[inline(always)]
 fn body(
     f: &DdImage,
     filtered: &[FloatOrientation],
 ) -> Result<Vec<PreciseOrientation>, FilterFailure> {
-    let (s11, s10, r) = system(f);
-    for c in &r {
+    let sys = system(f);
+    for c in &sys.2 {
         if !c.is_claimed() {
             return Err(UNBOUNDED);
         }
     }
-    let mids = r.map(|c| (c.hi(), c.lo()));
+    let mids = sys.2.map(|c| (c.hi(), c.lo()));
     let mut out = Vec::with_capacity(filtered.len());
-    for o in filtered {
-        let y = refine_root(&r, &mids, o.y)?;
-        out.push(reconstruct(f, &s11, &s10, y, o.realises)?);
+    for g in filtered.chunks(8) {
+        match g.len() {
+            1..=2 => group::<2>(f, &sys, &mids, g, &mut out)?,
+            3..=4 => group::<4>(f, &sys, &mids, g, &mut out)?,
+            5..=6 => group::<6>(f, &sys, &mids, g, &mut out)?,
+            _ => group::<8>(f, &sys, &mids, g, &mut out)?,
+        }
     }
     Ok(out)
 }

@@ -150,7 +150,7 @@ impl Dd {
             return None;
         }
         let h = rational_to_f64_nearest(q);
-        if !(h.abs() < 2f64.powi(1000) && h.abs() > 2f64.powi(-960)) {
+        if h.is_nan() || h.abs() >= 2f64.powi(1000) || h.abs() <= 2f64.powi(-960) {
             return None;
         }
         let rest = q - f64_exact(h)?;
@@ -286,7 +286,7 @@ impl Dd {
         // L <= |my| - ry and L0 <= |my|, rounded down
         let l0 = pred(y.hi.abs() - y.lo.abs());
         let l = pred(l0 - y.rad);
-        if !(l > 0.0) {
+        if l.is_nan() || l <= 0.0 {
             return None;
         }
         let e_q = finish(finish(rho.mag_mid() + rho.rad) / l0);
@@ -324,13 +324,13 @@ impl Dd {
         }
         // s >= s_low > 0
         let s_low = pred(sh - sl.abs());
-        if !(s_low > 0.0) {
+        if s_low.is_nan() || s_low <= 0.0 {
             return None;
         }
         let e_s = finish(finish(rho.mag_mid() + rho.rad) / s_low);
         // sqrt(mx) >= s - e_s
         let root_low = pred(s_low - e_s);
-        if !(root_low > 0.0) {
+        if root_low.is_nan() || root_low <= 0.0 {
             return None;
         }
         let rad = finish(e_s + finish(self.rad) / root_low);
