@@ -34,10 +34,12 @@ fn report(p: &Problem, k_beta: &Rational, digits: usize, path: SolvePath) -> (St
         path,
     };
     let solution = p.solve(&request);
-    let by_filter = solution
-        .orientations
-        .iter()
-        .any(|o| matches!(o, SolvedOrientation::Float(_)));
+    let by_filter = solution.orientations.iter().any(|o| {
+        matches!(
+            o,
+            SolvedOrientation::Float(_) | SolvedOrientation::Precise(_)
+        )
+    });
     let text = serde_json::to_string(&solve_report(
         p,
         &solution,
@@ -82,8 +84,11 @@ fn run_family(name: &str, seed: u64, make: fn(&mut ChaCha8Rng) -> Problem) -> [u
 #[test]
 fn float_family_prints_the_same_on_both_paths() {
     let by_filter = run_family("float53", 7_000_000, random_float_problem);
-    // the comparison is not vacuous: at 6 digits the filter prints most instances itself
-    assert!(by_filter[0] * 2 > instances(12), "{by_filter:?}");
+    // the comparison is not vacuous: the filter (f64 or its double-double tier) prints most
+    // instances itself at every digit count
+    for n in by_filter {
+        assert!(n * 2 > instances(12), "{by_filter:?}");
+    }
 }
 
 #[test]

@@ -80,7 +80,7 @@ pub fn format_significant(q: &Rational, digits: usize) -> String {
 /// The string of `format_significant` for the rounded magnitude `0.m * 10^(e+1)` (`m` the
 /// `digits` significant digits, `d1.d2... * 10^e`) and its sign: fixed notation for
 /// `-5 <= e < digits`, else scientific.
-pub(super) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
+pub(crate) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
     let sign = if negative { "-" } else { "" };
     if e >= -5 && e < digits as i64 {
         if e >= 0 {

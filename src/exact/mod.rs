@@ -16,6 +16,7 @@ pub use convert::{
     dyadic_to_f64, f64_exact, rational_to_f64_bracket, rational_to_f64_ceil, rational_to_f64_floor,
     rational_to_f64_nearest,
 };
+pub(crate) use decimal::layout;
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, format_significant_f64,

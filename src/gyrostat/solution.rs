@@ -10,10 +10,13 @@
 //!    (it declines every input where those can occur).
 //! 2. If every value of every orientation certifies its rounding to the requested digits from
 //!    its `f64` enclosure, that is the answer.
-//! 3. Otherwise the orientations are recomputed on the exact path (the counts stay the
+//! 3. Otherwise the filter's double-double tier ([`precise_orientations_from`]) encloses the
+//!    same orientations to about 30 digits; if those enclosures certify every value, that is
+//!    the answer (15 digits are certified this way for nearly every floating-point instance).
+//! 4. Otherwise the orientations are recomputed on the exact path (the counts stay the
 //!    filter's proof), refining the root enclosures up to three times until every printed value
 //!    is certified.
-//! 4. When the filter declines, the exact path answers everything: counts
+//! 5. When the filter declines, the exact path answers everything: counts
 //!    ([`Problem::counts_exact`]) and orientations with their spurious roots from one run of
 //!    the resultant pipeline ([`Problem::orientations_and_roots`]).
 //!
@@ -28,13 +31,15 @@
 //! [`PrintedOrientation::certified`] is `false`.
 
 use super::fast::{filtered_solution, FilterFailure, FloatOrientation};
+use super::fast_precise::{precise_orientations_from, PreciseOrientation};
 use super::frame::max_residual;
 use super::input::Problem;
 use super::solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
 use crate::exact::{
-    certified_significant, f64_exact, format_significant, parse_number, Rational, RationalInterval,
+    certified_significant, certified_significant_dd, certified_significant_f64, format_significant,
+    parse_number, Rational, RationalInterval,
 };
-use crate::interval::Interval;
+use crate::interval::{Dd, Interval};
 
 /// Which algorithm [`Problem::solve`] may use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -103,6 +108,8 @@ impl SolveRequest {
 pub enum SolvedOrientation {
     /// The float filter's `f64` enclosures (generic branch, a simple root of `R`).
     Float(FloatOrientation),
+    /// The filter's double-double tier (generic branch, a simple root of `R`).
+    Precise(PreciseOrientation),
     /// The exact path's rational enclosures.
     Exact(Orientation),
 }
@@ -111,7 +118,7 @@ impl SolvedOrientation {
     /// The branch that produced it.
     pub fn branch(&self) -> Branch {
         match self {
-            SolvedOrientation::Float(_) => Branch::Generic,
+            SolvedOrientation::Float(_) | SolvedOrientation::Precise(_) => Branch::Generic,
             SolvedOrientation::Exact(o) => o.branch,
         }
     }
@@ -120,6 +127,7 @@ impl SolvedOrientation {
     pub fn realises(&self) -> Realises {
         match self {
             SolvedOrientation::Float(o) => o.realises,
+            SolvedOrientation::Precise(o) => o.realises,
             SolvedOrientation::Exact(o) => o.realises,
         }
     }
@@ -127,7 +135,7 @@ impl SolvedOrientation {
     /// Multiplicity of `y` as a root of `R` (the filter's roots are simple).
     pub fn multiplicity(&self) -> usize {
         match self {
-            SolvedOrientation::Float(_) => 1,
+            SolvedOrientation::Float(_) | SolvedOrientation::Precise(_) => 1,
             SolvedOrientation::Exact(o) => o.multiplicity,
         }
     }
@@ -157,10 +165,11 @@ pub struct PrintedOrientation {
     pub k: [String; 3],
     /// The unit quaternion `(w, x, y, z)`, scalar first, orbital -> body.
     pub quaternion: [String; 4],
-    /// The largest residual of the eight equations (1) at the printed values of `alpha`,
-    /// `gamma` and `k` (with `beta = gamma x alpha`), computed exactly and rounded to 3
-    /// significant digits: what a reader who checks the printed numbers finds. It is about
-    /// `10^-digits`; it does not depend on the path that produced the enclosures.
+    /// An upper bound on the largest residual of the eight equations (1) at the printed values
+    /// of `alpha`, `gamma` and `k` (with `beta = gamma x alpha`), rounded up to 3 significant
+    /// digits: what a reader who checks the printed numbers finds, about `10^-digits`. Bounded
+    /// in double-double interval arithmetic up to 28 digits, exact above; it depends only on
+    /// the printed strings, not on the path that produced the enclosures.
     pub residual: String,
     /// `true` iff every value above is certified; `false` when some enclosure could not decide
     /// its rounding within the refinement budget and its midpoint was printed instead.
@@ -231,8 +240,30 @@ impl Problem {
                             spurious_roots: Vec::new(),
                         };
                     }
-                    // the f64 enclosures cannot certify the digits asked for: the exact path
-                    // for the orientations only, the counts stay the filter's proof
+                    // the f64 enclosures cannot certify the digits asked for: the
+                    // double-double tier, then the exact path, for the orientations only; the
+                    // counts stay the filter's proof
+                    if let Ok(precise) = precise_orientations_from(self, &request.k_beta, &list) {
+                        let printed: Option<Vec<PrintedOrientation>> = precise
+                            .iter()
+                            .map(|o| print_precise(self, o, digits))
+                            .collect();
+                        if let Some(printed) = printed {
+                            return Solution {
+                                counts,
+                                proved_by: ProvedBy::Filter,
+                                filter_declined: None,
+                                orientations: precise
+                                    .into_iter()
+                                    .map(SolvedOrientation::Precise)
+                                    .collect(),
+                                printed,
+                                digits,
+                                continuum: false,
+                                spurious_roots: Vec::new(),
+                            };
+                        }
+                    }
                     let (orientations, printed, continuum, spurious_roots) =
                         exact_orientations(self, &request.k_beta, digits);
                     return Solution {
@@ -299,7 +330,34 @@ fn exact_orientations(
 
 /// The rounding of every point of `[lo, hi]` to `digits` significant digits, if they agree.
 fn certified_f64(iv: &Interval, digits: usize) -> Option<String> {
-    certified_significant(&f64_exact(iv.lo)?, &f64_exact(iv.hi)?, digits)
+    certified_significant_f64(iv.lo, iv.hi, digits)
+}
+
+/// The double-double tier's orientation printed, or `None` if some value's enclosure does not
+/// certify its rounding.
+fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<PrintedOrientation> {
+    let one = |x: &Dd| certified_significant_dd(x, digits);
+    let three =
+        |v: &[Dd; 3]| -> Option<[String; 3]> { Some([one(&v[0])?, one(&v[1])?, one(&v[2])?]) };
+    let q = &o.quaternion;
+    let alpha = three(&o.alpha)?;
+    let gamma = three(&o.gamma)?;
+    let k = three(&o.k)?;
+    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
+    Some(PrintedOrientation {
+        branch: Branch::Generic,
+        realises: o.realises,
+        y: Some(one(&o.y)?),
+        x: Some(one(&o.x)?),
+        multiplicity: 1,
+        alpha,
+        beta: three(&o.beta)?,
+        gamma,
+        k,
+        quaternion: [one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?],
+        residual,
+        certified: true,
+    })
 }
 
 /// The filter's orientation printed, or `None` if some value's `f64` enclosure does not
@@ -316,7 +374,7 @@ fn print_float(p: &Problem, o: &FloatOrientation, digits: usize) -> Option<Print
     let alpha = three(&o.alpha)?;
     let gamma = three(&o.gamma)?;
     let k = three(&o.k)?;
-    let residual = printed_residual(p, &alpha, &gamma, &k);
+    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
     Some(PrintedOrientation {
         branch: Branch::Generic,
         realises: o.realises,
@@ -355,7 +413,7 @@ fn print_exact(p: &Problem, o: &Orientation, digits: usize) -> PrintedOrientatio
     let gamma = [0, 1, 2].map(|i| show(&o.gamma[i]));
     let k = [0, 1, 2].map(|i| show(&o.k[i]));
     let quaternion = [0, 1, 2, 3].map(|i| show(&o.quaternion[i]));
-    let residual = printed_residual(p, &alpha, &gamma, &k);
+    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
     PrintedOrientation {
         branch: o.branch,
         realises: o.realises,
@@ -372,15 +430,252 @@ fn print_exact(p: &Problem, o: &Orientation, digits: usize) -> PrintedOrientatio
     }
 }
 
-/// The largest residual of equations (1) at the printed values (exact, 3 significant digits).
+/// Most significant digits for which the residual of the printed values is bounded in
+/// double-double arithmetic (its rounding, ~`1e-31`, stays far below `10^-digits`); above, it
+/// is computed exactly.
+const DD_RESIDUAL_DIGITS: usize = 28;
+
+/// An upper bound on the largest residual of equations (1) at the printed values, rounded up to
+/// 3 significant digits: bounded in double-double interval arithmetic for `digits <=`
+/// [`DD_RESIDUAL_DIGITS`], exact above (and where the double-double bound is not available).
+/// A function of the printed strings and the inputs only, so the same on every path.
 fn printed_residual(
     p: &Problem,
     alpha: &[String; 3],
     gamma: &[String; 3],
     k: &[String; 3],
+    digits: usize,
 ) -> String {
+    if digits <= DD_RESIDUAL_DIGITS {
+        if let Some(u) = dd_residual_bound(p, alpha, gamma, k) {
+            if let Some(s) = format_up_3_f64(u) {
+                return s;
+            }
+        }
+    }
     let value = |s: &String| parse_number(s).expect("a printed decimal parses");
     let vec = |v: &[String; 3]| [value(&v[0]), value(&v[1]), value(&v[2])];
-    let r = max_residual(p.moments(), p.a(), p.b(), &vec(alpha), &vec(gamma), &vec(k));
-    format_significant(&r, 3)
+    format_up_3(&max_residual(
+        p.moments(),
+        p.a(),
+        p.b(),
+        &vec(alpha),
+        &vec(gamma),
+        &vec(k),
+    ))
+}
+
+/// A double `u >= 0` rounded up to 3 significant digits, in the layout of
+/// [`format_significant`], without rational arithmetic in the common case.
+fn format_up_3_f64(u: f64) -> Option<String> {
+    if !(u.is_finite() && u >= 0.0) {
+        return None;
+    }
+    if u == 0.0 {
+        return Some("0".into());
+    }
+    // Rust's `{:.2e}` is the correctly rounded (ties to even) 3-digit decimal `d.dd e E`
+    let nearest = format!("{u:.2e}");
+    let (mantissa, exponent) = nearest.split_once('e')?;
+    let mut m: u32 = mantissa.replace('.', "").parse().ok()?;
+    let mut e: i64 = exponent.parse().ok()?;
+    let v: f64 = nearest.parse().ok()?;
+    // v is the double nearest to the decimal; v > u (v < u) proves decimal > u (decimal < u)
+    let below = if v == u {
+        crate::exact::parse_number(&nearest).ok()? < crate::exact::f64_exact(u)?
+    } else {
+        v < u
+    };
+    if below {
+        m += 1;
+        if m == 1000 {
+            m = 100;
+            e += 1;
+        }
+    }
+    Some(crate::exact::layout(false, &m.to_string(), e, 3))
+}
+
+/// `q >= 0` rounded up to 3 significant digits, in the layout of [`format_significant`].
+fn format_up_3(q: &Rational) -> String {
+    let s = format_significant(q, 3);
+    let v = parse_number(&s).expect("a printed decimal parses");
+    if v >= *q {
+        return s;
+    }
+    // one unit in the last of the three places: every digit of the mantissa to 0, the last to 1
+    let (mantissa, exponent) = s.split_once('e').map_or((s.as_str(), ""), |(m, e)| (m, e));
+    let last = mantissa
+        .rfind(|c: char| c.is_ascii_digit())
+        .expect("a digit");
+    let unit: String = mantissa
+        .char_indices()
+        .map(|(i, c)| match c {
+            _ if i == last => '1',
+            '0'..='9' => '0',
+            other => other,
+        })
+        .collect();
+    let unit = if exponent.is_empty() {
+        unit
+    } else {
+        format!("{unit}e{exponent}")
+    };
+    format_significant(&(v + parse_number(&unit).expect("a decimal")), 3)
+}
+
+/// The exact value of a printed decimal (`-0.00123`, `1.2345e-7`) as a double-double
+/// enclosure, without rational arithmetic when it has at most 31 significant digits and a
+/// moderate exponent; `None` otherwise.
+fn dd_of_decimal(s: &str) -> Option<Dd> {
+    let (negative, s) = match s.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, s),
+    };
+    let (mantissa, exponent) = match s.split_once('e') {
+        Some((m, e)) => (m, e.parse::<i32>().ok()?),
+        None => (s, 0),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits: String = [int, frac].concat();
+    if digits.len() > 31 || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    let m: u128 = digits.parse().ok()?;
+    // m < 10^31 < 2^106: hi is m rounded to a double, and m - hi (below 2^53) is exact
+    let hi = m as f64;
+    let lo = (m as i128 - hi as i128) as f64;
+    let mut v = Dd::exact_sum(hi, lo);
+    let scale = exponent - frac.len() as i32;
+    if scale != 0 {
+        v = v * power_of_ten(scale)?;
+    }
+    Some(if negative { -v } else { v })
+}
+
+/// `10^n` as a double-double enclosure, for `|n| <= 60` (from a table built once).
+fn power_of_ten(n: i32) -> Option<Dd> {
+    use std::sync::OnceLock;
+    static TABLE: OnceLock<Vec<Option<Dd>>> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        (-60i64..=60)
+            .map(|k| {
+                let ten = Rational::from(10u32);
+                let mut q = Rational::from(1u32);
+                for _ in 0..k.unsigned_abs() {
+                    q *= &ten;
+                }
+                if k < 0 {
+                    q = Rational::from(1u32) / q;
+                }
+                Dd::from_rational(&q)
+            })
+            .collect()
+    });
+    table.get(usize::try_from(n + 60).ok()?).copied().flatten()
+}
+
+/// A rigorous upper bound (a double) on the largest residual of the eight equations at the
+/// printed values (as [`max_residual`] defines them), by double-double interval arithmetic;
+/// `None` if some value is not available in double-double.
+fn dd_residual_bound(
+    p: &Problem,
+    alpha: &[String; 3],
+    gamma: &[String; 3],
+    k: &[String; 3],
+) -> Option<f64> {
+    let three_s = |v: &[String; 3]| -> Option<[Dd; 3]> {
+        Some([
+            dd_of_decimal(&v[0])?,
+            dd_of_decimal(&v[1])?,
+            dd_of_decimal(&v[2])?,
+        ])
+    };
+    let three_q = |v: &[Rational; 3]| -> Option<[Dd; 3]> {
+        Some([
+            Dd::from_rational(&v[0])?,
+            Dd::from_rational(&v[1])?,
+            Dd::from_rational(&v[2])?,
+        ])
+    };
+    let (al, ga, kk) = (three_s(alpha)?, three_s(gamma)?, three_s(k)?);
+    let (j, a, b) = (three_q(p.moments())?, three_q(p.a())?, three_q(p.b())?);
+    let dot = |u: &[Dd; 3], v: &[Dd; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let jdot =
+        |u: &[Dd; 3], v: &[Dd; 3]| j[0] * u[0] * v[0] + j[1] * u[1] * v[1] + j[2] * u[2] * v[2];
+    // beta = gamma x alpha
+    let be = [
+        ga[1] * al[2] - ga[2] * al[1],
+        ga[2] * al[0] - ga[0] * al[2],
+        ga[0] * al[1] - ga[1] * al[0],
+    ];
+    let one = Dd::exact(1.0);
+    let residuals = [
+        jdot(&al, &ga),
+        dot(&al, &ga),
+        dot(&al, &al) - one,
+        dot(&ga, &ga) - one,
+        dot(&a, &al) - b[0],
+        dot(&a, &ga) - b[2],
+        (dot(&kk, &al) + jdot(&al, &be)).checked_div(j[2])?,
+        (dot(&kk, &ga) + jdot(&ga, &be) * 4.0).checked_div(j[2])?,
+    ];
+    let mut bound = 0.0f64;
+    for r in residuals {
+        let iv = r.to_interval()?;
+        bound = bound.max(iv.hi.max(-iv.lo));
+    }
+    Some(bound)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fast rounding up agrees with the exact one on doubles of every magnitude, on
+    /// 3-digit decimals themselves and next to them, and at the carries (9.995 -> 10.0).
+    #[test]
+    fn rounding_up_to_three_digits_is_the_exact_rule() {
+        let mut cases = vec![
+            1.0, 9.995, 9.99e-7, 0.000999, 0.00123, 123.0, 999.5, 1e-300, 7e300,
+        ];
+        let mut x = 1.234_567e-20;
+        for _ in 0..400 {
+            cases.push(x);
+            cases.push(f64::from_bits(x.to_bits() + 1));
+            x *= 1.379;
+        }
+        for d in ["1.09e-12", "0.00250", "3.00", "1.00e-5"] {
+            let v: f64 = d.parse().unwrap();
+            cases.extend([
+                v,
+                f64::from_bits(v.to_bits() - 1),
+                f64::from_bits(v.to_bits() + 1),
+            ]);
+        }
+        for u in cases {
+            let exact = format_up_3(&crate::exact::f64_exact(u).unwrap());
+            assert_eq!(format_up_3_f64(u).unwrap(), exact, "{u:e}");
+            // and it is an upper bound with three digits
+            assert!(parse_number(&exact).unwrap() >= crate::exact::f64_exact(u).unwrap());
+        }
+    }
+
+    /// A printed decimal is enclosed exactly by its double-double image.
+    #[test]
+    fn decimals_become_enclosures_of_their_exact_value() {
+        for s in [
+            "-0.236804235998",
+            "1.2345e-7",
+            "0.000012",
+            "-2.66649683856",
+            "3",
+            "0",
+        ] {
+            let q = parse_number(s).unwrap();
+            let (lo, hi) = dd_of_decimal(s).unwrap().bounds_rational().unwrap();
+            assert!(lo <= q && q <= hi, "{s}");
+        }
+        assert!(dd_of_decimal("1.2345678901234567890123456789012345").is_none());
+    }
 }
