@@ -25,6 +25,7 @@ mod input;
 mod regions;
 mod roots_bridge;
 mod solve;
+pub mod stability;
 mod sweep;
 mod symbolic;
 mod system;

@@ -22,6 +22,7 @@
 //! ```
 
 pub mod atlas;
+pub mod stability;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

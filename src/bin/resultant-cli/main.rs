@@ -7,6 +7,7 @@ mod gyrostat_cmd;
 mod magnetic;
 mod polytools;
 mod rotation;
+mod stability_cmd;
 mod sweep;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -50,6 +51,8 @@ enum Command {
     Magnetic(magnetic::MagneticArgs),
     /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N.
     Sweep(sweep::SweepArgs),
+    /// Certified stability of every orientation of one case and the k.beta ranges of each verdict.
+    Stability(stability_cmd::StabilityArgs),
     /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
     #[command(subcommand)]
     Plot(sweep::PlotCommand),
@@ -91,6 +94,7 @@ fn main() -> ExitCode {
         Command::Solve(a) => gyrostat_cmd::run_solve(&a),
         Command::Resultant(a) => gyrostat_cmd::run_resultant(&a),
         Command::Sweep(a) => sweep::run_sweep(&a),
+        Command::Stability(a) => stability_cmd::run_stability(&a),
         Command::Plot(c) => sweep::run_plot(&c),
         Command::Roots(a) => polytools::run_roots(&a),
         Command::Res(a) => polytools::run_res(&a),

@@ -476,6 +476,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
 pub enum PlotCommand {
     /// Map of certified orientation counts over the sphere from a sweep output (CSV or JSON Lines).
     Atlas(AtlasArgs),
+    /// Each orientation's k.beta axis coloured by stability verdict: `plot stability --J .. --a .. --b .. OUT.png|OUT.svg`.
+    Stability(crate::stability_cmd::PlotStabilityArgs),
 }
 
 /// Arguments of `plot atlas`.
@@ -564,7 +566,10 @@ pub fn read_rows(path: &Path) -> Result<Vec<SweepRecord>, CliError> {
 
 /// Runs `plot ...`.
 pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
-    let PlotCommand::Atlas(args) = cmd;
+    let args = match cmd {
+        PlotCommand::Atlas(a) => a,
+        PlotCommand::Stability(a) => return crate::stability_cmd::run_plot_stability(a),
+    };
     let rows = read_rows(&args.input)?;
     let rows: Vec<&SweepRecord> = rows
         .iter()

@@ -1,0 +1,757 @@
+//! The exact path: an equilibrium in a real number field `Q(theta*)`, every sign decided
+//! exactly, and the `k_beta` ranges with real algebraic ends.
+
+use super::formulas::{
+    cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3,
+};
+use super::{decide, pick, StabilityError, Verdict, VerdictKind, Which};
+use crate::exact::{Rational, RationalInterval};
+use crate::gyrostat::circle::Circle;
+use crate::gyrostat::frame::round_out;
+use crate::interval::Interval;
+use crate::gyrostat::input::Problem;
+use crate::gyrostat::solve::{ieval, Orientation, Realises};
+use crate::poly::{QPoly, ZPoly};
+use crate::roots::RealAlgebraic;
+use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
+
+/// An equilibrium whose frame and moment lie in the real number field `Q(theta*)`, `theta*` a
+/// real root of a square-free `m` over `Q` (isolated): `beta`, `gamma`, `k` are polynomials in
+/// `theta` over `Q` (reduced modulo `m`). `k` is the base moment; [`ExactEquilibrium::classify`]
+/// uses `k + k_beta beta`.
+///
+/// Every sign is exact: an element `e(theta*)` is first bounded on the isolating interval (an
+/// interval that excludes 0 decides), else its sign is the Tarski query of `e` against `m` on
+/// the isolating interval ([`RealAlgebraic::sign_of`]), which is exact and detects `e(theta*) = 0`.
+#[derive(Debug, Clone)]
+pub struct ExactEquilibrium {
+    j: [Rational; 3],
+    theta: RealAlgebraic,
+    field: FieldModulus,
+    alpha: [QPoly; 3],
+    beta: [QPoly; 3],
+    gamma: [QPoly; 3],
+    k: [QPoly; 3],
+    theta_iv: RationalInterval,
+    /// Enclosures of `J`, `beta`, `gamma`, `k` for the filters: `f64` and dyadic rationals.
+    filters: Filters,
+}
+
+#[derive(Debug, Clone)]
+struct FieldModulus(QPoly);
+
+#[derive(Debug, Clone)]
+struct Filters {
+    j: [Interval; 3],
+    beta: [Interval; 3],
+    gamma: [Interval; 3],
+    k: [Interval; 3],
+    rbeta: [RationalInterval; 3],
+    rgamma: [RationalInterval; 3],
+    rk: [RationalInterval; 3],
+}
+
+impl Filters {
+    fn new(
+        j: &[Rational; 3],
+        theta: &RealAlgebraic,
+        beta: &[QPoly; 3],
+        gamma: &[QPoly; 3],
+        k: &[QPoly; 3],
+    ) -> Filters {
+        const BITS: u64 = 160;
+        let mut t = theta.clone();
+        t.refine(BITS as i64);
+        let ti = theta_interval(&t);
+        let enc = |v: &[QPoly; 3]| v.clone().map(|x| round_out(&ieval(&x, &ti), BITS));
+        let (rbeta, rgamma, rk) = (enc(beta), enc(gamma), enc(k));
+        let fl = |v: &[RationalInterval; 3]| {
+            v.clone().map(|x| {
+                Interval::from_rational(&x.lo).hull(&Interval::from_rational(&x.hi))
+            })
+        };
+        Filters {
+            j: j.clone().map(|x| Interval::from_rational(&x)),
+            beta: fl(&rbeta),
+            gamma: fl(&rgamma),
+            k: fl(&rk),
+            rbeta,
+            rgamma,
+            rk,
+        }
+    }
+}
+
+/// Where a range end comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EndSource {
+    /// A root of `det C(k_beta)` (an eigenvalue of `C` crosses zero).
+    DetC,
+    /// A root of the discriminant of `P(mu)` in `k_beta` (two roots `mu` meet).
+    Discriminant,
+}
+
+impl EndSource {
+    /// `"det C"` or `"discriminant"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EndSource::DetC => "det C",
+            EndSource::Discriminant => "discriminant",
+        }
+    }
+}
+
+/// One end of a `k_beta` range: a real algebraic number, a root of the square-free
+/// polynomial over `Q` ([`RangeEnd::polynomial`]) obtained as the norm (resultant with the
+/// defining polynomial `m` of `theta*`) of `det C(k_beta)` or of the discriminant of `P(mu)`.
+#[derive(Debug, Clone)]
+pub struct RangeEnd {
+    /// The end (isolated exactly; refine or print with its methods).
+    pub value: RealAlgebraic,
+    /// The condition it is a root of.
+    pub source: EndSource,
+    /// `false` when the verdicts on both sides agree but the end could not be proved to be a
+    /// non-boundary point (a possible tangency of `det C` or of the discriminant): kept as an
+    /// end, never merged on a guess.
+    pub verdict_changes: bool,
+}
+
+impl RangeEnd {
+    /// The square-free integer polynomial the end is a root of.
+    pub fn polynomial(&self) -> &ZPoly {
+        self.value.polynomial()
+    }
+}
+
+/// An open interval of `k_beta` (`None` = unbounded) on which the verdict is constant.
+#[derive(Debug, Clone)]
+pub struct RangePiece {
+    /// Lower end (`None`: `-inf`).
+    pub lo: Option<RangeEnd>,
+    /// Upper end (`None`: `+inf`).
+    pub hi: Option<RangeEnd>,
+    /// The verdict at every `k_beta` of the open interval.
+    pub kind: VerdictKind,
+    /// The rational point of the interval at which the verdict was decided exactly.
+    pub sample: Rational,
+}
+
+/// The verdict for every `k_beta`: sorted, disjoint open intervals covering the line except
+/// their ends. Guarantee: on each piece the verdict is constant and equal to `kind` (every
+/// `k_beta` at which `det C` or the discriminant of `P(mu)` vanishes is among the ends, the
+/// verdict changes only there, and it was decided exactly at the piece's sample point).
+#[derive(Debug, Clone)]
+pub struct KBetaRanges {
+    /// The pieces, by increasing `k_beta`.
+    pub pieces: Vec<RangePiece>,
+}
+
+impl KBetaRanges {
+    /// The pieces with verdict `kind`.
+    pub fn of(&self, kind: VerdictKind) -> impl Iterator<Item = &RangePiece> {
+        self.pieces.iter().filter(move |p| p.kind == kind)
+    }
+
+    /// The distinct range ends, increasing.
+    pub fn ends(&self) -> Vec<&RangeEnd> {
+        self.pieces.iter().filter_map(|p| p.hi.as_ref()).collect()
+    }
+}
+
+fn one() -> Rational {
+    Rational::from(1u32)
+}
+
+/// `a^-1 mod m` (extended Euclid over Q), `None` if `gcd(a, m) != 1`.
+fn inverse_mod(a: &QPoly, m: &QPoly) -> Option<QPoly> {
+    let (mut r0, mut r1) = (m.clone(), a.div_rem(m).ok()?.1);
+    let (mut s0, mut s1) = (QPoly::zero(), QPoly::constant(one()));
+    while !r1.is_zero() {
+        let (q, r) = r0.div_rem(&r1).ok()?;
+        let s = s0.sub(&q.mul(&s1));
+        r0 = r1;
+        r1 = r;
+        s0 = s1;
+        s1 = s;
+    }
+    if r0.degree() != Some(0) {
+        return None;
+    }
+    let c = one() / r0.coeff(0);
+    Some(s0.scale(&c).div_rem(m).ok()?.1)
+}
+
+fn zpoly_signed(e: &QPoly) -> ZPoly {
+    // d > 0: the same sign as e everywhere
+    e.to_zpoly_with_denominator().0
+}
+
+fn theta_interval(t: &RealAlgebraic) -> RationalInterval {
+    let (lo, hi) = t.interval();
+    RationalInterval::new(lo, hi)
+}
+
+impl ExactEquilibrium {
+    /// An equilibrium given exactly in `Q(theta*)`: `theta` (with its square-free defining
+    /// polynomial `m`), the principal moments and `alpha`, `beta`, `gamma`, `k` as polynomials
+    /// in `theta`. The caller guarantees it is an equilibrium (the analysis assumes `C`
+    /// symmetric; [`ExactEquilibrium::is_symmetric`] checks it exactly).
+    pub fn new(
+        j: [Rational; 3],
+        theta: RealAlgebraic,
+        alpha: [QPoly; 3],
+        beta: [QPoly; 3],
+        gamma: [QPoly; 3],
+        k: [QPoly; 3],
+    ) -> ExactEquilibrium {
+        let mut theta = theta;
+        theta.refine(64);
+        let m = theta.polynomial().to_qpoly().monic();
+        let ar = FieldArith { m: m.clone() };
+        let red = |v: [QPoly; 3]| v.map(|c| ar.reduce(&c));
+        let (beta, gamma, k) = (red(beta), red(gamma), red(k));
+        let filters = Filters::new(&j, &theta, &beta, &gamma, &k);
+        ExactEquilibrium {
+            j,
+            theta_iv: theta_interval(&theta),
+            theta,
+            field: FieldModulus(m),
+            alpha: red(alpha),
+            beta,
+            gamma,
+            k,
+            filters,
+        }
+    }
+
+    /// A rational equilibrium (the field `Q`): e.g. the rigid body's axis-aligned ones.
+    pub fn rational(
+        j: [Rational; 3],
+        alpha: [Rational; 3],
+        beta: [Rational; 3],
+        gamma: [Rational; 3],
+        k: [Rational; 3],
+    ) -> ExactEquilibrium {
+        let c = |v: [Rational; 3]| v.map(QPoly::constant);
+        ExactEquilibrium::new(
+            j,
+            RealAlgebraic::from_rational(&Rational::from(0u32)),
+            c(alpha),
+            c(beta),
+            c(gamma),
+            c(k),
+        )
+    }
+
+    /// The exact form of an orientation of the inverse problem (`k` with `k_beta = 0`; pass
+    /// the wanted `k_beta` to the methods). The orientation is located on the circle of frames
+    /// of `b` (or of the mirror, [`Circle`]) as a root `t*` of the circle quartic (or
+    /// `t = infinity`), the number field is `Q(t*)` and the frame is `N(t)/(1 + t^2)`; the root
+    /// is the unique one whose frame enclosure meets the orientation's.
+    ///
+    /// Errors: [`StabilityError::NotExactlyUnit`] (no circle), [`StabilityError::Continuum`],
+    /// [`StabilityError::Unmatched`] (not expected for an orientation of `problem`).
+    pub fn from_orientation(
+        problem: &Problem,
+        o: &Orientation,
+    ) -> Result<ExactEquilibrium, StabilityError> {
+        if !problem.is_exactly_unit() {
+            return Err(StabilityError::NotExactlyUnit);
+        }
+        let cp = if o.realises == Realises::Mirror {
+            problem.mirror()
+        } else {
+            problem.clone()
+        };
+        let circle = Circle::new(&cp).map_err(|_| StabilityError::NotExactlyUnit)?;
+        if circle.is_continuum() {
+            return Err(StabilityError::Continuum);
+        }
+        let j = problem.moments().clone();
+        let meets = |a: &RationalInterval, b: &RationalInterval| !(a.hi < b.lo || b.hi < a.lo);
+        let frame_meets = |f: &[[RationalInterval; 3]; 3]| {
+            (0..3).all(|i| meets(&f[0][i], &o.alpha[i]) && meets(&f[2][i], &o.gamma[i]))
+        };
+        if circle.infinity_is_root() {
+            let f = circle.frame_at_infinity();
+            let fi = f.clone().map(|v| v.map(RationalInterval::point));
+            if frame_meets(&fi) {
+                // t = infinity is a rational frame; finite roots have other frames, but check
+                // that no finite root also meets before accepting
+                let finite = Self::finite_candidates(&circle);
+                if finite.is_empty() || Self::match_finite(&circle, finite, &frame_meets).is_none()
+                {
+                    let [al, be, ga] = f;
+                    let k = moment_rational(&j, &al, &be, &ga);
+                    return Ok(ExactEquilibrium::rational(j, al, be, ga, k));
+                }
+            }
+        }
+        let finite = Self::finite_candidates(&circle);
+        let t = Self::match_finite(&circle, finite, &frame_meets).ok_or(StabilityError::Unmatched)?;
+        Ok(Self::on_circle(&j, &circle, t))
+    }
+
+    fn finite_candidates(circle: &Circle) -> Vec<RealAlgebraic> {
+        let g = circle.quartic().to_primitive_zpoly();
+        if g.degree().unwrap_or(0) == 0 {
+            return Vec::new();
+        }
+        RealAlgebraic::real_roots(&g.squarefree_part()).unwrap_or_default()
+    }
+
+    fn match_finite(
+        circle: &Circle,
+        mut cands: Vec<RealAlgebraic>,
+        frame_meets: &dyn Fn(&[[RationalInterval; 3]; 3]) -> bool,
+    ) -> Option<RealAlgebraic> {
+        let mut bits = 64;
+        while bits <= 4096 {
+            for c in cands.iter_mut() {
+                c.refine(bits);
+            }
+            cands.retain(|c| {
+                let ti = theta_interval(c);
+                let den = RationalInterval::point(one()).add(&ti.square());
+                let f = circle
+                    .numerators_ref()
+                    .clone()
+                    .map(|n| n.map(|p| ieval(&p, &ti).div(&den).expect("1 + t^2 > 0")));
+                frame_meets(&f)
+            });
+            match cands.len() {
+                0 => return None,
+                1 => return cands.pop(),
+                _ => bits *= 2,
+            }
+        }
+        None
+    }
+
+    fn on_circle(j: &[Rational; 3], circle: &Circle, t: RealAlgebraic) -> ExactEquilibrium {
+        let mut t = t;
+        let mut m = t.polynomial().to_qpoly().monic();
+        let den = QPoly::new(vec![one(), Rational::from(0u32), one()]);
+        // 1 + t^2 is invertible modulo m unless m has the factor t^2 + 1 (no real root): drop it
+        let g = den.gcd(&m);
+        if g.degree().unwrap_or(0) > 0 {
+            m = m.div_rem(&g).expect("g != 0").0.monic();
+            let (lo, hi) = t.interval();
+            t = RealAlgebraic::new(&m.to_primitive_zpoly(), &lo, &hi).expect("still isolating");
+        }
+        let inv = inverse_mod(&den, &m).expect("coprime");
+        let ar = FieldArith { m: m.clone() };
+        let nums = circle.numerators_ref();
+        let vec = |n: &[QPoly; 3]| -> [QPoly; 3] { std::array::from_fn(|i| ar.mul(&n[i], &inv)) };
+        let (al, be, ga) = (vec(&nums[0]), vec(&nums[1]), vec(&nums[2]));
+        let jq = j.clone().map(QPoly::constant);
+        let jdot = |u: &[QPoly; 3], v: &[QPoly; 3]| {
+            let mut s = QPoly::zero();
+            for i in 0..3 {
+                s = s.add(&ar.mul(&ar.mul(&jq[i], &u[i]), &v[i]));
+            }
+            s
+        };
+        let ka = jdot(&al, &be).neg();
+        let kg = jdot(&ga, &be).scale(&Rational::from(-4));
+        let k: [QPoly; 3] = std::array::from_fn(|i| ar.mul(&ka, &al[i]).add(&ar.mul(&kg, &ga[i])));
+        ExactEquilibrium::new(j.clone(), t, al, be, ga, k)
+    }
+
+    fn ar(&self) -> FieldArith {
+        FieldArith {
+            m: self.field.0.clone(),
+        }
+    }
+
+    /// The real algebraic number `theta*` generating the field (`t*` on the circle).
+    pub fn theta(&self) -> &RealAlgebraic {
+        &self.theta
+    }
+
+    /// The exact sign of the field element `e` at `theta*`.
+    pub(crate) fn sign(&self, e: &QPoly) -> i32 {
+        let e = self.ar().reduce(e);
+        if e.is_zero() {
+            return 0;
+        }
+        if let Some(s) = ieval(&e, &self.theta_iv).sign() {
+            if s != 0 {
+                return s;
+            }
+        }
+        self.theta.sign_of(&zpoly_signed(&e))
+    }
+
+    /// A rigorous enclosure of the field element `e` at `theta*`, about `2^-bits` wide.
+    #[allow(dead_code)]
+    pub(crate) fn enclose(&self, e: &QPoly, bits: u64) -> RationalInterval {
+        let mut t = self.theta.clone();
+        t.refine(bits as i64);
+        ieval(e, &theta_interval(&t))
+    }
+
+    fn k_at(&self, k_beta: &Rational) -> [QPoly; 3] {
+        std::array::from_fn(|i| self.k[i].add(&self.beta[i].scale(k_beta)))
+    }
+
+    pub(crate) fn quantities_at(&self, k_beta: &Rational) -> Quantities<QPoly> {
+        let ar = self.ar();
+        let j = self.j.clone().map(QPoly::constant);
+        quantities(&ar, &j, &self.beta, &self.gamma, &self.k_at(k_beta))
+    }
+
+    /// The exact verdict at `k + k_beta beta`.
+    ///
+    /// ```
+    /// use resultant_toolkit::exact::Rational;
+    /// use resultant_toolkit::gyrostat::stability::{ExactEquilibrium, VerdictKind};
+    /// let q = |v: [i64; 3]| v.map(Rational::from);
+    /// // rigid body, J = (1, 2, 3): beta = e3, gamma = e1 is the Lagrange configuration
+    /// let e = ExactEquilibrium::rational(q([1, 2, 3]), q([0, -1, 0]), q([0, 0, 1]), q([1, 0, 0]), q([0, 0, 0]));
+    /// assert_eq!(e.classify(&Rational::from(0)).kind, VerdictKind::Lyapunov);
+    /// ```
+    pub fn classify(&self, k_beta: &Rational) -> Verdict {
+        // the f64 filter, then dyadic enclosures: a verdict they decide is proved
+        let f = &self.filters;
+        let kb = Interval::from_rational(k_beta);
+        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+        if let Some(v) = super::classify_float(&f.j, &f.beta, &f.gamma, &k) {
+            return v;
+        }
+        let kr: [RationalInterval; 3] =
+            std::array::from_fn(|i| f.rk[i].add(&f.rbeta[i].scale(k_beta)));
+        let v = super::classify_enclosure(&self.j, &f.rbeta, &f.rgamma, &kr);
+        if v.kind != VerdictKind::Undecided {
+            return v;
+        }
+        self.classify_exact(k_beta)
+    }
+
+    /// [`ExactEquilibrium::classify`] with the filters off: every sign from the exact
+    /// field arithmetic (the reference the filters are tested against).
+    pub fn classify_exact(&self, k_beta: &Rational) -> Verdict {
+        let q = self.quantities_at(k_beta);
+        decide(&mut |w| Some(self.sign(pick(&q, w))))
+    }
+
+    /// `true` iff `C` is exactly symmetric at `theta*` (it is at every equilibrium).
+    pub fn is_symmetric(&self, k_beta: &Rational) -> bool {
+        let q = self.quantities_at(k_beta);
+        let c = &q.c;
+        [(0, 1), (0, 2), (1, 2)]
+            .iter()
+            .all(|&(r, s)| self.sign(&c[r][s].sub(&c[s][r])) == 0)
+    }
+
+    /// Enclosures (width about `2^-bits`) of `C`, of `G` and of the coefficients `p0..p3` of
+    /// `P(mu)` at `k + k_beta beta`.
+    #[allow(clippy::type_complexity)]
+    pub fn enclosures(
+        &self,
+        k_beta: &Rational,
+        bits: u64,
+    ) -> (
+        M3<RationalInterval>,
+        M3<RationalInterval>,
+        [RationalInterval; 4],
+    ) {
+        let q = self.quantities_at(k_beta);
+        let mut t = self.theta.clone();
+        t.refine(bits as i64);
+        let ti = theta_interval(&t);
+        let e = |x: &QPoly| ieval(x, &ti);
+        (
+            q.c.clone().map(|r| r.map(|x| e(&x))),
+            q.g.clone().map(|r| r.map(|x| e(&x))),
+            q.p.clone().map(|x| e(&x)),
+        )
+    }
+
+    /// Enclosures of `beta`, `gamma`, `k + k_beta beta` (for the enclosure path and tests).
+    pub fn frame_enclosures(&self, k_beta: &Rational, bits: u64) -> [[RationalInterval; 3]; 4] {
+        let mut t = self.theta.clone();
+        t.refine(bits as i64);
+        let ti = theta_interval(&t);
+        let e = |v: &[QPoly; 3]| v.clone().map(|x| ieval(&x, &ti));
+        [
+            e(&self.alpha),
+            e(&self.beta),
+            e(&self.gamma),
+            e(&self.k_at(k_beta)),
+        ]
+    }
+
+    /// The coefficients of `P(mu)` as polynomials in `k_beta` over the field: entry
+    /// `[i][d]` is the coefficient of `mu^i k_beta^d` (degree at most 2 in `k_beta`, because
+    /// `k_beta` enters only the two rows and columns orthogonal to `beta`). Each is a
+    /// polynomial in `theta` (reduced modulo its defining polynomial).
+    pub fn characteristic(&self) -> [[QPoly; 3]; 4] {
+        let f0 = self.quantities_at(&Rational::from(0)).p;
+        let f1 = self.quantities_at(&Rational::from(1)).p;
+        let fm = self.quantities_at(&Rational::from(-1)).p;
+        let half = Rational::from_signeds(1, 2);
+        std::array::from_fn(|i| {
+            let a = f0[i].clone();
+            let b = f1[i].sub(&fm[i]).scale(&half);
+            let c = f1[i].add(&fm[i]).scale(&half).sub(&f0[i]);
+            [a, b, c]
+        })
+    }
+
+    /// The norm `N(f) = Res_theta(m, f)` (up to a constant factor) of `f in Q(theta)[s]`, a
+    /// polynomial over `Q` whose real roots include those of `f(theta*, s)`: the determinant
+    /// of the matrix of multiplication by `f` on the basis `1, theta, .., theta^(n-1)`.
+    fn norm(&self, f: &[QPoly]) -> QPoly {
+        let ar = self.ar();
+        let n = self.field.0.degree().unwrap_or(0).max(1);
+        let mut mat = vec![vec![QPoly::zero(); n]; n];
+        for (p, fp) in f.iter().enumerate() {
+            let mut basis = QPoly::constant(one());
+            for col in 0..n {
+                let v = ar.mul(&basis, fp);
+                for (row, c) in v.coeffs().iter().enumerate() {
+                    if row < n {
+                        mat[row][col] = mat[row][col].add(&QPoly::monomial(c.clone(), p));
+                    }
+                }
+                basis = ar.mul(&basis, &QPoly::x());
+            }
+        }
+        det_poly(&mat)
+    }
+
+    /// The verdict for every `k_beta` ([`KBetaRanges`]).
+    ///
+    /// Method (`docs/stability.md`): with `p_i(k_beta)` the coefficients of `P(mu)`
+    /// ([`ExactEquilibrium::characteristic`]), the verdict can change only where `p_0 = det C`
+    /// or the discriminant `D(k_beta)` of `P(mu)` vanishes (elsewhere the eigenvalue signs of
+    /// `C` and the root configuration of `P(mu)` are locally constant). Their norms over `Q`
+    /// are square-freed and their real roots isolated exactly; between consecutive roots the
+    /// verdict is decided exactly at a rational sample. A root where both sides agree is
+    /// dropped (merged) only if `det C` and `D` are proved nonzero there (then it is an
+    /// ordinary point); otherwise it stays an end (a possible tangency: the boundary value
+    /// itself is then `undecided`, or unproved).
+    pub fn k_beta_ranges(&self) -> KBetaRanges {
+        let ch = self.characteristic();
+        let ar = self.ar();
+        let pa = PolyOver { f: &ar };
+        let p: [Vec<QPoly>; 4] = ch.clone().map(|c| c.to_vec());
+        let disc = cubic_discriminant(&pa, &p);
+        let det = p[0].clone();
+        let mut cands: Vec<RangeEnd> = Vec::new();
+        for (f, source) in [(&det, EndSource::DetC), (&disc, EndSource::Discriminant)] {
+            let nf = self.norm(f);
+            if nf.is_zero() {
+                continue;
+            }
+            let z = nf.to_primitive_zpoly();
+            if z.degree().unwrap_or(0) == 0 {
+                continue;
+            }
+            for r in RealAlgebraic::real_roots(&z.squarefree_part()).unwrap_or_default() {
+                cands.push(RangeEnd {
+                    value: r,
+                    source,
+                    verdict_changes: true,
+                });
+            }
+        }
+        cands.sort_by(|a, b| a.value.compare(&b.value));
+        cands.dedup_by(|b, a| a.value.compare(&b.value) == std::cmp::Ordering::Equal);
+        // samples between consecutive candidates
+        let mut samples = Vec::with_capacity(cands.len() + 1);
+        if cands.is_empty() {
+            samples.push(Rational::from(0));
+        } else {
+            let (lo, _) = cands[0].value.interval();
+            samples.push(Rational::simplest_rational_in_open_interval(
+                &(&lo - Rational::from(2)),
+                &lo,
+            ));
+            for i in 0..cands.len() - 1 {
+                let s = separate(&mut cands, i);
+                samples.push(s);
+            }
+            let (_, hi) = cands[cands.len() - 1].value.interval();
+            samples.push(Rational::simplest_rational_in_open_interval(
+                &hi,
+                &(&hi + Rational::from(2)),
+            ));
+        }
+        let kinds: Vec<VerdictKind> = samples.iter().map(|s| self.classify(s).kind).collect();
+        // merge across candidates that are ordinary points
+        let mut pieces: Vec<RangePiece> = Vec::new();
+        let mut current = RangePiece {
+            lo: None,
+            hi: None,
+            kind: kinds[0],
+            sample: samples[0].clone(),
+        };
+        for (i, mut c) in cands.into_iter().enumerate() {
+            let (left, right) = (kinds[i], kinds[i + 1]);
+            let merge = left == right && self.ordinary_point(&c.value, &det, &disc, left, &ch);
+            if merge {
+                continue;
+            }
+            c.verdict_changes = left != right;
+            current.hi = Some(c.clone());
+            pieces.push(current);
+            current = RangePiece {
+                lo: Some(c),
+                hi: None,
+                kind: right,
+                sample: samples[i + 1].clone(),
+            };
+        }
+        pieces.push(current);
+        KBetaRanges { pieces }
+    }
+
+    /// `true` if the verdict at the algebraic `r` is proved equal to that of its neighbours
+    /// (`kind` on both sides): `det C(r) != 0` and (for a non-Lyapunov side) `D(r) != 0`.
+    fn ordinary_point(
+        &self,
+        r: &RealAlgebraic,
+        det: &[QPoly],
+        disc: &[QPoly],
+        kind: VerdictKind,
+        _ch: &[[QPoly; 3]; 4],
+    ) -> bool {
+        if let Some(q) = r.to_rational() {
+            return self.classify(&q).kind == kind;
+        }
+        let need_disc = kind != VerdictKind::Lyapunov;
+        let mut r = r.clone();
+        let mut t = self.theta.clone();
+        for bits in [64i64, 128, 256] {
+            r.refine(bits);
+            t.refine(bits);
+            let ri = theta_interval(&r);
+            let ti = theta_interval(&t);
+            let nonzero = |f: &[QPoly]| {
+                let mut acc = RationalInterval::point(Rational::from(0));
+                for c in f.iter().rev() {
+                    acc = acc.mul(&ri).add(&ieval(c, &ti));
+                }
+                acc.sign().is_some_and(|s| s != 0)
+            };
+            if nonzero(det) && (!need_disc || nonzero(disc)) {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// The exact sign of `p_i` etc. at `k_beta`, for [`super::output`].
+    pub(crate) fn sign_at(&self, k_beta: &Rational, w: Which) -> i32 {
+        let q = self.quantities_at(k_beta);
+        self.sign(pick(&q, w))
+    }
+}
+
+/// The frame and moment of a rational frame: `k = -(alpha.J.beta) alpha - 4 (gamma.J.beta) gamma`.
+fn moment_rational(
+    j: &[Rational; 3],
+    al: &[Rational; 3],
+    be: &[Rational; 3],
+    ga: &[Rational; 3],
+) -> [Rational; 3] {
+    let jd = |u: &[Rational; 3], v: &[Rational; 3]| -> Rational {
+        (0..3).map(|i| &j[i] * &u[i] * &v[i]).sum()
+    };
+    let ka = -jd(al, be);
+    let kg = Rational::from(-4) * jd(ga, be);
+    std::array::from_fn(|i| &ka * &al[i] + &kg * &ga[i])
+}
+
+/// A rational strictly between `cands[i]` and `cands[i + 1]` (distinct), refining them.
+fn separate(cands: &mut [RangeEnd], i: usize) -> Rational {
+    let mut bits = 16i64;
+    loop {
+        let (al, h) = cands[i].value.interval();
+        let (l, bh) = cands[i + 1].value.interval();
+        if h < l {
+            return Rational::simplest_rational_in_open_interval(&h, &l);
+        }
+        if h == l && al < h && l < bh {
+            // both in open intervals: a < h < b
+            return h;
+        }
+        bits *= 2;
+        cands[i].value.refine(bits);
+        cands[i + 1].value.refine(bits);
+    }
+}
+
+/// Laplace expansion of a small square matrix of polynomials.
+fn det_poly(m: &[Vec<QPoly>]) -> QPoly {
+    let n = m.len();
+    if n == 1 {
+        return m[0][0].clone();
+    }
+    if n == 2 {
+        return m[0][0].mul(&m[1][1]).sub(&m[0][1].mul(&m[1][0]));
+    }
+    let mut acc = QPoly::zero();
+    for col in 0..n {
+        if m[0][col].is_zero() {
+            continue;
+        }
+        let minor: Vec<Vec<QPoly>> = m[1..]
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .enumerate()
+                    .filter(|(c, _)| *c != col)
+                    .map(|(_, x)| x.clone())
+                    .collect()
+            })
+            .collect();
+        let t = m[0][col].mul(&det_poly(&minor));
+        acc = if col % 2 == 0 { acc.add(&t) } else { acc.sub(&t) };
+    }
+    acc
+}
+
+/// Polynomials in `k_beta` with coefficients in the number field.
+struct PolyOver<'a> {
+    f: &'a FieldArith,
+}
+
+impl Arith for PolyOver<'_> {
+    type T = Vec<QPoly>;
+    fn rat(&self, q: &Rational) -> Vec<QPoly> {
+        vec![QPoly::constant(q.clone())]
+    }
+    fn add(&self, a: &Vec<QPoly>, b: &Vec<QPoly>) -> Vec<QPoly> {
+        let n = a.len().max(b.len());
+        (0..n)
+            .map(|i| match (a.get(i), b.get(i)) {
+                (Some(x), Some(y)) => x.add(y),
+                (Some(x), None) => x.clone(),
+                (None, Some(y)) => y.clone(),
+                (None, None) => QPoly::zero(),
+            })
+            .collect()
+    }
+    fn sub(&self, a: &Vec<QPoly>, b: &Vec<QPoly>) -> Vec<QPoly> {
+        let nb: Vec<QPoly> = b.iter().map(|x| x.neg()).collect();
+        self.add(a, &nb)
+    }
+    fn mul(&self, a: &Vec<QPoly>, b: &Vec<QPoly>) -> Vec<QPoly> {
+        if a.is_empty() || b.is_empty() {
+            return Vec::new();
+        }
+        let mut out = vec![QPoly::zero(); a.len() + b.len() - 1];
+        for (i, x) in a.iter().enumerate() {
+            if x.is_zero() {
+                continue;
+            }
+            for (j, y) in b.iter().enumerate() {
+                out[i + j] = out[i + j].add(&self.f.mul(x, y));
+            }
+        }
+        out
+    }
+}
