@@ -212,7 +212,11 @@ impl StabilityStrips {
                 ))
                 .map_err(e)?;
             legend
-                .draw(&Text::new("given k.beta", (42, y), (FONT_FAMILY, 14).into_font()))
+                .draw(&Text::new(
+                    "given k.beta",
+                    (42, y),
+                    (FONT_FAMILY, 14).into_font(),
+                ))
                 .map_err(e)?;
         }
         root.present().map_err(e)?;

@@ -7,9 +7,9 @@ use crate::{usage, CliError, OutputFormat};
 use clap::Args;
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::stability::{stability_report, StabilityReport, VerdictKind};
-use resultant_toolkit::roots::RealAlgebraic;
 use resultant_toolkit::gyrostat::{Orientation, Problem, SolveOptions};
 use resultant_toolkit::plot::stability::{StabilityPiece, StabilityRow, StabilityStrips};
+use resultant_toolkit::roots::RealAlgebraic;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -97,7 +97,9 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
         )));
     }
     if args.format == OutputFormat::Latex {
-        return Err(usage("--format latex is not available for stability; use text or json"));
+        return Err(usage(
+            "--format latex is not available for stability; use text or json",
+        ));
     }
     let p = args.case.problem()?;
     let k_beta = parse_k_beta(&args.k_beta)?;
@@ -135,7 +137,10 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
             "continuum": continuum,
             "orientations": orientations,
         });
-        println!("{}", serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.to_string()))?
+        );
         return Ok(());
     }
     println!(
@@ -155,13 +160,20 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
             o.branch.describe(),
             o.realises.as_str()
         );
-        println!("  verdict: {} -- {}", r.verdict.kind.as_str(), r.verdict.reason);
+        println!(
+            "  verdict: {} -- {}",
+            r.verdict.kind.as_str(),
+            r.verdict.reason
+        );
         let strs = |v: &serde_json::Value| -> Vec<String> {
             v.as_array()
                 .map(|a| a.iter().map(|x| x.to_string().replace('"', "")).collect())
                 .unwrap_or_default()
         };
-        println!("  eigenvalues of C: {}", strs(&j["C_eigenvalues"]).join(", "));
+        println!(
+            "  eigenvalues of C: {}",
+            strs(&j["C_eigenvalues"]).join(", ")
+        );
         let mus: Vec<String> = j["mu"]
             .as_array()
             .map(|a| {
@@ -195,17 +207,17 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
         }
         let ends = r.ranges.ends();
         if !ends.is_empty() {
-            println!("  range ends (each a root of a polynomial over Q in k = k.beta):");
+            println!("  range ends (each a real root of a polynomial over Q in k.beta; --format json gives it):");
             for e in ends {
                 println!(
-                    "    {} (root of {}, from {}{})",
+                    "    {}: root of a polynomial of degree {} (the norm of {}){}",
                     algebraic_string(&e.value, d),
-                    e.polynomial().to_text("k"),
+                    e.polynomial().degree().unwrap_or(0),
                     e.source.as_str(),
                     if e.verdict_changes {
                         ""
                     } else {
-                        "; same verdict on both sides, kept as an end: not proved an ordinary point"
+                        "; the same verdict on both sides, but the end is not proved an ordinary point (det C or the discriminant may vanish there)"
                     }
                 );
             }
@@ -220,7 +232,9 @@ pub fn run_plot_stability(args: &PlotStabilityArgs) -> Result<(), CliError> {
     let k_beta = parse_k_beta(&args.k_beta)?;
     let (list, _) = reports(&p, &k_beta, 8)?;
     if list.is_empty() {
-        return Err(usage("this case has no isolated orientation: nothing to plot"));
+        return Err(usage(
+            "this case has no isolated orientation: nothing to plot",
+        ));
     }
     let f = |r: &Rational| resultant_toolkit::exact::rational_to_f64_nearest(r);
     let rows: Vec<StabilityRow> = list

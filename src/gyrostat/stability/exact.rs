@@ -1,16 +1,14 @@
 //! The exact path: an equilibrium in a real number field `Q(theta*)`, every sign decided
 //! exactly, and the `k_beta` ranges with real algebraic ends.
 
-use super::formulas::{
-    cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3,
-};
+use super::formulas::{cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3};
 use super::{decide, pick, StabilityError, Verdict, VerdictKind, Which};
 use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::circle::Circle;
 use crate::gyrostat::frame::round_out;
-use crate::interval::Interval;
 use crate::gyrostat::input::Problem;
 use crate::gyrostat::solve::{ieval, Orientation, Realises};
+use crate::interval::Interval;
 use crate::poly::{QPoly, ZPoly};
 use crate::roots::RealAlgebraic;
 use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
@@ -66,9 +64,8 @@ impl Filters {
         let enc = |v: &[QPoly; 3]| v.clone().map(|x| round_out(&ieval(&x, &ti), BITS));
         let (rbeta, rgamma, rk) = (enc(beta), enc(gamma), enc(k));
         let fl = |v: &[RationalInterval; 3]| {
-            v.clone().map(|x| {
-                Interval::from_rational(&x.lo).hull(&Interval::from_rational(&x.hi))
-            })
+            v.clone()
+                .map(|x| Interval::from_rational(&x.lo).hull(&Interval::from_rational(&x.hi)))
         };
         Filters {
             j: j.clone().map(|x| Interval::from_rational(&x)),
@@ -288,7 +285,8 @@ impl ExactEquilibrium {
             }
         }
         let finite = Self::finite_candidates(&circle);
-        let t = Self::match_finite(&circle, finite, &frame_meets).ok_or(StabilityError::Unmatched)?;
+        let t =
+            Self::match_finite(&circle, finite, &frame_meets).ok_or(StabilityError::Unmatched)?;
         Ok(Self::on_circle(&j, &circle, t))
     }
 
@@ -621,6 +619,19 @@ impl ExactEquilibrium {
         if let Some(q) = r.to_rational() {
             return self.classify(&q).kind == kind;
         }
+        // the verdict proved on a whole enclosure of r (k_beta an interval)
+        let f = &self.filters;
+        let mut rr = r.clone();
+        for bits in [64i64, 160] {
+            rr.refine(bits);
+            let ri = theta_interval(&rr);
+            let kr: [RationalInterval; 3] =
+                std::array::from_fn(|i| f.rk[i].add(&f.rbeta[i].mul(&ri)));
+            let v = super::classify_enclosure(&self.j, &f.rbeta, &f.rgamma, &kr);
+            if v.kind != VerdictKind::Undecided {
+                return v.kind == kind;
+            }
+        }
         let need_disc = kind != VerdictKind::Lyapunov;
         let mut r = r.clone();
         let mut t = self.theta.clone();
@@ -709,7 +720,11 @@ fn det_poly(m: &[Vec<QPoly>]) -> QPoly {
             })
             .collect();
         let t = m[0][col].mul(&det_poly(&minor));
-        acc = if col % 2 == 0 { acc.add(&t) } else { acc.sub(&t) };
+        acc = if col % 2 == 0 {
+            acc.add(&t)
+        } else {
+            acc.sub(&t)
+        };
     }
     acc
 }

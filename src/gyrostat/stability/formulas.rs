@@ -175,9 +175,7 @@ pub(crate) fn gyroscopic<A: Arith>(
     let s = skew(ar, &h);
     let a = j_skew(ar, j, beta);
     let b = skew_j(ar, beta, j);
-    std::array::from_fn(|r| {
-        std::array::from_fn(|c| ar.sub(&ar.add(&a[r][c], &b[r][c]), &s[r][c]))
-    })
+    std::array::from_fn(|r| std::array::from_fn(|c| ar.sub(&ar.add(&a[r][c], &b[r][c]), &s[r][c])))
 }
 
 fn pmul<A: Arith>(ar: &A, a: &[A::T], b: &[A::T]) -> Vec<A::T> {
@@ -206,12 +204,7 @@ fn padd<A: Arith>(ar: &A, a: &[A::T], b: &[A::T], sub: bool) -> Vec<A::T> {
 }
 
 /// The coefficients of `det(J lambda^2 + G lambda + C)`, `lambda^0 .. lambda^6`.
-pub(crate) fn char_poly<A: Arith>(
-    ar: &A,
-    j: &[A::T; 3],
-    g: &M3<A::T>,
-    c: &M3<A::T>,
-) -> Vec<A::T> {
+pub(crate) fn char_poly<A: Arith>(ar: &A, j: &[A::T; 3], g: &M3<A::T>, c: &M3<A::T>) -> Vec<A::T> {
     let e = |r: usize, s: usize| -> Vec<A::T> {
         vec![
             c[r][s].clone(),

@@ -176,6 +176,16 @@ pub(crate) fn decide(sign: &mut dyn FnMut(Which) -> Option<i32>) -> Verdict {
             _ => None,
         }
     };
+    // a coefficient <= 0: not all roots mu are real and negative (a real-rooted cubic with
+    // negative roots has positive coefficients), and none is 0 (det C != 0): some root mu is
+    // positive or non-real, so some lambda has Re lambda > 0 -- whatever the discriminant
+    let coeffs = coefficients(sign);
+    if coeffs == Some(false) {
+        return Verdict::new(
+            Unstable,
+            "C has two negative eigenvalues and a coefficient of P(mu) is <= 0: a root mu is positive or non-real, so a root lambda has Re lambda > 0",
+        );
+    }
     match sign(Which::Disc) {
         None => Verdict::new(
             Undecided,
@@ -185,14 +195,10 @@ pub(crate) fn decide(sign: &mut dyn FnMut(Which) -> Option<i32>) -> Verdict {
             Unstable,
             "C has two negative eigenvalues and the discriminant of P(mu) is negative: a non-real pair mu, so a root lambda with Re lambda > 0",
         ),
-        Some(s) => match coefficients(sign) {
-            None => Verdict::new(
+        Some(s) => match coeffs {
+            None | Some(false) => Verdict::new(
                 Undecided,
                 "C has two negative eigenvalues, but the signs of the coefficients of P(mu) are not decided",
-            ),
-            Some(false) => Verdict::new(
-                Unstable,
-                "C has two negative eigenvalues; the roots mu are real and a coefficient of P(mu) is <= 0: a root mu > 0",
             ),
             Some(true) if s > 0 => Verdict::new(
                 Gyroscopic,

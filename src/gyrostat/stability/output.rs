@@ -208,7 +208,8 @@ fn from_f64(x: f64) -> Rational {
 /// Certified enclosures of the eigenvalues of the symmetric `C` (increasing), by bisection on
 /// the inertia count [`count_below`], started from `f64` approximations.
 fn eigenvalues(c: &M3<RationalInterval>, digits: usize) -> [(Rational, Rational); 3] {
-    let mid: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|s| to_f64(&c[r][s].midpoint())));
+    let mid: [[f64; 3]; 3] =
+        std::array::from_fn(|r| std::array::from_fn(|s| to_f64(&c[r][s].midpoint())));
     let approx = sym_eigen_f64(&mid);
     let bound: f64 = mid
         .iter()
@@ -279,8 +280,9 @@ fn sym_eigen_f64(a: &[[f64; 3]; 3]) -> [f64; 3] {
     }
     let p2 = (a[0][0] - q).powi(2) + (a[1][1] - q).powi(2) + (a[2][2] - q).powi(2) + 2.0 * p1;
     let p = (p2 / 6.0).sqrt();
-    let b: [[f64; 3]; 3] =
-        std::array::from_fn(|r| std::array::from_fn(|s| (a[r][s] - if r == s { q } else { 0.0 }) / p));
+    let b: [[f64; 3]; 3] = std::array::from_fn(|r| {
+        std::array::from_fn(|s| (a[r][s] - if r == s { q } else { 0.0 }) / p)
+    });
     let detb = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1])
         - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0])
         + b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
@@ -353,7 +355,12 @@ fn mu_roots(p: &[RationalInterval; 4], disc: i32, digits: usize, bits: u64) -> V
     let Some(r) = bracket(reals[0]) else {
         return approx
             .iter()
-            .map(|z| ((from_f64(z.0), from_f64(z.0)), (from_f64(z.1), from_f64(z.1))))
+            .map(|z| {
+                (
+                    (from_f64(z.0), from_f64(z.0)),
+                    (from_f64(z.1), from_f64(z.1)),
+                )
+            })
             .collect();
     };
     let ri = RationalInterval::new(r.0.clone(), r.1.clone());
@@ -370,7 +377,9 @@ fn mu_roots(p: &[RationalInterval; 4], disc: i32, digits: usize, bits: u64) -> V
     let im2 = modsq.sub(&re.square());
     let iv = |x: &RationalInterval| (x.lo.clone(), x.hi.clone());
     if disc < 0 {
-        let im = im2.sqrt(bits).unwrap_or_else(|| RationalInterval::new(Rational::from(0), im2.hi.clone().max(Rational::from(0))));
+        let im = im2.sqrt(bits).unwrap_or_else(|| {
+            RationalInterval::new(Rational::from(0), im2.hi.clone().max(Rational::from(0)))
+        });
         out.push((r, zero()));
         out.push((iv(&re), (-im.hi.clone(), -im.lo.clone())));
         out.push((iv(&re), iv(&im)));
