@@ -500,6 +500,7 @@ impl ExactEquilibrium {
     /// The norm `N(f) = Res_theta(m, f)` (up to a constant factor) of `f in Q(theta)[s]`, a
     /// polynomial over `Q` whose real roots include those of `f(theta*, s)`: the determinant
     /// of the matrix of multiplication by `f` on the basis `1, theta, .., theta^(n-1)`.
+    #[allow(clippy::needless_range_loop)]
     fn norm(&self, f: &[QPoly]) -> QPoly {
         let ar = self.ar();
         let n = self.field.0.degree().unwrap_or(0).max(1);

@@ -212,7 +212,7 @@ pub(crate) fn decide(sign: &mut dyn FnMut(Which) -> Option<i32>) -> Verdict {
     }
 }
 
-fn pick<'a, T>(q: &'a Quantities<T>, w: Which) -> &'a T {
+fn pick<T>(q: &Quantities<T>, w: Which) -> &T {
     match w {
         Which::Det => &q.p[0],
         Which::C11 => &q.c11,
