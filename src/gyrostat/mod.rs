@@ -28,6 +28,7 @@ pub mod report;
 mod roots_bridge;
 mod solution;
 mod solve;
+pub mod stability;
 mod sweep;
 mod symbolic;
 mod system;
