@@ -19,6 +19,7 @@
 
 pub mod batch_line;
 mod circle;
+pub mod direct;
 mod fast;
 mod frame;
 mod input;

@@ -1,0 +1,328 @@
+//! The direct problem: every relative equilibrium of a gyrostat on a circular orbit for given
+//! principal moments `J` and gyrostatic moment `k`, with a certified count.
+//!
+//! An equilibrium is a right-handed orthonormal frame `(alpha, beta, gamma)` (orbital axes in
+//! body coordinates: along-track, orbit normal, radial) with
+//! `beta x (J beta + k) = 3 gamma x J gamma`.
+//!
+//! Method (derivation and failure modes in `docs/direct.md`): the equations are reduced to the
+//! along-track axis `alpha`. If `alpha` is not an eigenvector of `J`, then with
+//! `m = alpha x J alpha`, `n = m x alpha`, the frame is an equilibrium iff
+//! `G1 = |m|^2 - (alpha.k)^2 = 0` and `G2 = 4 m.J.n - (alpha.k)(m.k) = 0` on the unit sphere,
+//! and then `gamma = -m/(alpha.k)`, `beta = gamma x alpha` (the *generic branch*, every point a
+//! different equilibrium, `alpha` and `-alpha` both). The curves are projected from a generic
+//! rational point of the projective plane, the resultant (degree 20 = 8 complex isotropic
+//! points, removed exactly, + 12) is isolated exactly, the real eigenvector points that satisfy
+//! the equations without being generic equilibria are divided out exactly, and each real root
+//! is lifted through the first subresultant, whose leading coefficient is proved nonzero there.
+//! Every check that fails rejects the projection and another one is tried. If `alpha` is an
+//! eigenvector (the *eigenvector branch*: `k` with a zero component, or a symmetric body), the
+//! remaining condition is one polynomial equation of degree at most 4 on a circle.
+//!
+//! ```
+//! use resultant_toolkit::gyrostat::direct::{DirectOptions, DirectProblem};
+//! let p = DirectProblem::new(["1.1", "1.5", "1.9"].map(Into::into),
+//!     ["0.3", "-0.2", "0.25"].map(Into::into)).unwrap();
+//! let s = p.solve(&DirectOptions::default()).unwrap();
+//! assert_eq!(s.count(), Some(16));
+//! // k = 0: the 24 axis-aligned equilibria
+//! let p0 = DirectProblem::new(["1", "2", "3"].map(Into::into), ["0", "0", "0"].map(Into::into)).unwrap();
+//! assert_eq!(p0.solve(&DirectOptions::default()).unwrap().count(), Some(24));
+//! ```
+
+mod eliminant;
+mod reconstruct;
+mod special;
+
+use crate::exact::{f64_exact, parse_number, Integer, Rational, RationalInterval};
+use crate::gyrostat::frame::{IVec3, Vec3};
+use crate::gyrostat::input::Number;
+use thiserror::Error;
+
+/// Validated data of the direct problem: `0 < J1 <= J2 <= J3` and any `k`, exact rationals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DirectProblem {
+    j: Vec3,
+    k: Vec3,
+}
+
+/// A bad input of the direct problem: the field (`"J"` or `"k"`) and the reason.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("{field}: {reason}")]
+pub struct DirectInputError {
+    /// `"J"` or `"k"`.
+    pub field: &'static str,
+    /// What is wrong.
+    pub reason: String,
+}
+
+/// Why no certified answer was given.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum DirectError {
+    /// Every projection tried was rejected, or an enclosure could not be made tight enough.
+    #[error("undecided: {reason}")]
+    Undecided {
+        /// What failed.
+        reason: String,
+    },
+}
+
+/// Options of [`DirectProblem::solve`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DirectOptions {
+    /// Bits of the enclosures (absolute width about `2^-bits` for well-conditioned cases).
+    pub bits: u64,
+    /// Projections tried before giving up (each is a different random change of coordinates).
+    pub max_projections: u32,
+}
+
+impl Default for DirectOptions {
+    fn default() -> Self {
+        DirectOptions {
+            bits: 128,
+            max_projections: 12,
+        }
+    }
+}
+
+impl DirectOptions {
+    /// Enough bits to certify `digits` significant digits in well-conditioned cases.
+    pub fn for_digits(digits: usize) -> Self {
+        DirectOptions {
+            bits: (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 48,
+            ..Default::default()
+        }
+    }
+}
+
+/// Which branch of the method found an equilibrium.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EquilibriumBranch {
+    /// `alpha` is not an eigenvector of `J` (the resultant pipeline).
+    Generic,
+    /// `alpha` is an eigenvector of `J` (the circle equation).
+    Eigenvector,
+}
+
+/// One relative equilibrium, as rigorous enclosures (every interval contains the true value).
+#[derive(Debug, Clone)]
+pub struct Equilibrium {
+    /// The branch that found it.
+    pub branch: EquilibriumBranch,
+    /// `true` if it is a multiple solution (on the bifurcation set: a double root of the
+    /// eliminant); it is still one proved, isolated equilibrium.
+    pub degenerate: bool,
+    /// Along-track axis in body coordinates.
+    pub alpha: IVec3,
+    /// Orbit normal in body coordinates.
+    pub beta: IVec3,
+    /// Local vertical in body coordinates (`gamma = alpha x beta`).
+    pub gamma: IVec3,
+    /// `C = [alpha | beta | gamma]` (row `i`: body axis `i`), orbital -> body.
+    pub dcm: [IVec3; 3],
+    /// Unit quaternion `(w, x, y, z)`, scalar first, of `C` (`v_body = q v_orbital q^-1`), as
+    /// the crate's [`crate::gyrostat::Orientation`].
+    pub quaternion: [RationalInterval; 4],
+    /// Maximum absolute residual of the equation and of orthonormality at the midpoints of
+    /// the enclosures (exact rational).
+    pub residual: Rational,
+    /// Enclosure of `beta x (J beta + k) - 3 gamma x J gamma` over the enclosures: contains 0.
+    pub equation_enclosure: IVec3,
+}
+
+/// The answer of [`DirectProblem::solve`].
+#[derive(Debug, Clone)]
+pub struct DirectSolution {
+    /// `Some(reason)` if the equilibria are not isolated (a continuum): no count is given.
+    pub continuum: Option<String>,
+    /// Every equilibrium (empty for a continuum), in a deterministic order.
+    pub equilibria: Vec<Equilibrium>,
+    /// How many projections were tried (1 unless a projection was rejected).
+    pub projections_tried: u32,
+}
+
+impl DirectSolution {
+    /// The certified number of equilibria, `None` for a continuum.
+    pub fn count(&self) -> Option<usize> {
+        self.continuum.is_none().then_some(self.equilibria.len())
+    }
+}
+
+fn resolve(n: &Number, field: &'static str, i: usize) -> Result<Rational, DirectInputError> {
+    let bad = |reason: String| DirectInputError { field, reason };
+    match n {
+        Number::Exact(q) => Ok(q.clone()),
+        Number::Text(s) => {
+            parse_number(s).map_err(|e| bad(format!("component {}: {e}", i + 1)))
+        }
+        Number::Float(x) => f64_exact(*x)
+            .ok_or_else(|| bad(format!("component {} is not finite ({x})", i + 1))),
+    }
+}
+
+impl DirectProblem {
+    /// Parses and validates `J` (`0 < J1 <= J2 <= J3`) and `k` (decimals and floats taken at
+    /// their exact values). Errors name the field.
+    pub fn new(j: [Number; 3], k: [Number; 3]) -> Result<Self, DirectInputError> {
+        let jv = [0, 1, 2]
+            .map(|i| resolve(&j[i], "J", i))
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
+        let kv = [0, 1, 2]
+            .map(|i| resolve(&k[i], "k", i))
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
+        Self::from_rationals(
+            [jv[0].clone(), jv[1].clone(), jv[2].clone()],
+            [kv[0].clone(), kv[1].clone(), kv[2].clone()],
+        )
+    }
+
+    /// Validates exact data.
+    pub fn from_rationals(j: Vec3, k: Vec3) -> Result<Self, DirectInputError> {
+        if j.iter().any(|x| *x <= 0u32) {
+            return Err(DirectInputError {
+                field: "J",
+                reason: "principal moments must be positive".into(),
+            });
+        }
+        if !(j[0] <= j[1] && j[1] <= j[2]) {
+            return Err(DirectInputError {
+                field: "J",
+                reason: "principal moments must be ordered J1 <= J2 <= J3".into(),
+            });
+        }
+        Ok(DirectProblem { j, k })
+    }
+
+    /// The moments.
+    pub fn j(&self) -> &Vec3 {
+        &self.j
+    }
+
+    /// The gyrostatic moment.
+    pub fn k(&self) -> &Vec3 {
+        &self.k
+    }
+
+    /// Integer data `D (J - J1 I)`, `D k` with `D` the common denominator.
+    fn integer_data(&self) -> ([Integer; 3], [Integer; 3]) {
+        let shifted: Vec3 = [0, 1, 2].map(|i| &self.j[i] - &self.j[0]);
+        let mut d = Integer::from(1u32);
+        for q in shifted.iter().chain(self.k.iter()) {
+            let den = Integer::from(q.denominator_ref().clone());
+            d = lcm(&d, &den);
+        }
+        let dq = Rational::from(d);
+        let toi = |q: &Rational| -> Integer {
+            let v = q * &dq;
+            Integer::try_from(v).expect("integral after scaling")
+        };
+        (shifted.map(|q| toi(&q)), self.k.clone().map(|q| toi(&q)))
+    }
+
+    /// Every equilibrium, certified: the count is exact and every enclosure contains its
+    /// equilibrium. A continuum is reported as such (no count). Errors: [`DirectError`] with
+    /// the reason when no projection passed every check within `max_projections`.
+    pub fn solve(&self, opts: &DirectOptions) -> Result<DirectSolution, DirectError> {
+        let cases = match special::cases(&self.j, &self.k) {
+            Ok(c) => c,
+            Err(reason) => {
+                return Ok(DirectSolution {
+                    continuum: Some(reason),
+                    equilibria: Vec::new(),
+                    projections_tried: 0,
+                })
+            }
+        };
+        let (jz, kz) = self.integer_data();
+        let spurious: Vec<Vec3> = cases.iter().map(|c| c.dir.clone()).collect();
+        let mut reasons = Vec::new();
+        let mut proj = None;
+        let mut tried = 0;
+        for attempt in 0..opts.max_projections {
+            tried = attempt + 1;
+            match eliminant::project(eliminant::matrix(attempt), &jz, &kz, &spurious) {
+                Ok(p) => {
+                    proj = Some(p);
+                    break;
+                }
+                Err(eliminant::Rejection::ZeroResultant) if attempt >= 2 => {
+                    return Err(DirectError::Undecided {
+                        reason: "G1 and G2 share a common component (the resultant vanishes \
+                                 in every projection): a continuum of complex or real \
+                                 solutions that this method does not classify"
+                            .into(),
+                    });
+                }
+                Err(r) => reasons.push(r.as_str()),
+            }
+        }
+        let Some(proj) = proj else {
+            return Err(DirectError::Undecided {
+                reason: format!(
+                    "no generic projection among {} tried: {}",
+                    opts.max_projections,
+                    reasons.join("; ")
+                ),
+            });
+        };
+        let prec = opts.bits.max(32);
+        let mut out = Vec::new();
+        for pt in &proj.points {
+            let mut bits = prec;
+            let mut done = None;
+            for _ in 0..4 {
+                let mut x = pt.x.clone();
+                x.refine(bits as i64 + 16);
+                let (lo, hi) = x.interval();
+                let xi = RationalInterval::new(lo, hi);
+                if let Some(e) = reconstruct::generic(
+                    &self.j,
+                    &self.k,
+                    &proj.t,
+                    &proj.s11,
+                    &proj.s10,
+                    &xi,
+                    pt.multiple,
+                    bits,
+                ) {
+                    done = Some(e);
+                    break;
+                }
+                bits *= 2;
+            }
+            let Some([a, b]) = done else {
+                return Err(DirectError::Undecided {
+                    reason: "an enclosure of a generic equilibrium could not be made to exclude \
+                             alpha.k = 0"
+                        .into(),
+                });
+            };
+            out.push(a);
+            out.push(b);
+        }
+        for c in &cases {
+            for t in special::parameters(c) {
+                let Some([a, b]) = special::equilibria(&self.j, &self.k, c, &t, prec) else {
+                    return Err(DirectError::Undecided {
+                        reason: "an enclosure on the eigenvector branch failed".into(),
+                    });
+                };
+                out.push(a);
+                out.push(b);
+            }
+        }
+        Ok(DirectSolution {
+            continuum: None,
+            equilibria: out,
+            projections_tried: tried,
+        })
+    }
+}
+
+fn lcm(a: &Integer, b: &Integer) -> Integer {
+    use malachite::base::num::arithmetic::traits::Gcd;
+    let g = Integer::from(a.unsigned_abs_ref().gcd(b.unsigned_abs_ref()));
+    Integer::from((a * b).unsigned_abs_ref().clone()) / g
+}
