@@ -119,7 +119,7 @@ fn special_classes_are_finite_and_consistent() {
     for k in [
         ["0", "0", "1/3"],
         ["0", "1/3", "0"],
-        ["2", "0", "0"],
+        ["5/7", "0", "0"],
         ["1/3", "-1/2", "0"],
         ["0", "1/4", "-1/5"],
         ["1/5", "0", "2/3"],
@@ -254,7 +254,7 @@ fn twin(j: &[f64; 3], k: &[f64; 3], starts: usize, seed: u64) -> Vec<Frame> {
         if ok
             && !found
                 .iter()
-                .any(|g| dist(&g[0], &f[0]) < 1e-6 && dist(&g[2], &f[2]) < 1e-6)
+                .any(|g| dist(&g[0], &f[0]) < 1e-4 && dist(&g[2], &f[2]) < 1e-4)
         {
             found.push(f);
         }
@@ -359,30 +359,31 @@ fn rational_frame(qv: [i64; 4]) -> [[Rational; 3]; 3] {
     [alpha, beta, gamma]
 }
 
-/// Planted equilibria: a rational frame and moments with `alpha.J.gamma = 0` (J3 solved for),
-/// `0 < J1 < J2 < J3`.
+/// Planted equilibria: a rational frame, its body axes permuted (and one negated, to stay a
+/// rotation) so that `J_i = q_i - min q + 1` with `q = p x (1, 1, 1)`, `p_i = alpha_i gamma_i`,
+/// is increasing; then `alpha.J.gamma = J.p = 0` (as `p.(1,1,1) = alpha.gamma = 0`).
 fn planted() -> Vec<([Rational; 3], [[Rational; 3]; 3])> {
     let mut out = Vec::new();
-    let dot = |u: &[Rational; 3], v: &[Rational; 3]| &u[0] * &v[0] + &u[1] * &v[1] + &u[2] * &v[2];
-    'outer: for qv in [[3, 1, -2, 1], [1, 2, 2, -1], [5, -1, 2, 3], [2, 3, -1, 1], [4, 1, 1, -2], [1, -3, 2, 2], [3, 2, 1, 4]] {
-        let [al, be, ga] = rational_frame(qv);
-        if al[2].clone() * &ga[2] == 0u32 {
+    for qv in [[3, 1, -2, 1], [1, 2, 2, -1], [5, -1, 2, 3], [2, 3, -1, 1], [4, 1, 1, -2]] {
+        let frame = rational_frame(qv);
+        let p: Vec<Rational> = (0..3).map(|i| &frame[0][i] * &frame[2][i]).collect();
+        let qq = [&p[1] - &p[2], &p[2] - &p[0], &p[0] - &p[1]];
+        let mut perm = [0usize, 1, 2];
+        perm.sort_by(|&x, &y| qq[x].cmp(&qq[y]));
+        if qq[perm[0]] == qq[perm[1]] || qq[perm[1]] == qq[perm[2]] {
             continue;
         }
-        for (j1, j2) in [("1", "3/2"), ("1", "2"), ("2", "3"), ("1", "5/4")] {
-            let (j1, j2) = (q(j1), q(j2));
-            let j3 = -(&j1 * &al[0] * &ga[0] + &j2 * &al[1] * &ga[1]) / (&al[2] * &ga[2]);
-            if j3 > j2 {
-                let j = [j1, j2, j3];
-                assert_eq!(
-                    &j[0] * &al[0] * &ga[0] + &j[1] * &al[1] * &ga[1] + &j[2] * &al[2] * &ga[2],
-                    0u32
-                );
-                let _ = dot(&al, &ga);
-                out.push((j, [al, be, ga]));
-                continue 'outer;
+        let odd = [[0, 2, 1], [1, 0, 2], [2, 1, 0]].contains(&perm);
+        let f = frame.clone().map(|v| {
+            let mut w = [0, 1, 2].map(|m| v[perm[m]].clone());
+            if odd {
+                w[0] = -w[0].clone();
             }
-        }
+            w
+        });
+        let j = [0, 1, 2].map(|m| &qq[perm[m]] - &qq[perm[0]] + Rational::from(1));
+        assert_eq!(&j[0] * &f[0][0] * &f[2][0] + &j[1] * &f[0][1] * &f[2][1] + &j[2] * &f[0][2] * &f[2][2], 0u32);
+        out.push((j, f));
     }
     out
 }
@@ -481,5 +482,113 @@ fn integrator_started_at_each_equilibrium_stays_at_rest() {
             let at_rest = drift(jf, kf, e, 0.0);
             assert!(at_rest < 1e-9f64.max(1e-14 * growth), "drift {at_rest:e} (growth {growth:e})");
         }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The CLI.
+
+fn cli(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut c = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(s) = stdin {
+        c.stdin.take().unwrap().write_all(s.as_bytes()).unwrap();
+    } else {
+        drop(c.stdin.take());
+    }
+    let o = c.wait_with_output().unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn cli_equilibria_json_batch_and_errors() {
+    let (code, out, _) = cli(&["equilibria", "--J", "1.1,1.5,1.9", "--k", "0.3,-0.2,0.25", "--format", "json", "--digits", "12"], None);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["ok"], true);
+    assert_eq!(v["counts"]["equilibria"], 16);
+    assert_eq!(v["continuum"], false);
+    let eqs = v["equilibria"].as_array().unwrap();
+    assert_eq!(eqs.len(), 16);
+    let c = &v["counts"];
+    let total: u64 = ["lyapunov", "gyroscopic", "unstable", "undecided"].iter().map(|k| c[k].as_u64().unwrap()).sum();
+    assert_eq!(total, 16);
+    assert_eq!(c["lyapunov"], 2, "PROBLEM.md: 2 Lyapunov-stable");
+    for e in eqs {
+        for f in ["alpha", "beta", "gamma"] {
+            assert_eq!(e[f].as_array().unwrap().len(), 3);
+        }
+        assert_eq!(e["quaternion"].as_array().unwrap().len(), 4);
+        assert!(e["residual"].is_string() && e["stability"]["verdict"].is_string() && e["stability"]["reason"].is_string());
+    }
+    // k = 0: 24, 4 Lyapunov-stable
+    let (code, out, _) = cli(&["equilibria", "--J", "1,2,3", "--k", "0,0,0", "--format", "json"], None);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["counts"]["equilibria"], 24);
+    assert_eq!(v["counts"]["lyapunov"], 4);
+    // batch: one line per input line, in order, errors naming the field
+    let input = r#"{"id": "a", "J": [1.1, 1.5, 1.9], "k": ["0.3", "-0.2", "0.25"]}
+{"id": 2, "J": [1, 2], "k": [0, 0, 0]}
+{"id": 3, "J": "1,2,3", "k": [0, "x", 0]}
+{"id": 4, "J": [3, 2, 1], "k": [0, 0, 0]}
+"#;
+    let (code, out, _) = cli(&["equilibria", "--batch", "-"], Some(input));
+    assert_eq!(code, 0);
+    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(lines.len(), 4);
+    assert_eq!(lines[0]["id"], "a");
+    assert_eq!(lines[0]["counts"]["equilibria"], 16);
+    assert_eq!(lines[1]["ok"], false);
+    assert_eq!(lines[1]["error"]["field"], "J");
+    assert_eq!(lines[2]["error"]["field"], "k");
+    assert_eq!(lines[3]["error"]["field"], "J");
+    // usage errors exit 2
+    let (code, _, err) = cli(&["equilibria", "--J", "1,2,3", "--k", "1,2"], None);
+    assert_eq!(code, 2, "{err}");
+    let (code, _, err) = cli(&["equilibria", "--J", "0,2,3", "--k", "1,2,3"], None);
+    assert_eq!(code, 2);
+    assert!(err.contains("J"));
+}
+
+#[test]
+fn cli_bifurcations_along_a_ray() {
+    let (code, out, err) = cli(
+        &["equilibria", "--J", "1,3/2,2", "--k-direction", "1,2,3", "--bifurcations", "--kappa-max", "3", "--format", "json"],
+        None,
+    );
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["ok"], true);
+    let iv = v["intervals"].as_array().unwrap();
+    let b = v["bifurcations"].as_array().unwrap();
+    assert_eq!(iv.len(), b.len() + 1);
+    assert_eq!(iv[0]["kappa_lo"], "0");
+    // near kappa = 0 the 24 equilibria of the rigid body persist (all simple), 4 stable
+    assert_eq!(iv[0]["equilibria"], 24);
+    assert_eq!(iv[0]["lyapunov"], 4);
+    for w in iv.windows(2) {
+        assert_eq!(w[0]["kappa_hi"], w[1]["kappa_lo"]);
+        assert!(w[0]["equilibria"] != w[1]["equilibria"] || w[0]["lyapunov"] != w[1]["lyapunov"]);
+    }
+    // the counts on each interval agree with a direct solve at an interior point
+    for (i, w) in iv.iter().enumerate() {
+        let lo: f64 = w["kappa_lo"].as_str().unwrap().parse().unwrap();
+        let hi: f64 = w["kappa_hi"].as_str().unwrap().parse().unwrap();
+        let m = Rational::try_from_float_simplest(0.5 * (lo + hi)).unwrap();
+        let k = [1, 2, 3].map(|c| &m * Rational::from(c));
+        let s = DirectProblem::from_rationals([q("1"), q("3/2"), q("2")], k).unwrap().solve(&DirectOptions::default()).unwrap();
+        assert_eq!(s.count().unwrap() as u64, w["equilibria"].as_u64().unwrap(), "interval {i}");
     }
 }

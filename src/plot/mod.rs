@@ -22,6 +22,7 @@
 //! ```
 
 pub mod atlas;
+pub mod bifurcation;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

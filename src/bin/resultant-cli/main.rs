@@ -3,6 +3,7 @@
 //! Exit codes: 0 success; 2 usage or input errors; 1 internal failure.
 
 mod batch;
+mod equilibria;
 mod gyrostat_cmd;
 mod magnetic;
 mod polytools;
@@ -61,6 +62,8 @@ enum Command {
     Sturm(polytools::SturmArgs),
     /// The numbers of real roots of p at which q > 0, q = 0, q < 0.
     Tarski(polytools::TarskiArgs),
+    /// The direct problem: every relative equilibrium for given J and k, certified; --batch; --bifurcations along a ray.
+    Equilibria(equilibria::EquilibriaArgs),
 }
 
 /// An error of the command line: usage/input (exit 2) or internal (exit 1).
@@ -101,6 +104,7 @@ fn main() -> ExitCode {
             rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
         }
         Command::Magnetic(a) => magnetic::run(&a),
+        Command::Equilibria(a) => equilibria::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

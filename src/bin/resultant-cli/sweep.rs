@@ -476,6 +476,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
 pub enum PlotCommand {
     /// Map of certified orientation counts over the sphere from a sweep output (CSV or JSON Lines).
     Atlas(AtlasArgs),
+    /// Count and Lyapunov-stable count of the direct problem's equilibria against kappa (k = kappa u): `plot bifurcation --J .. --k-direction .. OUT.png|OUT.svg`.
+    Bifurcation(crate::equilibria::PlotBifurcationArgs),
 }
 
 /// Arguments of `plot atlas`.
@@ -564,7 +566,10 @@ pub fn read_rows(path: &Path) -> Result<Vec<SweepRecord>, CliError> {
 
 /// Runs `plot ...`.
 pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
-    let PlotCommand::Atlas(args) = cmd;
+    let args = match cmd {
+        PlotCommand::Atlas(a) => a,
+        PlotCommand::Bifurcation(b) => return crate::equilibria::run_plot_bifurcation(b),
+    };
     let rows = read_rows(&args.input)?;
     let rows: Vec<&SweepRecord> = rows
         .iter()

@@ -61,6 +61,7 @@ pub(crate) struct Projection {
     pub t: [[Integer; 3]; 3],
     pub s11: ZPoly,
     pub s10: ZPoly,
+    #[allow(dead_code)]
     pub eliminant: ZPoly,
     pub points: Vec<LiftedPoint>,
 }
@@ -92,11 +93,13 @@ fn scale3(j: &[Integer; 3], u: &[BPoly; 3]) -> [BPoly; 3] {
 }
 
 /// `G1`, `G2`, `|alpha|^2` and `alpha.J.alpha` as polynomials in `z` over `Z[x]`, with
-/// `alpha = T (x, 1, z)`.
+/// `alpha = T (x, 1, z)`, for the moment `sqrt(lam) k` (`G1`, `G2` depend on `k` only through
+/// `(alpha.k)^2` and `(alpha.k)(m.k)`, so `lam = kappa^2` enters linearly).
 pub(crate) fn curves(
     t: &[[Integer; 3]; 3],
     j: &[Integer; 3],
     k: &[Integer; 3],
+    lam: &Integer,
 ) -> (BPoly, BPoly, BPoly, BPoly) {
     let a: [BPoly; 3] = [0, 1, 2].map(|i| {
         UPoly::new(vec![
@@ -110,10 +113,11 @@ pub(crate) fn curves(
     let aa = dot(&a, &a);
     let ak = dot(&a, &[0, 1, 2].map(|i| bconst(&k[i])));
     let mk = dot(&m, &[0, 1, 2].map(|i| bconst(&k[i])));
-    let g1 = dot(&m, &m).sub_ref(&ak.mul_ref(&ak).mul_ref(&aa));
+    let l = bconst(lam);
+    let g1 = dot(&m, &m).sub_ref(&ak.mul_ref(&ak).mul_ref(&aa).mul_ref(&l));
     let g2 = dot(&m, &scale3(j, &n))
         .mul_ref(&UPoly::constant(zc(4)))
-        .sub_ref(&ak.mul_ref(&mk).mul_ref(&aa));
+        .sub_ref(&ak.mul_ref(&mk).mul_ref(&aa).mul_ref(&l));
     let aja = dot(&a, &ja);
     (g1, g2, aa, aja)
 }
@@ -178,7 +182,7 @@ pub(crate) fn project(
     if det3(&t) == 0u32 {
         return Err(Rejection::Singular);
     }
-    let (g1, g2, aa, aja) = curves(&t, j, k);
+    let (g1, g2, aa, aja) = curves(&t, j, k, &Integer::from(1u32));
     if g1.degree() != Some(4) || g2.degree() != Some(5) {
         return Err(Rejection::CentreOnCurve);
     }
@@ -264,4 +268,21 @@ fn s11_nonzero(x: &RealAlgebraic, s11: &ZPoly) -> bool {
         return true;
     }
     y.sign_of(s11) != 0
+}
+
+/// `R = Res_z(G2, G1)` and the primitive isotropic polynomial for the projection `t` and the
+/// moment `sqrt(lam) k`, without any check (used by the bifurcation search).
+pub(crate) fn resultant_at(
+    t: &[[Integer; 3]; 3],
+    j: &[Integer; 3],
+    k: &[Integer; 3],
+    lam: &Integer,
+) -> Option<(ZPoly, ZPoly)> {
+    let (g1, g2, aa, aja) = curves(t, j, k, lam);
+    let chain = SubresultantChain::new(&g2, &g1).ok()?;
+    let iso = resultant_quadratics(&aa, &aja);
+    if iso.is_zero() {
+        return None;
+    }
+    Some((chain.resultant(), iso.primitive_part()))
 }

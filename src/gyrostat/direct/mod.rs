@@ -30,9 +30,14 @@
 //! assert_eq!(p0.solve(&DirectOptions::default()).unwrap().count(), Some(24));
 //! ```
 
+pub mod bifurcation;
 mod eliminant;
+mod lyapunov;
 mod reconstruct;
 mod special;
+
+pub use bifurcation::{bifurcations, BifurcationInterval, Bifurcations};
+pub use lyapunov::LyapunovTest;
 
 use crate::exact::{f64_exact, parse_number, Integer, Rational, RationalInterval};
 use crate::gyrostat::frame::{IVec3, Vec3};
@@ -128,6 +133,8 @@ pub struct Equilibrium {
     pub residual: Rational,
     /// Enclosure of `beta x (J beta + k) - 3 gamma x J gamma` over the enclosures: contains 0.
     pub equation_enclosure: IVec3,
+    /// Sylvester's criterion on the enclosure of the stiffness matrix `C` (PROBLEM.md 4).
+    pub lyapunov: LyapunovTest,
 }
 
 /// The answer of [`DirectProblem::solve`].

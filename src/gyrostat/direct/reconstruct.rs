@@ -97,7 +97,9 @@ pub(crate) fn finish(
     let dcm = [0, 1, 2].map(|i| [alpha[i].clone(), beta[i].clone(), gamma[i].clone()]);
     let eq = equation(j, k, &beta, &gamma).map(|c| round_out(&c, prec));
     let residual = residual_at_midpoint(j, k, &alpha, &gamma);
+    let lyapunov = super::lyapunov::test(j, k, &beta, &gamma);
     Some(Equilibrium {
+        lyapunov,
         branch,
         degenerate,
         alpha,

@@ -1,0 +1,461 @@
+//! `resultant-cli equilibria`: every relative equilibrium for given J and k (the direct
+//! problem), certified; batches of cases; bifurcations along a ray k = kappa u; and
+//! `plot bifurcation`.
+
+use crate::{usage, CliError};
+use clap::{Args, ValueEnum};
+use resultant_toolkit::exact::{certified_significant, format_significant, parse_number, Rational, RationalInterval};
+use resultant_toolkit::gyrostat::direct::{
+    bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
+    DirectSolution, Equilibrium, LyapunovTest,
+};
+use resultant_toolkit::gyrostat::Number;
+use serde_json::{json, Value};
+use std::io::{BufRead, Write};
+use std::path::PathBuf;
+
+/// Output formats of `equilibria`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum EqFormat {
+    /// Human-readable text.
+    Text,
+    /// JSON.
+    Json,
+}
+
+/// Arguments of `equilibria`.
+#[derive(Args, Debug)]
+pub struct EquilibriaArgs {
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (exact: "3/2", "1.1", "1e-3").
+    #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
+    j: Option<String>,
+    /// Gyrostatic moment k1,k2,k3 (body frame, divided by the orbital rate).
+    #[arg(long = "k", allow_hyphen_values = true, value_name = "k1,k2,k3")]
+    k: Option<String>,
+    /// Direction u of the ray k = kappa u (with --bifurcations).
+    #[arg(long = "k-direction", allow_hyphen_values = true, value_name = "u1,u2,u3")]
+    k_direction: Option<String>,
+    /// Bifurcation values of kappa along the ray and the counts between them.
+    #[arg(long)]
+    bifurcations: bool,
+    /// Largest kappa of the ray (default: 4 J3 / max|u_i|).
+    #[arg(long = "kappa-max", value_name = "K")]
+    kappa_max: Option<String>,
+    /// Significant digits of the printed values (each one certified).
+    #[arg(long, default_value_t = 17)]
+    digits: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: EqFormat,
+    /// JSON lines {"id", "J", "k"} from FILE or - (stdin): one JSON output line per input line.
+    #[arg(long, value_name = "FILE|-")]
+    batch: Option<String>,
+}
+
+/// Arguments of `plot bifurcation`.
+#[derive(Args, Debug, Clone)]
+pub struct PlotBifurcationArgs {
+    /// Principal moments J1,J2,J3.
+    #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
+    j: String,
+    /// Direction u of the ray k = kappa u.
+    #[arg(long = "k-direction", allow_hyphen_values = true, value_name = "u1,u2,u3")]
+    k_direction: String,
+    /// Largest kappa (default: 4 J3 / max|u_i|).
+    #[arg(long = "kappa-max", value_name = "K")]
+    kappa_max: Option<String>,
+    /// Image to write: .png or .svg.
+    output: PathBuf,
+}
+
+const MAX_DIGITS: usize = 1000;
+
+fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(usage(format!(
+            "--{field} needs three comma-separated numbers, got {} in \"{s}\"",
+            parts.len()
+        )));
+    }
+    Ok([0, 1, 2].map(|i| Number::Text(parts[i].trim().to_string())))
+}
+
+fn exact3(field: &str, v: &[Number; 3]) -> Result<[Rational; 3], CliError> {
+    let mut out = Vec::new();
+    for (i, n) in v.iter().enumerate() {
+        let q = match n {
+            Number::Text(s) => parse_number(s)
+                .map_err(|e| usage(format!("--{field}: component {}: {e}", i + 1)))?,
+            Number::Exact(q) => q.clone(),
+            Number::Float(x) => resultant_toolkit::exact::f64_exact(*x)
+                .ok_or_else(|| usage(format!("--{field}: component {} is not finite", i + 1)))?,
+        };
+        out.push(q);
+    }
+    Ok([out[0].clone(), out[1].clone(), out[2].clone()])
+}
+
+/// A certified decimal string of an enclosure; an enclosure of a value too close to 0 to show
+/// `digits` digits prints as `0` with its bound: `"0 (|x| <= 1.2e-40)"`.
+fn decimal(v: &RationalInterval, digits: usize) -> String {
+    if v.lo == v.hi {
+        return format_significant(&v.lo, digits);
+    }
+    if let Some(s) = certified_significant(&v.lo, &v.hi, digits) {
+        return s;
+    }
+    if v.contains_zero() {
+        let m = if -v.lo.clone() > v.hi { -v.lo.clone() } else { v.hi.clone() };
+        return format!("0 (|x| <= {})", format_significant(&m, 2));
+    }
+    // not certified to `digits` digits: as many as are
+    for d in (1..digits).rev() {
+        if let Some(s) = certified_significant(&v.lo, &v.hi, d) {
+            return s;
+        }
+    }
+    format!("[{}, {}]", format_significant(&v.lo, 3), format_significant(&v.hi, 3))
+}
+
+fn verdict(e: &Equilibrium) -> (&'static str, &'static str) {
+    match e.lyapunov {
+        LyapunovTest::PositiveDefinite => (
+            "lyapunov",
+            "C positive definite: a strict minimum of U (Lyapunov's theorem with the Jacobi integral)",
+        ),
+        LyapunovTest::NegativeDeterminant => (
+            "unstable",
+            "det C < 0: an odd number of negative eigenvalues (Kelvin-Tait-Chetaev)",
+        ),
+        LyapunovTest::TwoNegative => (
+            "undecided",
+            "C has two negative eigenvalues: gyroscopic stability needs the classifier of gyrostat::stability, not in this build",
+        ),
+        LyapunovTest::Undecided => ("undecided", "an enclosure of a minor of C contains 0"),
+    }
+}
+
+fn counts_json(s: &DirectSolution) -> Value {
+    if s.continuum.is_some() {
+        return json!({"equilibria": null, "lyapunov": null, "gyroscopic": null, "unstable": null, "undecided": null});
+    }
+    let mut c = [0usize; 4];
+    for e in &s.equilibria {
+        match verdict(e).0 {
+            "lyapunov" => c[0] += 1,
+            "gyroscopic" => c[1] += 1,
+            "unstable" => c[2] += 1,
+            _ => c[3] += 1,
+        }
+    }
+    json!({"equilibria": s.equilibria.len(), "lyapunov": c[0], "gyroscopic": c[1], "unstable": c[2], "undecided": c[3]})
+}
+
+fn vec_json(v: &[RationalInterval], digits: usize) -> Value {
+    Value::Array(v.iter().map(|c| Value::String(decimal(c, digits))).collect())
+}
+
+fn solution_json(s: &DirectSolution, digits: usize) -> Value {
+    let eqs: Vec<Value> = s
+        .equilibria
+        .iter()
+        .map(|e| {
+            let (v, r) = verdict(e);
+            json!({
+                "alpha": vec_json(&e.alpha, digits),
+                "beta": vec_json(&e.beta, digits),
+                "gamma": vec_json(&e.gamma, digits),
+                "quaternion": vec_json(&e.quaternion, digits),
+                "residual": format_significant(&e.residual, 3),
+                "stability": {"verdict": v, "reason": r},
+            })
+        })
+        .collect();
+    let mut out = json!({
+        "ok": true,
+        "counts": counts_json(s),
+        "continuum": s.continuum.is_some(),
+        "equilibria": eqs,
+    });
+    if let Some(reason) = &s.continuum {
+        out["continuum_reason"] = Value::String(reason.clone());
+    }
+    out
+}
+
+fn solution_text(s: &DirectSolution, digits: usize) -> String {
+    let mut t = String::new();
+    if let Some(r) = &s.continuum {
+        t.push_str(&format!("continuum of equilibria: {r}\n"));
+        return t;
+    }
+    let c = counts_json(s);
+    t.push_str(&format!(
+        "equilibria: {} (certified)\nlyapunov: {}, gyroscopic: {}, unstable: {}, undecided: {}\n",
+        c["equilibria"], c["lyapunov"], c["gyroscopic"], c["unstable"], c["undecided"]
+    ));
+    for (i, e) in s.equilibria.iter().enumerate() {
+        let f = |v: &[RationalInterval]| v.iter().map(|c| decimal(c, digits)).collect::<Vec<_>>().join(", ");
+        let (v, r) = verdict(e);
+        t.push_str(&format!("#{}{}\n", i + 1, if e.degenerate { " (degenerate: a multiple solution)" } else { "" }));
+        t.push_str(&format!("  alpha      = ({})\n", f(&e.alpha)));
+        t.push_str(&format!("  beta       = ({})\n", f(&e.beta)));
+        t.push_str(&format!("  gamma      = ({})\n", f(&e.gamma)));
+        t.push_str(&format!("  quaternion = ({})\n", f(&e.quaternion)));
+        t.push_str(&format!("  residual   = {}\n", format_significant(&e.residual, 3)));
+        t.push_str(&format!("  stability  = {v} ({r})\n"));
+    }
+    t
+}
+
+fn options(digits: usize) -> DirectOptions {
+    DirectOptions::for_digits(digits)
+}
+
+fn solve_case(j: [Number; 3], k: [Number; 3], digits: usize) -> Result<DirectSolution, Value> {
+    let p = DirectProblem::new(j, k).map_err(|e| {
+        json!({"ok": false, "error": {"kind": "input", "field": e.field, "message": e.reason}})
+    })?;
+    p.solve(&options(digits)).map_err(|e| match e {
+        DirectError::Undecided { reason } => {
+            json!({"ok": false, "error": {"kind": "undecided", "message": reason}})
+        }
+    })
+}
+
+/// Runs `equilibria`.
+pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
+    if a.digits == 0 || a.digits > MAX_DIGITS {
+        return Err(usage(format!("--digits must be between 1 and {MAX_DIGITS}")));
+    }
+    if let Some(src) = &a.batch {
+        if a.j.is_some() || a.k.is_some() || a.bifurcations {
+            return Err(usage("--batch takes the cases from its input: no --J, --k or --bifurcations"));
+        }
+        return run_batch(src, a.digits);
+    }
+    let j = a.j.as_deref().ok_or_else(|| usage("missing --J J1,J2,J3"))?;
+    if a.bifurcations {
+        let u = a
+            .k_direction
+            .as_deref()
+            .ok_or_else(|| usage("--bifurcations needs --k-direction u1,u2,u3"))?;
+        if a.k.is_some() {
+            return Err(usage("--bifurcations takes --k-direction, not --k"));
+        }
+        return run_bifurcations(j, u, a.kappa_max.as_deref(), a.digits, a.format);
+    }
+    if a.k_direction.is_some() || a.kappa_max.is_some() {
+        return Err(usage("--k-direction and --kappa-max need --bifurcations"));
+    }
+    let k = a.k.as_deref().ok_or_else(|| usage("missing --k k1,k2,k3"))?;
+    let (jn, kn) = (split3("J", j)?, split3("k", k)?);
+    match solve_case(jn, kn, a.digits) {
+        Ok(s) => {
+            match a.format {
+                EqFormat::Json => println!("{}", solution_json(&s, a.digits)),
+                EqFormat::Text => print!("{}", solution_text(&s, a.digits)),
+            }
+            Ok(())
+        }
+        Err(v) => {
+            if v["error"]["kind"] == "input" {
+                Err(usage(format!(
+                    "--{}: {}",
+                    v["error"]["field"].as_str().unwrap_or(""),
+                    v["error"]["message"].as_str().unwrap_or("")
+                )))
+            } else {
+                if a.format == EqFormat::Json {
+                    println!("{v}");
+                }
+                Err(CliError::Internal(format!(
+                    "undecided: {}",
+                    v["error"]["message"].as_str().unwrap_or("")
+                )))
+            }
+        }
+    }
+}
+
+fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {
+    match v {
+        Value::Array(items) if items.len() == 3 => {
+            let mut out = Vec::new();
+            for (i, it) in items.iter().enumerate() {
+                match it {
+                    Value::String(s) => out.push(Number::Text(s.clone())),
+                    Value::Number(n) => out.push(Number::Text(n.to_string())),
+                    _ => return Err(format!("{field}: component {} must be a number or a string", i + 1)),
+                }
+            }
+            Ok([out[0].clone(), out[1].clone(), out[2].clone()])
+        }
+        Value::String(s) => {
+            let parts: Vec<&str> = s.split(',').collect();
+            if parts.len() != 3 {
+                return Err(format!("{field}: needs three comma-separated numbers"));
+            }
+            Ok([0, 1, 2].map(|i| Number::Text(parts[i].trim().to_string())))
+        }
+        Value::Null => Err(format!("{field}: missing")),
+        _ => Err(format!("{field}: must be an array of three numbers")),
+    }
+}
+
+fn run_batch(src: &str, digits: usize) -> Result<(), CliError> {
+    let reader: Box<dyn BufRead> = if src == "-" {
+        Box::new(std::io::BufReader::new(std::io::stdin()))
+    } else {
+        let f = std::fs::File::open(src).map_err(|e| usage(format!("--batch {src}: {e}")))?;
+        Box::new(std::io::BufReader::new(f))
+    };
+    let stdout = std::io::stdout();
+    let mut out = stdout.lock();
+    for (n, line) in reader.lines().enumerate() {
+        let line = line.map_err(|e| CliError::Internal(format!("reading --batch: {e}")))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let v: Value = match serde_json::from_str(&line) {
+            Ok(v) => v,
+            Err(e) => {
+                let o = json!({"id": null, "line": n + 1, "ok": false, "error": {"kind": "input", "field": "line", "message": format!("not JSON: {e}")}});
+                writeln!(out, "{o}").map_err(|e| CliError::Internal(e.to_string()))?;
+                continue;
+            }
+        };
+        let id = v.get("id").cloned().unwrap_or(Value::Null);
+        let parsed = json_number3(v.get("J").unwrap_or(&Value::Null), "J")
+            .map_err(|m| ("J", m))
+            .and_then(|j| json_number3(v.get("k").unwrap_or(&Value::Null), "k").map(|k| (j, k)).map_err(|m| ("k", m)));
+        let mut o = match parsed {
+            Err((field, m)) => json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}}),
+            Ok((j, k)) => match solve_case(j, k, digits) {
+                Ok(s) => solution_json(&s, digits),
+                Err(e) => e,
+            },
+        };
+        let mut obj = serde_json::Map::new();
+        obj.insert("id".into(), id);
+        if let Value::Object(m) = o.take() {
+            obj.extend(m);
+        }
+        writeln!(out, "{}", Value::Object(obj)).map_err(|e| CliError::Internal(e.to_string()))?;
+    }
+    Ok(())
+}
+
+struct RayResult {
+    direction: [Rational; 3],
+    kappa_max: Rational,
+    values: Vec<RationalInterval>,
+    steps: Vec<(Option<RationalInterval>, Option<RationalInterval>, usize, Option<usize>)>,
+}
+
+fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<RayResult, CliError> {
+    let jq = exact3("J", &split3("J", j)?)?;
+    let uq = exact3("k-direction", &split3("k-direction", u)?)?;
+    DirectProblem::from_rationals(jq.clone(), uq.clone()).map_err(|e| usage(format!("--{}: {}", e.field, e.reason)))?;
+    if uq.iter().all(|c| *c == 0u32) {
+        return Err(usage("--k-direction: the direction must be nonzero"));
+    }
+    let kappa_max = match kmax {
+        Some(s) => {
+            let q = parse_number(s).map_err(|e| usage(format!("--kappa-max: {e}")))?;
+            if q <= 0u32 {
+                return Err(usage("--kappa-max: must be positive"));
+            }
+            q
+        }
+        None => {
+            let m = uq.iter().map(|c| if *c < 0u32 { -c.clone() } else { c.clone() }).max().expect("3");
+            Rational::from(4u32) * &jq[2] / m
+        }
+    };
+    let b = bifurcations(&jq, &uq, &kappa_max, &options(digits.min(30)))
+        .map_err(|DirectError::Undecided { reason }| CliError::Internal(format!("undecided: {reason}")))?;
+    let bits = (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 16;
+    let values = b.values.iter().map(|l| kappa_enclosure(l, bits)).collect();
+    let steps = b
+        .intervals
+        .iter()
+        .map(|iv| {
+            (
+                iv.lo.as_ref().map(|l| kappa_enclosure(l, bits)),
+                iv.hi.as_ref().map(|l| kappa_enclosure(l, bits)),
+                iv.equilibria,
+                iv.lyapunov,
+            )
+        })
+        .collect();
+    Ok(RayResult { direction: uq, kappa_max, values, steps })
+}
+
+fn run_bifurcations(j: &str, u: &str, kmax: Option<&str>, digits: usize, format: EqFormat) -> Result<(), CliError> {
+    let r = compute_ray(j, u, kmax, digits)?;
+    let zero = "0".to_string();
+    let kmax_s = format_significant(&r.kappa_max, digits);
+    match format {
+        EqFormat::Json => {
+            let intervals: Vec<Value> = r
+                .steps
+                .iter()
+                .map(|(lo, hi, n, l)| {
+                    json!({
+                        "kappa_lo": lo.as_ref().map_or(zero.clone(), |v| decimal(v, digits)),
+                        "kappa_hi": hi.as_ref().map_or(kmax_s.clone(), |v| decimal(v, digits)),
+                        "equilibria": n,
+                        "lyapunov": l,
+                    })
+                })
+                .collect();
+            let o = json!({
+                "ok": true,
+                "direction": r.direction.iter().map(|c| format_significant(c, digits)).collect::<Vec<_>>(),
+                "bifurcations": r.values.iter().map(|v| decimal(v, digits)).collect::<Vec<_>>(),
+                "intervals": intervals,
+            });
+            println!("{o}");
+        }
+        EqFormat::Text => {
+            println!("bifurcation values of kappa in (0, {kmax_s}): {}", r.values.len());
+            for v in &r.values {
+                println!("  kappa = {}", decimal(v, digits));
+            }
+            for (lo, hi, n, l) in &r.steps {
+                println!(
+                    "  {} < kappa < {}: {} equilibria, {} Lyapunov-stable",
+                    lo.as_ref().map_or(zero.clone(), |v| decimal(v, digits)),
+                    hi.as_ref().map_or(kmax_s.clone(), |v| decimal(v, digits)),
+                    n,
+                    l.map_or("undecided".to_string(), |x| x.to_string())
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Runs `plot bifurcation`.
+pub fn run_plot_bifurcation(a: &PlotBifurcationArgs) -> Result<(), CliError> {
+    match a.output.extension().and_then(|e| e.to_str()) {
+        Some("png") | Some("svg") => {}
+        _ => return Err(usage(format!("{}: the output must end in .png or .svg", a.output.display()))),
+    }
+    let r = compute_ray(&a.j, &a.k_direction, a.kappa_max.as_deref(), 17)?;
+    let f = |v: &RationalInterval| resultant_toolkit::exact::rational_to_f64_nearest(&v.midpoint());
+    let kmax = resultant_toolkit::exact::rational_to_f64_nearest(&r.kappa_max);
+    let steps: Vec<resultant_toolkit::plot::bifurcation::Step> = r
+        .steps
+        .iter()
+        .map(|(lo, hi, n, l)| (lo.as_ref().map_or(0.0, f), hi.as_ref().map_or(kmax, f), *n, *l))
+        .collect();
+    let values: Vec<f64> = r.values.iter().map(f).collect();
+    let title = format!("Equilibria along k = kappa ({})", a.k_direction);
+    resultant_toolkit::plot::bifurcation::draw_bifurcation(&title, &steps, &values, &a.output)
+        .map_err(|e| CliError::Internal(e.to_string()))?;
+    eprintln!("wrote {}", a.output.display());
+    Ok(())
+}

@@ -1,0 +1,99 @@
+//! The Lyapunov test of `PROBLEM.md` section 4, on enclosures: `C` positive definite (a strict
+//! minimum of `U`, stable by Lyapunov's theorem) or `det C < 0` (unstable by
+//! Kelvin-Tait-Chetaev). Everything else is left undecided here: the full classifier
+//! (gyroscopic stabilisation, the roots of `P(mu)`) belongs to `gyrostat::stability`.
+//!
+//! `C = ([beta] J - [J beta] - [k]) [beta] - 3 ([gamma] J - [J gamma]) [gamma]`, with `[v]` the
+//! cross-product matrix. Each entry is enclosed by interval arithmetic on the enclosures of
+//! `beta`, `gamma`, so every leading principal minor computed from them encloses the true one.
+
+use crate::exact::{Rational, RationalInterval};
+use crate::gyrostat::frame::{IVec3, Vec3};
+
+type M3 = [[RationalInterval; 3]; 3];
+
+fn zero() -> RationalInterval {
+    RationalInterval::point(Rational::from(0u32))
+}
+
+fn cross_matrix(v: &IVec3) -> M3 {
+    [
+        [zero(), v[2].neg(), v[1].clone()],
+        [v[2].clone(), zero(), v[0].neg()],
+        [v[1].neg(), v[0].clone(), zero()],
+    ]
+}
+
+fn mul(a: &M3, b: &M3) -> M3 {
+    [0, 1, 2].map(|i| {
+        [0, 1, 2].map(|j| {
+            a[i][0]
+                .mul(&b[0][j])
+                .add(&a[i][1].mul(&b[1][j]))
+                .add(&a[i][2].mul(&b[2][j]))
+        })
+    })
+}
+
+fn sub(a: &M3, b: &M3) -> M3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| a[i][j].sub(&b[i][j])))
+}
+
+fn times_diag(a: &M3, j: &Vec3) -> M3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|c| a[i][c].scale(&j[c])))
+}
+
+/// The stiffness matrix `C` on enclosures.
+pub(crate) fn stiffness(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> M3 {
+    let jb: IVec3 = [0, 1, 2].map(|i| beta[i].scale(&j[i]));
+    let jbk: IVec3 = [0, 1, 2].map(|i| jb[i].add(&RationalInterval::point(k[i].clone())));
+    let jg: IVec3 = [0, 1, 2].map(|i| gamma[i].scale(&j[i]));
+    let b = cross_matrix(beta);
+    let g = cross_matrix(gamma);
+    let first = mul(&sub(&times_diag(&b, j), &cross_matrix(&jbk)), &b);
+    let second = mul(&sub(&times_diag(&g, j), &cross_matrix(&jg)), &g);
+    let three = Rational::from(3u32);
+    [0, 1, 2].map(|i| [0, 1, 2].map(|c| first[i][c].sub(&second[i][c].scale(&three))))
+}
+
+/// The outcome of the Lyapunov test.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LyapunovTest {
+    /// `C` is proved positive definite (Sylvester's criterion on the enclosures).
+    PositiveDefinite,
+    /// `det C < 0` is proved: an odd number of negative eigenvalues, unstable.
+    NegativeDeterminant,
+    /// `det C > 0` with `C` proved indefinite (two negative eigenvalues): stable or not
+    /// according to the gyroscopic test, which is not done here.
+    TwoNegative,
+    /// An enclosure touches zero (degenerate, or too wide).
+    Undecided,
+}
+
+/// Sylvester's criterion on the enclosure of `C`.
+pub(crate) fn test(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
+    let c = stiffness(j, k, beta, gamma);
+    let m1 = c[0][0].clone();
+    let m2 = c[0][0].mul(&c[1][1]).sub(&c[0][1].mul(&c[1][0]));
+    let det = c[0][0]
+        .mul(&c[1][1].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][1])))
+        .sub(&c[0][1].mul(&c[1][0].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][0]))))
+        .add(&c[0][2].mul(&c[1][0].mul(&c[2][1]).sub(&c[1][1].mul(&c[2][0]))));
+    match det.sign() {
+        Some(-1) => LyapunovTest::NegativeDeterminant,
+        Some(1) => {
+            if m1.sign() == Some(1) && m2.sign() == Some(1) {
+                LyapunovTest::PositiveDefinite
+            } else if m1.sign() == Some(-1)
+                || m2.sign() == Some(-1)
+                || c[1][1].sign() == Some(-1)
+                || c[2][2].sign() == Some(-1)
+            {
+                LyapunovTest::TwoNegative
+            } else {
+                LyapunovTest::Undecided
+            }
+        }
+        _ => LyapunovTest::Undecided,
+    }
+}
