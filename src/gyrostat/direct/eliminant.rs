@@ -263,7 +263,7 @@ fn s11_nonzero(x: &RealAlgebraic, s11: &ZPoly) -> bool {
     let mut y = x.clone();
     y.refine_relative(64);
     let (lo, hi) = y.interval();
-    let iv = super::reconstruct::horner(s11, &crate::exact::RationalInterval::new(lo, hi), 96);
+    let iv = super::reconstruct::eval_on(s11, &crate::exact::RationalInterval::new(lo, hi), 96);
     if iv.sign().is_some_and(|s| s != 0) {
         return true;
     }

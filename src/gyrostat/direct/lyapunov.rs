@@ -70,25 +70,70 @@ pub enum LyapunovTest {
     Undecided,
 }
 
-/// Sylvester's criterion on the enclosure of `C`.
+/// Sylvester's criterion on the enclosure of `C`: first in `f64` interval arithmetic with
+/// outward rounding (rigorous, fast), then, if that is undecided, on exact rational intervals.
 pub(crate) fn test(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
-    let c = stiffness(j, k, beta, gamma);
-    let m1 = c[0][0].clone();
-    let m2 = c[0][0].mul(&c[1][1]).sub(&c[0][1].mul(&c[1][0]));
-    let det = c[0][0]
-        .mul(&c[1][1].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][1])))
-        .sub(&c[0][1].mul(&c[1][0].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][0]))))
-        .add(&c[0][2].mul(&c[1][0].mul(&c[2][1]).sub(&c[1][1].mul(&c[2][0]))));
-    match det.sign() {
+    let fast = test_f64(j, k, beta, gamma);
+    if fast != LyapunovTest::Undecided {
+        return fast;
+    }
+    test_exact(j, k, beta, gamma)
+}
+
+fn test_f64(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
+    use crate::interval::Interval as F;
+    let enc = |v: &RationalInterval| -> F {
+        let lo = F::from_rational(&v.lo).lo;
+        let hi = F::from_rational(&v.hi).hi;
+        F::new(lo, hi).unwrap_or(F::ENTIRE)
+    };
+    let b: [F; 3] = [0, 1, 2].map(|i| enc(&beta[i]));
+    let g: [F; 3] = [0, 1, 2].map(|i| enc(&gamma[i]));
+    let jf: [F; 3] = [0, 1, 2].map(|i| F::from_rational(&j[i]));
+    let kf: [F; 3] = [0, 1, 2].map(|i| F::from_rational(&k[i]));
+    let z = F::point(0.0);
+    let cm = |v: &[F; 3]| -> [[F; 3]; 3] { [[z, -v[2], v[1]], [v[2], z, -v[0]], [-v[1], v[0], z]] };
+    let mul = |a: &[[F; 3]; 3], c: &[[F; 3]; 3]| -> [[F; 3]; 3] {
+        [0, 1, 2].map(|i| [0, 1, 2].map(|jj| a[i][0] * c[0][jj] + a[i][1] * c[1][jj] + a[i][2] * c[2][jj]))
+    };
+    let jbk: [F; 3] = [0, 1, 2].map(|i| jf[i] * b[i] + kf[i]);
+    let jg: [F; 3] = [0, 1, 2].map(|i| jf[i] * g[i]);
+    let (bm, gm, jbkm, jgm) = (cm(&b), cm(&g), cm(&jbk), cm(&jg));
+    let l1: [[F; 3]; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|c| bm[i][c] * jf[c] - jbkm[i][c]));
+    let l2: [[F; 3]; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|c| gm[i][c] * jf[c] - jgm[i][c]));
+    let (f1, f2) = (mul(&l1, &bm), mul(&l2, &gm));
+    let three = F::point(3.0);
+    let c: [[F; 3]; 3] = [0, 1, 2].map(|i| [0, 1, 2].map(|cc| f1[i][cc] - three * f2[i][cc]));
+    let m1 = c[0][0];
+    let m2 = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+    let det = c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1])
+        - c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0])
+        + c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0]);
+    let sgn = |x: F| -> Option<i32> {
+        if x.is_positive() {
+            Some(1)
+        } else if x.is_negative() {
+            Some(-1)
+        } else {
+            None
+        }
+    };
+    classify(sgn(det), sgn(m1), sgn(m2), sgn(c[1][1]), sgn(c[2][2]))
+}
+
+fn classify(
+    det: Option<i32>,
+    m1: Option<i32>,
+    m2: Option<i32>,
+    c22: Option<i32>,
+    c33: Option<i32>,
+) -> LyapunovTest {
+    match det {
         Some(-1) => LyapunovTest::NegativeDeterminant,
         Some(1) => {
-            if m1.sign() == Some(1) && m2.sign() == Some(1) {
+            if m1 == Some(1) && m2 == Some(1) {
                 LyapunovTest::PositiveDefinite
-            } else if m1.sign() == Some(-1)
-                || m2.sign() == Some(-1)
-                || c[1][1].sign() == Some(-1)
-                || c[2][2].sign() == Some(-1)
-            {
+            } else if m1 == Some(-1) || m2 == Some(-1) || c22 == Some(-1) || c33 == Some(-1) {
                 LyapunovTest::TwoNegative
             } else {
                 LyapunovTest::Undecided
@@ -96,4 +141,16 @@ pub(crate) fn test(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovT
         }
         _ => LyapunovTest::Undecided,
     }
+}
+
+fn test_exact(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
+    let c = stiffness(j, k, beta, gamma);
+    let m1 = c[0][0].clone();
+    let m2 = c[0][0].mul(&c[1][1]).sub(&c[0][1].mul(&c[1][0]));
+    let det = c[0][0]
+        .mul(&c[1][1].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][1])))
+        .sub(&c[0][1].mul(&c[1][0].mul(&c[2][2]).sub(&c[1][2].mul(&c[2][0]))))
+        .add(&c[0][2].mul(&c[1][0].mul(&c[2][1]).sub(&c[1][1].mul(&c[2][0]))));
+    let sg = |x: &RationalInterval| x.sign().filter(|s| *s != 0);
+    classify(sg(&det), sg(&m1), sg(&m2), sg(&c[1][1]), sg(&c[2][2]))
 }

@@ -212,6 +212,15 @@ impl DirectProblem {
         &self.k
     }
 
+    /// The common denominator `D` of `J` and `k`, as a rational.
+    fn denominator(&self) -> Rational {
+        let mut d = Integer::from(1u32);
+        for q in self.j.iter().chain(self.k.iter()) {
+            d = lcm(&d, &Integer::from(q.denominator_ref().clone()));
+        }
+        Rational::from(d)
+    }
+
     /// Integer data `D (J - J1 I)`, `D k` with `D` the common denominator.
     fn integer_data(&self) -> ([Integer; 3], [Integer; 3]) {
         let shifted: Vec3 = [0, 1, 2].map(|i| &self.j[i] - &self.j[0]);
@@ -243,6 +252,11 @@ impl DirectProblem {
             }
         };
         let (jz, kz) = self.integer_data();
+        // the reconstruction runs on the integer data D J, D k (the equilibria do not change,
+        // and dyadic enclosures times integers stay dyadic: no gcds in the interval arithmetic)
+        let d = self.denominator();
+        let jd: Vec3 = [0, 1, 2].map(|i| &self.j[i] * &d);
+        let kd: Vec3 = [0, 1, 2].map(|i| &self.k[i] * &d);
         let spurious: Vec<Vec3> = cases.iter().map(|c| c.dir.clone()).collect();
         let mut reasons = Vec::new();
         let mut proj = None;
@@ -285,14 +299,15 @@ impl DirectProblem {
                 let (lo, hi) = x.interval();
                 let xi = RationalInterval::new(lo, hi);
                 if let Some(e) = reconstruct::generic(
-                    &self.j,
-                    &self.k,
+                    &jd,
+                    &kd,
                     &proj.t,
                     &proj.s11,
                     &proj.s10,
                     &xi,
                     pt.multiple,
                     bits,
+                    &d,
                 ) {
                     done = Some(e);
                     break;
@@ -311,7 +326,7 @@ impl DirectProblem {
         }
         for c in &cases {
             for t in special::parameters(c) {
-                let Some([a, b]) = special::equilibria(&self.j, &self.k, c, &t, prec) else {
+                let Some([a, b]) = special::equilibria(&jd, &kd, c, &t, prec, &d) else {
                     return Err(DirectError::Undecided {
                         reason: "an enclosure on the eigenvector branch failed".into(),
                     });

@@ -19,6 +19,34 @@ pub(crate) fn horner(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInte
     acc
 }
 
+/// `p(X)` for an integer polynomial on a short interval: if `p'` has no zero on `X` (an `f64`
+/// interval Horner evaluation with outward rounding proves it), `p` is monotone there and
+/// `p(X)` is the hull of the exact values at the ends (integer homogeneous evaluation, no
+/// gcds); otherwise [`horner`].
+pub(crate) fn eval_on(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInterval {
+    use crate::interval::Interval as F;
+    let lo = F::from_rational(&x.lo).lo;
+    let hi = F::from_rational(&x.hi).hi;
+    if let Some(xf) = F::new(lo, hi) {
+        let dp = p.derivative();
+        let mut acc = F::point(0.0);
+        for c in dp.coeffs().iter().rev() {
+            acc = acc * xf + F::from_rational(&Rational::from(c.clone()));
+        }
+        if acc.is_positive() || acc.is_negative() {
+            let at = |q: &Rational| -> Rational {
+                let (n, d) = crate::poly::split(q);
+                let deg = p.degree().unwrap_or(0) as u64;
+                let v = p.eval_homogeneous(&n, &d);
+                use malachite::base::num::arithmetic::traits::Pow;
+                Rational::from_integers(v, d.pow(deg))
+            };
+            return RationalInterval::new(at(&x.lo), at(&x.hi));
+        }
+    }
+    horner(p, x, prec)
+}
+
 pub(crate) fn ivec(v: &Vec3) -> IVec3 {
     [0, 1, 2].map(|i| RationalInterval::point(v[i].clone()))
 }
@@ -62,7 +90,14 @@ fn abs(q: Rational) -> Rational {
 /// The maximum, over the three components of the equation and the orthonormality conditions
 /// `|alpha|^2 - 1`, `|gamma|^2 - 1`, `alpha.gamma`, of the absolute residual at the midpoints
 /// of the enclosures of `alpha`, `gamma` (with `beta = gamma x alpha` there), exactly.
-fn residual_at_midpoint(j: &Vec3, k: &Vec3, alpha: &IVec3, gamma: &IVec3) -> Rational {
+/// `(J, k)` are the data scaled by `scale`; the equation's residual is divided by it.
+fn residual_at_midpoint(
+    j: &Vec3,
+    k: &Vec3,
+    alpha: &IVec3,
+    gamma: &IVec3,
+    scale: &Rational,
+) -> Rational {
     use crate::gyrostat::frame::{cross, dot};
     let a: Vec3 = [0, 1, 2].map(|i| alpha[i].midpoint());
     let g: Vec3 = [0, 1, 2].map(|i| gamma[i].midpoint());
@@ -76,12 +111,14 @@ fn residual_at_midpoint(j: &Vec3, k: &Vec3, alpha: &IVec3, gamma: &IVec3) -> Rat
         .max(abs(dot(&g, &g) - &one))
         .max(abs(dot(&a, &g)));
     for i in 0..3 {
-        best = best.max(abs(&l[i] - Rational::from(3u32) * &r[i]));
+        best = best.max(abs(&l[i] - Rational::from(3u32) * &r[i]) / scale);
     }
     best
 }
 
-/// Completes an equilibrium from enclosures of `alpha`, `beta`, `gamma`.
+/// Completes an equilibrium from enclosures of `alpha`, `beta`, `gamma`; `(j, k)` are the data
+/// scaled by `scale` (an integer making them integral), which the equation is divided by.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn finish(
     j: &Vec3,
     k: &Vec3,
@@ -91,12 +128,21 @@ pub(crate) fn finish(
     branch: EquilibriumBranch,
     degenerate: bool,
     prec: u64,
+    scale: &Rational,
 ) -> Option<Equilibrium> {
     let quaternion = iquaternion(&alpha, &beta, &gamma, prec)?;
     let quaternion = quaternion.map(|q| round_out(&q, prec));
     let dcm = [0, 1, 2].map(|i| [alpha[i].clone(), beta[i].clone(), gamma[i].clone()]);
-    let eq = equation(j, k, &beta, &gamma).map(|c| round_out(&c, prec));
-    let residual = residual_at_midpoint(j, k, &alpha, &gamma);
+    let eq = equation(j, k, &beta, &gamma).map(|c| {
+        round_out(
+            &RationalInterval {
+                lo: &c.lo / scale,
+                hi: &c.hi / scale,
+            },
+            prec,
+        )
+    });
+    let residual = residual_at_midpoint(j, k, &alpha, &gamma, scale);
     let lyapunov = super::lyapunov::test(j, k, &beta, &gamma);
     Some(Equilibrium {
         lyapunov,
@@ -123,9 +169,10 @@ pub(crate) fn generic(
     x: &RationalInterval,
     degenerate: bool,
     prec: u64,
+    scale: &Rational,
 ) -> Option<[Equilibrium; 2]> {
-    let d = horner(s11, x, prec + 32);
-    let n = horner(s10, x, prec + 32);
+    let d = eval_on(s11, x, prec + 32);
+    let n = eval_on(s10, x, prec + 32);
     let z = round_out(&n.div(&d)?.neg(), prec + 32);
     let one = RationalInterval::point(Rational::from(1u32));
     let y = [x.clone(), one, z];
@@ -142,7 +189,17 @@ pub(crate) fn generic(
         let gamma = round_out3(&[gamma[0].neg(), gamma[1].neg(), gamma[2].neg()], prec);
         let beta = round_out3(&icross(&gamma, &alpha), prec);
         let alpha = round_out3(&alpha, prec);
-        finish(j, k, alpha, beta, gamma, EquilibriumBranch::Generic, degenerate, prec)
+        finish(
+            j,
+            k,
+            alpha,
+            beta,
+            gamma,
+            EquilibriumBranch::Generic,
+            degenerate,
+            prec,
+            scale,
+        )
     };
     let neg = [a[0].neg(), a[1].neg(), a[2].neg()];
     Some([one_eq(a)?, one_eq(neg)?])

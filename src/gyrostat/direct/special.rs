@@ -145,6 +145,7 @@ pub(crate) fn equilibria(
     c: &EigenCase,
     t: &Option<RealAlgebraic>,
     prec: u64,
+    scale: &Rational,
 ) -> Option<[Equilibrium; 2]> {
     let (p, q) = match t {
         None => (
@@ -183,6 +184,7 @@ pub(crate) fn equilibria(
             EquilibriumBranch::Eigenvector,
             false,
             prec,
+            scale,
         )
     };
     let neg = [dir[0].neg(), dir[1].neg(), dir[2].neg()];
