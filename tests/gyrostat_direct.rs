@@ -49,17 +49,38 @@ fn dist(u: &[f64; 3], v: &[f64; 3]) -> f64 {
 fn check_structure(s: &DirectSolution) {
     let eqs = &s.equilibria;
     for e in eqs {
+        // the classifier of gyrostat::stability and this module's own Sylvester test agree
+        use resultant_toolkit::gyrostat::direct::LyapunovTest;
+        use resultant_toolkit::gyrostat::stability::VerdictKind;
+        match e.lyapunov {
+            LyapunovTest::PositiveDefinite => assert_eq!(e.stability.kind, VerdictKind::Lyapunov),
+            LyapunovTest::NegativeDeterminant => {
+                assert_eq!(e.stability.kind, VerdictKind::Unstable)
+            }
+            LyapunovTest::TwoNegative => assert_ne!(e.stability.kind, VerdictKind::Lyapunov),
+            LyapunovTest::Undecided => {}
+        }
         for c in &e.equation_enclosure {
-            assert!(c.contains_zero(), "the equation fails on an enclosure: {c:?}");
+            assert!(
+                c.contains_zero(),
+                "the equation fails on an enclosure: {c:?}"
+            );
         }
         // orthonormal, right-handed: the enclosures of alpha x beta and gamma overlap
         let (a, b, g) = (mid(&e.alpha), mid(&e.beta), mid(&e.gamma));
         assert!(dist(&cross(&a, &b), &g) < 1e-12);
         assert!(e.residual < Rational::from_signeds(1i64, 1i64 << 40));
         // the quaternion rotates orbital e_y to beta
-        let qv = e.quaternion.clone().map(|c| rational_to_f64_nearest(&c.midpoint()));
+        let qv = e
+            .quaternion
+            .clone()
+            .map(|c| rational_to_f64_nearest(&c.midpoint()));
         let (w, x, y, z) = (qv[0], qv[1], qv[2], qv[3]);
-        let col_b = [2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)];
+        let col_b = [
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ];
         assert!(dist(&col_b, &b) < 1e-12, "quaternion {qv:?} vs beta {b:?}");
         // the partner (-alpha, beta, -gamma) is in the list
         let na = a.map(|c| -c);
@@ -92,7 +113,9 @@ fn rigid_body_has_the_24_axis_aligned_equilibria() {
     for e in &s.equilibria {
         assert_eq!(e.branch, EquilibriumBranch::Eigenvector);
         let axis = |v: [f64; 3]| -> (usize, i32) {
-            let i = (0..3).find(|&i| (v[i].abs() - 1.0).abs() < 1e-15).expect("an axis");
+            let i = (0..3)
+                .find(|&i| (v[i].abs() - 1.0).abs() < 1e-15)
+                .expect("an axis");
             (i, v[i].signum() as i32)
         };
         let (bi, bs) = axis(mid(&e.beta));
@@ -128,7 +151,11 @@ fn special_classes_are_finite_and_consistent() {
         let n = s.count().expect("finite");
         assert!(n % 2 == 0 && n <= 24, "{k:?}: {n}");
         check_structure(&s);
-        assert_eq!(n, twin_count(&[1.0, 1.5, 2.0], &k.map(|c| rational_to_f64_nearest(&q(c)))), "{k:?}");
+        assert_eq!(
+            n,
+            twin_count(&[1.0, 1.5, 2.0], &k.map(|c| rational_to_f64_nearest(&q(c)))),
+            "{k:?}"
+        );
     }
     // an axisymmetric body with k along the axis: circles of equilibria
     let s = solve(["1", "1", "2"], ["0", "0", "1/2"]);
@@ -147,7 +174,11 @@ fn special_classes_are_finite_and_consistent() {
         let n = s.count().expect("finite");
         check_structure(&s);
         let jf = j.map(|c| rational_to_f64_nearest(&q(c)));
-        assert_eq!(n, twin_count(&jf, &k.map(|c| rational_to_f64_nearest(&q(c)))), "{j:?} {k:?}");
+        assert_eq!(
+            n,
+            twin_count(&jf, &k.map(|c| rational_to_f64_nearest(&q(c)))),
+            "{j:?} {k:?}"
+        );
     }
 }
 
@@ -192,7 +223,8 @@ fn rotate(f: &Frame, th: &[f64; 3]) -> Frame {
 
 fn solve3(m: &[[f64; 3]; 3], r: &[f64; 3]) -> Option<[f64; 3]> {
     let det = |m: &[[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
     };
     let d = det(m);
@@ -220,9 +252,21 @@ fn twin(j: &[f64; 3], k: &[f64; 3], starts: usize, seed: u64) -> Vec<Frame> {
         let n = qv.iter().map(|x| x * x).sum::<f64>().sqrt();
         let [w, x, y, z] = qv.map(|c| c / n);
         let mut f: Frame = [
-            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)],
-            [2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)],
-            [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)],
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y + w * z),
+                2.0 * (x * z - w * y),
+            ],
+            [
+                2.0 * (x * y - w * z),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z + w * x),
+            ],
+            [
+                2.0 * (x * z + w * y),
+                2.0 * (y * z - w * x),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
         ];
         let mut ok = false;
         for _ in 0..60 {
@@ -272,13 +316,17 @@ fn random_rational(rng: &mut ChaCha8Rng, lo: i64, hi: i64, den: i64) -> Rational
 
 fn random_instance(rng: &mut ChaCha8Rng) -> (DirectProblem, [f64; 3], [f64; 3]) {
     loop {
-        let mut j: Vec<Rational> = (0..3).map(|_| Rational::from_signeds(rng.random_range(5..=30), 10)).collect();
+        let mut j: Vec<Rational> = (0..3)
+            .map(|_| Rational::from_signeds(rng.random_range(5..=30), 10))
+            .collect();
         j.sort();
         if j[0] == j[1] || j[1] == j[2] {
             continue;
         }
         let scale = rng.random_range(1..=3);
-        let k: Vec<Rational> = (0..3).map(|_| random_rational(rng, -scale, scale, 8)).collect();
+        let k: Vec<Rational> = (0..3)
+            .map(|_| random_rational(rng, -scale, scale, 8))
+            .collect();
         let jf = [0, 1, 2].map(|i| rational_to_f64_nearest(&j[i]));
         let kf = [0, 1, 2].map(|i| rational_to_f64_nearest(&k[i]));
         let p = DirectProblem::from_rationals(
@@ -303,7 +351,8 @@ fn compare_with_twin(p: &DirectProblem, jf: &[f64; 3], kf: &[f64; 3], starts: us
     for e in &s.equilibria {
         let (a, g) = (mid(&e.alpha), mid(&e.gamma));
         assert!(
-            t.iter().any(|f| dist(&f[0], &a) < 1e-6 && dist(&f[2], &g) < 1e-6),
+            t.iter()
+                .any(|f| dist(&f[0], &a) < 1e-6 && dist(&f[2], &g) < 1e-6),
             "the twin missed an equilibrium of {p:?}"
         );
     }
@@ -322,7 +371,10 @@ fn twin_agrees_on_random_instances() {
 #[test]
 #[ignore = "long: DIRECT_TWIN=N instances (default 200)"]
 fn twin_agrees_on_many_random_instances() {
-    let n: usize = std::env::var("DIRECT_TWIN").ok().and_then(|s| s.parse().ok()).unwrap_or(200);
+    let n: usize = std::env::var("DIRECT_TWIN")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(200);
     let mut rng = ChaCha8Rng::seed_from_u64(77);
     for _ in 0..n {
         let (p, jf, kf) = random_instance(&mut rng);
@@ -364,7 +416,13 @@ fn rational_frame(qv: [i64; 4]) -> [[Rational; 3]; 3] {
 /// is increasing; then `alpha.J.gamma = J.p = 0` (as `p.(1,1,1) = alpha.gamma = 0`).
 fn planted() -> Vec<([Rational; 3], [[Rational; 3]; 3])> {
     let mut out = Vec::new();
-    for qv in [[3, 1, -2, 1], [1, 2, 2, -1], [5, -1, 2, 3], [2, 3, -1, 1], [4, 1, 1, -2]] {
+    for qv in [
+        [3, 1, -2, 1],
+        [1, 2, 2, -1],
+        [5, -1, 2, 3],
+        [2, 3, -1, 1],
+        [4, 1, 1, -2],
+    ] {
         let frame = rational_frame(qv);
         let p: Vec<Rational> = (0..3).map(|i| &frame[0][i] * &frame[2][i]).collect();
         let qq = [&p[1] - &p[2], &p[2] - &p[0], &p[0] - &p[1]];
@@ -382,7 +440,10 @@ fn planted() -> Vec<([Rational; 3], [[Rational; 3]; 3])> {
             w
         });
         let j = [0, 1, 2].map(|m| &qq[perm[m]] - &qq[perm[0]] + Rational::from(1));
-        assert_eq!(&j[0] * &f[0][0] * &f[2][0] + &j[1] * &f[0][1] * &f[2][1] + &j[2] * &f[0][2] * &f[2][2], 0u32);
+        assert_eq!(
+            &j[0] * &f[0][0] * &f[2][0] + &j[1] * &f[0][1] * &f[2][1] + &j[2] * &f[0][2] * &f[2][2],
+            0u32
+        );
         out.push((j, f));
     }
     out
@@ -393,9 +454,13 @@ fn inverse_problem_solutions_are_found_by_the_direct_problem() {
     let a = [q("2/7"), q("3/7"), q("6/7")];
     let cases = planted();
     assert!(cases.len() >= 3, "only {} planted frames", cases.len());
-    for ((j, [al, be, ga]), kb) in cases.into_iter().zip(["1/3", "0", "-2/5", "1", "0", "1/7", "-1"]) {
+    for ((j, [al, be, ga]), kb) in cases
+        .into_iter()
+        .zip(["1/3", "0", "-2/5", "1", "0", "1/7", "-1"])
+    {
         let k = gyrostatic_moment(&j, &al, &be, &ga, &q(kb));
-        let dot = |u: &[Rational; 3], v: &[Rational; 3]| &u[0] * &v[0] + &u[1] * &v[1] + &u[2] * &v[2];
+        let dot =
+            |u: &[Rational; 3], v: &[Rational; 3]| &u[0] * &v[0] + &u[1] * &v[1] + &u[2] * &v[2];
         let b = [dot(&a, &al), dot(&a, &be), dot(&a, &ga)];
         // the inverse problem finds this frame among its orientations for b
         let inv = Problem::from_numbers(
@@ -405,7 +470,10 @@ fn inverse_problem_solutions_are_found_by_the_direct_problem() {
             InputOptions::default(),
         )
         .unwrap();
-        let opts = SolveOptions { k_beta: q(kb), ..SolveOptions::default() };
+        let opts = SolveOptions {
+            k_beta: q(kb),
+            ..SolveOptions::default()
+        };
         let (list, _) = inv.orientations(&opts);
         let alf = al.clone().map(|c| rational_to_f64_nearest(&c));
         let gaf = ga.clone().map(|c| rational_to_f64_nearest(&c));
@@ -456,7 +524,8 @@ fn drift(j: [f64; 3], k: [f64; 3], e: &Equilibrium, kick: f64) -> f64 {
     y0.extend_from_slice(&gamma);
     let tol = Tolerances::new(1e-13, 1e-15).unwrap();
     let t_end = 2.0 * std::f64::consts::PI;
-    let sol = dop853::integrate(&sys, 0.0, &y0, &[t_end], &dop853::Dop853Options::new(tol)).unwrap();
+    let sol =
+        dop853::integrate(&sys, 0.0, &y0, &[t_end], &dop853::Dop853Options::new(tol)).unwrap();
     let y = &sol.y[0];
     let mut worst: f64 = 0.0;
     for i in 0..3 {
@@ -480,7 +549,10 @@ fn integrator_started_at_each_equilibrium_stays_at_rest() {
         for e in &s.equilibria {
             let growth = drift(jf, kf, e, 1e-10) / 1e-10;
             let at_rest = drift(jf, kf, e, 0.0);
-            assert!(at_rest < 1e-9f64.max(1e-14 * growth), "drift {at_rest:e} (growth {growth:e})");
+            assert!(
+                at_rest < 1e-9f64.max(1e-14 * growth),
+                "drift {at_rest:e} (growth {growth:e})"
+            );
         }
     }
 }
@@ -513,7 +585,20 @@ fn cli(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
 
 #[test]
 fn cli_equilibria_json_batch_and_errors() {
-    let (code, out, _) = cli(&["equilibria", "--J", "1.1,1.5,1.9", "--k", "0.3,-0.2,0.25", "--format", "json", "--digits", "12"], None);
+    let (code, out, _) = cli(
+        &[
+            "equilibria",
+            "--J",
+            "1.1,1.5,1.9",
+            "--k",
+            "0.3,-0.2,0.25",
+            "--format",
+            "json",
+            "--digits",
+            "12",
+        ],
+        None,
+    );
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["ok"], true);
@@ -522,18 +607,37 @@ fn cli_equilibria_json_batch_and_errors() {
     let eqs = v["equilibria"].as_array().unwrap();
     assert_eq!(eqs.len(), 16);
     let c = &v["counts"];
-    let total: u64 = ["lyapunov", "gyroscopic", "unstable", "undecided"].iter().map(|k| c[k].as_u64().unwrap()).sum();
+    let total: u64 = ["lyapunov", "gyroscopic", "unstable", "undecided"]
+        .iter()
+        .map(|k| c[k].as_u64().unwrap())
+        .sum();
     assert_eq!(total, 16);
     assert_eq!(c["lyapunov"], 2, "PROBLEM.md: 2 Lyapunov-stable");
+    assert_eq!(c["unstable"], 14, "PROBLEM.md: 14 unstable");
     for e in eqs {
         for f in ["alpha", "beta", "gamma"] {
             assert_eq!(e[f].as_array().unwrap().len(), 3);
         }
         assert_eq!(e["quaternion"].as_array().unwrap().len(), 4);
-        assert!(e["residual"].is_string() && e["stability"]["verdict"].is_string() && e["stability"]["reason"].is_string());
+        assert!(
+            e["residual"].is_string()
+                && e["stability"]["verdict"].is_string()
+                && e["stability"]["reason"].is_string()
+        );
     }
     // k = 0: 24, 4 Lyapunov-stable
-    let (code, out, _) = cli(&["equilibria", "--J", "1,2,3", "--k", "0,0,0", "--format", "json"], None);
+    let (code, out, _) = cli(
+        &[
+            "equilibria",
+            "--J",
+            "1,2,3",
+            "--k",
+            "0,0,0",
+            "--format",
+            "json",
+        ],
+        None,
+    );
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["counts"]["equilibria"], 24);
@@ -546,7 +650,10 @@ fn cli_equilibria_json_batch_and_errors() {
 "#;
     let (code, out, _) = cli(&["equilibria", "--batch", "-"], Some(input));
     assert_eq!(code, 0);
-    let lines: Vec<serde_json::Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     assert_eq!(lines.len(), 4);
     assert_eq!(lines[0]["id"], "a");
     assert_eq!(lines[0]["counts"]["equilibria"], 16);
@@ -565,7 +672,18 @@ fn cli_equilibria_json_batch_and_errors() {
 #[test]
 fn cli_bifurcations_along_a_ray() {
     let (code, out, err) = cli(
-        &["equilibria", "--J", "1,3/2,2", "--k-direction", "1,2,3", "--bifurcations", "--kappa-max", "3", "--format", "json"],
+        &[
+            "equilibria",
+            "--J",
+            "1,3/2,2",
+            "--k-direction",
+            "1,2,3",
+            "--bifurcations",
+            "--kappa-max",
+            "3",
+            "--format",
+            "json",
+        ],
         None,
     );
     assert_eq!(code, 0, "{err}");
@@ -588,7 +706,14 @@ fn cli_bifurcations_along_a_ray() {
         let hi: f64 = w["kappa_hi"].as_str().unwrap().parse().unwrap();
         let m = Rational::try_from_float_simplest(0.5 * (lo + hi)).unwrap();
         let k = [1, 2, 3].map(|c| &m * Rational::from(c));
-        let s = DirectProblem::from_rationals([q("1"), q("3/2"), q("2")], k).unwrap().solve(&DirectOptions::default()).unwrap();
-        assert_eq!(s.count().unwrap() as u64, w["equilibria"].as_u64().unwrap(), "interval {i}");
+        let s = DirectProblem::from_rationals([q("1"), q("3/2"), q("2")], k)
+            .unwrap()
+            .solve(&DirectOptions::default())
+            .unwrap();
+        assert_eq!(
+            s.count().unwrap() as u64,
+            w["equilibria"].as_u64().unwrap(),
+            "interval {i}"
+        );
     }
 }

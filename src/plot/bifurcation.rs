@@ -39,9 +39,8 @@ pub fn draw_bifurcation(
         .series(Series::new("Lyapunov-stable", stable).color(RGBColor(214, 39, 40)));
     for (i, &b) in bifurcations.iter().enumerate() {
         let name = if i == 0 { "bifurcation" } else { "" };
-        chart = chart.series(
-            Series::new(name, vec![(b, 0.0), (b, top)]).color(RGBColor(150, 150, 150)),
-        );
+        chart = chart
+            .series(Series::new(name, vec![(b, 0.0), (b, top)]).color(RGBColor(150, 150, 150)));
     }
     match path.extension().and_then(|e| e.to_str()) {
         Some("png") => chart.write_png(path),

@@ -23,6 +23,7 @@
 
 pub mod atlas;
 pub mod bifurcation;
+pub mod stability;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;

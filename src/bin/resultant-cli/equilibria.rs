@@ -4,10 +4,12 @@
 
 use crate::{usage, CliError};
 use clap::{Args, ValueEnum};
-use resultant_toolkit::exact::{certified_significant, format_significant, parse_number, Rational, RationalInterval};
+use resultant_toolkit::exact::{
+    certified_significant, format_significant, parse_number, Rational, RationalInterval,
+};
 use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
-    DirectSolution, Equilibrium, LyapunovTest,
+    DirectSolution, Equilibrium,
 };
 use resultant_toolkit::gyrostat::Number;
 use serde_json::{json, Value};
@@ -33,7 +35,11 @@ pub struct EquilibriaArgs {
     #[arg(long = "k", allow_hyphen_values = true, value_name = "k1,k2,k3")]
     k: Option<String>,
     /// Direction u of the ray k = kappa u (with --bifurcations).
-    #[arg(long = "k-direction", allow_hyphen_values = true, value_name = "u1,u2,u3")]
+    #[arg(
+        long = "k-direction",
+        allow_hyphen_values = true,
+        value_name = "u1,u2,u3"
+    )]
     k_direction: Option<String>,
     /// Bifurcation values of kappa along the ray and the counts between them.
     #[arg(long)]
@@ -59,7 +65,11 @@ pub struct PlotBifurcationArgs {
     #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
     j: String,
     /// Direction u of the ray k = kappa u.
-    #[arg(long = "k-direction", allow_hyphen_values = true, value_name = "u1,u2,u3")]
+    #[arg(
+        long = "k-direction",
+        allow_hyphen_values = true,
+        value_name = "u1,u2,u3"
+    )]
     k_direction: String,
     /// Largest kappa (default: 4 J3 / max|u_i|).
     #[arg(long = "kappa-max", value_name = "K")]
@@ -106,7 +116,11 @@ fn decimal(v: &RationalInterval, digits: usize) -> String {
         return s;
     }
     if v.contains_zero() {
-        let m = if -v.lo.clone() > v.hi { -v.lo.clone() } else { v.hi.clone() };
+        let m = if -v.lo.clone() > v.hi {
+            -v.lo.clone()
+        } else {
+            v.hi.clone()
+        };
         return format!("0 (|x| <= {})", format_significant(&m, 2));
     }
     // not certified to `digits` digits: as many as are
@@ -115,25 +129,15 @@ fn decimal(v: &RationalInterval, digits: usize) -> String {
             return s;
         }
     }
-    format!("[{}, {}]", format_significant(&v.lo, 3), format_significant(&v.hi, 3))
+    format!(
+        "[{}, {}]",
+        format_significant(&v.lo, 3),
+        format_significant(&v.hi, 3)
+    )
 }
 
-fn verdict(e: &Equilibrium) -> (&'static str, &'static str) {
-    match e.lyapunov {
-        LyapunovTest::PositiveDefinite => (
-            "lyapunov",
-            "C positive definite: a strict minimum of U (Lyapunov's theorem with the Jacobi integral)",
-        ),
-        LyapunovTest::NegativeDeterminant => (
-            "unstable",
-            "det C < 0: an odd number of negative eigenvalues (Kelvin-Tait-Chetaev)",
-        ),
-        LyapunovTest::TwoNegative => (
-            "undecided",
-            "C has two negative eigenvalues: gyroscopic stability needs the classifier of gyrostat::stability, not in this build",
-        ),
-        LyapunovTest::Undecided => ("undecided", "an enclosure of a minor of C contains 0"),
-    }
+fn verdict(e: &Equilibrium) -> (&'static str, String) {
+    (e.stability.kind.as_str(), e.stability.reason.clone())
 }
 
 fn counts_json(s: &DirectSolution) -> Value {
@@ -153,7 +157,11 @@ fn counts_json(s: &DirectSolution) -> Value {
 }
 
 fn vec_json(v: &[RationalInterval], digits: usize) -> Value {
-    Value::Array(v.iter().map(|c| Value::String(decimal(c, digits))).collect())
+    Value::Array(
+        v.iter()
+            .map(|c| Value::String(decimal(c, digits)))
+            .collect(),
+    )
 }
 
 fn solution_json(s: &DirectSolution, digits: usize) -> Value {
@@ -196,14 +204,30 @@ fn solution_text(s: &DirectSolution, digits: usize) -> String {
         c["equilibria"], c["lyapunov"], c["gyroscopic"], c["unstable"], c["undecided"]
     ));
     for (i, e) in s.equilibria.iter().enumerate() {
-        let f = |v: &[RationalInterval]| v.iter().map(|c| decimal(c, digits)).collect::<Vec<_>>().join(", ");
+        let f = |v: &[RationalInterval]| {
+            v.iter()
+                .map(|c| decimal(c, digits))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
         let (v, r) = verdict(e);
-        t.push_str(&format!("#{}{}\n", i + 1, if e.degenerate { " (degenerate: a multiple solution)" } else { "" }));
+        t.push_str(&format!(
+            "#{}{}\n",
+            i + 1,
+            if e.degenerate {
+                " (degenerate: a multiple solution)"
+            } else {
+                ""
+            }
+        ));
         t.push_str(&format!("  alpha      = ({})\n", f(&e.alpha)));
         t.push_str(&format!("  beta       = ({})\n", f(&e.beta)));
         t.push_str(&format!("  gamma      = ({})\n", f(&e.gamma)));
         t.push_str(&format!("  quaternion = ({})\n", f(&e.quaternion)));
-        t.push_str(&format!("  residual   = {}\n", format_significant(&e.residual, 3)));
+        t.push_str(&format!(
+            "  residual   = {}\n",
+            format_significant(&e.residual, 3)
+        ));
         t.push_str(&format!("  stability  = {v} ({r})\n"));
     }
     t
@@ -214,9 +238,9 @@ fn options(digits: usize) -> DirectOptions {
 }
 
 fn solve_case(j: [Number; 3], k: [Number; 3], digits: usize) -> Result<DirectSolution, Value> {
-    let p = DirectProblem::new(j, k).map_err(|e| {
-        json!({"ok": false, "error": {"kind": "input", "field": e.field, "message": e.reason}})
-    })?;
+    let p = DirectProblem::new(j, k).map_err(
+        |e| json!({"ok": false, "error": {"kind": "input", "field": e.field, "message": e.reason}}),
+    )?;
     p.solve(&options(digits)).map_err(|e| match e {
         DirectError::Undecided { reason } => {
             json!({"ok": false, "error": {"kind": "undecided", "message": reason}})
@@ -227,15 +251,21 @@ fn solve_case(j: [Number; 3], k: [Number; 3], digits: usize) -> Result<DirectSol
 /// Runs `equilibria`.
 pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
     if a.digits == 0 || a.digits > MAX_DIGITS {
-        return Err(usage(format!("--digits must be between 1 and {MAX_DIGITS}")));
+        return Err(usage(format!(
+            "--digits must be between 1 and {MAX_DIGITS}"
+        )));
     }
     if let Some(src) = &a.batch {
         if a.j.is_some() || a.k.is_some() || a.bifurcations {
-            return Err(usage("--batch takes the cases from its input: no --J, --k or --bifurcations"));
+            return Err(usage(
+                "--batch takes the cases from its input: no --J, --k or --bifurcations",
+            ));
         }
         return run_batch(src, a.digits);
     }
-    let j = a.j.as_deref().ok_or_else(|| usage("missing --J J1,J2,J3"))?;
+    let j =
+        a.j.as_deref()
+            .ok_or_else(|| usage("missing --J J1,J2,J3"))?;
     if a.bifurcations {
         let u = a
             .k_direction
@@ -249,7 +279,9 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
     if a.k_direction.is_some() || a.kappa_max.is_some() {
         return Err(usage("--k-direction and --kappa-max need --bifurcations"));
     }
-    let k = a.k.as_deref().ok_or_else(|| usage("missing --k k1,k2,k3"))?;
+    let k =
+        a.k.as_deref()
+            .ok_or_else(|| usage("missing --k k1,k2,k3"))?;
     let (jn, kn) = (split3("J", j)?, split3("k", k)?);
     match solve_case(jn, kn, a.digits) {
         Ok(s) => {
@@ -287,7 +319,12 @@ fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {
                 match it {
                     Value::String(s) => out.push(Number::Text(s.clone())),
                     Value::Number(n) => out.push(Number::Text(n.to_string())),
-                    _ => return Err(format!("{field}: component {} must be a number or a string", i + 1)),
+                    _ => {
+                        return Err(format!(
+                            "{field}: component {} must be a number or a string",
+                            i + 1
+                        ))
+                    }
                 }
             }
             Ok([out[0].clone(), out[1].clone(), out[2].clone()])
@@ -329,9 +366,15 @@ fn run_batch(src: &str, digits: usize) -> Result<(), CliError> {
         let id = v.get("id").cloned().unwrap_or(Value::Null);
         let parsed = json_number3(v.get("J").unwrap_or(&Value::Null), "J")
             .map_err(|m| ("J", m))
-            .and_then(|j| json_number3(v.get("k").unwrap_or(&Value::Null), "k").map(|k| (j, k)).map_err(|m| ("k", m)));
+            .and_then(|j| {
+                json_number3(v.get("k").unwrap_or(&Value::Null), "k")
+                    .map(|k| (j, k))
+                    .map_err(|m| ("k", m))
+            });
         let mut o = match parsed {
-            Err((field, m)) => json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}}),
+            Err((field, m)) => {
+                json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}})
+            }
             Ok((j, k)) => match solve_case(j, k, digits) {
                 Ok(s) => solution_json(&s, digits),
                 Err(e) => e,
@@ -351,13 +394,19 @@ struct RayResult {
     direction: [Rational; 3],
     kappa_max: Rational,
     values: Vec<RationalInterval>,
-    steps: Vec<(Option<RationalInterval>, Option<RationalInterval>, usize, Option<usize>)>,
+    steps: Vec<(
+        Option<RationalInterval>,
+        Option<RationalInterval>,
+        usize,
+        Option<usize>,
+    )>,
 }
 
 fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<RayResult, CliError> {
     let jq = exact3("J", &split3("J", j)?)?;
     let uq = exact3("k-direction", &split3("k-direction", u)?)?;
-    DirectProblem::from_rationals(jq.clone(), uq.clone()).map_err(|e| usage(format!("--{}: {}", e.field, e.reason)))?;
+    DirectProblem::from_rationals(jq.clone(), uq.clone())
+        .map_err(|e| usage(format!("--{}: {}", e.field, e.reason)))?;
     if uq.iter().all(|c| *c == 0u32) {
         return Err(usage("--k-direction: the direction must be nonzero"));
     }
@@ -370,12 +419,17 @@ fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<Ra
             q
         }
         None => {
-            let m = uq.iter().map(|c| if *c < 0u32 { -c.clone() } else { c.clone() }).max().expect("3");
+            let m = uq
+                .iter()
+                .map(|c| if *c < 0u32 { -c.clone() } else { c.clone() })
+                .max()
+                .expect("3");
             Rational::from(4u32) * &jq[2] / m
         }
     };
-    let b = bifurcations(&jq, &uq, &kappa_max, &options(digits.min(30)))
-        .map_err(|DirectError::Undecided { reason }| CliError::Internal(format!("undecided: {reason}")))?;
+    let b = bifurcations(&jq, &uq, &kappa_max, &options(digits.min(30))).map_err(
+        |DirectError::Undecided { reason }| CliError::Internal(format!("undecided: {reason}")),
+    )?;
     let bits = (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 16;
     let values = b.values.iter().map(|l| kappa_enclosure(l, bits)).collect();
     let steps = b
@@ -390,10 +444,21 @@ fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<Ra
             )
         })
         .collect();
-    Ok(RayResult { direction: uq, kappa_max, values, steps })
+    Ok(RayResult {
+        direction: uq,
+        kappa_max,
+        values,
+        steps,
+    })
 }
 
-fn run_bifurcations(j: &str, u: &str, kmax: Option<&str>, digits: usize, format: EqFormat) -> Result<(), CliError> {
+fn run_bifurcations(
+    j: &str,
+    u: &str,
+    kmax: Option<&str>,
+    digits: usize,
+    format: EqFormat,
+) -> Result<(), CliError> {
     let r = compute_ray(j, u, kmax, digits)?;
     let zero = "0".to_string();
     let kmax_s = format_significant(&r.kappa_max, digits);
@@ -420,7 +485,10 @@ fn run_bifurcations(j: &str, u: &str, kmax: Option<&str>, digits: usize, format:
             println!("{o}");
         }
         EqFormat::Text => {
-            println!("bifurcation values of kappa in (0, {kmax_s}): {}", r.values.len());
+            println!(
+                "bifurcation values of kappa in (0, {kmax_s}): {}",
+                r.values.len()
+            );
             for v in &r.values {
                 println!("  kappa = {}", decimal(v, digits));
             }
@@ -442,7 +510,12 @@ fn run_bifurcations(j: &str, u: &str, kmax: Option<&str>, digits: usize, format:
 pub fn run_plot_bifurcation(a: &PlotBifurcationArgs) -> Result<(), CliError> {
     match a.output.extension().and_then(|e| e.to_str()) {
         Some("png") | Some("svg") => {}
-        _ => return Err(usage(format!("{}: the output must end in .png or .svg", a.output.display()))),
+        _ => {
+            return Err(usage(format!(
+                "{}: the output must end in .png or .svg",
+                a.output.display()
+            )))
+        }
     }
     let r = compute_ray(&a.j, &a.k_direction, a.kappa_max.as_deref(), 17)?;
     let f = |v: &RationalInterval| resultant_toolkit::exact::rational_to_f64_nearest(&v.midpoint());
@@ -450,7 +523,14 @@ pub fn run_plot_bifurcation(a: &PlotBifurcationArgs) -> Result<(), CliError> {
     let steps: Vec<resultant_toolkit::plot::bifurcation::Step> = r
         .steps
         .iter()
-        .map(|(lo, hi, n, l)| (lo.as_ref().map_or(0.0, f), hi.as_ref().map_or(kmax, f), *n, *l))
+        .map(|(lo, hi, n, l)| {
+            (
+                lo.as_ref().map_or(0.0, f),
+                hi.as_ref().map_or(kmax, f),
+                *n,
+                *l,
+            )
+        })
         .collect();
     let values: Vec<f64> = r.values.iter().map(f).collect();
     let title = format!("Equilibria along k = kappa ({})", a.k_direction);

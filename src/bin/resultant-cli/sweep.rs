@@ -478,6 +478,8 @@ pub enum PlotCommand {
     Atlas(AtlasArgs),
     /// Count and Lyapunov-stable count of the direct problem's equilibria against kappa (k = kappa u): `plot bifurcation --J .. --k-direction .. OUT.png|OUT.svg`.
     Bifurcation(crate::equilibria::PlotBifurcationArgs),
+    /// Each orientation's k.beta axis coloured by stability verdict: `plot stability --J .. --a .. --b .. OUT.png|OUT.svg`.
+    Stability(crate::stability_cmd::PlotStabilityArgs),
 }
 
 /// Arguments of `plot atlas`.
@@ -569,6 +571,7 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
     let args = match cmd {
         PlotCommand::Atlas(a) => a,
         PlotCommand::Bifurcation(b) => return crate::equilibria::run_plot_bifurcation(b),
+        PlotCommand::Stability(a) => return crate::stability_cmd::run_plot_stability(a),
     };
     let rows = read_rows(&args.input)?;
     let rows: Vec<&SweepRecord> = rows

@@ -105,7 +105,9 @@ fn interpolate_checked(
     let extra = deg as i64 + 2;
     let check = f(extra).ok_or_else(|| undecided("an evaluation of the eliminant failed"))?;
     if p.eval(&Rational::from(extra)) != check {
-        return Err(undecided("interpolation check failed (degree bound exceeded)"));
+        return Err(undecided(
+            "interpolation check failed (degree bound exceeded)",
+        ));
     }
     Ok(p)
 }
@@ -145,7 +147,8 @@ pub fn bifurcations(
     }
     let base = DirectProblem::from_rationals(j.clone(), u.clone())
         .map_err(|e| undecided(e.to_string()))?;
-    let cases = special::cases(j, u).map_err(|r| undecided(format!("continuum along the ray: {r}")))?;
+    let cases =
+        special::cases(j, u).map_err(|r| undecided(format!("continuum along the ray: {r}")))?;
     let (jz, uz) = base.integer_data();
     let spurious: Vec<Vec3> = cases.iter().map(|c| c.dir.clone()).collect();
     let mut proj = None;
@@ -178,7 +181,8 @@ pub fn bifurcations(
     // the generic multiplicities of the eigenvector points
     let mut mult = vec![usize::MAX; xs.len()];
     for lam in [1i64, 2, 3] {
-        let mut q = reduced(lam).ok_or_else(|| undecided("the isotropic factor does not divide"))?;
+        let mut q =
+            reduced(lam).ok_or_else(|| undecided("the isotropic factor does not divide"))?;
         for (i, l) in lin.iter().enumerate() {
             let mut r = 0;
             while let Ok((d, rem)) = q.div_rem(l) {
@@ -207,14 +211,21 @@ pub fn bifurcations(
     let samples: Vec<QPoly> = (1..=11).map(q_at).collect::<Option<_>>().ok_or_else(|| {
         undecided("an eigenvector point has a lower multiplicity at a sample lambda")
     })?;
-    let d = samples.iter().map(|q| q.degree().unwrap_or(0)).max().unwrap_or(0);
+    let d = samples
+        .iter()
+        .map(|q| q.degree().unwrap_or(0))
+        .max()
+        .unwrap_or(0);
     // Q(x; lambda) coefficient by coefficient (degree <= 9 in lambda)
     let mut coeffs_l: Vec<QPoly> = Vec::with_capacity(d + 1);
     for i in 0..=d {
-        let c = interpolate_checked(9, |lam| Some(samples.get(lam as usize - 1).map_or_else(
-            || q_at(lam).map(|q| q.coeff(i)),
-            |q| Some(q.coeff(i)),
-        )?))?;
+        let c = interpolate_checked(9, |lam| {
+            Some(
+                samples
+                    .get(lam as usize - 1)
+                    .map_or_else(|| q_at(lam).map(|q| q.coeff(i)), |q| Some(q.coeff(i)))?,
+            )
+        })?;
         coeffs_l.push(c);
     }
     // clear denominators: an integer polynomial in (x, lambda)
@@ -248,7 +259,9 @@ pub fn bifurcations(
         let disc = interpolate_checked(bound, |lam| {
             let f = q_int(&Integer::from(lam));
             let g = f.derivative();
-            sylvester_resultant(&f, d, &g, d - 1).ok().map(Rational::from)
+            sylvester_resultant(&f, d, &g, d - 1)
+                .ok()
+                .map(Rational::from)
         })?;
         if disc.is_zero() {
             return Err(undecided(
@@ -272,7 +285,11 @@ pub fn bifurcations(
             let cs = special::cases(j, &k).ok()?;
             cs.get(ci).map(|c| c.poly.clone())
         };
-        let dt = (1..=3).filter_map(circle_at).map(|p| p.degree().unwrap_or(0)).max().unwrap_or(0);
+        let dt = (1..=3)
+            .filter_map(circle_at)
+            .map(|p| p.degree().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
         if dt == 0 {
             continue;
         }
@@ -310,11 +327,20 @@ pub fn bifurcations(
     let mut intervals: Vec<BifurcationInterval> = Vec::new();
     let n = values.len();
     for i in 0..=n {
-        let lo = if i == 0 { None } else { Some(values[i - 1].clone()) };
-        let hi = if i == n { None } else { Some(values[i].clone()) };
+        let lo = if i == 0 {
+            None
+        } else {
+            Some(values[i - 1].clone())
+        };
+        let hi = if i == n {
+            None
+        } else {
+            Some(values[i].clone())
+        };
         let sample = sample_between(lo.as_ref(), hi.as_ref(), kappa_max);
         let k: Vec3 = [0, 1, 2].map(|c| &u[c] * &sample);
-        let p = DirectProblem::from_rationals(j.clone(), k).map_err(|e| undecided(e.to_string()))?;
+        let p =
+            DirectProblem::from_rationals(j.clone(), k).map_err(|e| undecided(e.to_string()))?;
         let s = p.solve(opts)?;
         let equilibria = s
             .count()
@@ -357,7 +383,11 @@ pub fn bifurcations(
 
 /// A short rational `kappa` with `lo < kappa^2 < hi` (ends `None`: 0 and `kappa_max`, the
 /// latter allowed).
-fn sample_between(lo: Option<&RealAlgebraic>, hi: Option<&RealAlgebraic>, kmax: &Rational) -> Rational {
+fn sample_between(
+    lo: Option<&RealAlgebraic>,
+    hi: Option<&RealAlgebraic>,
+    kmax: &Rational,
+) -> Rational {
     let mut bits = 16u64;
     loop {
         let a = match lo {
@@ -390,7 +420,10 @@ fn shortest_in(a: &Rational, b: &Rational, closed_hi: bool) -> Rational {
         let s = Rational::from(Integer::from(1u32) << p);
         let m = ((a + b) / Rational::from(2u32) * &s).floor();
         // candidates m/s and (m+1)/s
-        for c in [Rational::from(m.clone()) / &s, Rational::from(m + Integer::from(1u32)) / &s] {
+        for c in [
+            Rational::from(m.clone()) / &s,
+            Rational::from(m + Integer::from(1u32)) / &s,
+        ] {
             if c > *a && (c < *b || (closed_hi && c == *b)) {
                 return c;
             }

@@ -38,7 +38,9 @@ impl Rejection {
             Rejection::Singular => "singular change of coordinates",
             Rejection::CentreOnCurve => "projection centre on a curve",
             Rejection::CommonPointAtInfinity => "a common point on the line at infinity",
-            Rejection::RealIsotropicProjection => "complex isotropic points project to a real value",
+            Rejection::RealIsotropicProjection => {
+                "complex isotropic points project to a real value"
+            }
             Rejection::SpuriousFibre => "a genuine point shares the fibre of an eigenvector point",
             Rejection::SharedFibre => "two common points (or a tangency) share a fibre",
             Rejection::ZeroResultant => "the resultant vanishes identically",
@@ -199,7 +201,11 @@ pub(crate) fn project(
     // the isotropic points (|alpha|^2 = 0 = alpha.J.alpha) are complex; a real projection of
     // theirs would be a coincidence of the projection
     let iso = resultant_quadratics(&aa, &aja);
-    let iso = if iso.is_zero() { iso } else { iso.primitive_part() };
+    let iso = if iso.is_zero() {
+        iso
+    } else {
+        iso.primitive_part()
+    };
     if iso.is_zero() || count_distinct_real_roots(&iso).unwrap_or(1) != 0 {
         return Err(Rejection::RealIsotropicProjection);
     }

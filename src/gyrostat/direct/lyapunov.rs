@@ -94,7 +94,9 @@ fn test_f64(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
     let z = F::point(0.0);
     let cm = |v: &[F; 3]| -> [[F; 3]; 3] { [[z, -v[2], v[1]], [v[2], z, -v[0]], [-v[1], v[0], z]] };
     let mul = |a: &[[F; 3]; 3], c: &[[F; 3]; 3]| -> [[F; 3]; 3] {
-        [0, 1, 2].map(|i| [0, 1, 2].map(|jj| a[i][0] * c[0][jj] + a[i][1] * c[1][jj] + a[i][2] * c[2][jj]))
+        [0, 1, 2].map(|i| {
+            [0, 1, 2].map(|jj| a[i][0] * c[0][jj] + a[i][1] * c[1][jj] + a[i][2] * c[2][jj])
+        })
     };
     let jbk: [F; 3] = [0, 1, 2].map(|i| jf[i] * b[i] + kf[i]);
     let jg: [F; 3] = [0, 1, 2].map(|i| jf[i] * g[i]);

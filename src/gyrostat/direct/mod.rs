@@ -135,6 +135,9 @@ pub struct Equilibrium {
     pub equation_enclosure: IVec3,
     /// Sylvester's criterion on the enclosure of the stiffness matrix `C` (PROBLEM.md 4).
     pub lyapunov: LyapunovTest,
+    /// The verdict of the classifier of [`crate::gyrostat::stability`] (lyapunov, gyroscopic,
+    /// unstable, undecided) on the enclosures, with its reason.
+    pub stability: crate::gyrostat::stability::Verdict,
 }
 
 /// The answer of [`DirectProblem::solve`].
@@ -159,11 +162,10 @@ fn resolve(n: &Number, field: &'static str, i: usize) -> Result<Rational, Direct
     let bad = |reason: String| DirectInputError { field, reason };
     match n {
         Number::Exact(q) => Ok(q.clone()),
-        Number::Text(s) => {
-            parse_number(s).map_err(|e| bad(format!("component {}: {e}", i + 1)))
+        Number::Text(s) => parse_number(s).map_err(|e| bad(format!("component {}: {e}", i + 1))),
+        Number::Float(x) => {
+            f64_exact(*x).ok_or_else(|| bad(format!("component {} is not finite ({x})", i + 1)))
         }
-        Number::Float(x) => f64_exact(*x)
-            .ok_or_else(|| bad(format!("component {} is not finite ({x})", i + 1))),
     }
 }
 

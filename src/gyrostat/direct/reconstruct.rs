@@ -12,7 +12,8 @@ pub(crate) fn horner(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInte
     let mut acc = RationalInterval::point(Rational::from(0u32));
     for c in p.coeffs().iter().rev() {
         acc = round_out(
-            &acc.mul(x).add(&RationalInterval::point(Rational::from(c.clone()))),
+            &acc.mul(x)
+                .add(&RationalInterval::point(Rational::from(c.clone()))),
             prec,
         );
     }
@@ -68,7 +69,10 @@ pub(crate) fn inormalize(v: &IVec3, prec: u64) -> Option<IVec3> {
     }
     let out: Option<Vec<RationalInterval>> = v.iter().map(|c| c.div(&n)).collect();
     let out = out?;
-    Some(round_out3(&[out[0].clone(), out[1].clone(), out[2].clone()], prec))
+    Some(round_out3(
+        &[out[0].clone(), out[1].clone(), out[2].clone()],
+        prec,
+    ))
 }
 
 /// `beta x (J beta + k) - 3 gamma x J gamma` on the enclosures (contains 0 at an equilibrium).
@@ -116,6 +120,23 @@ fn residual_at_midpoint(
     best
 }
 
+/// The classifier of `gyrostat::stability` on the enclosures: its `f64` filter (outward-rounded
+/// enclosures of the rational ones), else the rational enclosures themselves. The verdicts are
+/// unchanged by the common scaling of `(J, k)`.
+fn verdict(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> crate::gyrostat::stability::Verdict {
+    use crate::gyrostat::stability::{classify_enclosure, classify_float};
+    use crate::interval::Interval as F;
+    let enc = |v: &RationalInterval| -> F {
+        F::new(F::from_rational(&v.lo).lo, F::from_rational(&v.hi).hi).unwrap_or(F::ENTIRE)
+    };
+    let jf = [0, 1, 2].map(|i| F::from_rational(&j[i]));
+    let kf = [0, 1, 2].map(|i| F::from_rational(&k[i]));
+    let bf = [0, 1, 2].map(|i| enc(&beta[i]));
+    let gf = [0, 1, 2].map(|i| enc(&gamma[i]));
+    classify_float(&jf, &bf, &gf, &kf)
+        .unwrap_or_else(|| classify_enclosure(j, beta, gamma, &ivec(k)))
+}
+
 /// Completes an equilibrium from enclosures of `alpha`, `beta`, `gamma`; `(j, k)` are the data
 /// scaled by `scale` (an integer making them integral), which the equation is divided by.
 #[allow(clippy::too_many_arguments)]
@@ -144,8 +165,10 @@ pub(crate) fn finish(
     });
     let residual = residual_at_midpoint(j, k, &alpha, &gamma, scale);
     let lyapunov = super::lyapunov::test(j, k, &beta, &gamma);
+    let stability = verdict(j, k, &beta, &gamma);
     Some(Equilibrium {
         lyapunov,
+        stability,
         branch,
         degenerate,
         alpha,
@@ -178,7 +201,9 @@ pub(crate) fn generic(
     let y = [x.clone(), one, z];
     let v: IVec3 = [0, 1, 2].map(|i| {
         let c = |jj: usize| Rational::from(t[i][jj].clone());
-        y[0].scale(&c(0)).add(&y[1].scale(&c(1))).add(&y[2].scale(&c(2)))
+        y[0].scale(&c(0))
+            .add(&y[1].scale(&c(1)))
+            .add(&y[2].scale(&c(2)))
     });
     let a = inormalize(&v, prec + 16)?;
     let one_eq = |alpha: IVec3| -> Option<Equilibrium> {
