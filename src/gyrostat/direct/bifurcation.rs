@@ -220,11 +220,9 @@ pub fn bifurcations(
     let mut coeffs_l: Vec<QPoly> = Vec::with_capacity(d + 1);
     for i in 0..=d {
         let c = interpolate_checked(9, |lam| {
-            Some(
-                samples
-                    .get(lam as usize - 1)
-                    .map_or_else(|| q_at(lam).map(|q| q.coeff(i)), |q| Some(q.coeff(i)))?,
-            )
+            samples
+                .get(lam as usize - 1)
+                .map_or_else(|| q_at(lam).map(|q| q.coeff(i)), |q| Some(q.coeff(i)))
         })?;
         coeffs_l.push(c);
     }

@@ -77,8 +77,8 @@ pub(crate) fn cases(j: &Vec3, k: &Vec3) -> Result<Vec<EigenCase>, String> {
     let mut out = Vec::new();
     match symmetric_axis {
         None => {
-            for i in 0..3 {
-                if k[i] == 0u32 {
+            for (i, ki) in k.iter().enumerate() {
+                if *ki == 0u32 {
                     out.push(axis_case(i));
                 }
             }
