@@ -149,7 +149,7 @@ fn special_classes_are_finite_and_consistent() {
     ] {
         let s = solve(["1", "3/2", "2"], k);
         let n = s.count().expect("finite");
-        assert!(n % 2 == 0 && n <= 24, "{k:?}: {n}");
+        assert!(n.is_multiple_of(2) && n <= 24, "{k:?}: {n}");
         check_structure(&s);
         assert_eq!(
             n,
@@ -344,7 +344,10 @@ fn compare_with_twin(p: &DirectProblem, jf: &[f64; 3], kf: &[f64; 3], starts: us
     let n = s.count().unwrap();
     let generic = p.k().iter().all(|c| *c != 0u32);
     if generic {
-        assert!(n % 2 == 0 && (8..=24).contains(&n), "count {n} for {p:?}");
+        assert!(
+            n.is_multiple_of(2) && (8..=24).contains(&n),
+            "count {n} for {p:?}"
+        );
     }
     let t = twin(jf, kf, starts, 11);
     // every certified equilibrium is found by the twin and conversely

@@ -390,16 +390,19 @@ fn run_batch(src: &str, digits: usize) -> Result<(), CliError> {
     Ok(())
 }
 
+/// One interval of the ray: enclosures of its ends (`None`: 0 or `kappa_max`) and its counts.
+type RayStep = (
+    Option<RationalInterval>,
+    Option<RationalInterval>,
+    usize,
+    Option<usize>,
+);
+
 struct RayResult {
     direction: [Rational; 3],
     kappa_max: Rational,
     values: Vec<RationalInterval>,
-    steps: Vec<(
-        Option<RationalInterval>,
-        Option<RationalInterval>,
-        usize,
-        Option<usize>,
-    )>,
+    steps: Vec<RayStep>,
 }
 
 fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<RayResult, CliError> {
