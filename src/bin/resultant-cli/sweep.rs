@@ -476,6 +476,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
 pub enum PlotCommand {
     /// Map of certified orientation counts over the sphere from a sweep output (CSV or JSON Lines).
     Atlas(AtlasArgs),
+    /// Count and Lyapunov-stable count of the direct problem's equilibria against kappa (k = kappa u): `plot bifurcation --J .. --k-direction .. OUT.png|OUT.svg`.
+    Bifurcation(crate::equilibria::PlotBifurcationArgs),
     /// Each orientation's k.beta axis coloured by stability verdict: `plot stability --J .. --a .. --b .. OUT.png|OUT.svg`.
     Stability(crate::stability_cmd::PlotStabilityArgs),
 }
@@ -568,6 +570,7 @@ pub fn read_rows(path: &Path) -> Result<Vec<SweepRecord>, CliError> {
 pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
     let args = match cmd {
         PlotCommand::Atlas(a) => a,
+        PlotCommand::Bifurcation(b) => return crate::equilibria::run_plot_bifurcation(b),
         PlotCommand::Stability(a) => return crate::stability_cmd::run_plot_stability(a),
     };
     let rows = read_rows(&args.input)?;
