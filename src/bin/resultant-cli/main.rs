@@ -8,6 +8,7 @@ mod magnetic;
 mod polytools;
 mod rotation;
 mod sweep;
+mod sweep_merge;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -48,7 +49,7 @@ enum Command {
     Rotation(Box<rotation::RotationArgs>),
     /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
     Magnetic(magnetic::MagneticArgs),
-    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N.
+    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N; `sweep merge` checks and joins shard files.
     Sweep(sweep::SweepArgs),
     /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
     #[command(subcommand)]

@@ -51,7 +51,7 @@ pub enum RowFormat {
 pub struct SweepArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (with --j2-steps, J2 is replaced).
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
-    pub j: String,
+    pub j: Option<String>,
     /// The fixed body-fixed unit vector a (when sweeping b).
     #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
     pub a: Option<String>,
@@ -102,6 +102,9 @@ pub struct SweepArgs {
     /// cross-checks and timing).
     #[arg(long)]
     pub no_filter: bool,
+    /// `sweep merge`: check and merge shard files.
+    #[command(subcommand)]
+    pub command: Option<SweepCommand>,
 }
 
 impl SweepArgs {
@@ -132,8 +135,11 @@ impl SweepArgs {
                 (pole(), split3("b", b)?, "b")
             }
         };
+        let j = self.j.as_deref().ok_or_else(|| {
+            usage("missing --J: a sweep needs the principal moments --J J1,J2,J3")
+        })?;
         let p = Problem::from_numbers(
-            split3("J", &self.j)?,
+            split3("J", j)?,
             a,
             b,
             InputOptions {
@@ -182,14 +188,14 @@ impl SweepArgs {
     }
 }
 
-fn row_line(rec: &SweepRecord, format: RowFormat) -> String {
+pub(crate) fn row_line(rec: &SweepRecord, format: RowFormat) -> String {
     match format {
         RowFormat::Csv => rec.to_csv(),
         RowFormat::Jsonl => rec.to_json().to_string(),
     }
 }
 
-fn parse_row(line: &str, format: RowFormat) -> Result<SweepRecord, String> {
+pub(crate) fn parse_row(line: &str, format: RowFormat) -> Result<SweepRecord, String> {
     match format {
         RowFormat::Csv => SweepRecord::from_csv(line),
         RowFormat::Jsonl => SweepRecord::from_json(line),
@@ -259,7 +265,7 @@ fn scan_existing(
     Ok((done, valid_end as u64, has_header))
 }
 
-fn check_row(rec: &SweepRecord, cfg: &SweepConfig, shard: Shard) -> Result<(), String> {
+pub(crate) fn check_row(rec: &SweepRecord, cfg: &SweepConfig, shard: Shard) -> Result<(), String> {
     if !shard.contains(rec.id) {
         return Err(format!(
             "point {} is not in shard {}/{}",
@@ -333,8 +339,11 @@ fn evaluate(
     }
 }
 
-/// Runs `sweep`.
+/// Runs `sweep` (or `sweep merge`).
 pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
+    if let Some(SweepCommand::Merge(m)) = &args.command {
+        return crate::sweep_merge::run_merge(args, m);
+    }
     let cfg = args.config()?;
     let shard = match &args.shard {
         Some(s) => Shard::parse(s).map_err(usage)?,
@@ -469,6 +478,15 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         );
     }
     Ok(())
+}
+
+/// `sweep` subcommands.
+#[derive(Subcommand, Debug, Clone)]
+pub enum SweepCommand {
+    /// Check that shard files hold every grid point exactly once with certified counts, and
+    /// merge them (by increasing id) into one file; give the sweep's own flags before `merge`
+    /// to check the rows against the grid.
+    Merge(crate::sweep_merge::MergeArgs),
 }
 
 /// `plot` subcommands.
