@@ -103,7 +103,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         client = Client(args.scheduler)
     else:
         cluster = LocalCluster(n_workers=args.workers, threads_per_worker=args.threads_per_task,
-                               processes=True, dashboard_address=None)
+                               processes=True, dashboard_address=":0")
         client = Client(cluster)
     try:
         workers = max(1, len(client.scheduler_info().get("workers", {})))
