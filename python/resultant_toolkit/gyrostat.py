@@ -61,6 +61,8 @@ def solve(
     digits: int = 20,
     k_beta: Any = 0,
     normalize: bool = False,
+    resultant: str = "exact",
+    path: str = "auto",
 ) -> Dict[str, Any]:
     """Every equilibrium orientation of one case, with certified decimals
     (``resultant-cli solve --format json``, the same structure: docs/solve.schema.json).
@@ -70,9 +72,13 @@ def solve(
         digits: significant digits of every printed value, 1 to 1000.
         k_beta: the free component ``k . beta`` of the gyrostatic moment (exact number).
         normalize: replace a vector that is not exactly unit by a nearby exact unit vector.
+        resultant: how much of ``R`` the answer carries (``--resultant``): ``"exact"`` (its
+            exact coefficients and degrees), ``"summary"`` (degrees only) or ``"none"``.
+        path: ``"auto"`` (the float filter first, exact arithmetic where it declines or cannot
+            certify the digits) or ``"exact"`` (exact arithmetic only; the same answer).
 
     Returns:
-        A dict with ``ok`` (``True``), ``resultant`` (``R`` and its factorisation data),
+        A dict with ``ok`` (``True``), ``input`` (the exact values solved), ``resultant``,
         ``counts`` (``real_roots``, ``orientations_b``, ``orientations_mirror``),
         ``orientations`` (a list: ``branch``, ``realises``, ``y``, ``x``, ``multiplicity``,
         ``alpha``, ``beta``, ``gamma``, ``k``, ``quaternion`` as decimal strings, ``residual``)
@@ -80,7 +86,8 @@ def solve(
 
     Raises:
         InputError: as :func:`counts`, and for ``digits`` out of range (``field="digits"``) or a
-            ``k_beta`` that is not a number (``field="k_beta"``).
+            ``k_beta`` that is not a number (``field="k_beta"``), an unknown ``resultant`` or
+            ``path``.
     """
     if isinstance(digits, bool) or not isinstance(digits, int):
         raise InputError(f"digits must be an int, got {type(digits).__name__}", "digits", "parse")
@@ -96,7 +103,7 @@ def solve(
         kb = f"{q.numerator}/{q.denominator}"
     if not isinstance(kb, str):
         raise InputError(f"expected a number, got {type(k_beta).__name__}", "k_beta", "parse")
-    text = _native.solve_json(_vector(J), _vector(a), _vector(b), digits, kb, bool(normalize))
+    text = _native.solve_json(_vector(J), _vector(a), _vector(b), digits, kb, bool(normalize), str(resultant), str(path))
     return json.loads(text)
 
 

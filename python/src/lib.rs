@@ -20,8 +20,9 @@ use rayon::prelude::*;
 use resultant_toolkit::exact::{parse_number, rational_to_f64_nearest, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
-    Counts, Grid, GridKind, InputError, InputOptions, Number, Problem, Shard, SweepConfig,
-    SweepError, SweepRecord, SweepTarget, CSV_HEADER,
+    solve_report, Counts, Grid, GridKind, InputError, InputOptions, Number, Problem, ReportOptions,
+    ResultantDetail, Shard, SolvePath, SolveRequest, SweepConfig, SweepError, SweepRecord,
+    SweepTarget, CSV_HEADER,
 };
 use resultant_toolkit::poly::{
     is_valid_variable_name, parse_mpoly, MPoly, PolyParseError, QPoly, UPoly, MAX_EXPONENT,
@@ -358,6 +359,74 @@ fn counts(
 ) -> PyResult<CountsTuple> {
     let p = problem(py, j, a, b, normalize)?;
     Ok(counts_tuple(&py.detach(|| p.counts())))
+}
+
+/// `resultant-cli solve --format json` for one case, as JSON text (the library's
+/// [`solve_report`], the CLI's own serialisation): `resultant` is `"exact"`, `"summary"` or
+/// `"none"` (`--resultant`), `path` is `"auto"` or `"exact"` (`--path`).
+#[pyfunction]
+#[pyo3(signature = (j, a, b, digits, k_beta, normalize=false, resultant="exact", path="auto"))]
+#[allow(clippy::too_many_arguments)]
+fn solve_json(
+    py: Python<'_>,
+    j: &Bound<'_, PyAny>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    digits: usize,
+    k_beta: &str,
+    normalize: bool,
+    resultant: &str,
+    path: &str,
+) -> PyResult<String> {
+    if digits == 0 || digits > 1000 {
+        return Err(input_error(
+            py,
+            "digits",
+            "invalid",
+            format!("digits must be between 1 and 1000, got {digits}"),
+        ));
+    }
+    let detail = match resultant {
+        "exact" => ResultantDetail::Exact,
+        "summary" => ResultantDetail::Summary,
+        "none" => ResultantDetail::None,
+        r => {
+            return Err(input_error(
+                py,
+                "resultant",
+                "invalid",
+                format!("{r:?}: expected \"exact\", \"summary\" or \"none\""),
+            ))
+        }
+    };
+    let path = match path {
+        "auto" => SolvePath::Auto,
+        "exact" => SolvePath::Exact,
+        p => {
+            return Err(input_error(
+                py,
+                "path",
+                "invalid",
+                format!("{p:?}: expected \"auto\" or \"exact\""),
+            ))
+        }
+    };
+    let p = problem(py, j, a, b, normalize)?;
+    let k_beta = exact(py, "k_beta", k_beta)?;
+    let text = py.detach(|| {
+        let request = SolveRequest {
+            k_beta: k_beta.clone(),
+            digits,
+            path,
+        };
+        let solution = p.solve(&request);
+        let options = ReportOptions {
+            resultant: detail,
+            id: None,
+        };
+        serde_json::to_string(&solve_report(&p, &solution, &k_beta, &options))
+    });
+    text.map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
 }
 
 /// The doubles whose exact values pass the CLI's size limit without computing them (see
@@ -759,6 +828,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(resultant, m)?)?;
     m.add_function(wrap_pyfunction!(counts, m)?)?;
     m.add_function(wrap_pyfunction!(counts_many, m)?)?;
+    m.add_function(wrap_pyfunction!(solve_json, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_len, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_run_shard, m)?)?;
