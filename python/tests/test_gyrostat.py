@@ -92,24 +92,40 @@ def test_random_instances_match_cli_json(cli, tmp_path):
     rng = random.Random(20261221)
     cases = [_case(rng, i) for i in range(RANDOM_CASES)]
     lines = [json.dumps({"id": i, "J": j, "a": a, "b": b, "k_beta": kb}) for i, (j, a, b, kb) in enumerate(cases)]
-    code, out, err = cli("solve", "--batch", "-", "--jobs", "2", "--digits", "12", stdin="\n".join(lines) + "\n")
-    assert code == 0, err
+    # the CLI (one process, one thread) and the bindings (two Python threads: solve releases
+    # the GIL) run at the same time
+    import subprocess
+    from concurrent.futures import ThreadPoolExecutor
+
+    proc = subprocess.Popen([str(cli.path), "solve", "--batch", "-", "--jobs", "1", "--digits", "12"],
+                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def ours(case):
+        j, a, b, kb = case
+        try:
+            return gyrostat.solve(j, a, b, digits=12, k_beta=kb)
+        except InputError as e:
+            return e
+
+    with ThreadPoolExecutor(1) as pool:
+        fut = pool.submit(proc.communicate, "\n".join(lines) + "\n")
+        got_all = [ours(c) for c in cases]
+        out, err = fut.result()
+    assert proc.returncode == 0, err
     refs = [json.loads(l) for l in out.splitlines()]
     assert [r["id"] for r in refs] == list(range(len(cases)))
     errors = 0
-    for (j, a, b, kb), ref in zip(cases, refs):
+    for (j, a, b, kb), ref, got in zip(cases, refs, got_all):
         ref = dict(ref)
         del ref["id"]
         if not ref["ok"]:
             errors += 1
-            with pytest.raises(InputError) as e:
-                gyrostat.solve(j, a, b, digits=12, k_beta=kb)
+            assert isinstance(got, InputError), (j, a, b)
             want = ref["error"]
-            assert (e.value.kind, e.value.field, e.value.message) == (want["kind"], want["field"], want["message"])
+            assert (got.kind, got.field, got.message) == (want["kind"], want["field"], want["message"])
             with pytest.raises(InputError):
                 gyrostat.counts(j, a, b)
             continue
-        got = gyrostat.solve(j, a, b, digits=12, k_beta=kb)
         assert got == ref, (j, a, b, kb)
         c = gyrostat.counts(j, a, b)
         assert {k: c[k] for k in ("real_roots", "orientations_b", "orientations_mirror")} == got["counts"]
