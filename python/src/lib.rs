@@ -202,6 +202,9 @@ fn interval(py: Python<'_>, ends: Option<(Option<String>, Option<String>)>) -> P
         .map_err(|e| input_error(py, "interval", "invalid", e.to_string()))
 }
 
+/// `(lo, hi, multiplicity, value, approx)` of one root.
+type RootTuple = (String, String, usize, String, f64);
+
 /// Certified real roots: `(lo, hi, multiplicity, value, approx)` per distinct root in the
 /// interval, increasing. `approx` is the double nearest to the root's value certified to 17
 /// significant digits (within one ulp of the root; the root itself when `lo == hi`).
@@ -213,7 +216,7 @@ fn real_roots(
     interval_ends: Option<(Option<String>, Option<String>)>,
     digits: usize,
     var: Option<&str>,
-) -> PyResult<Vec<(String, String, usize, String, f64)>> {
+) -> PyResult<Vec<RootTuple>> {
     if digits == 0 || digits > MAX_REPORT_DIGITS {
         return Err(input_error(
             py,
@@ -241,7 +244,10 @@ fn real_roots(
             let approx = if x.lo == x.hi {
                 rational_to_f64_nearest(&x.lo)
             } else {
-                let v = fine.as_ref().map_or(&x.value, |f| &f.roots[i].value);
+                let v = fine
+                    .as_ref()
+                    .and_then(|f| f.roots.get(i))
+                    .map_or(&x.value, |r| &r.value);
                 v.parse::<f64>().unwrap_or(f64::NAN)
             };
             (
@@ -729,7 +735,7 @@ fn sweep_points(
             })
             .collect::<Result<Vec<_>, String>>()
     });
-    pts.map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e))
+    pts.map_err(pyo3::exceptions::PyRuntimeError::new_err)
 }
 
 type RowTuple = (
