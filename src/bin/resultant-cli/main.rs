@@ -10,6 +10,7 @@ mod polytools;
 mod rotation;
 mod stability_cmd;
 mod sweep;
+mod sweep_merge;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
@@ -50,7 +51,7 @@ enum Command {
     Rotation(Box<rotation::RotationArgs>),
     /// Paper 001: magneto-gravitational stabilisation regimes and their certified stability.
     Magnetic(magnetic::MagneticArgs),
-    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N.
+    /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N; `sweep merge` checks and joins shard files.
     Sweep(sweep::SweepArgs),
     /// Certified stability of every orientation of one case and the k.beta ranges of each verdict.
     Stability(stability_cmd::StabilityArgs),
