@@ -1291,6 +1291,88 @@ fn tighten_group(mr: &MidRad, centres: &[f64], discs: &mut [Interval]) {
     }
 }
 
+/// One inclusion disc `|z - (re + i im)| <= radius` of [`inclusion_discs`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Disc {
+    /// Real part of the centre.
+    pub(crate) re: f64,
+    /// Imaginary part of the centre (exactly `0.0` for a centre on the real axis).
+    pub(crate) im: f64,
+    /// Radius, rounded up.
+    pub(crate) radius: f64,
+}
+
+/// Inclusion discs for **all** roots of every real polynomial `sum p_k x^k` with
+/// `|p_k - mid[k]| <= rad[k]` (degree `n = mid.len() - 1 >= 2`), at the Aberth approximations,
+/// **without** requiring the discs to be disjoint: the general form of the proof of
+/// [`certify_roots`] for the general-polynomial filter (`roots::real_roots`).
+///
+/// The discs are `D(z_i, n |W_i|)` with the same rigorous bounds as in [`certify_roots`]
+/// (`|p(z_i)|` up over the whole box, distances and the leading coefficient down). They contain
+/// the Gerschgorin discs of the Weierstrass matrix, so (Braess-Hadeler, Carstensen 1991) every
+/// connected component of their union made of `k` discs holds exactly `k` roots counted with
+/// multiplicity, for every polynomial of the box; the union holds all `n` roots. This holds for
+/// any pairwise distinct points `z_i`, converged or not; convergence only makes the discs small.
+/// Approximations with a negligible imaginary part are snapped onto the real axis first (as in
+/// [`certify_roots`]), so a disc with `im == 0.0` is centred on the axis.
+///
+/// Errors: the leading coefficient's interval contains zero, a non-finite coefficient or
+/// bound, or two approximations that coincide (no finite radius).
+pub(crate) fn inclusion_discs(mid: &[f64], rad: &[f64]) -> Result<Vec<Disc>, InclusionFailure> {
+    assert_eq!(mid.len(), rad.len(), "one radius per coefficient");
+    let n = mid.len().saturating_sub(1);
+    assert!(n >= 2, "inclusion_discs needs degree 2 or more");
+    if mid.iter().chain(rad).any(|x| !x.is_finite()) || rad.iter().any(|r| *r < 0.0) {
+        return Err(InclusionFailure::NonFinite);
+    }
+    let lead = Interval {
+        lo: down(mid[n] - rad[n]),
+        hi: up(mid[n] + rad[n]),
+    };
+    if lead.contains(0.0) {
+        return Err(InclusionFailure::LeadingCoefficientMayVanish);
+    }
+    let mr = midrad_box(mid, rad);
+    let (z, _converged) = aberth(&mr, None);
+    if z.len() != n || z.iter().any(|c| !c.is_finite()) {
+        return Err(InclusionFailure::NotConverged);
+    }
+    let mut z: Vec<C> = z.to_vec();
+    for c in z.iter_mut() {
+        if c.im.abs() <= 1e-7 * c.abs() {
+            c.im = 0.0;
+        }
+    }
+    let nf = n as f64;
+    let lead_low = lead.mig();
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let num = mr.abs_value_bound(z[i]);
+        let mut den = lead_low;
+        for j in 0..n {
+            if j != i {
+                den = down(den * dist_down(z[i], z[j]));
+            }
+        }
+        if !num.is_finite() || den.is_nan() {
+            return Err(InclusionFailure::NonFinite);
+        }
+        if den <= 0.0 {
+            return Err(InclusionFailure::NotConverged);
+        }
+        let radius = up(nf * up(num / den));
+        if !radius.is_finite() {
+            return Err(InclusionFailure::NotConverged);
+        }
+        out.push(Disc {
+            re: z[i].re,
+            im: z[i].im,
+            radius,
+        });
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

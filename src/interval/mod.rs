@@ -77,6 +77,7 @@ pub use inclusion::{
     certify_roots_midrad_with, tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth,
     RootInclusion,
 };
+pub(crate) use inclusion::{inclusion_discs, Disc};
 pub use poly::IntervalPoly;
 pub use quartic::quartic_roots;
 pub use tracked::{Tracked, TrackedLanes};

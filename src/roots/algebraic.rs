@@ -174,6 +174,18 @@ impl RealAlgebraic {
             .collect())
     }
 
+    /// The root of the square-free `poly` isolated by `root` (a cell whose ends have opposite
+    /// nonzero signs, or an exact root); the caller has proved both.
+    pub(crate) fn from_cell(poly: &ZPoly, root: RootInterval) -> Self {
+        match root.exact_value() {
+            Some(x) => Self::from_rational(&x),
+            None => RealAlgebraic {
+                poly: poly.clone(),
+                root,
+            },
+        }
+    }
+
     /// The defining square-free polynomial.
     pub fn polynomial(&self) -> &ZPoly {
         &self.poly

@@ -380,6 +380,36 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
     }
 }
 
+/// VCA isolation of the roots of the square-free `a` (coefficients lowest degree first) in the
+/// open window `(c / 2^k, (c + 1) / 2^k)`, whose two ends the caller has proved not to be
+/// roots: the window is mapped onto `(0, 1)` by the exact node polynomial
+/// `2^(k n) a((x + c) / 2^k)` (for `k < 0` first `a(2^(-k) y)`), isolated there by the filtered
+/// VCA, and the cells mapped back exactly (`(c 2^l + d) / 2^(l + k)` for the cell `d / 2^l`).
+/// The flags are those of [`vca_isolate_checked`]. Used by the general float filter for the
+/// windows it cannot decide in `f64` (`roots::filter`).
+pub(crate) fn vca_window(a: &[Integer], c: &Integer, k: i64) -> Vec<(RootInterval, bool)> {
+    let (q0, kk) = if k >= 0 {
+        (a.to_vec(), k)
+    } else {
+        (scaled_to_unit(a, -k), 0)
+    };
+    let q = node_polynomial(&q0, c, kk);
+    let mut out = Vec::new();
+    vca_positive(&q, 0, &mut out);
+    out.into_iter()
+        .map(|(r, f)| {
+            let (d, l, exact) = r.parts();
+            let num = (c << (l.max(0) as u64)) + d;
+            let cell = if exact {
+                RootInterval::exact(num, l + k)
+            } else {
+                RootInterval::cell(num, l + k)
+            };
+            (cell, f)
+        })
+        .collect()
+}
+
 /// All real roots of a square-free polynomial of positive degree, by VCA on the positive and
 /// negative half-lines (0 tested exactly), sorted increasingly.
 #[cfg(test)]

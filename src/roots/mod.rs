@@ -16,14 +16,17 @@
 //! | isolation | [`isolate_real_roots`], [`IsolationMethod`] | Sturm bisection or VCA |
 //! | refinement | [`RootInterval::refine`] | Abbott's quadratic interval refinement plus bisection |
 //! | algebraic numbers | [`RealAlgebraic`] | square-free polynomial + isolating interval |
-//! | reports | [`real_roots_report`] | roots of any `QPoly` in an interval, multiplicities, rounded values |
+//! | **the entry point** | [`real_roots`], [`RootOptions`], [`Method`] | float filter (certified inclusion discs, `x^g -> z`) with exact fallback, or an exact method |
+//! | reports | [`real_roots_report`] | roots of any `QPoly` in an interval, multiplicities, rounded values (exact VCA; the twin of [`real_roots`]) |
 //!
 //! The mathematics (theorems, interval semantics, proofs of the rounding guarantees) is written
 //! out in `docs/roots.md`.
 
 mod algebraic;
+mod auto;
 mod descartes;
 mod dyadic;
+mod filter;
 mod habicht;
 mod interval;
 mod isolate;
@@ -35,7 +38,9 @@ mod sturm;
 mod tarski;
 
 pub use algebraic::RealAlgebraic;
+pub use auto::{real_roots, Method, RealRoot, RealRoots, RootOptions, RootsInput};
 pub use descartes::descartes_variations;
+pub use filter::FilterStats;
 pub use habicht::{
     pmv, sturm_habicht, sturm_habicht_count, tarski_query_habicht, SignedSubresultants,
 };
@@ -77,6 +82,12 @@ pub enum RootError {
         hi: String,
         /// The proved number of distinct roots in the closed interval.
         count: usize,
+    },
+    /// An internal consistency check failed (a bug: please report the polynomial).
+    #[error("internal error in the real-root layer: {what}")]
+    Internal {
+        /// What went wrong.
+        what: &'static str,
     },
     /// A requested precision is outside the supported range.
     #[error("precision {value} is out of range: {reason}")]

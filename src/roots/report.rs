@@ -61,20 +61,20 @@ impl RootsReport {
 }
 
 /// Where a root is: a dyadic cell isolating it (no end is a root), or the exact rational.
-enum Loc {
+pub(super) enum Loc {
     Cell(RootInterval),
     Exact(Rational),
 }
 
 impl Loc {
-    fn from_interval(r: RootInterval) -> Loc {
+    pub(super) fn from_interval(r: RootInterval) -> Loc {
         match r.exact_value() {
             Some(x) => Loc::Exact(x),
             None => Loc::Cell(r),
         }
     }
 
-    fn ends(&self) -> (Rational, Rational) {
+    pub(super) fn ends(&self) -> (Rational, Rational) {
         match self {
             Loc::Cell(c) => (c.lo(), c.hi()),
             Loc::Exact(x) => (x.clone(), x.clone()),
@@ -137,7 +137,7 @@ fn locate(s: &ZPoly, loc: &mut Loc, x: &Rational) -> Ordering {
 }
 
 /// `true` if the root is in the interval (exact).
-fn in_interval(s: &ZPoly, loc: &mut Loc, interval: &Interval) -> bool {
+pub(super) fn in_interval(s: &ZPoly, loc: &mut Loc, interval: &Interval) -> bool {
     let lower_ok = match interval.lower() {
         Bound::Unbounded => true,
         Bound::Open(a) => locate(s, loc, a) == Ordering::Greater,
@@ -162,7 +162,7 @@ fn in_interval(s: &ZPoly, loc: &mut Loc, interval: &Interval) -> bool {
 /// interval is below `1/v^2`, `u/v` is the only rational with denominator at most `v` in it, so it
 /// is the simplest rational of the interval; that candidate is tried exactly (`P(c) = 0`) at
 /// every step, and a root found so is rounded exactly.
-fn decimal_value(s: &ZPoly, loc: &mut Loc, digits: usize) -> String {
+pub(super) fn decimal_value(s: &ZPoly, loc: &mut Loc, digits: usize) -> String {
     let bits0 = (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 8;
     if let Loc::Cell(c) = loc {
         let _ = c.refine_relative(s, bits0);
@@ -195,7 +195,7 @@ fn decimal_value(s: &ZPoly, loc: &mut Loc, digits: usize) -> String {
 /// (pairwise coprime, `P = prod parts[i]^(i+1)` up to a constant) that vanishes there. On an
 /// isolating cell of the square-free part exactly one factor has a root, and it changes sign
 /// there (its root is simple); at an exact root exactly one factor vanishes.
-fn multiplicity(parts: &[ZPoly], loc: &Loc) -> usize {
+pub(super) fn multiplicity(parts: &[ZPoly], loc: &Loc) -> usize {
     if parts.len() == 1 {
         return 1;
     }
@@ -220,7 +220,7 @@ fn multiplicity(parts: &[ZPoly], loc: &Loc) -> usize {
 }
 
 /// Decimal digits of `|x|` (an upper estimate within one).
-fn decimal_digits(x: &Integer) -> usize {
+pub(super) fn decimal_digits(x: &Integer) -> usize {
     (x.unsigned_abs_ref().significant_bits() as f64 * std::f64::consts::LOG10_2).ceil() as usize
 }
 

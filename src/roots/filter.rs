@@ -1,0 +1,1089 @@
+//! The float filter for the real roots of **any** square-free integer polynomial, in front of
+//! exact Descartes/VCA (`docs/roots.md`, "The float filter for general polynomials").
+//!
+//! 1. The coefficients, scaled by one power of two, are enclosed in `f64` midpoint-radius boxes
+//!    ([`MidRad::from_integer`]); the exact polynomial is in the box.
+//! 2. [`inclusion_discs`] runs Aberth's iteration and proves discs `D(z_i, rho_i)` whose union
+//!    holds all roots, each connected component of `k` discs holding exactly `k` roots.
+//! 3. A component of one disc centred on the real axis holds one **real** root (a non-real root
+//!    would bring its conjugate into the same disc); its real extent isolates that root. A
+//!    component that does not meet the real axis holds no real root. Every other component
+//!    (clusters, multiple-looking roots, a disc straddling the axis) becomes a **window**: the
+//!    real hull of its discs, merged with whatever it overlaps.
+//! 4. Each window is isolated exactly: the smallest aligned dyadic interval around it whose ends
+//!    are not roots (exact signs), Descartes/VCA there ([`vca_window`]), and the cells kept whose
+//!    root lies in the window (exact signs at the window's ends).
+//! 5. Anything the filter cannot set up (overflow, coincident approximations, a root on a
+//!    window end) sends the whole polynomial to exact VCA. So every answer is proved.
+//!
+//! Refinement ([`snap_cell`]) takes a double-double Newton approximation of each root and
+//! accepts the grid cell of the requested level around it only if the exact signs at its two
+//! ends differ and it lies inside the proved isolating interval.
+
+use super::descartes::{vca_isolate_checked, vca_window};
+use super::dyadic::{dyadic_to_rational, sign_dyadic};
+use super::isolate::{separate_root_ends_checked, RootInterval};
+use super::midrad::MidRad;
+use crate::interval::{inclusion_discs, pred as down, succ as up};
+use crate::poly::ZPoly;
+use malachite::base::num::arithmetic::traits::{CeilingRoot, FloorRoot, IsPowerOf2};
+use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
+use malachite::base::num::logic::traits::SignificantBits;
+use malachite::base::rounding_modes::RoundingMode;
+use malachite::{Integer, Natural, Rational};
+use std::cmp::Ordering;
+
+/// One isolated real root of the square-free `s`.
+#[derive(Clone, Debug)]
+pub(crate) enum Bracket {
+    /// A dyadic cell whose ends have opposite nonzero exact signs, or an exact root.
+    Cell(RootInterval),
+    /// The only root of `s` in the closed `[lo, hi]` (rational ends): the real extent of a
+    /// proved inclusion disc, or from the substitution `x^g -> z` (then the end signs are
+    /// opposite and nonzero).
+    Rat { lo: Rational, hi: Rational },
+    /// The rational root itself (proved by a zero sign).
+    Exact(Rational),
+}
+
+impl Bracket {
+    /// The ends as rationals.
+    pub(crate) fn ends(&self) -> (Rational, Rational) {
+        match self {
+            Bracket::Cell(c) => (c.lo(), c.hi()),
+            Bracket::Rat { lo, hi } => (lo.clone(), hi.clone()),
+            Bracket::Exact(x) => (x.clone(), x.clone()),
+        }
+    }
+
+    /// A rough `f64` position (the midpoint).
+    fn centre(&self) -> f64 {
+        let (lo, hi) = self.ends();
+        f64::rounding_from(&((lo + hi) / Rational::from(2)), RoundingMode::Nearest).0
+    }
+}
+
+/// Which way the filter went (reported in [`super::RealRoots`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct FilterStats {
+    /// Real roots proved by `f64` inclusion discs alone.
+    pub float_roots: usize,
+    /// Windows handed to exact Descartes/VCA (clusters, undecided discs).
+    pub exact_windows: usize,
+    /// `true` if the whole polynomial went to exact VCA (the filter could not start).
+    pub exact_fallback: bool,
+    /// The exponent `g > 1` of the substitution `x^g -> z`, or 1.
+    pub substitution: usize,
+}
+
+/// The exact whole-line isolation (the fallback and the `Exact` method).
+pub(crate) fn isolate_exact(s: &ZPoly) -> Vec<Bracket> {
+    separate_root_ends_checked(s, vca_isolate_checked(s))
+        .into_iter()
+        .map(Bracket::Cell)
+        .collect()
+}
+
+/// The largest `g` dividing every exponent with a nonzero coefficient (`1` if none; `0` for
+/// a constant).
+fn exponent_gcd(a: &[Integer]) -> usize {
+    let mut g = 0usize;
+    for (i, c) in a.iter().enumerate() {
+        if *c != 0 {
+            let (mut x, mut y) = (g, i);
+            while y != 0 {
+                (x, y) = (y, x % y);
+            }
+            g = x;
+        }
+    }
+    g
+}
+
+/// All real roots of the square-free primitive `s` (positive degree), isolated and increasing,
+/// by the filter of the module documentation.
+pub(crate) fn isolate_filtered(s: &ZPoly, stats: &mut FilterStats) -> Vec<Bracket> {
+    let a = s.coeffs();
+    let n = a.len() - 1;
+    stats.substitution = 1;
+    if n >= 2 && a[0] != 0 {
+        let g = exponent_gcd(a);
+        if g > 1 {
+            if let Some(b) = isolate_substituted(s, g, stats) {
+                stats.substitution = g;
+                return b;
+            }
+        }
+    }
+    if n <= 2 {
+        // closed forms are not cheaper than one exact VCA step at this size
+        stats.exact_fallback = true;
+        return isolate_exact(s);
+    }
+    match isolate_discs(s, stats) {
+        Some(b) => b,
+        None => {
+            *stats = FilterStats {
+                exact_fallback: true,
+                substitution: 1,
+                ..FilterStats::default()
+            };
+            isolate_exact(s)
+        }
+    }
+}
+
+/// The `f64` boxes of the coefficients of `s`, all scaled by the same power of two so that the
+/// largest is about 1.
+fn float_boxes(a: &[Integer]) -> (Vec<f64>, Vec<f64>) {
+    let bits = a
+        .iter()
+        .map(|c| c.unsigned_abs_ref().significant_bits() as i64)
+        .max()
+        .unwrap_or(0);
+    let (mut mid, mut rad) = (Vec::with_capacity(a.len()), Vec::with_capacity(a.len()));
+    for c in a {
+        let m = MidRad::from_integer(c, bits);
+        mid.push(m.m);
+        rad.push(m.r);
+    }
+    (mid, rad)
+}
+
+/// A proved inclusion disc with a possibly non-`f64` centre: `|z - (re + i im)| <= radius`,
+/// `re` exact (rational), `im == 0` exactly for a centre on the real axis; `re_f`, `im_f` are
+/// `f64` values within `slack` of the centre (for the sweep and the merging).
+struct QDisc {
+    re: Rational,
+    re_f: f64,
+    im_f: f64,
+    real: bool,
+    radius: f64,
+    slack: f64,
+}
+
+/// The discs from the `f64` proof ([`inclusion_discs`]).
+fn f64_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
+    let (mid, rad) = float_boxes(a);
+    let discs = inclusion_discs(&mid, &rad).ok()?;
+    Some(
+        discs
+            .into_iter()
+            .map(|d| QDisc {
+                re: Rational::exact_from(d.re),
+                re_f: d.re,
+                im_f: d.im,
+                real: d.im == 0.0,
+                radius: d.radius,
+                slack: 0.0,
+            })
+            .collect(),
+    )
+}
+
+/// The filter proper; `None` when it cannot start or a window cannot be set up.
+fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
+    let a = s.coeffs();
+    let n = a.len() - 1;
+    let first = f64_discs(a).and_then(|d| real_items(d));
+    let good = |r: &Option<(Vec<Item>, usize)>| matches!(r, Some((_, 0)));
+    let items = if good(&first) || n > DD_MAX_DEGREE {
+        first?.0
+    } else {
+        match dd_discs(a).and_then(|d| real_items(d)) {
+            Some(r) if first.as_ref().is_none_or(|f| r.1 <= f.1) => r.0,
+            _ => first?.0,
+        }
+    };
+    let mut out = Vec::with_capacity(items.len());
+    for it in items {
+        match it {
+            Item::Single(lo, hi) => {
+                stats.float_roots += 1;
+                out.push(Bracket::Rat { lo, hi });
+            }
+            Item::Window(lo, hi) => {
+                stats.exact_windows += 1;
+                let w = isolate_window(s, lo, hi);
+                if w.is_none() && std::env::var("ROOTS_DEBUG").is_ok() {
+                    eprintln!("window [{lo}, {hi}] failed");
+                }
+                out.extend(w?);
+            }
+        }
+    }
+    Some(out)
+}
+
+/// The double-double proof is tried up to this degree (its exact evaluations cost `O(n^2)`).
+const DD_MAX_DEGREE: usize = 160;
+
+/// A real item of the filter: one proved real root in the closed rational interval, or a
+/// window (`f64` ends) to isolate exactly.
+enum Item {
+    Single(Rational, Rational),
+    Window(f64, f64),
+}
+
+/// The real items from proved discs (module documentation, step 3), sorted and merged, and the
+/// number of windows; `None` if an extent is not finite.
+fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
+    let n = discs.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut i: usize) -> usize {
+        while p[i] != i {
+            p[i] = p[p[i]];
+            i = p[i];
+        }
+        i
+    }
+    // f64 extents rounded outwards (centre within `slack` of its f64 value)
+    let ext: Vec<f64> = discs
+        .iter()
+        .map(|d| up(up(d.radius + d.slack) * 1.0))
+        .collect();
+    let left: Vec<f64> = discs
+        .iter()
+        .zip(&ext)
+        .map(|(d, e)| down(d.re_f - e))
+        .collect();
+    let right: Vec<f64> = discs
+        .iter()
+        .zip(&ext)
+        .map(|(d, e)| up(d.re_f + e))
+        .collect();
+    if left.iter().chain(&right).any(|x| !x.is_finite()) {
+        return None;
+    }
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| left[i].total_cmp(&left[j]));
+    for (x, &i) in order.iter().enumerate() {
+        for &j in &order[x + 1..] {
+            if left[j] > right[i] {
+                break;
+            }
+            let (di, dj) = (&discs[i], &discs[j]);
+            let dr = (di.re_f - dj.re_f).abs();
+            let dm = (di.im_f - dj.im_f).abs();
+            let d2 = down(down(dr * dr) + down(dm * dm)).max(0.0);
+            let dist = down(down(down(d2.sqrt())) - up(di.slack + dj.slack)).max(0.0);
+            let apart = dist > up(ext[i] + ext[j]);
+            if !apart {
+                let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+                parent[ri] = rj;
+            }
+        }
+    }
+    let mut size = vec![0usize; n];
+    for i in 0..n {
+        let r = find(&mut parent, i);
+        size[r] += 1;
+    }
+    // (f64 lo, f64 hi, window?, index of the single disc)
+    let mut items: Vec<(f64, f64, bool, usize)> = Vec::new();
+    let mut hull: std::collections::HashMap<usize, (f64, f64)> = Default::default();
+    for i in 0..n {
+        let d = &discs[i];
+        let meets = d.real || d.im_f.abs() <= up(ext[i] + d.slack);
+        if !meets {
+            continue;
+        }
+        let r = find(&mut parent, i);
+        if size[r] == 1 && d.real {
+            items.push((left[i], right[i], false, i));
+        } else {
+            let e = hull.entry(r).or_insert((left[i], right[i]));
+            e.0 = e.0.min(left[i]);
+            e.1 = e.1.max(right[i]);
+        }
+    }
+    for (_, (lo, hi)) in hull {
+        items.push((lo, hi, true, usize::MAX));
+    }
+    items.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut merged: Vec<(f64, f64, bool, usize)> = Vec::with_capacity(items.len());
+    for it in items {
+        match merged.last_mut() {
+            Some(last) if it.0 <= last.1 => {
+                last.1 = last.1.max(it.1);
+                last.2 = true;
+            }
+            _ => merged.push(it),
+        }
+    }
+    let windows = merged.iter().filter(|m| m.2).count();
+    let out = merged
+        .into_iter()
+        .map(|(lo, hi, window, i)| {
+            if window {
+                Item::Window(lo, hi)
+            } else {
+                // the exact real extent of the disc
+                let d = &discs[i];
+                let r = Rational::exact_from(d.radius);
+                Item::Single(&d.re - &r, &d.re + &r)
+            }
+        })
+        .collect();
+    Some((out, windows))
+}
+
+/// Proved discs from a double-double Aberth polish of the `f64` approximations: the iteration
+/// evaluates `p` in double-double (complex Horner on double-double coefficients), `p'` and the
+/// Aberth sums in `f64`; then every approximation is rounded to a dyadic point `z_i` of about
+/// 80 significant bits and the proof of [`inclusion_discs`] is redone with **exact** values:
+/// `|p(z_i)|` from the exact Gaussian-integer Horner value (rounded up), `|a_n|` exact, the
+/// distances `|z_i - z_j|` from exact rational differences rounded down. So the discs
+/// `D(z_i, n |p(z_i)| / (|a_n| prod |z_i - z_j|))` are the Weierstrass-Gerschgorin discs of the
+/// exact polynomial, with no coefficient rounding at all.
+fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
+    let n = a.len() - 1;
+    let (mid, _) = float_boxes(a);
+    let start = crate::interval::approximate_roots(&mid);
+    if start.len() != n {
+        return None;
+    }
+    let dd = DdPoly::new_scaled(a);
+    let mut zr: Vec<Dd> = start.iter().map(|z| Dd(z.0, 0.0)).collect();
+    let mut zi: Vec<Dd> = start.iter().map(|z| Dd(z.1, 0.0)).collect();
+    let mut done = vec![false; n];
+    for _sweep in 0..40 {
+        let mut all = true;
+        for i in 0..n {
+            if done[i] {
+                continue;
+            }
+            let (pr, pi) = dd.eval_complex(zr[i], zi[i]);
+            let (dr, di) = dd.deriv_complex(zr[i].0, zi[i].0);
+            if !(pr.0.is_finite() && pi.0.is_finite() && dr.is_finite() && di.is_finite()) {
+                return None;
+            }
+            // N = p / p'
+            let den = dr * dr + di * di;
+            if den == 0.0 {
+                return None;
+            }
+            let nr = (pr.0 * dr + pi.0 * di) / den;
+            let ni = (pi.0 * dr - pr.0 * di) / den;
+            let (mut sr, mut si) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    let er = (zr[i].0 - zr[j].0) + (zr[i].1 - zr[j].1);
+                    let ei = (zi[i].0 - zi[j].0) + (zi[i].1 - zi[j].1);
+                    let m = 1.0 / (er * er + ei * ei);
+                    sr += er * m;
+                    si -= ei * m;
+                }
+            }
+            // w = N / (1 - N S)
+            let (qr, qi) = (1.0 - (nr * sr - ni * si), -(nr * si + ni * sr));
+            let qm = qr * qr + qi * qi;
+            let wr = (nr * qr + ni * qi) / qm;
+            let wi = (ni * qr - nr * qi) / qm;
+            if !(wr.is_finite() && wi.is_finite()) {
+                return None;
+            }
+            zr[i] = zr[i].add(Dd(-wr, 0.0));
+            zi[i] = zi[i].add(Dd(-wi, 0.0));
+            let z2 = zr[i].0 * zr[i].0 + zi[i].0 * zi[i].0;
+            if wr * wr + wi * wi <= 1e-62 * z2 {
+                done[i] = true;
+            } else {
+                all = false;
+            }
+        }
+        if all {
+            break;
+        }
+    }
+    // dyadic points of about 80 bits
+    struct Pt {
+        re: Rational,
+        im: Rational,
+        c_re: Integer,
+        c_im: Integer,
+        k: i64,
+    }
+    let mut pts = Vec::with_capacity(n);
+    for i in 0..n {
+        let mag = zr[i].0.abs().max(zi[i].0.abs());
+        let real = zi[i].0.abs() <= 1e-24 * mag;
+        let e = if mag == 0.0 {
+            0
+        } else {
+            mag.log2().floor() as i64
+        };
+        let k = 80 - e;
+        let to_int = |x: Dd| -> Integer {
+            let h = Rational::exact_from(x.0) * pow2(k);
+            let l = Rational::exact_from(x.1) * pow2(k);
+            Integer::rounding_from(&(h + l), RoundingMode::Nearest).0
+        };
+        let c_re = to_int(zr[i]);
+        let c_im = if real {
+            Integer::from(0)
+        } else {
+            to_int(zi[i])
+        };
+        pts.push(Pt {
+            re: dyadic_to_rational(&c_re, k),
+            im: dyadic_to_rational(&c_im, k),
+            c_re,
+            c_im,
+            k,
+        });
+    }
+    let lead_bits = a[n].unsigned_abs_ref().significant_bits() as i64;
+    let lead = MidRad::from_integer(&a[n], lead_bits);
+    let lead_low = down(lead.m.abs() - lead.r);
+    if lead_low <= 0.0 {
+        return None;
+    }
+    let to_f_down = |x: &Rational| -> f64 {
+        let ax = if *x < 0 { -x } else { x.clone() };
+        f64::rounding_from(&ax, RoundingMode::Floor).0
+    };
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let pt = &pts[i];
+        let (vr, vi) = eval_gaussian(a, &pt.c_re, &pt.c_im, pt.k);
+        let sh = lead_bits + pt.k.max(0) * n as i64 - (-pt.k).max(0) * 0;
+        let (mr, mi) = (MidRad::from_integer(&vr, sh), MidRad::from_integer(&vi, sh));
+        let ar = up(mr.m.abs() + mr.r);
+        let ai = up(mi.m.abs() + mi.r);
+        let num = up(up(up(ar * ar) + up(ai * ai)).sqrt());
+        let num = up(up(num) * (1.0 + 4.0 * f64::EPSILON));
+        let mut den = lead_low;
+        for (j, q) in pts.iter().enumerate() {
+            if j != i {
+                let dr = to_f_down(&(&pt.re - &q.re));
+                let di = to_f_down(&(&pt.im - &q.im));
+                let d = down(down(down(dr * dr) + down(di * di)).max(0.0).sqrt());
+                den = down(den * down(d));
+            }
+        }
+        if !(num.is_finite() && den > 0.0) {
+            return None;
+        }
+        let radius = up(n as f64 * up(num / den));
+        if !radius.is_finite() {
+            return None;
+        }
+        let re_f = f64::rounding_from(&pt.re, RoundingMode::Nearest).0;
+        let im_f = f64::rounding_from(&pt.im, RoundingMode::Nearest).0;
+        // |re - re_f| <= ulp(re_f), the same for im
+        let slack = up(2.0 * f64::EPSILON * re_f.abs().max(im_f.abs()) + f64::MIN_POSITIVE);
+        out.push(QDisc {
+            re: pt.re.clone(),
+            re_f,
+            im_f,
+            real: pt.c_im == 0,
+            radius,
+            slack,
+        });
+    }
+    Some(out)
+}
+
+/// `2^(k n) p((cr + i ci) / 2^k)` for `k >= 0` (exact Gaussian-integer Horner), or
+/// `p((cr + i ci) 2^-k)` for `k < 0`, as (real, imaginary).
+fn eval_gaussian(a: &[Integer], cr: &Integer, ci: &Integer, k: i64) -> (Integer, Integer) {
+    if *ci == 0 {
+        return (super::dyadic::eval_dyadic(a, cr, k), Integer::from(0));
+    }
+    let n = a.len() - 1;
+    let (xr, xi, kk) = if k >= 0 {
+        (cr.clone(), ci.clone(), k as u64)
+    } else {
+        (cr << ((-k) as u64), ci << ((-k) as u64), 0)
+    };
+    let (mut r, mut i) = (a[n].clone(), Integer::from(0));
+    for (j, c) in a[..n].iter().rev().enumerate() {
+        let nr = &r * &xr - &i * &xi;
+        let ni = &r * &xi + &i * &xr;
+        r = nr;
+        i = ni;
+        if *c != 0 {
+            r += c << (kk * (j as u64 + 1));
+        }
+    }
+    (r, i)
+}
+
+/// The roots of `s` in the closed `[lo, hi]`, exactly: the interval is covered by at most three
+/// aligned dyadic cells `(A / 2^j, (A + 1) / 2^j)` (0 and every other grid point can be an end);
+/// a grid point that is a root is divided out of `s` (exactly) and reported when in `[lo, hi]`;
+/// VCA isolates the roots of the quotient in each cell ([`vca_window`]); the cells are made
+/// isolating for `s` itself ([`separate_root_ends_checked`], exact signs at their ends), and
+/// those whose root lies in `[lo, hi]` are kept (exact signs at `lo`, `hi`).
+fn isolate_window(s: &ZPoly, lo: f64, hi: f64) -> Option<Vec<Bracket>> {
+    let (qlo, qhi) = (Rational::exact_from(lo), Rational::exact_from(hi));
+    let w = hi - lo;
+    if !(w >= 0.0) {
+        return None;
+    }
+    let j: i64 = if w > 0.0 {
+        -(w.log2().ceil() as i64)
+    } else {
+        60 - lo.abs().max(f64::MIN_POSITIVE).log2().floor() as i64
+    };
+    let mut a0 = Integer::rounding_from(&(&qlo * pow2(j)), RoundingMode::Floor).0;
+    if dyadic_to_rational(&a0, j) == qlo {
+        a0 -= Integer::from(1);
+    }
+    let a1 = Integer::rounding_from(&(&qhi * pow2(j)), RoundingMode::Floor).0;
+    let mut t = s.clone();
+    let mut out = Vec::new();
+    let mut divided = false;
+    let mut g = a0.clone();
+    while g <= &a1 + Integer::from(1) {
+        if sign_dyadic(t.coeffs(), &g, j) == 0 {
+            let x = dyadic_to_rational(&g, j);
+            t = divide_root(&t, &x)?;
+            divided = true;
+            if qlo <= x && x <= qhi {
+                out.push(Bracket::Exact(x));
+            }
+        }
+        g += Integer::from(1);
+    }
+    if t.degree().unwrap_or(0) > 0 {
+        let mut raw = Vec::new();
+        let mut c = a0;
+        while c <= a1 {
+            raw.extend(vca_window(t.coeffs(), &c, j));
+            c += Integer::from(1);
+        }
+        if divided {
+            // the cells' end flags speak of the quotient; s may vanish at a grid point
+            for x in raw.iter_mut() {
+                x.1 = false;
+            }
+        }
+        for cell in separate_root_ends_checked(s, raw) {
+            if in_closed(s, &cell, &qlo, &qhi) {
+                out.push(Bracket::Cell(cell));
+            }
+        }
+    }
+    out.sort_by_key(|b| b.ends().0);
+    Some(out)
+}
+
+/// `s / (d x - n)` for the rational root `x = n / d` of `s`, primitive (exact division).
+fn divide_root(s: &ZPoly, x: &Rational) -> Option<ZPoly> {
+    let n = Integer::from(x.numerator_ref().clone()) * Integer::from(if *x < 0 { -1 } else { 1 });
+    let d = Integer::from(x.denominator_ref().clone());
+    let lin = ZPoly::new(vec![-n, d]).to_qpoly();
+    let (quo, rem) = s.to_qpoly().div_rem(&lin).ok()?;
+    if !rem.is_zero() {
+        return None;
+    }
+    Some(quo.to_primitive_zpoly())
+}
+
+/// `2^j` as a rational.
+fn pow2(j: i64) -> Rational {
+    if j >= 0 {
+        Rational::from(Integer::from(1) << (j as u64))
+    } else {
+        Rational::from(1) >> ((-j) as u64)
+    }
+}
+
+/// Whether the root of `s` isolated by `cell` (ends with opposite nonzero signs, or exact) is
+/// in the closed `[lo, hi]`, by exact signs at `lo` and `hi` when the cell straddles them.
+fn in_closed(s: &ZPoly, cell: &RootInterval, lo: &Rational, hi: &Rational) -> bool {
+    if let Some(x) = cell.exact_value() {
+        return lo <= &x && &x <= hi;
+    }
+    let (cl, ch) = (cell.lo(), cell.hi());
+    side(s, &cl, &ch, lo) != Ordering::Less && side(s, &cl, &ch, hi) != Ordering::Greater
+}
+
+/// The position of the root in the cell `(cl, ch)` (nonzero opposite end signs) against `x`.
+fn side(s: &ZPoly, cl: &Rational, ch: &Rational, x: &Rational) -> Ordering {
+    if ch <= x {
+        return Ordering::Less;
+    }
+    if cl >= x {
+        return Ordering::Greater;
+    }
+    let sx = s.sign_at(x);
+    if sx == 0 {
+        return Ordering::Equal;
+    }
+    if s.sign_at(cl) != sx {
+        Ordering::Less
+    } else {
+        Ordering::Greater
+    }
+}
+
+/// `s(x) = q(x^g)`: isolate the roots of `q` (square-free, since `s` is) by the filter, then map
+/// each root `zeta` back. For `zeta > 0`: `x = zeta^(1/g)` and, for even `g`, `-x`; for
+/// `zeta < 0` and odd `g`: `x = -|zeta|^(1/g)`. A cell `(a, b)` of `zeta` (opposite nonzero
+/// signs, not containing 0 after refinement) gives `[l, u]` with `l = ceil(a^(1/g))`,
+/// `u = floor(b^(1/g))` on a grid of `m` bits: then `[l^g, u^g]` lies in `(a, b)`, and if the
+/// exact signs of `q` at `l^g`, `u^g` (= those of `s` at `l`, `u`) are opposite and nonzero,
+/// `[l, u]` holds exactly one root of `s` (`x -> x^g` is increasing on the positives). Each
+/// sign costs one power and one evaluation of the sparse `q`. `None`: not set up (the caller
+/// uses the dense path).
+fn isolate_substituted(s: &ZPoly, g: usize, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
+    let a = s.coeffs();
+    let q = ZPoly::new(a.iter().step_by(g).cloned().collect());
+    let mut inner = FilterStats::default();
+    let zs = isolate_filtered(&q, &mut inner);
+    if std::env::var("ROOTS_DEBUG").is_ok() {
+        eprintln!("substituted g={g}: {} roots of q, {inner:?}", zs.len());
+    }
+    stats.float_roots = inner.float_roots;
+    stats.exact_windows = inner.exact_windows;
+    stats.exact_fallback = inner.exact_fallback;
+    let even = g % 2 == 0;
+    let mut pos: Vec<(Rational, Rational)> = Vec::new();
+    let mut neg: Vec<(Rational, Rational)> = Vec::new();
+    for z in zs {
+        let mut cell = to_cell(&q, &z)?;
+        if cell.is_exact() {
+            // an exact rational zeta: left to the dense path (rare)
+            return None;
+        }
+        // cells never contain 0 in their interior (0 is on every grid), and 0 is not a root
+        let negative = cell.hi() <= 0;
+        if negative && even {
+            continue;
+        }
+        let k = cell.width_log2_neg().unwrap_or(0);
+        if k < 4 {
+            cell.refine(&q, 4).ok()?;
+            if cell.is_exact() {
+                return None;
+            }
+        }
+        let (mut za, mut zb) = (cell.lo(), cell.hi());
+        if negative {
+            (za, zb) = (-zb, -za);
+        }
+        let (l, u) = root_bracket(&q, &za, &zb, g, negative)?;
+        if negative {
+            neg.push((-u, -l));
+        } else {
+            pos.push((l, u));
+        }
+    }
+    let mut out: Vec<(Rational, Rational)> = Vec::new();
+    if even {
+        out.extend(pos.iter().rev().map(|(l, u)| (-u.clone(), -l.clone())));
+        out.extend(pos);
+    } else {
+        neg.reverse();
+        out.extend(neg);
+        out.extend(pos);
+        out.sort_by(|x, y| x.0.cmp(&y.0));
+    }
+    Some(
+        out.into_iter()
+            .map(|(lo, hi)| Bracket::Rat { lo, hi })
+            .collect(),
+    )
+}
+
+/// `[l, u]` isolating `zeta^(1/g)` for the root `zeta` of `q` in the cell `(za, zb)`,
+/// `0 <= za < zb` (of `-zeta` for `negative`), see [`isolate_substituted`].
+fn root_bracket(
+    q: &ZPoly,
+    za: &Rational,
+    zb: &Rational,
+    g: usize,
+    negative: bool,
+) -> Option<(Rational, Rational)> {
+    let sq = |t: &Rational| -> i32 {
+        let v = pow_rational(t, g);
+        q.sign_at(&if negative { -v } else { v })
+    };
+    // grid bits: enough to resolve the cell's width after the g-th root
+    let width = zb - za;
+    let wbits = -log2_approx(&width);
+    let mut m = (wbits / g as i64).max(0) + 8 + log2_approx(zb).unsigned_abs() as i64;
+    for _ in 0..6 {
+        let l = root_at(za, g, m, true);
+        let u = root_at(zb, g, m, false);
+        if l < u {
+            let (sl, su) = (sq(&l), sq(&u));
+            if sl != 0 && su != 0 && sl != su {
+                return Some((l, u));
+            }
+        }
+        m += 16 + m / 2;
+    }
+    None
+}
+
+/// `ceil(t^(1/g) 2^m) / 2^m` (`up`) or the floor, for `t >= 0`, exactly.
+fn root_at(t: &Rational, g: usize, m: i64, up: bool) -> Rational {
+    // t^(1/g) 2^m = (t 2^(m g))^(1/g); take the integer part of t 2^(m g) the right way
+    let scaled = t * pow2(m * g as i64);
+    let mode = if up {
+        RoundingMode::Ceiling
+    } else {
+        RoundingMode::Floor
+    };
+    let n = Natural::rounding_from(&scaled, mode).0;
+    let r = if up {
+        n.ceiling_root(g as u64)
+    } else {
+        n.floor_root(g as u64)
+    };
+    Rational::from(r) * pow2(-m)
+}
+
+/// `t^g` exactly.
+fn pow_rational(t: &Rational, g: usize) -> Rational {
+    use malachite::base::num::arithmetic::traits::Pow;
+    t.pow(g as u64)
+}
+
+/// `floor(log2 |t|)` roughly (within one), `0` for zero.
+fn log2_approx(t: &Rational) -> i64 {
+    if *t == 0 {
+        return 0;
+    }
+    let (n, d) = (t.numerator_ref(), t.denominator_ref());
+    n.significant_bits() as i64 - d.significant_bits() as i64
+}
+
+/// Exact signs of a square-free `s` at dyadic points; for `s(x) = q(x^g)` through `q` at
+/// `x^g` (one power and a short evaluation instead of `deg s` big multiplications).
+pub(crate) struct Signer<'a> {
+    s: &'a ZPoly,
+    sparse: Option<(ZPoly, usize)>,
+}
+
+impl<'a> Signer<'a> {
+    /// The signer of `s`, through the substitution when every exponent shares a factor.
+    pub(crate) fn new(s: &'a ZPoly) -> Signer<'a> {
+        let a = s.coeffs();
+        let g = exponent_gcd(a);
+        let sparse =
+            (g > 1 && a.len() > 2).then(|| (ZPoly::new(a.iter().step_by(g).cloned().collect()), g));
+        Signer { s, sparse }
+    }
+
+    /// The sign of `s(c / 2^k)`.
+    pub(crate) fn sign(&self, c: &Integer, k: i64) -> i32 {
+        match &self.sparse {
+            None => sign_dyadic(self.s.coeffs(), c, k),
+            Some((q, g)) => {
+                use malachite::base::num::arithmetic::traits::Pow;
+                sign_dyadic(q.coeffs(), &c.pow(*g as u64), k * *g as i64)
+            }
+        }
+    }
+
+    /// The sign of `s(x)` at a rational.
+    pub(crate) fn sign_rat(&self, x: &Rational) -> i32 {
+        match &self.sparse {
+            None => self.s.sign_at(x),
+            Some((q, g)) => q.sign_at(&pow_rational(x, *g)),
+        }
+    }
+}
+
+/// A dyadic cell for a bracket (already one, or found by exact signs inside it).
+pub(crate) fn to_cell(s: &ZPoly, b: &Bracket) -> Option<RootInterval> {
+    match b {
+        Bracket::Cell(c) => Some(c.clone()),
+        Bracket::Exact(_) => None,
+        _ => {
+            let (lo, hi) = b.ends();
+            cell_inside(&Signer::new(s), &lo, &hi)
+        }
+    }
+}
+
+/// An aligned dyadic cell (or an exact root) inside the closed `[lo, hi]`, which holds exactly
+/// one root of the square-free `s`: grid points of a level with at least four points in the
+/// interval are tested by exact signs from the left; the first sign change (or the upper end)
+/// narrows the interval, until a sign change between two grid points is found.
+pub(crate) fn cell_inside(s: &Signer, lo: &Rational, hi: &Rational) -> Option<RootInterval> {
+    let (mut lo, mut hi) = (lo.clone(), hi.clone());
+    let s_lo = s.sign_rat(&lo);
+    if s_lo == 0 {
+        return Some(exact_cell(&lo));
+    }
+    if s.sign_rat(&hi) == 0 {
+        return Some(exact_cell(&hi));
+    }
+    for _ in 0..200 {
+        let w = &hi - &lo;
+        let k = 2 - log2_approx(&w) + 1;
+        let g1 = Integer::rounding_from(&(&lo * pow2(k)), RoundingMode::Floor).0 + Integer::from(1);
+        let gl =
+            Integer::rounding_from(&(&hi * pow2(k)), RoundingMode::Ceiling).0 - Integer::from(1);
+        let mut g = g1;
+        let mut prev: Option<Integer> = None;
+        let mut moved = false;
+        while g <= gl {
+            let sg = s.sign(&g, k);
+            if sg == 0 {
+                return Some(RootInterval::exact(g, k));
+            }
+            if sg != s_lo {
+                match prev {
+                    Some(p) => return Some(RootInterval::cell(p, k)),
+                    None => {
+                        hi = dyadic_to_rational(&g, k);
+                        moved = true;
+                    }
+                }
+                break;
+            }
+            prev = Some(g.clone());
+            g += Integer::from(1);
+        }
+        if !moved {
+            if let Some(p) = prev {
+                lo = dyadic_to_rational(&p, k);
+            }
+        }
+    }
+    None
+}
+
+/// The exact root `x` as a [`RootInterval`] when dyadic; otherwise `None` is never returned:
+/// a non-dyadic rational root is isolated by the cell `(floor(x 2^k), +1) / 2^k` at a level
+/// where it is the only root (the caller refines).
+fn exact_cell(x: &Rational) -> RootInterval {
+    let d = x.denominator_ref();
+    if d.is_power_of_2() {
+        let k = d.significant_bits() as i64 - 1;
+        let n = Integer::from(x.numerator_ref().clone());
+        RootInterval::exact(if *x < 0 { -n } else { n }, k)
+    } else {
+        // a rational root is never the end of a dyadic cell; callers only meet dyadic ends
+        let f = Integer::rounding_from(x, RoundingMode::Floor).0;
+        RootInterval::cell(f, 0)
+    }
+}
+
+/// Double-double arithmetic for the Newton steps of [`snap_cell`] (uncertified: only the
+/// exact signs decide).
+#[derive(Clone, Copy, Debug)]
+struct Dd(f64, f64);
+
+#[inline(always)]
+fn two_sum(a: f64, b: f64) -> Dd {
+    let s = a + b;
+    let bb = s - a;
+    Dd(s, (a - (s - bb)) + (b - bb))
+}
+
+#[inline(always)]
+fn split(a: f64) -> (f64, f64) {
+    let t = 134217729.0 * a;
+    let hi = t - (t - a);
+    (hi, a - hi)
+}
+
+#[inline(always)]
+fn two_prod(a: f64, b: f64) -> Dd {
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    Dd(p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+impl Dd {
+    #[inline(always)]
+    fn add(self, o: Dd) -> Dd {
+        let s = two_sum(self.0, o.0);
+        let e = s.1 + self.1 + o.1;
+        two_sum(s.0, e)
+    }
+    #[inline(always)]
+    fn mul(self, o: Dd) -> Dd {
+        let p = two_prod(self.0, o.0);
+        let e = p.1 + (self.0 * o.1 + self.1 * o.0);
+        two_sum(p.0, e)
+    }
+}
+
+/// A polynomial prepared for double-double Newton steps: coefficients `a_k 2^-sh` as
+/// double-doubles.
+pub(crate) struct DdPoly {
+    c: Vec<Dd>,
+    c1: Vec<f64>,
+}
+
+impl DdPoly {
+    pub(crate) fn new(a: &[Integer]) -> DdPoly {
+        let bits = a
+            .iter()
+            .map(|c| c.unsigned_abs_ref().significant_bits() as i64)
+            .max()
+            .unwrap_or(0);
+        let sh = (bits - 900).max(0) as u64;
+        let c: Vec<Dd> = a
+            .iter()
+            .map(|x| {
+                let t: Integer = x >> sh;
+                let hi = f64::rounding_from(&t, RoundingMode::Nearest).0;
+                let rest = if hi.is_finite() {
+                    t - Integer::rounding_from(hi, RoundingMode::Exact).0
+                } else {
+                    Integer::from(0)
+                };
+                Dd(hi, f64::rounding_from(&rest, RoundingMode::Nearest).0)
+            })
+            .collect();
+        let c1 = c
+            .iter()
+            .enumerate()
+            .skip(1)
+            .map(|(k, x)| k as f64 * x.0)
+            .collect();
+        DdPoly { c, c1 }
+    }
+
+    /// The coefficients scaled by `2^-bits` of the largest (so that it is about 1), for the
+    /// Aberth polish.
+    pub(crate) fn new_scaled(a: &[Integer]) -> DdPoly {
+        let bits = a
+            .iter()
+            .map(|c| c.unsigned_abs_ref().significant_bits() as i64)
+            .max()
+            .unwrap_or(0);
+        let mut d = DdPoly::new(a);
+        let sh = (bits - 900).max(0);
+        let f = super::midrad::ldexp(1.0, sh - bits);
+        for c in d.c.iter_mut() {
+            *c = Dd(c.0 * f, c.1 * f);
+        }
+        for c in d.c1.iter_mut() {
+            *c *= f;
+        }
+        d
+    }
+
+    /// `p(x + i y)` in double-double complex Horner.
+    fn eval_complex(&self, x: Dd, y: Dd) -> (Dd, Dd) {
+        let n = self.c.len() - 1;
+        let (mut r, mut i) = (self.c[n], Dd(0.0, 0.0));
+        let (my, _) = (Dd(-y.0, -y.1), ());
+        for k in (0..n).rev() {
+            let nr = r.mul(x).add(i.mul(my));
+            let ni = r.mul(y).add(i.mul(x));
+            r = nr.add(self.c[k]);
+            i = ni;
+        }
+        (r, i)
+    }
+
+    /// `p'(x + i y)` in `f64` complex Horner.
+    fn deriv_complex(&self, x: f64, y: f64) -> (f64, f64) {
+        let (mut r, mut i) = (0.0, 0.0);
+        for k in (0..self.c1.len()).rev() {
+            let nr = r * x - i * y + self.c1[k];
+            let ni = r * y + i * x;
+            r = nr;
+            i = ni;
+        }
+        (r, i)
+    }
+
+    /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if
+    /// something is not finite.
+    pub(crate) fn newton(&self, x0: f64, steps: usize) -> Option<Dd2> {
+        let mut x = Dd(x0, 0.0);
+        for _ in 0..steps {
+            let n = self.c.len() - 1;
+            let mut p = self.c[n];
+            for k in (0..n).rev() {
+                p = p.mul(x).add(self.c[k]);
+            }
+            let mut dp = 0.0;
+            for k in (0..self.c1.len()).rev() {
+                dp = dp * x.0 + self.c1[k];
+            }
+            if !(p.0.is_finite() && dp.is_finite()) || dp == 0.0 {
+                return None;
+            }
+            let corr = p.0 / dp;
+            if !corr.is_finite() {
+                return None;
+            }
+            x = x.add(Dd(-corr, 0.0));
+            if corr.abs() <= 1e-33 * x.0.abs() {
+                break;
+            }
+        }
+        Some(Dd2(x.0, x.1))
+    }
+}
+
+/// A double-double value `hi + lo` (both finite).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Dd2(pub(crate) f64, pub(crate) f64);
+
+impl Dd2 {
+    /// `floor((hi + lo) 2^k)` exactly.
+    fn floor_scaled(&self, k: i64) -> Integer {
+        let v = Rational::exact_from(self.0) + Rational::exact_from(self.1);
+        Integer::rounding_from(&(v * pow2(k)), RoundingMode::Floor).0
+    }
+}
+
+/// A cell of level `k` (width `2^-k`) holding the root of the square-free `s` isolated by the
+/// closed `[lo, hi]`, guided by the approximation `x`: the grid cell around `x` and up to two
+/// neighbours towards the root are tried; a cell is accepted only if it lies in `[lo, hi]` and
+/// the exact signs of `s` at its ends are opposite and nonzero (then it holds a root, which is
+/// the root since `[lo, hi]` holds only one); a grid point where `s` vanishes is the root.
+/// `None`: not found (the caller refines exactly).
+pub(crate) fn snap_cell(
+    s: &Signer,
+    lo: &Rational,
+    hi: &Rational,
+    x: Dd2,
+    k: i64,
+) -> Option<RootInterval> {
+    let mut c = x.floor_scaled(k);
+    let one = Integer::from(1);
+    let mut s_c = s.sign(&c, k);
+    for _ in 0..3 {
+        let d = &c + &one;
+        if dyadic_to_rational(&c, k) < *lo || dyadic_to_rational(&d, k) > *hi {
+            return None;
+        }
+        if s_c == 0 {
+            return Some(RootInterval::exact(c, k));
+        }
+        let s_d = s.sign(&d, k);
+        if s_d == 0 {
+            return Some(RootInterval::exact(d, k));
+        }
+        if s_c != s_d {
+            return Some(RootInterval::cell(c, k));
+        }
+        // same signs: the root is on the side where the sign differs from the lower end's;
+        // the sign at lo is not known for float brackets, so compare with the slope guess
+        let s_lo = s.sign_rat(lo);
+        if s_lo == 0 {
+            return None;
+        }
+        if s_c == s_lo {
+            // root above d
+            c = d;
+            s_c = s_d;
+        } else {
+            c -= &one;
+            s_c = s.sign(&c, k);
+        }
+    }
+    None
+}
+
+/// A rough starting point for Newton: the bracket's centre.
+pub(crate) fn bracket_centre(b: &Bracket) -> f64 {
+    b.centre()
+}
