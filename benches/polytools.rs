@@ -1,11 +1,14 @@
-//! Benchmarks of `resultant-cli roots` through its library function [`real_roots_report`]:
-//! Chebyshev T_50 (50 real roots in (-1, 1)) and Mignotte x^30 - 2 (100 x - 1)^2 (two roots
-//! 10^-30 apart), 20 significant digits. Run with `cargo bench --bench polytools`.
+//! Benchmarks of `resultant-cli roots`: the exact report [`real_roots_report`] on Chebyshev T_50
+//! (50 real roots in (-1, 1)) and Mignotte x^30 - 2 (100 x - 1)^2 (two roots 10^-30 apart), and
+//! the entry point [`real_roots`] (`Method::Auto`) on every polynomial of the issue-18 bench file
+//! `benches/peers/roots_bench.jsonl`, 20 significant digits. Run with
+//! `cargo bench --bench polytools -- --warm-up-time 1 --measurement-time 2` (PARI/GP in the same
+//! run: `benches/peers/roots_run.sh`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use resultant_toolkit::exact::Integer;
-use resultant_toolkit::poly::{QPoly, ZPoly};
-use resultant_toolkit::roots::{real_roots_report, Interval};
+use resultant_toolkit::poly::{parse_qpoly, QPoly, ZPoly};
+use resultant_toolkit::roots::{real_roots, real_roots_report, Interval, RootOptions};
 use std::hint::black_box;
 
 fn chebyshev(n: usize) -> QPoly {
@@ -34,6 +37,15 @@ fn bench(c: &mut Criterion) {
     c.bench_function("roots mignotte n=30 a=100, 20 digits", |b| {
         b.iter(|| real_roots_report(black_box(&m30), &line, 20).unwrap())
     });
+    let opts = RootOptions::default();
+    for l in include_str!("peers/roots_bench.jsonl").lines() {
+        let v: serde_json::Value = serde_json::from_str(l).unwrap();
+        let id = v["id"].as_str().unwrap().to_string();
+        let p = parse_qpoly(v["poly"].as_str().unwrap(), "x").unwrap();
+        c.bench_function(&format!("real_roots auto {id}, 20 digits"), |b| {
+            b.iter(|| real_roots(black_box(&p), &line, &opts).unwrap())
+        });
+    }
 }
 
 criterion_group!(benches, bench);

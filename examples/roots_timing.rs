@@ -66,12 +66,14 @@ fn main() {
         });
         total_auto += ta;
         let values: Vec<&str> = ra.roots.iter().map(|r| r.decimal.as_str()).collect();
+        let mult: Vec<usize> = ra.roots.iter().map(|r| r.multiplicity).collect();
         println!(
             "{}",
             serde_json::json!({"id": id, "auto_us": ta, "exact_us": te, "count": ra.count,
                 "agree": agree, "float_roots": ra.stats.float_roots,
                 "exact_windows": ra.stats.exact_windows, "exact_fallback": ra.stats.exact_fallback,
-                "substitution": ra.stats.substitution, "values": values})
+                "substitution": ra.stats.substitution, "values": values,
+                "multiplicities": mult})
         );
     }
     eprintln!("total auto: {total_auto:.1} us");

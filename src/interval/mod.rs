@@ -72,12 +72,12 @@ mod poly;
 mod quartic;
 mod tracked;
 
+pub(crate) use inclusion::inclusion_discs;
 pub use inclusion::{
     approximate_roots, certify_roots, certify_roots_midrad, certify_roots_midrad_from,
     certify_roots_midrad_with, tighten_real_roots, IncludedRoot, InclusionFailure, RealRootWidth,
     RootInclusion,
 };
-pub(crate) use inclusion::{inclusion_discs, Disc};
 pub use poly::IntervalPoly;
 pub use quartic::quartic_roots;
 pub use tracked::{Tracked, TrackedLanes};

@@ -12,6 +12,9 @@ use super::{
 };
 use crate::error::AlgebraError;
 use crate::poly::{QPoly, ZPoly};
+use malachite::base::num::conversion::traits::RoundingFrom;
+use malachite::base::num::logic::traits::SignificantBits;
+use malachite::base::rounding_modes::RoundingMode;
 use malachite::{Integer, Rational};
 
 /// How [`real_roots`] isolates the roots. Every method gives the same, proved answer; they
@@ -204,7 +207,11 @@ pub fn real_roots<P: RootsInput + ?Sized>(
             .primitive_part()
     };
     let brackets: Vec<Bracket> = match options.method {
-        Method::Auto => isolate_filtered(&s, &mut stats),
+        Method::Auto => {
+            let bits = (!options.count_only)
+                .then(|| (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 12);
+            isolate_filtered(&s, &mut stats, bits)
+        }
         Method::Exact | Method::Descartes => isolate_exact(&s),
         Method::Sturm => separate_root_ends(&s, sturm_isolate(&s))
             .into_iter()
@@ -259,14 +266,36 @@ pub fn real_roots<P: RootsInput + ?Sized>(
             (_, Some(dd)) => {
                 let (lo, hi) = b.ends();
                 let x0 = super::filter::bracket_centre(&b);
-                let snapped = dd.newton(x0, 8).and_then(|x| {
-                    let e = if x.0 == 0.0 {
+                // the level: `bits` below the root's magnitude, and fine enough for a cell to
+                // fit inside the bracket
+                let level = |x: f64| -> i64 {
+                    let e = if x == 0.0 {
                         0
                     } else {
-                        x.0.abs().log2().floor() as i64
+                        x.abs().log2().floor() as i64
                     };
-                    snap_cell(&signer, &lo, &hi, x, bits - e)
-                });
+                    let w = &hi - &lo;
+                    let wl = if w == 0 {
+                        0
+                    } else {
+                        w.denominator_ref().significant_bits() as i64
+                            - w.numerator_ref().significant_bits() as i64
+                    };
+                    (bits - e).max(wl + 3)
+                };
+                let narrow = x0 != 0.0 && {
+                    let w = f64::rounding_from(&(&hi - &lo), RoundingMode::Up).0;
+                    w <= x0.abs() * (-(bits as f64)).exp2()
+                };
+                let snapped = if narrow {
+                    // already as narrow as asked (the substitution refines through q): its
+                    // midpoint is the approximation
+                    let mid = (&lo + &hi) / Rational::from(2);
+                    snap_cell(&signer, &lo, &hi, &mid, level(x0))
+                } else {
+                    dd.newton(x0, 8)
+                        .and_then(|x| snap_cell(&signer, &lo, &hi, &x.to_rational(), level(x.0)))
+                };
                 match snapped {
                     Some(c) => c,
                     None => to_cell(&s, &b).ok_or_else(|| internal("no cell in a bracket"))?,

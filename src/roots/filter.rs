@@ -102,14 +102,18 @@ fn exponent_gcd(a: &[Integer]) -> usize {
 
 /// All real roots of the square-free primitive `s` (positive degree), isolated and increasing,
 /// by the filter of the module documentation.
-pub(crate) fn isolate_filtered(s: &ZPoly, stats: &mut FilterStats) -> Vec<Bracket> {
+pub(crate) fn isolate_filtered(
+    s: &ZPoly,
+    stats: &mut FilterStats,
+    refine_bits: Option<u64>,
+) -> Vec<Bracket> {
     let a = s.coeffs();
     let n = a.len() - 1;
     stats.substitution = 1;
     if n >= 2 && a[0] != 0 {
         let g = exponent_gcd(a);
         if g > 1 {
-            if let Some(b) = isolate_substituted(s, g, stats) {
+            if let Some(b) = isolate_substituted(s, g, stats, refine_bits) {
                 stats.substitution = g;
                 return b;
             }
@@ -185,12 +189,12 @@ fn f64_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
 fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
     let a = s.coeffs();
     let n = a.len() - 1;
-    let first = f64_discs(a).and_then(|d| real_items(d));
+    let first = f64_discs(a).and_then(real_items);
     let good = |r: &Option<(Vec<Item>, usize)>| matches!(r, Some((_, 0)));
     let items = if good(&first) || n > DD_MAX_DEGREE {
         first?.0
     } else {
-        match dd_discs(a).and_then(|d| real_items(d)) {
+        match dd_discs(a).and_then(real_items) {
             Some(r) if first.as_ref().is_none_or(|f| r.1 <= f.1) => r.0,
             _ => first?.0,
         }
@@ -347,6 +351,7 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
     let mut zr: Vec<Dd> = start.iter().map(|z| Dd(z.0, 0.0)).collect();
     let mut zi: Vec<Dd> = start.iter().map(|z| Dd(z.1, 0.0)).collect();
     let mut done = vec![false; n];
+    let mut last = vec![f64::INFINITY; n];
     for _sweep in 0..40 {
         let mut all = true;
         for i in 0..n {
@@ -386,11 +391,15 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
             zr[i] = zr[i].add(Dd(-wr, 0.0));
             zi[i] = zi[i].add(Dd(-wi, 0.0));
             let z2 = zr[i].0 * zr[i].0 + zi[i].0 * zi[i].0;
-            if wr * wr + wi * wi <= 1e-62 * z2 {
+            let w2 = wr * wr + wi * wi;
+            // converged, or stalled at the evaluation noise (the correction no longer halves
+            // once it is below the f64 level)
+            if w2 <= 1e-62 * z2 || (w2 <= 1e-28 * z2 && w2 > 0.25 * last[i]) {
                 done[i] = true;
             } else {
                 all = false;
             }
+            last[i] = w2;
         }
         if all {
             break;
@@ -443,11 +452,22 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         let ax = if *x < 0 { -x } else { x.clone() };
         f64::rounding_from(&ax, RoundingMode::Floor).0
     };
+    // f64 images of the points, each within `sl` of its point (|x - fl(x)| <= 2^-53 |fl(x)|
+    // for a normal fl(x); the subnormal term covers the rest)
+    let fl: Vec<(f64, f64, f64)> = pts
+        .iter()
+        .map(|p| {
+            let r = f64::rounding_from(&p.re, RoundingMode::Nearest).0;
+            let i = f64::rounding_from(&p.im, RoundingMode::Nearest).0;
+            let sl = up(f64::EPSILON * (r.abs() + i.abs()) + 4.0 * f64::MIN_POSITIVE);
+            (r, i, sl)
+        })
+        .collect();
     let mut out = Vec::with_capacity(n);
     for i in 0..n {
         let pt = &pts[i];
         let (vr, vi) = eval_gaussian(a, &pt.c_re, &pt.c_im, pt.k);
-        let sh = lead_bits + pt.k.max(0) * n as i64 - (-pt.k).max(0) * 0;
+        let sh = lead_bits + pt.k.max(0) * n as i64;
         let (mr, mi) = (MidRad::from_integer(&vr, sh), MidRad::from_integer(&vi, sh));
         let ar = up(mr.m.abs() + mr.r);
         let ai = up(mi.m.abs() + mi.r);
@@ -456,9 +476,18 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         let mut den = lead_low;
         for (j, q) in pts.iter().enumerate() {
             if j != i {
-                let dr = to_f_down(&(&pt.re - &q.re));
-                let di = to_f_down(&(&pt.im - &q.im));
-                let d = down(down(down(dr * dr) + down(di * di)).max(0.0).sqrt());
+                // a lower bound from the f64 images; the exact difference when it is weak
+                let (a, b) = (fl[i], fl[j]);
+                let (dr, di) = ((a.0 - b.0).abs(), (a.1 - b.1).abs());
+                let d2 = down(down(dr * dr) + down(di * di)).max(0.0);
+                let fast = down(down(down(d2.sqrt())) - up(a.2 + b.2));
+                let d = if fast > 1e-6 * (a.0.abs() + a.1.abs()) {
+                    fast
+                } else {
+                    let dr = to_f_down(&(&pt.re - &q.re));
+                    let di = to_f_down(&(&pt.im - &q.im));
+                    down(down(down(dr * dr) + down(di * di)).max(0.0).sqrt())
+                };
                 den = down(den * down(d));
             }
         }
@@ -519,7 +548,7 @@ fn eval_gaussian(a: &[Integer], cr: &Integer, ci: &Integer, k: i64) -> (Integer,
 fn isolate_window(s: &ZPoly, lo: f64, hi: f64) -> Option<Vec<Bracket>> {
     let (qlo, qhi) = (Rational::exact_from(lo), Rational::exact_from(hi));
     let w = hi - lo;
-    if !(w >= 0.0) {
+    if w.is_nan() || w < 0.0 {
         return None;
     }
     let j: i64 = if w > 0.0 {
@@ -629,43 +658,103 @@ fn side(s: &ZPoly, cl: &Rational, ch: &Rational, x: &Rational) -> Ordering {
 /// `[l, u]` holds exactly one root of `s` (`x -> x^g` is increasing on the positives). Each
 /// sign costs one power and one evaluation of the sparse `q`. `None`: not set up (the caller
 /// uses the dense path).
-fn isolate_substituted(s: &ZPoly, g: usize, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
+fn isolate_substituted(
+    s: &ZPoly,
+    g: usize,
+    stats: &mut FilterStats,
+    refine_bits: Option<u64>,
+) -> Option<Vec<Bracket>> {
     let a = s.coeffs();
     let q = ZPoly::new(a.iter().step_by(g).cloned().collect());
     let mut inner = FilterStats::default();
-    let zs = isolate_filtered(&q, &mut inner);
-    if std::env::var("ROOTS_DEBUG").is_ok() {
-        eprintln!("substituted g={g}: {} roots of q, {inner:?}", zs.len());
-    }
+    let zs = isolate_filtered(&q, &mut inner, refine_bits);
     stats.float_roots = inner.float_roots;
     stats.exact_windows = inner.exact_windows;
     stats.exact_fallback = inner.exact_fallback;
-    let even = g % 2 == 0;
+    let even = g.is_multiple_of(2);
     let mut pos: Vec<(Rational, Rational)> = Vec::new();
     let mut neg: Vec<(Rational, Rational)> = Vec::new();
-    for z in zs {
-        let mut cell = to_cell(&q, &z)?;
-        if cell.is_exact() {
-            // an exact rational zeta: left to the dense path (rare)
+    let (mut exact_pos, mut exact_neg): (Vec<Rational>, Vec<Rational>) = (Vec::new(), Vec::new());
+    let ends: Vec<(Rational, Rational)> = zs.iter().map(|b| b.ends()).collect();
+    for (idx, z) in zs.iter().enumerate() {
+        let Some(mut cell) = to_cell(&q, z) else {
+            debug("substitution: no cell for a root of q");
             return None;
+        };
+        if cell.width_log2_neg().is_some_and(|k| k < 4) {
+            cell.refine(&q, 4).ok()?;
         }
+        if let Some(b) = refine_bits {
+            // the precision the caller will ask of x, through q (exact QIR on the short q):
+            // relative width 2^-b of zeta gives relative width about 2^-b / g of x
+            cell.refine_relative(&q, b + 8).ok()?;
+        }
+        // (a, b): an interval around zeta holding no other root of q, with nonzero end signs
+        let (a, b) = match cell.exact_value() {
+            None => (cell.lo(), cell.hi()),
+            Some(zeta) => {
+                let negative = zeta < 0;
+                if negative && even {
+                    continue;
+                }
+                let az = if negative {
+                    -zeta.clone()
+                } else {
+                    zeta.clone()
+                };
+                let (n, d) = (az.numerator_ref(), az.denominator_ref());
+                let (rn, rd) = (n.floor_root(g as u64), d.floor_root(g as u64));
+                use malachite::base::num::arithmetic::traits::Pow;
+                if (&rn).pow(g as u64) == *n && (&rd).pow(g as u64) == *d {
+                    // x = zeta^(1/g) is rational: exact roots of s
+                    let x = Rational::from(rn) / Rational::from(rd);
+                    if negative {
+                        exact_neg.push(-x);
+                    } else {
+                        exact_pos.push(x);
+                    }
+                    continue;
+                }
+                // irrational x: an interval strictly between the neighbouring brackets (which
+                // hold the other roots of q), not containing 0
+                let half = Rational::from(1) / Rational::from(2);
+                let mut a = match idx.checked_sub(1) {
+                    Some(p) => (&ends[p].1 + &zeta) * &half,
+                    None => &zeta - Rational::from(1),
+                };
+                let mut b = match ends.get(idx + 1) {
+                    Some(nx) => (&nx.0 + &zeta) * &half,
+                    None => &zeta + Rational::from(1),
+                };
+                if !negative && a <= 0 {
+                    a = &zeta * &half;
+                }
+                if negative && b >= 0 {
+                    b = &zeta * &half;
+                }
+                for _ in 0..64 {
+                    if q.sign_at(&a) != 0 && q.sign_at(&b) != 0 {
+                        break;
+                    }
+                    a = (&a + &zeta) * &half;
+                    b = (&b + &zeta) * &half;
+                }
+                if q.sign_at(&a) == 0 || q.sign_at(&b) == 0 {
+                    return None;
+                }
+                (a, b)
+            }
+        };
         // cells never contain 0 in their interior (0 is on every grid), and 0 is not a root
-        let negative = cell.hi() <= 0;
+        let negative = b <= 0;
         if negative && even {
             continue;
         }
-        let k = cell.width_log2_neg().unwrap_or(0);
-        if k < 4 {
-            cell.refine(&q, 4).ok()?;
-            if cell.is_exact() {
-                return None;
-            }
-        }
-        let (mut za, mut zb) = (cell.lo(), cell.hi());
-        if negative {
-            (za, zb) = (-zb, -za);
-        }
-        let (l, u) = root_bracket(&q, &za, &zb, g, negative)?;
+        let (za, zb) = if negative { (-b, -a) } else { (a, b) };
+        let Some((l, u)) = root_bracket(&q, &za, &zb, g, negative) else {
+            debug("substitution: no bracket for a g-th root");
+            return None;
+        };
         if negative {
             neg.push((-u, -l));
         } else {
@@ -682,11 +771,26 @@ fn isolate_substituted(s: &ZPoly, g: usize, stats: &mut FilterStats) -> Option<V
         out.extend(pos);
         out.sort_by(|x, y| x.0.cmp(&y.0));
     }
-    Some(
-        out.into_iter()
-            .map(|(lo, hi)| Bracket::Rat { lo, hi })
-            .collect(),
-    )
+    let mut brackets: Vec<Bracket> = out
+        .into_iter()
+        .map(|(lo, hi)| Bracket::Rat { lo, hi })
+        .collect();
+    for x in exact_pos {
+        if even {
+            brackets.push(Bracket::Exact(-x.clone()));
+        }
+        brackets.push(Bracket::Exact(x));
+    }
+    brackets.extend(exact_neg.into_iter().map(Bracket::Exact));
+    brackets.sort_by_key(|b| b.ends().0);
+    Some(brackets)
+}
+
+/// A diagnostic line on stderr when `ROOTS_DEBUG` is set (development aid).
+fn debug(what: &str) {
+    if std::env::var_os("ROOTS_DEBUG").is_some() {
+        eprintln!("roots filter: {what}");
+    }
 }
 
 /// `[l, u]` isolating `zeta^(1/g)` for the root `zeta` of `q` in the cell `(za, zb)`,
@@ -705,7 +809,7 @@ fn root_bracket(
     // grid bits: enough to resolve the cell's width after the g-th root
     let width = zb - za;
     let wbits = -log2_approx(&width);
-    let mut m = (wbits / g as i64).max(0) + 8 + log2_approx(zb).unsigned_abs() as i64;
+    let mut m = wbits.max(0) + 8 + log2_approx(zb).unsigned_abs() as i64;
     for _ in 0..6 {
         let l = root_at(za, g, m, true);
         let u = root_at(zb, g, m, false);
@@ -1028,9 +1132,9 @@ pub(crate) struct Dd2(pub(crate) f64, pub(crate) f64);
 
 impl Dd2 {
     /// `floor((hi + lo) 2^k)` exactly.
-    fn floor_scaled(&self, k: i64) -> Integer {
-        let v = Rational::exact_from(self.0) + Rational::exact_from(self.1);
-        Integer::rounding_from(&(v * pow2(k)), RoundingMode::Floor).0
+    /// The exact value `hi + lo`.
+    pub(crate) fn to_rational(self) -> Rational {
+        Rational::exact_from(self.0) + Rational::exact_from(self.1)
     }
 }
 
@@ -1044,10 +1148,10 @@ pub(crate) fn snap_cell(
     s: &Signer,
     lo: &Rational,
     hi: &Rational,
-    x: Dd2,
+    x: &Rational,
     k: i64,
 ) -> Option<RootInterval> {
-    let mut c = x.floor_scaled(k);
+    let mut c = Integer::rounding_from(&(x * pow2(k)), RoundingMode::Floor).0;
     let one = Integer::from(1);
     let mut s_c = s.sign(&c, k);
     for _ in 0..3 {

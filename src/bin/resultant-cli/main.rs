@@ -6,6 +6,7 @@ mod batch;
 mod gyrostat_cmd;
 mod magnetic;
 mod polytools;
+mod roots_batch;
 mod rotation;
 mod sweep;
 

@@ -6,7 +6,8 @@ use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::poly::{parse_mpoly, MPoly, PolyParseError, QPoly, UPoly, MAX_EXPONENT};
 use resultant_toolkit::resultant::{resultant, sylvester_resultant};
 use resultant_toolkit::roots::{
-    real_roots_report, sign_counts, Bound, Interval, SturmSequence, MAX_REPORT_DEGREE,
+    real_roots, sign_counts, Bound, Interval, Method, RealRoots, RootOptions, SturmSequence,
+    MAX_REPORT_DEGREE,
 };
 use serde_json::json;
 
@@ -22,9 +23,9 @@ pub enum TextJson {
 /// Options of `roots`.
 #[derive(Args, Debug)]
 pub struct RootsArgs {
-    /// The polynomial, e.g. "x^8 - 3*x^5 + 1/2*x - 7".
-    #[arg(long, allow_hyphen_values = true)]
-    pub poly: String,
+    /// The polynomial, e.g. "x^8 - 3*x^5 + 1/2*x - 7" (required unless --batch).
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "batch")]
+    pub poly: Option<String>,
     /// Its variable (default: the only variable that occurs, else x).
     #[arg(long)]
     pub var: Option<String>,
@@ -37,6 +38,45 @@ pub struct RootsArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = TextJson::Text)]
     pub format: TextJson,
+    /// Isolation method: auto (float filter with exact fallback), exact, sturm, descartes.
+    #[arg(long, value_enum, default_value_t = RootMethod::Auto)]
+    pub method: RootMethod,
+    /// Only count the distinct real roots in the interval.
+    #[arg(long)]
+    pub count_only: bool,
+    /// Batch mode: one JSON object per line from FILE or - (stdin), e.g.
+    /// {"id": "t", "poly": "x^3 - 2*x + 1", "var": "x", "interval": ["0", "inf"], "digits": 20};
+    /// one JSON line out per input line, in input order, with "id" and the fields of
+    /// --format json.
+    #[arg(long, value_name = "FILE|-", conflicts_with_all = ["poly", "interval", "var"])]
+    pub batch: Option<String>,
+    /// Worker threads for --batch.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..=256))]
+    pub jobs: u16,
+}
+
+/// The isolation method of `roots`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RootMethod {
+    /// Float filter first, exact Descartes/VCA where it cannot decide.
+    Auto,
+    /// Exact arithmetic only (Descartes/VCA).
+    Exact,
+    /// Exact Sturm bisection.
+    Sturm,
+    /// Exact Descartes/VCA.
+    Descartes,
+}
+
+impl RootMethod {
+    pub(crate) fn method(self) -> Method {
+        match self {
+            RootMethod::Auto => Method::Auto,
+            RootMethod::Exact => Method::Exact,
+            RootMethod::Sturm => Method::Sturm,
+            RootMethod::Descartes => Method::Descartes,
+        }
+    }
 }
 
 /// Options of `res`.
@@ -107,12 +147,12 @@ fn parse_error(field: &str, input: &str, e: PolyParseError) -> CliError {
     }
 }
 
-fn parse(field: &str, input: &str) -> Result<MPoly, CliError> {
+pub(crate) fn parse(field: &str, input: &str) -> Result<MPoly, CliError> {
     parse_mpoly(input).map_err(|e| parse_error(field, input, e))
 }
 
 /// The variable: given, or the only one occurring in `polys`, or `x`.
-fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, CliError> {
+pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, CliError> {
     if let Some(v) = var {
         if !resultant_toolkit::poly::is_valid_variable_name(v) {
             return Err(CliError::Usage(format!(
@@ -139,12 +179,12 @@ fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, CliError> 
     }
 }
 
-fn univariate(field: &str, p: &MPoly, var: &str) -> Result<QPoly, CliError> {
+pub(crate) fn univariate(field: &str, p: &MPoly, var: &str) -> Result<QPoly, CliError> {
     p.to_qpoly(var)
         .map_err(|e| CliError::Usage(format!("--{field}: {e}")))
 }
 
-fn parse_end(field: &str, s: &str, lower: bool) -> Result<Bound, CliError> {
+pub(crate) fn parse_end(field: &str, s: &str, lower: bool) -> Result<Bound, CliError> {
     let t = s.trim();
     match t {
         "-inf" | "-infinity" if lower => Ok(Bound::Unbounded),
@@ -191,42 +231,70 @@ fn interval_text(i: &Interval) -> String {
     format!("{lo}, {hi}")
 }
 
+/// The JSON object of `roots --format json` (also each line of `roots --batch`).
+pub(crate) fn roots_json(r: &RealRoots, var: &str, count_only: bool) -> serde_json::Value {
+    let mut m = serde_json::Map::new();
+    m.insert("degree".into(), json!(r.degree));
+    m.insert(
+        "squarefree_degree".into(),
+        json!(r.squarefree.degree().unwrap_or(0)),
+    );
+    m.insert("real_roots".into(), json!(r.count));
+    if !count_only {
+        let roots: Vec<_> = r
+            .roots
+            .iter()
+            .map(|x| {
+                json!({"lo": x.lo.to_string(), "hi": x.hi.to_string(),
+                       "multiplicity": x.multiplicity, "value": x.decimal})
+            })
+            .collect();
+        m.insert("roots".into(), json!(roots));
+    }
+    m.insert("squarefree".into(), json!(r.squarefree.to_text(var)));
+    serde_json::Value::Object(m)
+}
+
 /// `roots`.
 pub fn run_roots(a: &RootsArgs) -> Result<(), CliError> {
-    let m = parse("poly", &a.poly)?;
+    if let Some(path) = &a.batch {
+        let opts = RootOptions {
+            digits: a.digits,
+            method: a.method.method(),
+            count_only: a.count_only,
+        };
+        return crate::roots_batch::run(path, &opts, a.jobs as usize);
+    }
+    let text = a.poly.as_deref().unwrap_or_default();
+    let m = parse("poly", text)?;
     let var = pick_var(&a.var, &[&m])?;
     let p = univariate("poly", &m, &var)?;
     let interval = parse_interval("interval", &a.interval)?;
-    let r = real_roots_report(&p, &interval, a.digits)
-        .map_err(|e| CliError::Usage(format!("--poly: {e}")))?;
-    match a.format {
-        TextJson::Json => {
-            let roots: Vec<_> = r
-                .roots
-                .iter()
-                .map(|x| {
-                    json!({"lo": x.lo.to_string(), "hi": x.hi.to_string(),
-                           "multiplicity": x.multiplicity, "value": x.value})
-                })
-                .collect();
-            println!(
-                "{}",
-                json!({"degree": r.degree, "squarefree_degree": r.squarefree_degree(),
-                       "real_roots": r.real_roots(), "roots": roots,
-                       "squarefree": r.squarefree.to_text(&var)})
-            );
+    let opts = RootOptions {
+        digits: a.digits,
+        method: a.method.method(),
+        count_only: a.count_only,
+    };
+    let r = real_roots(&p, &interval, &opts).map_err(|e| match e {
+        resultant_toolkit::roots::RootError::BadPrecision { .. } => {
+            CliError::Usage(format!("--digits: {e}"))
         }
+        resultant_toolkit::roots::RootError::Internal { .. } => CliError::Internal(e.to_string()),
+        _ => CliError::Usage(format!("--poly: {e}")),
+    })?;
+    match a.format {
+        TextJson::Json => println!("{}", roots_json(&r, &var, a.count_only)),
         TextJson::Text => {
             println!("degree: {}", r.degree);
             println!(
                 "square-free part (degree {}): {}",
-                r.squarefree_degree(),
+                r.squarefree.degree().unwrap_or(0),
                 r.squarefree.to_text(&var)
             );
             println!(
                 "distinct real roots in {}: {}",
                 interval_text(&interval),
-                r.real_roots()
+                r.count
             );
             for (i, x) in r.roots.iter().enumerate() {
                 let iv = if x.lo == x.hi {
@@ -237,7 +305,7 @@ pub fn run_roots(a: &RootsArgs) -> Result<(), CliError> {
                 println!(
                     "root {}: {}  multiplicity {}  {iv}",
                     i + 1,
-                    x.value,
+                    x.decimal,
                     x.multiplicity
                 );
             }

@@ -1,0 +1,294 @@
+//! `roots::real_roots` (issue 18): `Method::Auto` (the float filter) against the exact methods
+//! (`Exact`, `Sturm`, `Descartes`) and against `real_roots_report`, on the bench polynomials and
+//! on random polynomials with clusters and multiple roots; and `resultant-cli roots --batch`.
+//!
+//! Agreement means: the same count, the same correctly rounded decimals and multiplicities, and
+//! isolating intervals of the same roots (pairwise overlapping, in the same order); every
+//! interval of `Auto` is checked to hold exactly one root by an independent Sturm count.
+//! `REAL_ROOTS_CASES=N` raises the number of random cases (default 48, about 10 s).
+
+use proptest::prelude::*;
+use resultant_toolkit::exact::{ratio, Integer, Rational};
+use resultant_toolkit::poly::{parse_qpoly, QPoly, ZPoly};
+use resultant_toolkit::roots::{
+    count_real_roots, real_roots, real_roots_report, Bound, Interval, Method, RealRoots,
+    RootOptions,
+};
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn run(p: &QPoly, iv: &Interval, method: Method, digits: usize) -> RealRoots {
+    real_roots(
+        p,
+        iv,
+        &RootOptions {
+            digits,
+            method,
+            count_only: false,
+        },
+    )
+    .unwrap()
+}
+
+/// Auto against the exact methods; `sturm` off for large degrees (slow Sturm sequences).
+fn check_all(p: &QPoly, iv: &Interval, digits: usize, sturm: bool) -> RealRoots {
+    let auto = run(p, iv, Method::Auto, digits);
+    let z = p.to_primitive_zpoly();
+    for r in &auto.roots {
+        let c =
+            count_real_roots(&z, &Interval::closed(r.lo.clone(), r.hi.clone()).unwrap()).unwrap();
+        assert_eq!(c, 1, "interval [{}, {}] of {p}", r.lo, r.hi);
+        // the RealAlgebraic value is the same root
+        let (vl, vh) = r.value.interval();
+        assert!(vl <= r.hi && r.lo <= vh);
+    }
+    let mut methods = vec![Method::Exact, Method::Descartes];
+    if sturm {
+        methods.push(Method::Sturm);
+    }
+    for m in methods {
+        let e = run(p, iv, m, digits);
+        assert_eq!(auto.count, e.count, "{m:?} count for {p}");
+        for (a, b) in auto.roots.iter().zip(&e.roots) {
+            assert_eq!(a.decimal, b.decimal, "{m:?} for {p}");
+            assert_eq!(a.multiplicity, b.multiplicity, "{m:?} for {p}");
+            assert!(
+                a.lo <= b.hi && b.lo <= a.hi,
+                "{m:?}: disjoint intervals for {p}"
+            );
+        }
+        let c = real_roots(
+            p,
+            iv,
+            &RootOptions {
+                digits,
+                method: m,
+                count_only: true,
+            },
+        )
+        .unwrap();
+        assert_eq!(c.count, auto.count);
+        assert!(c.roots.is_empty());
+    }
+    let rep = real_roots_report(p, iv, digits).unwrap();
+    assert_eq!(rep.real_roots(), auto.count);
+    for (a, b) in auto.roots.iter().zip(&rep.roots) {
+        assert_eq!((&a.decimal, a.multiplicity), (&b.value, b.multiplicity));
+    }
+    for w in auto.roots.windows(2) {
+        // closed intervals in increasing order; they may touch only at a point that is not a
+        // root (the isolating cells of a cluster can share an end)
+        assert!(w[0].hi <= w[1].lo, "not increasing for {p}");
+        if w[0].hi == w[1].lo {
+            assert_ne!(z.sign_at(&w[0].hi), 0, "shared end is a root for {p}");
+        }
+    }
+    auto
+}
+
+fn bench_polys() -> Vec<(String, String)> {
+    let text = include_str!("../benches/peers/roots_bench.jsonl");
+    text.lines()
+        .map(|l| {
+            let v: serde_json::Value = serde_json::from_str(l).unwrap();
+            (
+                v["id"].as_str().unwrap().to_string(),
+                v["poly"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn bench_polynomials_agree_with_the_exact_methods() {
+    let line = Interval::real_line();
+    for (id, text) in bench_polys() {
+        let p = parse_qpoly(&text, "x").unwrap();
+        let sturm = p.degree().unwrap() <= 60;
+        let r = check_all(&p, &line, 20, sturm);
+        let expected = match id.as_str() {
+            "chebyshev_t50" => 50,
+            "mignotte_31" => 3,
+            "wilkinson_20" => 20,
+            "wilkinson_20_perturbed" => 10,
+            "laguerre_20" => 20,
+            "sparse_500" => 4,
+            "multiple_200_3" => 2,
+            "cluster_3_1e-40" => 5,
+            _ => r.count,
+        };
+        assert_eq!(r.count, expected, "{id}");
+    }
+}
+
+#[test]
+fn hand_checked_values_and_intervals() {
+    // Chebyshev T_50: roots cos((2k - 1) pi / 100); the largest is cos(pi/100)
+    let t50 = bench_polys()
+        .into_iter()
+        .find(|x| x.0 == "chebyshev_t50")
+        .unwrap()
+        .1;
+    let p = parse_qpoly(&t50, "x").unwrap();
+    let r = run(&p, &Interval::real_line(), Method::Auto, 20);
+    assert_eq!(r.roots[49].decimal, "0.99950656036573155700");
+    // x^500 - 2 x^250 + (1 - 10^-30): x^250 = 1 +- 10^-15, so x = +-(1 +- 10^-15)^(1/250)
+    let s = bench_polys()
+        .into_iter()
+        .find(|x| x.0 == "sparse_500")
+        .unwrap()
+        .1;
+    let p = parse_qpoly(&s, "x").unwrap();
+    let r = run(&p, &Interval::real_line(), Method::Auto, 20);
+    assert_eq!(r.stats.substitution, 250);
+    assert_eq!(r.roots[3].decimal, "1.0000000000000000040");
+    assert_eq!(r.roots[2].decimal, "0.99999999999999999600");
+    // Wilkinson: exact integer roots
+    let w = parse_qpoly("(x-1)*(x-2)*(x-3)*(x-4)*(x-5)*(x-6)*(x-7)*(x-8)", "x").unwrap();
+    let r = run(&w, &Interval::real_line(), Method::Auto, 5);
+    for (i, x) in r.roots.iter().enumerate() {
+        assert_eq!(x.lo, Rational::from(i as i64 + 1));
+        assert_eq!(x.lo, x.hi);
+    }
+    // interval ends on roots and cutting isolating intervals
+    let p = parse_qpoly("(x^2 - 2)*(3*x - 1)*(x + 5)", "x").unwrap();
+    let iv = Interval::new(Bound::Closed(ratio(1, 3)), Bound::Open(ratio(141, 100))).unwrap();
+    assert_eq!(check_all(&p, &iv, 8, true).count, 1);
+    let iv = Interval::new(Bound::Open(ratio(1, 3)), Bound::Closed(ratio(142, 100))).unwrap();
+    let r = check_all(&p, &iv, 8, true);
+    assert_eq!((r.count, r.roots[0].decimal.as_str()), (1, "1.4142136"));
+}
+
+/// `(x - c)` as an integer polynomial for the rational `c = num / 2^e`.
+fn lin(num: i64, e: u32) -> ZPoly {
+    ZPoly::new(vec![Integer::from(-num), Integer::from(1i64 << e)])
+}
+
+fn cases() -> u32 {
+    std::env::var("REAL_ROOTS_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(48)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Random products of linear factors (some repeated), clusters `c, c + 10^-k` for large `k`,
+    /// and quadratics (real or complex roots), with random interval ends (some on roots).
+    #[test]
+    fn auto_equals_the_exact_methods(
+        roots in proptest::collection::vec((-40i64..40, 0u32..4, 1usize..4), 1..5),
+        cluster in proptest::option::of((-9i64..9, 10u32..60, 2usize..4)),
+        quads in proptest::collection::vec((-20i64..20, -20i64..20), 0..3),
+        lo in proptest::option::of(-12i64..12),
+        width in 0i64..30,
+        digits in 3usize..30,
+    ) {
+        let mut p = ZPoly::from_i64s(&[1]);
+        for (num, e, m) in &roots {
+            p = p.mul(&lin(*num, *e).pow(*m as u32));
+        }
+        if let Some((c, k, n)) = cluster {
+            // n roots c, c + 10^-k, c + 2 10^-k, ...
+            let mut scale = Integer::from(1);
+            for _ in 0..k {
+                scale *= Integer::from(10);
+            }
+            for j in 0..n as i64 {
+                let f = ZPoly::new(vec![-(Integer::from(c) * &scale + Integer::from(j)), scale.clone()]);
+                p = p.mul(&f);
+            }
+        }
+        for (b, c) in &quads {
+            p = p.mul(&ZPoly::from_i64s(&[*c, *b, 1]));
+        }
+        let q = p.to_qpoly();
+        let iv = match lo {
+            None => Interval::real_line(),
+            Some(l) => Interval::closed(ratio(l, 2), ratio(l + width, 2)).unwrap(),
+        };
+        let sturm = p.degree().unwrap_or(0) <= 24;
+        check_all(&q, &iv, digits, sturm);
+    }
+}
+
+fn cli_batch(args: &[&str], input: &str) -> (i32, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+    )
+}
+
+#[test]
+fn roots_batch_lines_in_order_with_errors_naming_the_field() {
+    let input = [
+        r#"{"id": "t50", "poly": "x^3 - 2*x + 1", "var": "x", "interval": ["0", "inf"], "digits": 20}"#,
+        "",
+        r#"{"id": 2, "poly": "y^2 - 2"}"#,
+        r#"{"id": "bad-poly", "poly": "x^^2"}"#,
+        r#"{"id": "bad-digits", "poly": "x^2 - 2", "digits": 0}"#,
+        r#"{"id": "bad-interval", "poly": "x^2 - 2", "interval": ["inf", "0"]}"#,
+        r#"{"id": "null-interval", "poly": "x^2 - 2", "interval": null, "digits": 5}"#,
+        r#"{"id": "unknown", "poly": "x", "colour": 1}"#,
+        r#"not json"#,
+    ]
+    .join("\n");
+    let (code, out) = cli_batch(&["roots", "--batch", "-"], &input);
+    assert_eq!(code, 0);
+    let lines: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 8);
+    assert_eq!(lines[0]["id"], "t50");
+    // x^3 - 2x + 1 = (x - 1)(x^2 + x - 1): roots in [0, inf): 0.618..., 1
+    assert_eq!(lines[0]["real_roots"], 2);
+    assert_eq!(lines[0]["roots"][0]["value"], "0.61803398874989484820");
+    assert_eq!(lines[0]["roots"][1]["value"], "1.0000000000000000000");
+    // the same fields as `roots --format json`, plus "id" first
+    let (_, single) = cli_batch(
+        &[
+            "roots",
+            "--poly",
+            "x^3 - 2*x + 1",
+            "--interval",
+            "0,inf",
+            "--format",
+            "json",
+        ],
+        "",
+    );
+    let single: serde_json::Value = serde_json::from_str(single.trim()).unwrap();
+    let mut with_id = serde_json::Map::new();
+    with_id.insert("id".into(), "t50".into());
+    with_id.extend(single.as_object().unwrap().clone());
+    assert_eq!(lines[0], serde_json::Value::Object(with_id));
+    assert_eq!(lines[1]["id"], 2);
+    assert_eq!(lines[1]["real_roots"], 2);
+    for (i, field) in [(2, "poly"), (3, "digits"), (4, "interval"), (6, "colour")] {
+        assert_eq!(lines[i]["ok"], false, "{}", lines[i]);
+        assert_eq!(lines[i]["error"]["field"], field, "{}", lines[i]);
+    }
+    assert_eq!(lines[5]["roots"][1]["value"], "1.4142");
+    assert_eq!(lines[7]["error"]["field"], serde_json::Value::Null);
+    assert_eq!(lines[7]["line"], 9);
+    // parallel: the same lines in the same order
+    let (code, out2) = cli_batch(&["roots", "--batch", "-", "--jobs", "2"], &input);
+    assert_eq!(code, 0);
+    assert_eq!(out, out2);
+}
