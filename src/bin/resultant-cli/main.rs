@@ -7,6 +7,7 @@ mod equilibria;
 mod gyrostat_cmd;
 mod magnetic;
 mod polytools;
+mod roots_batch;
 mod rotation;
 mod stability_cmd;
 mod sweep;
