@@ -5,7 +5,7 @@ use resultant_toolkit::rotation::averaged::{dg_dtau, dk2_dtau, dt_dtau, dt_dtau_
 use resultant_toolkit::rotation::elliptic::e_over_k;
 use resultant_toolkit::rotation::{
     chi_n_exact, evolve, exact_parameters_from_strings, EvolveOptions, Initial, Method, NuMode,
-    RotationError, Satellite,
+    RotationError, Satellite, StopReason,
 };
 
 fn q(s: &str) -> Rational {
@@ -173,7 +173,11 @@ fn attractor_for_chi_below_minus_three_and_decay_otherwise() {
             k2: k0,
             ..Initial::paper()
         };
-        let ev = evolve(&sat, &init, &[400.0], &o).unwrap();
+        // G ~ 1e-70 by tau = 250: an absolute tolerance far below it keeps G resolved (past
+        // tau ~ 350 lambda' ~ 1/G ~ 1e100 collapses the step size, and the run stops there)
+        let o = EvolveOptions { atol: 1e-300, ..o };
+        let ev = evolve(&sat, &init, &[250.0], &o).unwrap();
+        assert!(ev.stop.is_none(), "{:?}", ev.stop);
         assert!(
             (ev.samples[0].k2 - kstar).abs() < 1e-6,
             "from {k0}: {} vs {kstar}",
@@ -394,14 +398,15 @@ mod random_satellites {
             let o = EvolveOptions { rtol: 1e-10, atol: 1e-16, ..EvolveOptions::default() };
             let ev = match evolve(&sat, &init, &[0.0, 0.25, 0.5, 0.75, 1.0], &o) {
                 Ok(ev) => ev,
-                Err(RotationError::Separatrix { .. }) => {
-                    // only possible when N < 0: k^2 = 1 then attracts
-                    prop_assert!(sat.k2_coefficients().0 < 0.0);
-                    prop_assert!(dk2_dtau(&sat, 1.0 - 1e-9) > 0.0);
-                    return Ok(());
-                }
                 Err(e) => return Err(TestCaseError::fail(e.to_string())),
             };
+            if let Some(stop) = &ev.stop {
+                // only possible when N < 0: k^2 = 1 then attracts
+                prop_assert_eq!(stop.reason, StopReason::Separatrix);
+                prop_assert!(sat.k2_coefficients().0 < 0.0);
+                prop_assert!(dk2_dtau(&sat, 1.0 - 1e-9) > 0.0);
+                return Ok(());
+            }
             for w in ev.samples.windows(2) {
                 prop_assert!(w[1].g < w[0].g && w[1].t < w[0].t);
             }
@@ -431,8 +436,14 @@ fn separatrix_is_reached_when_n_is_negative() {
         ..Initial::paper()
     };
     let taus: Vec<f64> = (0..=40).map(|i| 0.25 * i as f64).collect();
-    match evolve(&sat, &init, &taus, &EvolveOptions::default()) {
-        Err(RotationError::Separatrix { tau }) => assert!(tau > 0.0),
-        other => panic!("expected the separatrix to be reached, got {other:?}"),
-    }
+    let ev = evolve(&sat, &init, &taus, &EvolveOptions::default()).unwrap();
+    let stop = ev.stop.expect("the separatrix is reached");
+    assert_eq!(stop.reason, StopReason::Separatrix);
+    assert!(stop.last_valid_tau > 0.0 && stop.last_valid.k2 < 1.0);
+    // the samples end before the stop, and every one is below the separatrix
+    assert!(ev.samples.len() < taus.len());
+    assert!(ev
+        .samples
+        .iter()
+        .all(|s| s.k2 < 1.0 && s.tau <= stop.last_valid_tau));
 }

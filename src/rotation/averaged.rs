@@ -24,7 +24,7 @@
 
 use super::elliptic::{w_and_e_over_k, w_over_k2};
 use super::{RotationError, Satellite};
-use crate::ode::{adams, dop853, OdeSystem, Stats, Tolerances};
+use crate::ode::{adams, dop853, OdeError, OdeSystem, Solution, Stats, Tolerances};
 use serde::Serialize;
 
 /// How the true anomaly `nu` enters the averaged equations.
@@ -207,6 +207,25 @@ impl OdeSystem for AveragedSystem {
     }
 }
 
+/// [`AveragedSystem`] frozen (zero derivative) once `G` or `T` is at or below `atol`.
+struct Guarded {
+    inner: AveragedSystem,
+    atol: f64,
+}
+
+impl OdeSystem for Guarded {
+    fn dim(&self) -> usize {
+        5
+    }
+    fn rhs(&self, tau: f64, y: &[f64], dy: &mut [f64]) {
+        if y[0] <= self.atol || y[1] <= self.atol {
+            dy.iter_mut().for_each(|d| *d = 0.0);
+        } else {
+            self.inner.rhs(tau, y, dy);
+        }
+    }
+}
+
 /// Initial values: `G(0) > 0`, `k^2(0)` in `[0, 1]`, the angles `delta(0)`, `lambda(0)` (radians).
 /// `T(0)` follows from (5).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -329,6 +348,60 @@ impl Sample {
     }
 }
 
+/// Why [`evolve`] stopped before the last requested output time: the point where the averaged
+/// model (or its numerical solution) stops applying.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StopReason {
+    /// `G` decayed to the absolute tolerance `atol` (or below 0). The model describes a fast
+    /// rotation, `G` well above 0; at `G <= atol` the local error test no longer controls even the
+    /// sign of `G`, and `dlambda/dtau`, proportional to `1/G`, is meaningless.
+    GReachedZero,
+    /// `T` decayed to the absolute tolerance `atol` (or below 0): `T` is no longer resolved, so
+    /// neither is `2 A1 T / G^2` in `N*` (nor `lambda`).
+    TReachedZero,
+    /// `k^2` reached the separatrix `k^2 = 1` (possible when `N < 0`, i.e. `I33 A1 < I11 A3`:
+    /// then `k^2 = 1` attracts and is reached in finite time). Beyond it the body rotates about
+    /// the minor axis and the averaged equations (motions about the `A1` axis) do not apply.
+    Separatrix,
+    /// `k^2` left `[0, 1]` by more than the absolute tolerance (an integration failure: both
+    /// ends are equilibria of (8)).
+    K2LeftRange,
+    /// The integrator failed: the step size collapsed, the state became non-finite, or the step
+    /// budget ran out.
+    StepCollapse,
+}
+
+impl StopReason {
+    /// A one-line explanation for a person.
+    pub fn explain(&self) -> &'static str {
+        match self {
+            StopReason::GReachedZero => "G decayed to the absolute tolerance atol: the fast-rotation model needs G well above 0, and below atol G (and lambda, whose rate is proportional to 1/G) is not resolved",
+            StopReason::TReachedZero => "T decayed to the absolute tolerance atol: T, and with it 2 A1 T / G^2 in N* and lambda, is not resolved below it",
+            StopReason::Separatrix => "k^2 reached the separatrix k^2 = 1 (N < 0): the averaged model for motions about the A1 axis does not apply beyond it",
+            StopReason::K2LeftRange => "k^2 left [0, 1] by more than the tolerance (an integration failure)",
+            StopReason::StepCollapse => "the integrator's step size collapsed (or the state became non-finite)",
+        }
+    }
+}
+
+/// Where and why [`evolve`] stopped (see [`StopReason`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelStop {
+    /// Why.
+    pub reason: StopReason,
+    /// The last time (located by bisection to a relative width of `1e-9`) at which the state
+    /// was still valid.
+    pub last_valid_tau: f64,
+    /// The state at `last_valid_tau`.
+    pub last_valid: Sample,
+    /// A time, at most `1e-9` (relative) after `last_valid_tau`, at which it no longer was.
+    pub first_invalid_tau: f64,
+    /// The integrator's message when the reason is [`StopReason::StepCollapse`].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
+}
+
 /// Result of [`evolve`].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Evolution {
@@ -338,9 +411,12 @@ pub struct Evolution {
     pub n: Option<f64>,
     /// `T(0)` from (5).
     pub t0: f64,
-    /// The states at the requested times.
+    /// The states at the requested times up to the stop (all of them when `stop` is `None`).
     pub samples: Vec<Sample>,
-    /// Integrator work.
+    /// Where the model stopped applying, when that happened before the last requested time;
+    /// the requested times after `stop.last_valid_tau` have no sample.
+    pub stop: Option<ModelStop>,
+    /// Integrator work (of the run that produced `samples`).
     #[serde(skip)]
     pub stats: Stats,
 }
@@ -349,15 +425,31 @@ pub struct Evolution {
 /// `taus` (finite, non-decreasing, `>= 0`).
 ///
 /// Float with local error control (`opts.rtol`, `opts.atol`). The reported `k^2` is clamped to
-/// `[0, 1]` (both ends are equilibria; an overshoot is integration error). Errors: invalid
-/// satellite, initial values, `nu` mode, tolerances or times; [`RotationError::Separatrix`] when
-/// `N < 0` and `k^2` reaches 1 ([`RotationError`]).
+/// `[0, 1]` (both ends are equilibria; an overshoot within `atol` is integration error).
+///
+/// **Where the model stops applying.** The integration stops, and [`Evolution::stop`] says why
+/// and gives the last valid time, when `G` or `T` decays to `atol` (or below 0), when `k^2`
+/// reaches the separatrix `k^2 = 1` (only when `N < 0`) or leaves `[0, 1]` by more than `atol`,
+/// or when the integrator fails after `tau = 0` (step-size collapse, non-finite state, step
+/// budget). The boundary is located by bisection on the end time. Only the requested times up
+/// to it get a sample; the integration never returns a state past that point.
+///
+/// Errors: invalid satellite, initial values, `nu` mode, tolerances or output times
+/// ([`RotationError`]).
 ///
 /// ```
-/// use resultant_toolkit::rotation::{evolve, EvolveOptions, Initial, Satellite};
+/// use resultant_toolkit::rotation::{evolve, EvolveOptions, Initial, Satellite, StopReason};
 /// let ev = evolve(&Satellite::paper_case_1(), &Initial::paper(), &[0.0, 1.0],
 ///                 &EvolveOptions::default()).unwrap();
 /// assert!(ev.samples[1].g < ev.samples[0].g);
+/// assert!(ev.stop.is_none());
+/// // G decays exponentially: far out it falls below atol and the run stops there
+/// let far = evolve(&Satellite::paper_case_1(), &Initial::paper(), &[0.0, 1e6],
+///                  &EvolveOptions::default()).unwrap();
+/// let stop = far.stop.unwrap();
+/// assert!(matches!(stop.reason, StopReason::GReachedZero | StopReason::TReachedZero));
+/// assert_eq!(far.samples.len(), 1);
+/// assert!(stop.last_valid.g > 0.0 && stop.last_valid.t > 0.0);
 /// ```
 pub fn evolve(
     sat: &Satellite,
@@ -375,50 +467,160 @@ pub fn evolve(
         sat: *sat,
         nu_mode: opts.nu_mode,
     };
-    let sol = match opts.method {
-        Method::AdamsNewton | Method::AdamsPece => {
-            let mut o = adams::AdamsOptions::new(tol);
-            o.corrector = if opts.method == Method::AdamsNewton {
-                adams::Corrector::Newton
-            } else {
-                adams::Corrector::Pece
-            };
-            if let NuMode::Fast { eps, .. } = opts.nu_mode {
-                o.h_max = eps; // resolve the orbital oscillation (period 2 pi eps in tau)
+    // Past the point where G or T reaches atol the state is frozen (zero derivative), so that
+    // integrating beyond the model's end is cheap; such states are cut off below.
+    let sys = Guarded {
+        inner: sys,
+        atol: opts.atol,
+    };
+    let run = |times: &[f64]| -> Result<Solution, OdeError> {
+        match opts.method {
+            Method::AdamsNewton | Method::AdamsPece => {
+                let mut o = adams::AdamsOptions::new(tol);
+                o.corrector = if opts.method == Method::AdamsNewton {
+                    adams::Corrector::Newton
+                } else {
+                    adams::Corrector::Pece
+                };
+                if let NuMode::Fast { eps, .. } = opts.nu_mode {
+                    o.h_max = eps; // resolve the orbital oscillation (period 2 pi eps in tau)
+                }
+                adams::integrate(&sys, 0.0, &y0, times, &o)
             }
-            adams::integrate(&sys, 0.0, &y0, taus, &o)?
-        }
-        Method::Dop853 => {
-            let mut o = dop853::Dop853Options::new(tol);
-            if let NuMode::Fast { eps, .. } = opts.nu_mode {
-                o.h_max = eps;
+            Method::Dop853 => {
+                let mut o = dop853::Dop853Options::new(tol);
+                if let NuMode::Fast { eps, .. } = opts.nu_mode {
+                    o.h_max = eps;
+                }
+                dop853::integrate(&sys, 0.0, &y0, times, &o)
             }
-            dop853::integrate(&sys, 0.0, &y0, taus, &o)?
         }
     };
-    let mut samples = Vec::with_capacity(sol.t.len());
-    for (&tau, y) in sol.t.iter().zip(&sol.y) {
-        let mut k2 = y[2];
-        // k^2 = 0 and k^2 = 1 are equilibria of (8): overshoots within the integration error
-        // are rounding, a state beyond 1 means the separatrix was reached (only if N < 0).
-        if k2 >= 1.0 && init.k2 < 1.0 && sat.k2_coefficients().0 < 0.0 {
-            return Err(RotationError::Separatrix { tau });
+    let n_negative = sat.k2_coefficients().0 < 0.0;
+    // why the state y is not valid, if it is not
+    let invalid = |y: &[f64]| -> Option<StopReason> {
+        if y.iter().any(|v| !v.is_finite()) {
+            return Some(StopReason::StepCollapse);
         }
-        k2 = k2.clamp(0.0, 1.0);
-        samples.push(Sample {
-            tau,
-            g: y[0],
-            t: y[1],
-            k2,
-            delta: y[3],
-            lambda: y[4],
-        });
-    }
+        if y[0] <= opts.atol {
+            return Some(StopReason::GReachedZero);
+        }
+        if y[1] <= opts.atol {
+            return Some(StopReason::TReachedZero);
+        }
+        // k^2 = 0 and k^2 = 1 are equilibria of (8): overshoots within the integration error
+        // are rounding, a state at or beyond 1 means the separatrix was reached (only if N < 0).
+        if y[2] >= 1.0 && init.k2 < 1.0 && n_negative {
+            return Some(StopReason::Separatrix);
+        }
+        if y[2] < -opts.atol || y[2] > 1.0 + opts.atol {
+            return Some(StopReason::K2LeftRange);
+        }
+        None
+    };
+    let stop_from_error = |e: OdeError| -> Result<(f64, StopReason, String), RotationError> {
+        match e {
+            OdeError::StepSizeUnderflow { t, .. }
+            | OdeError::NonFinite { t }
+            | OdeError::TooManySteps { t, .. }
+                if t > 0.0 =>
+            {
+                Ok((t, StopReason::StepCollapse, e.to_string()))
+            }
+            e => Err(RotationError::Ode(e)),
+        }
+    };
+    // the first invalid output (index, time, reason, detail), if any
+    let (sol, bad) = match run(taus) {
+        Ok(sol) => {
+            let bad = sol
+                .y
+                .iter()
+                .zip(&sol.t)
+                .position(|(y, _)| invalid(y).is_some())
+                .map(|i| (i, sol.t[i], invalid(&sol.y[i]).unwrap(), None));
+            (Some(sol), bad)
+        }
+        Err(e) => {
+            let (t, reason, detail) = stop_from_error(e)?;
+            let i = taus.iter().position(|&s| s >= t).unwrap_or(taus.len());
+            (None, Some((i, t, reason, Some(detail))))
+        }
+    };
+    let to_sample = |tau: f64, y: &[f64]| Sample {
+        tau,
+        g: y[0],
+        t: y[1],
+        k2: y[2].clamp(0.0, 1.0),
+        delta: y[3],
+        lambda: y[4],
+    };
+    let (sol, stop) = match bad {
+        None => (sol.expect("a solution when nothing is invalid"), None),
+        Some((i, t_bad, reason0, detail0)) => {
+            // bisect on the end time between the last valid output (or 0) and the first
+            // invalid time
+            let mut lo = if i > 0 { taus[i - 1] } else { 0.0 };
+            let (mut hi, mut reason, mut detail) = (t_bad, reason0, detail0);
+            let mut lo_state: Vec<f64> = y0.to_vec();
+            if lo > 0.0 {
+                match run(&[lo]) {
+                    Ok(s) if invalid(&s.y[0]).is_none() => lo_state = s.y[0].clone(),
+                    _ => lo = 0.0,
+                }
+            }
+            for _ in 0..200 {
+                if hi - lo <= 1e-9 * hi.max(1e-300) {
+                    break;
+                }
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                match run(&[mid]) {
+                    Ok(s) => match invalid(&s.y[0]) {
+                        None => {
+                            lo = mid;
+                            lo_state = s.y[0].clone();
+                        }
+                        Some(r) => {
+                            hi = mid;
+                            reason = r;
+                            detail = None;
+                        }
+                    },
+                    Err(e) => {
+                        let (_, r, d) = stop_from_error(e)?;
+                        hi = mid;
+                        reason = r;
+                        detail = Some(d);
+                    }
+                }
+            }
+            let kept: Vec<f64> = taus.iter().copied().filter(|&s| s <= lo).collect();
+            let sol = run(&kept)?;
+            let stop = ModelStop {
+                reason,
+                last_valid_tau: lo,
+                last_valid: to_sample(lo, &lo_state),
+                first_invalid_tau: hi,
+                detail,
+            };
+            (sol, Some(stop))
+        }
+    };
+    let samples = sol
+        .t
+        .iter()
+        .zip(&sol.y)
+        .map(|(&tau, y)| to_sample(tau, y))
+        .collect();
     Ok(Evolution {
         chi: sat.chi(),
         n: sat.n(),
         t0,
         samples,
+        stop,
         stats: sol.stats,
     })
 }

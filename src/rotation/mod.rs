@@ -30,7 +30,9 @@ pub mod elliptic;
 pub mod parameters;
 pub mod unaveraged;
 
-pub use averaged::{evolve, Evolution, EvolveOptions, Initial, Method, NuMode, Sample};
+pub use averaged::{
+    evolve, Evolution, EvolveOptions, Initial, Method, ModelStop, NuMode, Sample, StopReason,
+};
 pub use parameters::{
     chi_n_exact, exact_parameters_from_strings, t_from_k2_exact, ExactParameters, Satellite,
 };
@@ -69,14 +71,6 @@ pub enum RotationError {
         field: String,
         /// The parse error.
         source: NumberError,
-    },
-    /// `k^2` reached the separatrix `k^2 = 1` (possible when `N < 0`, i.e. `I33 A1 < I11 A3`:
-    /// then `k^2 = 1` attracts and is reached in finite time). Beyond it the body rotates about
-    /// the minor axis and the averaged equations (motions about the `A1` axis) no longer apply.
-    #[error("k^2 reaches the separatrix k^2 = 1 by tau = {tau} (N < 0); the averaged model for motions about the A1 axis does not apply beyond it")]
-    Separatrix {
-        /// The first output time at which `k^2 >= 1` was found.
-        tau: f64,
     },
     /// The integrator failed.
     #[error("integration failed: {0}")]

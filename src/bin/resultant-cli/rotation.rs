@@ -10,8 +10,8 @@ use resultant_toolkit::plot::{
     Figure, LegendPosition, LineChart, LineChart3d, Panel, RGBColor, Series, Series3,
 };
 use resultant_toolkit::rotation::{
-    chi_n_exact, evolve, t_from_k2_exact, Evolution, EvolveOptions, Initial, Method, NuMode,
-    Sample, Satellite,
+    chi_n_exact, evolve, t_from_k2_exact, Evolution, EvolveOptions, Initial, Method, ModelStop,
+    NuMode, Sample, Satellite, StopReason,
 };
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -81,17 +81,26 @@ pub struct RotationArgs {
     /// nu0 (radians) for --nu-mode fast or frozen.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub nu0: f64,
-    /// Output slow times tau (non-decreasing, >= 0).
-    #[arg(long, value_delimiter = ',', default_value = "0,0.5,1,2,5")]
+    /// Output slow times tau: finite, >= 0, non-decreasing. The run stops early, and says so
+    /// with the last valid time, where the model stops applying (G or T decayed to atol,
+    /// k^2 at the separatrix or out of [0, 1], step-size collapse).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,0.5,1,2,5",
+        allow_hyphen_values = true
+    )]
     pub tau: Vec<f64>,
-    /// Output format.
+    /// Output format. Unlike `solve` (text by default), the default here is JSON: the answer is
+    /// a table of numbers, meant for a program; `csv` gives the same table for a spreadsheet.
     #[arg(long, value_enum, default_value_t = FormatArg::Json)]
     pub format: FormatArg,
     /// Integrator.
     #[arg(long, value_enum, default_value_t = MethodArg::Adams)]
     pub method: MethodArg,
-    /// Relative tolerance.
-    #[arg(long, default_value_t = 1e-10)]
+    /// Relative tolerance of the integrator, in [1e-15, 0.1]; the absolute tolerance is
+    /// atol = rtol/100.
+    #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Write G, T, k^2 against tau and the hodograph (3 projections + 3D) as PNG and SVG here.
     #[arg(long)]
@@ -210,6 +219,13 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
             nu0: args.nu0,
         },
     };
+    check_taus(&args.tau)?;
+    if !(args.rtol.is_finite() && (1e-15..=0.1).contains(&args.rtol)) {
+        return Err(anyhow!(
+            "--rtol: must be a number in [1e-15, 0.1] (the absolute tolerance is rtol/100), got {}",
+            args.rtol
+        ));
+    }
     let method = match args.method {
         MethodArg::Adams => Method::AdamsNewton,
         MethodArg::Pece => Method::AdamsPece,
@@ -230,6 +246,30 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
         init,
         opts,
     })
+}
+
+/// `--tau`: finite, `>= 0`, non-decreasing.
+fn check_taus(taus: &[f64]) -> Result<()> {
+    if taus.is_empty() {
+        return Err(anyhow!("--tau: give at least one output time"));
+    }
+    for (i, &t) in taus.iter().enumerate() {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(anyhow!(
+                "--tau: output times must be finite and >= 0; entry {} is {t}",
+                i + 1
+            ));
+        }
+        if i > 0 && t < taus[i - 1] {
+            return Err(anyhow!(
+                "--tau: output times must be non-decreasing; entry {} ({t}) is below entry {} ({})",
+                i + 1,
+                i,
+                taus[i - 1]
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn exact_json(q: &Option<Rational>) -> serde_json::Value {
@@ -263,7 +303,7 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
     let ev = evolve(&p.sat, &p.init, &args.tau, &p.opts).map_err(|e| {
         use resultant_toolkit::rotation::RotationError as E;
         match e {
-            E::Ode(_) | E::Separatrix { .. } => RunError::Internal(anyhow!("{e}")),
+            E::Ode(_) => RunError::Internal(anyhow!("{e}")),
             _ => RunError::Input(InputError(anyhow!("{e}"))),
         }
     })?;
@@ -284,6 +324,7 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
                 "method": format!("{:?}", p.opts.method),
                 "rtol": p.opts.rtol,
                 "samples": ev.samples,
+                "stop": ev.stop.as_ref().map(stop_json),
             });
             println!(
                 "{}",
@@ -299,6 +340,9 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
             println!("# N = {}", show(&ex.n));
             println!("# T0 = {}", show(&t0_q));
             println!("# nu_mode = {mode}");
+            if let Some(st) = &ev.stop {
+                println!("# stopped: {}", stop_sentence(st));
+            }
             println!("tau,G,T,k2,delta,lambda");
             for s in &ev.samples {
                 println!(
@@ -308,15 +352,50 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
             }
         }
     }
+    if let Some(st) = &ev.stop {
+        eprintln!("note: stopped: {}", stop_sentence(st));
+    }
     if let Some(dir) = &args.plot {
         plot_all(&p, &ev, args, dir).map_err(RunError::Internal)?;
     }
     Ok(())
 }
 
+fn stop_sentence(st: &ModelStop) -> String {
+    let mut s = format!(
+        "{}; last valid tau = {} (invalid by tau = {}); no sample after it",
+        st.reason.explain(),
+        st.last_valid_tau,
+        st.first_invalid_tau
+    );
+    if let Some(d) = &st.detail {
+        s.push_str(&format!(" ({d})"));
+    }
+    if matches!(
+        st.reason,
+        StopReason::GReachedZero | StopReason::TReachedZero
+    ) {
+        s.push_str("; a smaller --rtol (atol = rtol/100) resolves smaller G and T");
+    }
+    s
+}
+
+fn stop_json(st: &ModelStop) -> serde_json::Value {
+    json!({
+        "reason": st.reason,
+        "message": stop_sentence(st),
+        "last_valid_tau": st.last_valid_tau,
+        "first_invalid_tau": st.first_invalid_tau,
+        "last_valid": st.last_valid,
+    })
+}
+
 fn plot_all(p: &Prepared, ev: &Evolution, args: &RotationArgs, dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let tmax = args.tau.iter().copied().fold(0.0f64, f64::max);
+    let tmax = match &ev.stop {
+        Some(st) => st.last_valid_tau,
+        None => args.tau.iter().copied().fold(0.0f64, f64::max),
+    };
     if tmax <= 0.0 {
         return Err(anyhow!("--plot needs a positive output time in --tau"));
     }
