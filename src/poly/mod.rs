@@ -3,6 +3,7 @@
 
 mod dense;
 mod dense_z;
+pub mod latex;
 pub(crate) mod modular;
 pub mod multi;
 pub mod parse;

@@ -555,17 +555,10 @@ pub fn run_resultant(args: &ResultantArgs) -> Result<(), CliError> {
             }
             println!("{out}");
         }
-        OutputFormat::Latex => {
-            println!("F_1 = {}", f1.to_latex());
-            println!();
-            println!("F_2 = {}", f2.to_latex());
-            println!();
-            println!("R(y) = \\sum_{{k=0}}^{{8}} c_k\\, y^k, \\quad\\text{{with}}");
-            for (k, c) in by_power.iter().enumerate() {
-                println!();
-                println!("c_{{{k}}} = {}", c.to_latex());
-            }
-        }
+        OutputFormat::Latex => print!(
+            "{}",
+            resultant_toolkit::poly::latex::resultant_latex_document(&f1, &f2, &by_power, label)
+        ),
         OutputFormat::Text => {
             println!("F1 = {f1}");
             println!("F2 = {f2}");
