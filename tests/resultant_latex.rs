@@ -57,7 +57,14 @@ fn pdflatex(dir: &Path, tex: &str) -> (bool, String) {
 
 const CASES: [&[&str]; 3] = [
     &["resultant", "--symbolic", "--format", "latex"],
-    &["resultant", "--symbolic", "--moments", "j123", "--format", "latex"],
+    &[
+        "resultant",
+        "--symbolic",
+        "--moments",
+        "j123",
+        "--format",
+        "latex",
+    ],
     &[
         "resultant",
         "--J",
