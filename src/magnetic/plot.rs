@@ -102,8 +102,18 @@ pub fn plot_regimes(
     Ok(stems)
 }
 
-/// Draws the certified stability intervals of `system` (one horizontal bar per `p`) with the
-/// paper's printed intervals just above them, into `magnetic_<system>_stability_<sign>`.
+/// The dots of a printed interval `[a, b]` (degrees) at height `p`: both ends and at most 1.5
+/// degrees apart.
+pub fn paper_dots(a: f64, b: f64, p: f64) -> Vec<(f64, f64)> {
+    let n = (((b - a) / 1.5).ceil() as usize).max(1);
+    (0..=n)
+        .map(|k| (a + (b - a) * k as f64 / n as f64, p))
+        .collect()
+}
+
+/// Draws the certified stability intervals of `system` (one solid horizontal bar per `p`, at
+/// height `p`) with the paper's printed intervals as dotted bars at the same height, into
+/// `magnetic_<system>_stability_<sign>`.
 pub fn plot_stability(
     dir: &Path,
     system: System,
@@ -130,7 +140,8 @@ pub fn plot_stability(
     .y_label("family parameter p")
     .x_range(0.0, 90.0)
     .legend(LegendPosition::LowerRight);
-    let lo = ps.iter().cloned().fold(f64::INFINITY, f64::min) - 2.0;
+    // room below the lowest bar for the legend (lower right), so that it hides no bar
+    let lo = ps.iter().cloned().fold(f64::INFINITY, f64::min) - 5.0;
     let hi = ps.iter().cloned().fold(f64::NEG_INFINITY, f64::max) + 2.0;
     chart = chart.y_range(lo, hi);
     let (ours, theirs) = (PALETTE[0], PALETTE[1]);
@@ -154,13 +165,14 @@ pub fn plot_stability(
         {
             for &(a, b) in e.intervals {
                 let name = if first_paper {
-                    "printed in the paper"
+                    "printed in the paper (dots)"
                 } else {
                     ""
                 };
                 first_paper = false;
-                chart =
-                    chart.series(Series::new(name, vec![(a, p + 0.6), (b, p + 0.6)]).color(theirs));
+                // at the same p as the certified bar (a dotted bar over the solid one), so the
+                // p axis reads right for both
+                chart = chart.series(Series::points(name, paper_dots(a, b, p)).color(theirs));
             }
         }
     }

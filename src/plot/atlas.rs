@@ -63,7 +63,27 @@ pub struct Atlas {
     pub projection: Projection,
     /// Image size.
     pub size: (u32, u32),
+    /// Name of the horizontal axis (say which axis longitude 0 points along).
+    pub x_label: String,
+    /// Name of the vertical axis (say which axis is the pole).
+    pub y_label: String,
 }
+
+/// Axis names for a sweep of `b = (a_alpha, a_beta, a_gamma)` in the orbital frame: the pole
+/// (latitude +90) is the local vertical `gamma`, longitude 0 the along-track axis `alpha`,
+/// longitude 90 the orbit normal `beta` (the direction is
+/// `(cos lat cos lon, cos lat sin lon, sin lat)`).
+pub const ORBITAL_FRAME_AXES: (&str, &str) = (
+    "longitude, degrees (0 = along-track axis alpha, 90 = orbit normal beta)",
+    "latitude, degrees (+90 = local vertical gamma, the pole)",
+);
+
+/// Axis names for a sweep of `a` in the body frame: the pole is body axis 3, longitude 0
+/// body axis 1, longitude 90 body axis 2.
+pub const BODY_FRAME_AXES: (&str, &str) = (
+    "longitude, degrees (0 = body axis 1, 90 = body axis 2)",
+    "latitude, degrees (+90 = body axis 3, the pole)",
+);
 
 /// Colours of the counts `0..=4` (light grey, then Okabe-Ito sky blue, bluish green, orange,
 /// vermillion: distinguishable with the common colour-vision deficiencies); larger counts are
@@ -135,7 +155,15 @@ impl Atlas {
             cells,
             projection: Projection::Equirectangular,
             size: (1400, 690),
+            x_label: ORBITAL_FRAME_AXES.0.into(),
+            y_label: ORBITAL_FRAME_AXES.1.into(),
         }
+    }
+    /// Sets the axis names (see [`ORBITAL_FRAME_AXES`], [`BODY_FRAME_AXES`]).
+    pub fn axis_labels(mut self, x: impl Into<String>, y: impl Into<String>) -> Self {
+        self.x_label = x.into();
+        self.y_label = y.into();
+        self
     }
     /// Sets the projection.
     pub fn projection(mut self, p: Projection) -> Self {
@@ -171,30 +199,15 @@ impl Atlas {
         }
     }
 
-    /// The values present, in legend order: counts ascending (0..=4 always), then
-    /// continuum and undecided if present.
-    fn legend_entries(&self) -> Vec<AtlasValue> {
-        let mut max = 4usize;
-        let mut cont = false;
-        let mut und = false;
-        for c in &self.cells {
-            match c.value {
-                AtlasValue::Count(n) => max = max.max(n),
-                AtlasValue::Continuum => cont = true,
-                AtlasValue::Undecided => und = true,
-            }
-        }
-        let mut v: Vec<AtlasValue> = (0..=max.min(4)).map(AtlasValue::Count).collect();
-        if max > 4 {
-            v.push(AtlasValue::Count(5));
-        }
-        if cont {
-            v.push(AtlasValue::Continuum);
-        }
-        if und {
-            v.push(AtlasValue::Undecided);
-        }
-        v
+    /// The classes present, in legend order: counts ascending (`>= 5` as one class), then
+    /// continuum and undecided; a class with no cell is left out.
+    pub fn legend_entries(&self) -> Vec<AtlasValue> {
+        let mut all: Vec<AtlasValue> = (0..=5).map(AtlasValue::Count).collect();
+        all.push(AtlasValue::Continuum);
+        all.push(AtlasValue::Undecided);
+        all.into_iter()
+            .filter(|v| self.cells.iter().any(|c| same_class(c.value, *v)))
+            .collect()
     }
 
     fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> Result<(), String> {
@@ -238,8 +251,8 @@ impl Atlas {
             .configure_mesh()
             .disable_mesh()
             .disable_axes()
-            .x_desc("longitude (degrees)")
-            .y_desc("latitude (degrees)")
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
             .axis_desc_style((FONT_FAMILY, label_size))
             .draw()
             .map_err(e)?;

@@ -11,7 +11,9 @@ use resultant_toolkit::gyrostat::{
     Grid, GridKind, InputOptions, Number, Problem, Shard, SweepConfig, SweepRecord, SweepTarget,
     CSV_HEADER,
 };
-use resultant_toolkit::plot::atlas::{Atlas, AtlasCell, AtlasValue, Projection};
+use resultant_toolkit::plot::atlas::{
+    Atlas, AtlasCell, AtlasValue, Projection, BODY_FRAME_AXES, ORBITAL_FRAME_AXES,
+};
 use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
 use std::io::{IsTerminal, Read, Write};
@@ -52,10 +54,10 @@ pub struct SweepArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (with --j2-steps, J2 is replaced).
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: String,
-    /// The fixed body-fixed unit vector a (when sweeping b).
+    /// The fixed body-fixed unit vector a (required when sweeping b, the default target).
     #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
     pub a: Option<String>,
-    /// The fixed orbital-frame unit vector b (when sweeping a).
+    /// The fixed orbital-frame unit vector b (required when sweeping a).
     #[arg(
         allow_hyphen_values = true,
         long = "b",
@@ -89,7 +91,7 @@ pub struct SweepArgs {
     /// Skip the points already in the output file (a torn last line is rewritten).
     #[arg(long)]
     pub resume: bool,
-    /// Evaluate only shard I of N (ids with id mod N = I, 0 <= I < N).
+    /// Evaluate only shard I of N (ids with id mod N = I, 0 <= I < N; default: every point).
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
     /// Worker threads (default: all cores).
@@ -503,6 +505,11 @@ pub struct AtlasArgs {
     /// Image height in pixels.
     #[arg(long, default_value_t = 690)]
     pub height: u32,
+    /// The vector the sweep varied (its `--target`): names the axes. b (default): pole = local
+    /// vertical gamma, longitude 0 = along-track axis alpha, 90 = orbit normal beta; a: pole =
+    /// body axis 3, longitude 0 = body axis 1.
+    #[arg(long, value_enum, default_value = "b")]
+    pub target: TargetArg,
 }
 
 /// Projections.
@@ -619,6 +626,10 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
             short_rational(&j2)
         )
     });
+    let axes = match args.target {
+        TargetArg::B => ORBITAL_FRAME_AXES,
+        TargetArg::A => BODY_FRAME_AXES,
+    };
     let atlas = Atlas {
         title,
         legend_title: match args.count {
@@ -631,6 +642,8 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
             ProjectionArg::Mollweide => Projection::Mollweide,
         },
         size: (args.width, args.height),
+        x_label: axes.0.into(),
+        y_label: axes.1.into(),
     };
     atlas.write(&args.output).map_err(|e| match e {
         resultant_toolkit::plot::PlotError::Format { .. } => usage(e),
