@@ -68,16 +68,18 @@ struct RegimesArgs {
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     eps: f64,
     /// At I = 90 (polar orbit) the regime exists for p = 0 and any delta1, delta4: the values
-    /// to report (else null).
+    /// to report (default: none, reported as null).
     #[arg(long, allow_hyphen_values = true)]
     delta1: Option<f64>,
     /// See --delta1.
     #[arg(long, allow_hyphen_values = true)]
     delta4: Option<f64>,
-    /// Output format.
+    /// Output format. Unlike `solve` and `magnetic stability` (text by default), the default is
+    /// JSON: the answer is a table of numbers, meant for a program; csv for a spreadsheet.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
-    /// Also draw delta1(I), delta4(I), beta(I) into this directory (PNG and SVG).
+    /// Also draw delta1(I), delta4(I), beta(I) into this directory (PNG and SVG; default: no
+    /// figures).
     #[arg(long)]
     plot: Option<PathBuf>,
 }
@@ -90,35 +92,38 @@ struct StabilityArgs {
     /// Comma-separated values of the family parameter p.
     #[arg(long, allow_hyphen_values = true, default_value = "-10,-5,0,5,10")]
     p: String,
-    /// Sign of A - C: + or -.
+    /// Sign of A - C: + (A > C) or - (A < C). Required.
     #[arg(long = "sign-a-minus-c", allow_hyphen_values = true)]
     sign_a_minus_c: String,
-    /// |A - C| / A (the oblateness magnitude; the averaged model needs it small).
+    /// |A - C| / A in (0, 0.5] (the oblateness magnitude; the averaged model needs it small).
     #[arg(long, default_value_t = 0.01)]
     eps: f64,
-    /// Grid step in degrees for the scan before bisection.
+    /// Grid step in degrees, in (0, 10], of the scan of I before bisection (intervals shorter
+    /// than it can be missed).
     #[arg(long, default_value_t = 0.25)]
     step: f64,
-    /// Width in degrees to which each end is pinned.
+    /// Width in degrees, in (0, step), to which each end of an interval is pinned.
     #[arg(long, default_value_t = 1e-8)]
     tol: f64,
     /// Stability criterion.
     #[arg(long, value_enum, default_value = "exact")]
     criterion: CriterionArg,
-    /// Output format.
+    /// Output format: text for a person (as `solve`), json for a program.
     #[arg(long, value_enum, default_value = "text")]
     format: StabFormat,
-    /// Also draw the stability intervals into this directory (PNG and SVG).
+    /// Also draw the stability intervals into this directory (PNG and SVG: solid bars certified,
+    /// dots the paper's printed intervals, both at their p; default: no figure).
     #[arg(long)]
     plot: Option<PathBuf>,
     /// Instead of intervals: the verdicts (linear, (3.2), Lyapunov) at these inclinations in
     /// degrees, 0 < I <= 90 (I = 90: the polar chart, needs p = 0 and --delta1, --delta4).
+    /// Default: none (the intervals are computed).
     #[arg(long = "I", allow_hyphen_values = true)]
     i: Option<String>,
-    /// delta1 of the polar regime (I = 90).
+    /// delta1 of the polar regime (needed with --I 90; no default).
     #[arg(long, allow_hyphen_values = true)]
     delta1: Option<f64>,
-    /// delta4 of the polar regime (I = 90).
+    /// delta4 of the polar regime (needed with --I 90; no default).
     #[arg(long, allow_hyphen_values = true)]
     delta4: Option<f64>,
 }

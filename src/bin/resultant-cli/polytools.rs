@@ -28,10 +28,11 @@ pub struct RootsArgs {
     /// Its variable (default: the only variable that occurs, else x).
     #[arg(long)]
     pub var: Option<String>,
-    /// Only roots in the closed interval [LO, HI]; LO, HI rationals or -inf / inf.
+    /// Only roots in the closed interval [LO, HI]; LO, HI rationals or -inf / inf (default: all
+    /// real roots).
     #[arg(long, allow_hyphen_values = true, value_name = "LO,HI")]
     pub interval: Option<String>,
-    /// Significant digits of each value.
+    /// Significant digits of each certified root value.
     #[arg(long, default_value_t = 20)]
     pub digits: usize,
     /// Output format.
@@ -51,7 +52,8 @@ pub struct ResArgs {
     /// The variable to eliminate.
     #[arg(long)]
     pub var: String,
-    /// Formal degrees m,n (Sylvester matrix of size m+n), at least the true degrees.
+    /// Formal degrees m,n (Sylvester matrix of size m+n), at least the true degrees (default:
+    /// the true degrees in the variable).
     #[arg(long = "formal-degrees", value_name = "M,N")]
     pub formal_degrees: Option<String>,
     /// Output format.
@@ -68,7 +70,8 @@ pub struct SturmArgs {
     /// Its variable (default: the only variable that occurs, else x).
     #[arg(long)]
     pub var: Option<String>,
-    /// Rational points at which to give the sign variations, comma-separated.
+    /// Rational points at which to give the sign variations, comma-separated (default: none;
+    /// -inf and +inf are always given).
     #[arg(long, allow_hyphen_values = true, value_name = "X1,X2,...")]
     pub at: Option<String>,
     /// Output format.
@@ -88,7 +91,8 @@ pub struct TarskiArgs {
     /// The variable (default: the only variable that occurs, else x).
     #[arg(long)]
     pub var: Option<String>,
-    /// Only roots in the closed interval [LO, HI]; LO, HI rationals or -inf / inf.
+    /// Only roots in the closed interval [LO, HI]; LO, HI rationals or -inf / inf (default: all
+    /// real roots).
     #[arg(long, allow_hyphen_values = true, value_name = "LO,HI")]
     pub interval: Option<String>,
     /// Output format.

@@ -54,31 +54,36 @@ pub struct RotationArgs {
     /// both with A = 3.2, 2.6, 1.67, G = 1, k2 = 0.99, delta = lambda = pi/4. Explicit flags override.
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
     pub case: Option<u8>,
-    /// Principal moments of inertia A1 > A2 > A3 > 0 (exact numbers: 3.2, 16/5, 1e-1).
+    /// Principal moments of inertia A1 > A2 > A3 > 0 (exact numbers: 3.2, 16/5, 1e-1). Required
+    /// unless --case gives them (3.2, 2.6, 1.67).
     #[arg(long = "A", value_delimiter = ',')]
     pub a: Option<Vec<String>>,
-    /// Drag coefficients: I11,I22,I33 (diagonal) or 9 values of the full matrix row by row.
+    /// Drag coefficients: I11,I22,I33 (diagonal) or 9 values of the full matrix row by row (the
+    /// averaged model uses the diagonal only: the off-diagonal terms average out). Required unless
+    /// --case gives them.
     #[arg(long, value_delimiter = ',')]
     pub drag: Option<Vec<String>>,
-    /// k^2(0) in [0, 1].
+    /// k^2(0) in [0, 1]. Required unless --case (then 0.99).
     #[arg(long)]
     pub k2: Option<String>,
-    /// G(0) > 0.
+    /// G(0) > 0. Required unless --case (then 1).
     #[arg(long = "G")]
     pub g: Option<String>,
-    /// delta(0), radians (angle of G from the orbit normal).
+    /// delta(0), radians (angle of G from the orbit normal). Required unless --case (then pi/4).
     #[arg(long, allow_hyphen_values = true)]
     pub delta: Option<String>,
-    /// lambda(0), radians (azimuth of G about the orbit normal).
+    /// lambda(0), radians (azimuth of G about the orbit normal). Required unless --case (then
+    /// pi/4).
     #[arg(long, allow_hyphen_values = true)]
     pub lambda: Option<String>,
     /// How the true anomaly nu enters.
     #[arg(long, value_enum, default_value_t = NuModeArg::Averaged)]
     pub nu_mode: NuModeArg,
-    /// eps = omega0/omega for --nu-mode fast.
+    /// eps = omega0/omega > 0: required with --nu-mode fast, ignored otherwise (no default).
     #[arg(long)]
     pub eps: Option<f64>,
-    /// nu0 (radians) for --nu-mode fast or frozen.
+    /// nu0, the true anomaly at tau = 0 (radians), for --nu-mode fast or frozen; ignored with
+    /// averaged.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub nu0: f64,
     /// Output slow times tau: finite, >= 0, non-decreasing. The run stops early, and says so
@@ -95,14 +100,15 @@ pub struct RotationArgs {
     /// a table of numbers, meant for a program; `csv` gives the same table for a spreadsheet.
     #[arg(long, value_enum, default_value_t = FormatArg::Json)]
     pub format: FormatArg,
-    /// Integrator.
+    /// Integrator (all three with the same error control; they cross-check each other).
     #[arg(long, value_enum, default_value_t = MethodArg::Adams)]
     pub method: MethodArg,
     /// Relative tolerance of the integrator, in [1e-15, 0.1]; the absolute tolerance is
     /// atol = rtol/100.
     #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
     pub rtol: f64,
-    /// Write G, T, k^2 against tau and the hodograph (3 projections + 3D) as PNG and SVG here.
+    /// Write G, T, k^2 against tau and the hodograph (3 projections + 3D) as PNG and SVG into
+    /// this directory (created if missing; default: no figures).
     #[arg(long)]
     pub plot: Option<PathBuf>,
 }
