@@ -86,11 +86,14 @@ fn the_document_is_complete_and_its_source_lines_are_short() {
         assert!(tex.contains("\\documentclass"), "{args:?}");
         assert!(tex.contains("\\begin{document}") && tex.trim_end().ends_with("\\end{document}"));
         assert_eq!(
-            tex.matches("\\begin{align*}").count(),
-            tex.matches("\\end{align*}").count()
+            tex.matches("\\begin{align}").count(),
+            tex.matches("\\end{align}").count()
         );
+        // no `*` anywhere (so a stray multiplication sign shows): unnumbered `align` with
+        // `\notag` rows rather than `align*`
+        assert!(!tex.contains('*'), "{args:?}");
         // F1, F2 and c_0 .. c_8
-        assert_eq!(tex.matches("\\begin{align*}").count(), 11, "{args:?}");
+        assert_eq!(tex.matches("\\begin{align}").count(), 11, "{args:?}");
         let longest = tex.lines().map(str::len).max().unwrap();
         assert!(longest <= 200, "{args:?}: a line of {longest} characters");
     }
@@ -108,9 +111,10 @@ fn the_document_compiles_with_pdflatex_without_overfull_lines() {
         .split("c_{4} &= ")
         .nth(1)
         .unwrap()
-        .split("\\end{align*}")
+        .split("\\end{align}")
         .next()
         .unwrap()
+        .replace(" \\notag", "")
         .replace(" \\\\\n&\\quad ", " ")
         .replace(" \\\\\n&\\qquad ", " ");
     let control = format!(

@@ -1,8 +1,8 @@
-//! Breakable LaTeX for long polynomials: `align*` rows of a bounded width, and a complete
+//! Breakable LaTeX for long polynomials: `align` rows of a bounded width, and a complete
 //! document for `resultant-cli resultant --format latex`.
 //!
 //! [`MPoly::to_latex`] gives one line, which for the coefficients of `R` runs to thousands of
-//! characters and cannot be typeset. [`latex_align_rows`] cuts a polynomial into `align*` rows:
+//! characters and cannot be typeset. [`latex_align_rows`] cuts a polynomial into `align` rows:
 //! terms are added to a row while its estimated printed width stays below
 //! [`LatexLayout::row_width`] characters, and a coefficient whose numerator or denominator is
 //! longer than [`LatexLayout::digits_per_row`] digits is itself split into rows of that many
@@ -68,7 +68,7 @@ fn monomial(t: &super::multi::Term<'_>) -> (String, usize) {
     (parts.join(" "), width)
 }
 
-/// The rows (without the leading label and `&=`) of `p` in `align*`, see the module doc.
+/// The rows (without the leading label and `&=`) of `p` in `align`, see the module doc.
 ///
 /// The first row begins with the sign of the first term if it is negative; every further row
 /// begins with `&\quad` or `&\qquad`. Join them with `\\` and a line break. The rows are never
@@ -186,16 +186,18 @@ pub fn latex_align_rows(p: &MPoly, layout: LatexLayout) -> Vec<String> {
     rows
 }
 
-/// One `align*` environment `label &= rows`, rows joined by `\\`.
+/// One unnumbered `align` environment `label &= rows`, rows joined by `\\` (each row
+/// `\notag`: the document has no `*` anywhere, so a stray multiplication sign is easy to catch).
 fn align(label: &str, p: &MPoly, layout: LatexLayout) -> String {
     let rows = latex_align_rows(p, layout);
-    let mut s = String::from("\\begin{align*}\n");
-    s.push_str(&format!("{label} &= {}", rows[0]));
+    let mut s = String::from("\\begin{align}\n");
+    s.push_str(&format!("{label} &= {} \\notag", rows[0]));
     for r in &rows[1..] {
         s.push_str(" \\\\\n");
         s.push_str(r);
+        s.push_str(" \\notag");
     }
-    s.push_str("\n\\end{align*}\n");
+    s.push_str("\n\\end{align}\n");
     s
 }
 
@@ -217,7 +219,7 @@ pub fn resultant_latex_document(
         "% resultant-cli resultant --format latex: a complete document (pdflatex, amsmath)\n",
     );
     s.push_str("\\documentclass[10pt]{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n");
-    s.push_str("\\begin{document}\n\\section*{The system $F_1 = F_2 = 0$ and its resultant}\n");
+    s.push_str("\\begin{document}\n\\noindent\\textbf{\\large The system $F_1 = F_2 = 0$ and its resultant}\n\n");
     let how = if moments == "numeric" {
         "numeric input".to_string()
     } else {
