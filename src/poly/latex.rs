@@ -78,7 +78,7 @@ fn monomial(t: &super::multi::Term<'_>) -> (String, usize) {
 /// use resultant_toolkit::poly::latex::{latex_align_rows, LatexLayout};
 /// use resultant_toolkit::poly::MPoly;
 /// let p: MPoly = "x^3 - 2*x^2*y + 3/4*y - 5".parse().unwrap();
-/// let rows = latex_align_rows(&p, LatexLayout { row_width: 12, digits_per_row: 50 });
+/// let rows = latex_align_rows(&p, LatexLayout { row_width: 14, digits_per_row: 50 });
 /// assert_eq!(rows, vec!["x^{3} - 2 x^{2} y", "&\\quad + \\frac{3}{4} y - 5"]);
 /// ```
 pub fn latex_align_rows(p: &MPoly, layout: LatexLayout) -> Vec<String> {
