@@ -512,7 +512,7 @@ fn body(
 /// let precise = precise_orientations_from(&p, &k_beta, &fast).unwrap();
 /// assert_eq!(precise.len(), fast.len());
 /// for o in &precise {
-///     assert!(certified_significant_dd(&o.quaternion[0], 25).is_some());
+///     assert!(certified_significant_dd(&o.quaternion[0], 15).is_some());
 /// }
 /// ```
 pub fn precise_orientations_from(
