@@ -565,3 +565,61 @@ fn inputs_are_echoed_and_normalize_shows_the_vector_used() {
     assert_eq!(c["input"]["a"], v["input"]["a"]);
     assert!(c["note"].as_str().unwrap().contains("a used = ("));
 }
+
+/// `solve --stability` adds, to each orientation, the object of `resultant-cli stability` for
+/// it; a batch line asks with `"stability": true`, and a non-boolean value is an error naming
+/// the field.
+#[test]
+fn solve_stability_is_the_stability_commands_object() {
+    let mut args = vec!["solve"];
+    args.extend(CASE);
+    args.extend([
+        "--format",
+        "json",
+        "--digits",
+        "8",
+        "--resultant",
+        "none",
+        "--stability",
+    ]);
+    let (code, out, _) = cli(&args);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let mut st = vec!["stability"];
+    st.extend(CASE);
+    st.extend(["--format", "json", "--digits", "8"]);
+    let (code, out, _) = cli(&st);
+    assert_eq!(code, 0);
+    let s: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let solved = v["orientations"].as_array().unwrap();
+    let analysed = s["orientations"].as_array().unwrap();
+    assert_eq!(solved.len(), 4);
+    assert_eq!(solved.len(), analysed.len());
+    for (o, a) in solved.iter().zip(analysed) {
+        assert_eq!(o["stability"], a["stability"]);
+        assert!(["lyapunov", "gyroscopic", "unstable", "undecided"]
+            .contains(&o["stability"]["verdict"].as_str().unwrap()));
+    }
+    let line = r#"{"id": 1, "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"], "stability": true}
+{"id": 2, "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
+{"id": 3, "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"], "stability": "yes"}
+"#;
+    let (_, lines) = run_piped(
+        &[
+            "solve",
+            "--batch",
+            "-",
+            "--digits",
+            "8",
+            "--resultant",
+            "none",
+        ],
+        line,
+    );
+    assert_eq!(
+        lines[0]["orientations"][0]["stability"],
+        solved[0]["stability"]
+    );
+    assert!(lines[1]["orientations"][0].get("stability").is_none());
+    assert_eq!(lines[2]["error"]["field"], "stability");
+}

@@ -16,7 +16,8 @@
 //!
 //! where each `n` is a string read by [`parse_number`] (`"3/7"`, `"0.6"`, `"1e-9"`: exact) or a
 //! JSON number (taken at its exact binary `f64` value). `"id"` is optional (`null` if absent)
-//! and echoed back unchanged; `"k_beta"` is optional (`0` if absent or `null`); other keys are
+//! and echoed back unchanged; `"k_beta"` is optional (`0` if absent or `null`); `"stability"`
+//! is optional (`true` asks `solve --batch` for the stability analysis); other keys are
 //! ignored. The vectors are then validated by [`Problem::from_numbers`].
 //!
 //! # Errors
@@ -197,16 +198,19 @@ pub enum BatchField {
     B,
     /// `"k_beta"`, the free component of the gyrostatic moment.
     KBeta,
+    /// `"stability"`, whether to analyse stability (`true`, `false` or `null`).
+    Stability,
 }
 
 impl BatchField {
-    /// The JSON key: `"J"`, `"a"`, `"b"`, `"k_beta"`.
+    /// The JSON key: `"J"`, `"a"`, `"b"`, `"k_beta"`, `"stability"`.
     pub fn as_str(self) -> &'static str {
         match self {
             BatchField::J => "J",
             BatchField::A => "a",
             BatchField::B => "b",
             BatchField::KBeta => "k_beta",
+            BatchField::Stability => "stability",
         }
     }
 }
@@ -287,6 +291,8 @@ pub struct BatchCase {
     pub problem: Problem,
     /// The exact value of `"k_beta"` (`0` if absent or `null`).
     pub k_beta: Rational,
+    /// `"stability": true` asks for the stability analysis of this line (`solve --batch`).
+    pub stability: bool,
 }
 
 fn number_of(v: &Value) -> Result<Number, String> {
@@ -423,6 +429,17 @@ pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, 
     let k_beta = k_beta_of(obj.get("k_beta"))
         .and_then(|q| check_size(&q).map(|()| q))
         .map_err(|m| fail(InputErrorKind::Parse, BatchField::KBeta, m))?;
+    let stability = match obj.get("stability") {
+        None | Some(Value::Null) => false,
+        Some(Value::Bool(b)) => *b,
+        Some(other) => {
+            return Err(fail(
+                InputErrorKind::Parse,
+                BatchField::Stability,
+                format!("\"stability\" must be true, false or null, got {other}"),
+            ))
+        }
+    };
     for (field, v) in [
         (BatchField::J, &j),
         (BatchField::A, &a),
@@ -460,6 +477,7 @@ pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, 
         id,
         problem,
         k_beta,
+        stability,
     })
 }
 

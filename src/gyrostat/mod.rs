@@ -41,7 +41,7 @@ pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseO
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
-    count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,
+    add_stability, count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,
     OrientationReport, ReportOptions, ResultantDetail, ResultantReport, SolveReport,
 };
 pub use solution::{

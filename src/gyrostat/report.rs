@@ -123,6 +123,11 @@ pub struct OrientationReport {
     pub quaternion: [String; 4],
     /// The residual of equations (1) at the printed values.
     pub residual: String,
+    /// The stability analysis (`solve --stability`): the object of
+    /// [`stability_json`](super::stability::stability_json), or `{"error": ..}` when it could
+    /// not be made (inputs not exactly unit, a continuum).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stability: Option<Value>,
 }
 
 impl From<&PrintedOrientation> for OrientationReport {
@@ -139,6 +144,7 @@ impl From<&PrintedOrientation> for OrientationReport {
             k: o.k.clone(),
             quaternion: o.quaternion.clone(),
             residual: o.residual.clone(),
+            stability: None,
         }
     }
 }
@@ -246,6 +252,36 @@ fn notes(p: &Problem, solution: &Solution) -> Option<String> {
         }
     }
     (!notes.is_empty()).then(|| notes.join("; "))
+}
+
+/// Adds the stability analysis of every orientation to `report` (`solve --stability`): each
+/// orientation of the exact path (the same list, in the same order, as the report's) is
+/// classified at `k_beta`, with its `k.beta` ranges ([`stability_json`](super::stability::stability_json)).
+/// Milliseconds to seconds per case: the ranges are computed in the number field of the
+/// equilibrium.
+pub fn add_stability(
+    report: &mut SolveReport,
+    problem: &Problem,
+    k_beta: &Rational,
+    digits: usize,
+) {
+    let mut options = super::SolveOptions::for_digits(digits);
+    options.k_beta = k_beta.clone();
+    let (exact, _) = problem.orientations(&options);
+    if exact.len() != report.orientations.len() {
+        for o in &mut report.orientations {
+            o.stability = Some(
+                serde_json::json!({"error": "the orientations could not be matched with the exact path's"}),
+            );
+        }
+        return;
+    }
+    for (o, e) in report.orientations.iter_mut().zip(&exact) {
+        o.stability = Some(
+            super::stability::stability_json(problem, e, k_beta, digits)
+                .unwrap_or_else(|err| serde_json::json!({"error": err.to_string()})),
+        );
+    }
 }
 
 /// The solve report of `solution` (of `problem`, for `k_beta`).

@@ -639,7 +639,7 @@ mod tests {
         let mut cases = vec![
             1.0, 9.995, 9.99e-7, 0.000999, 0.00123, 123.0, 999.5, 1e-300, 7e300,
         ];
-        let mut x = 1.234_567e-20;
+        let mut x: f64 = 1.234_567e-20;
         for _ in 0..400 {
             cases.push(x);
             cases.push(f64::from_bits(x.to_bits() + 1));

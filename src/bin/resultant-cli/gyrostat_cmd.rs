@@ -8,8 +8,8 @@ use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
-    count_report, solve_report, Branch, Circle, InputOptions, Moments, Number, Problem,
-    ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
+    add_stability, count_report, solve_report, Branch, Circle, InputOptions, Moments, Number,
+    Problem, ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
     UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
@@ -128,6 +128,8 @@ pub struct SolveSettings {
     pub digits: usize,
     pub path: SolvePath,
     pub resultant: ResultantDetail,
+    /// Add the stability analysis to every orientation (`--stability`).
+    pub stability: bool,
 }
 
 /// Solves `p` and arranges the report (`id` first in batch mode).
@@ -136,6 +138,7 @@ pub fn solve_case(
     k_beta: &Rational,
     settings: &SolveSettings,
     id: Option<Value>,
+    stability: bool,
 ) -> SolveReport {
     let request = SolveRequest {
         k_beta: k_beta.clone(),
@@ -147,7 +150,11 @@ pub fn solve_case(
         resultant: settings.resultant,
         id,
     };
-    solve_report(p, &solution, k_beta, &options)
+    let mut report = solve_report(p, &solution, k_beta, &options);
+    if settings.stability || stability {
+        add_stability(&mut report, p, k_beta, settings.digits);
+    }
+    report
 }
 
 /// The text-output description of a `branch` name of the JSON output.
@@ -270,9 +277,10 @@ pub fn run_example(args: &ExampleArgs) -> Result<(), CliError> {
         digits: 20,
         path: SolvePath::Auto,
         resultant: ResultantDetail::Exact,
+        stability: false,
     };
     let zero = Rational::from(0u32);
-    let report = solve_case(&p, &zero, &settings, None);
+    let report = solve_case(&p, &zero, &settings, None, false);
     match args.format {
         CaseFormat::Json => println!("{}", to_json_line(&report)?),
         CaseFormat::Text => {
@@ -337,6 +345,12 @@ pub struct SolveArgs {
     /// same output, slower).
     #[arg(long, value_enum, default_value_t = PathArg::Auto)]
     pub path: PathArg,
+    /// Add the certified stability analysis to every orientation (JSON key "stability": the
+    /// verdict at --k-beta and the k.beta ranges of each verdict; `resultant-cli stability`).
+    /// In --batch, for every line (a line can also ask with "stability": true). Needs exactly
+    /// unit a and b; costs up to seconds per case.
+    #[arg(long)]
+    pub stability: bool,
     /// Output format: text for a person, json for a machine (--batch always writes JSON lines).
     #[arg(long, value_enum, default_value_t = CaseFormat::Text)]
     pub format: CaseFormat,
@@ -348,6 +362,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
         digits: args.digits,
         path: args.path.into(),
         resultant: args.resultant.into(),
+        stability: args.stability,
     };
     if let Some(file) = &args.batch {
         let stdout = std::io::stdout();
@@ -363,6 +378,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
                     &case.k_beta,
                     &settings,
                     Some(case.id.clone()),
+                    case.stability,
                 );
                 serde_json::to_string(&report).unwrap_or_else(|e| {
                 json!({"id": case.id, "ok": false, "error": {"kind": "internal", "field": null, "message": e.to_string()}}).to_string()
@@ -374,7 +390,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
     let p = args.case.problem()?;
     let k_beta =
         parse_number(&args.k_beta).map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
-    let report = solve_case(&p, &k_beta, &settings, None);
+    let report = solve_case(&p, &k_beta, &settings, None, false);
     match args.format {
         CaseFormat::Json => println!("{}", to_json_line(&report)?),
         CaseFormat::Text => print_text(&p, &report, false),
