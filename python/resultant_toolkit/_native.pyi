@@ -34,9 +34,12 @@ def counts(j: Vec3, a: Vec3, b: Vec3, normalize: bool = False) -> Tuple[Optional
 
 def solve_json(
     j: Vec3, a: Vec3, b: Vec3, digits: int, k_beta: str, normalize: bool = False,
-    resultant: str = "exact", path: str = "auto",
+    resultant: str = "exact", path: str = "auto", stability: bool = False,
 ) -> str:
     """``resultant-cli solve --format json`` of one case, as JSON text."""
+
+def equilibria_json(j: Vec3, k: Vec3, digits: int) -> str:
+    """``resultant-cli equilibria --format json`` of one case, as JSON text."""
 
 def counts_many(
     j: npt.NDArray[np.float64], a: npt.NDArray[np.float64], b: npt.NDArray[np.float64],

@@ -30,7 +30,7 @@ from ._convert import number as _number
 from ._convert import vector as _vector
 from ._errors import InputError
 
-__all__ = ["counts", "solve", "counts_many"]
+__all__ = ["counts", "solve", "counts_many", "equilibria"]
 
 Vector = Sequence[Any]
 
@@ -63,6 +63,7 @@ def solve(
     normalize: bool = False,
     resultant: str = "exact",
     path: str = "auto",
+    stability: bool = False,
 ) -> Dict[str, Any]:
     """Every equilibrium orientation of one case, with certified decimals
     (``resultant-cli solve --format json``, the same structure: docs/solve.schema.json).
@@ -76,6 +77,10 @@ def solve(
             exact coefficients and degrees), ``"summary"`` (degrees only) or ``"none"``.
         path: ``"auto"`` (the float filter first, exact arithmetic where it declines or cannot
             certify the digits) or ``"exact"`` (exact arithmetic only; the same answer).
+        stability: add to every orientation its certified stability analysis under the key
+            ``"stability"`` (``solve --stability``: the verdict at ``k_beta``, its reason, the
+            eigenvalues of ``C``, the roots ``mu`` and the ``k_beta`` ranges of each verdict).
+            Up to seconds per case.
 
     Returns:
         A dict with ``ok`` (``True``), ``input`` (the exact values solved), ``resultant``,
@@ -103,8 +108,39 @@ def solve(
         kb = f"{q.numerator}/{q.denominator}"
     if not isinstance(kb, str):
         raise InputError(f"expected a number, got {type(k_beta).__name__}", "k_beta", "parse")
-    text = _native.solve_json(_vector(J), _vector(a), _vector(b), digits, kb, bool(normalize), str(resultant), str(path))
+    text = _native.solve_json(
+        _vector(J), _vector(a), _vector(b), digits, kb, bool(normalize), str(resultant), str(path), bool(stability)
+    )
     return json.loads(text)
+
+
+def equilibria(J: Vector, k: Vector, digits: int = 20) -> Dict[str, Any]:
+    """Every relative equilibrium for given principal moments ``J`` (``0 < J1 <= J2 <= J3``) and
+    gyrostatic moment ``k`` (body frame, divided by the orbital rate): the direct problem
+    (``resultant-cli equilibria --format json``, docs/direct.md).
+
+    Args:
+        J, k: the case, as three numbers each (see the module documentation).
+        digits: significant digits of every printed value, 1 to 1000.
+
+    Returns:
+        A dict with ``ok``; ``counts`` (``equilibria``, ``lyapunov``, ``gyroscopic``,
+        ``unstable``, ``undecided``; all ``None`` for a continuum); ``continuum``; and
+        ``equilibria``, a list of ``alpha``, ``beta``, ``gamma``, ``quaternion`` (decimal strings,
+        certified), ``residual`` and ``stability`` (``verdict``, ``reason``). When the count
+        cannot be proved, ``{"ok": False, "error": {"kind": "undecided", "message": ...}}``.
+
+    Raises:
+        InputError: a vector that is not three numbers, moments not positive or not ordered
+            (``field="J"``), ``digits`` out of range.
+
+    >>> from resultant_toolkit import gyrostat
+    >>> gyrostat.equilibria([1, 2, 3], [0, 0, 0], digits=6)["counts"]["equilibria"]
+    24
+    """
+    if isinstance(digits, bool) or not isinstance(digits, int):
+        raise InputError(f"digits must be an int, got {type(digits).__name__}", "digits", "parse")
+    return json.loads(_native.equilibria_json(_vector(J), _vector(k), digits))
 
 
 def _rows(x: Any, field: str) -> np.ndarray:

@@ -28,8 +28,7 @@ use resultant_toolkit::poly::{
     is_valid_variable_name, parse_mpoly, MPoly, PolyParseError, QPoly, UPoly, MAX_EXPONENT,
 };
 use resultant_toolkit::roots::{
-    count_real_roots as sturm_count, real_roots_report, Bound as End, Interval, MAX_REPORT_DEGREE,
-    MAX_REPORT_DIGITS,
+    count_real_roots as sturm_count, Bound as End, Interval, MAX_REPORT_DEGREE, MAX_REPORT_DIGITS,
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -227,8 +226,13 @@ fn real_roots(
     }
     let p = univariate(py, poly, var)?;
     let iv = interval(py, interval_ends)?;
+    // the entry point of the CLI's `roots` (Method::Auto: the float filter first)
     let report = |d: usize| {
-        py.detach(|| real_roots_report(&p, &iv, d))
+        let opts = resultant_toolkit::roots::RootOptions {
+            digits: d,
+            ..Default::default()
+        };
+        py.detach(|| resultant_toolkit::roots::real_roots(&p, &iv, &opts))
             .map_err(|e| input_error(py, "poly", "invalid", e.to_string()))
     };
     let r = report(digits)?;
@@ -247,14 +251,14 @@ fn real_roots(
                 let v = fine
                     .as_ref()
                     .and_then(|f| f.roots.get(i))
-                    .map_or(&x.value, |r| &r.value);
+                    .map_or(&x.decimal, |r| &r.decimal);
                 v.parse::<f64>().unwrap_or(f64::NAN)
             };
             (
                 x.lo.to_string(),
                 x.hi.to_string(),
                 x.multiplicity,
-                x.value.clone(),
+                x.decimal.clone(),
                 approx,
             )
         })
@@ -371,7 +375,7 @@ fn counts(
 /// [`solve_report`], the CLI's own serialisation): `resultant` is `"exact"`, `"summary"` or
 /// `"none"` (`--resultant`), `path` is `"auto"` or `"exact"` (`--path`).
 #[pyfunction]
-#[pyo3(signature = (j, a, b, digits, k_beta, normalize=false, resultant="exact", path="auto"))]
+#[pyo3(signature = (j, a, b, digits, k_beta, normalize=false, resultant="exact", path="auto", stability=false))]
 #[allow(clippy::too_many_arguments)]
 fn solve_json(
     py: Python<'_>,
@@ -383,6 +387,7 @@ fn solve_json(
     normalize: bool,
     resultant: &str,
     path: &str,
+    stability: bool,
 ) -> PyResult<String> {
     if digits == 0 || digits > 1000 {
         return Err(input_error(
@@ -430,9 +435,43 @@ fn solve_json(
             resultant: detail,
             id: None,
         };
-        serde_json::to_string(&solve_report(&p, &solution, &k_beta, &options))
+        let mut report = solve_report(&p, &solution, &k_beta, &options);
+        if stability {
+            resultant_toolkit::gyrostat::add_stability(&mut report, &p, &k_beta, digits);
+        }
+        serde_json::to_string(&report)
     });
     text.map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+}
+
+/// `resultant-cli equilibria --format json` for one case, as JSON text (the library's
+/// `gyrostat::direct::report::equilibria_json`): every relative equilibrium for given `J` and
+/// `k`, certified, with stability verdicts; an undecided case is `{"ok": false, ...}`.
+#[pyfunction]
+#[pyo3(signature = (j, k, digits))]
+fn equilibria_json(
+    py: Python<'_>,
+    j: &Bound<'_, PyAny>,
+    k: &Bound<'_, PyAny>,
+    digits: usize,
+) -> PyResult<String> {
+    if digits == 0 || digits > 1000 {
+        return Err(input_error(
+            py,
+            "digits",
+            "invalid",
+            format!("digits must be between 1 and 1000, got {digits}"),
+        ));
+    }
+    let (j, k) = (vector3(py, "J", j)?, vector3(py, "k", k)?);
+    let v =
+        py.detach(|| resultant_toolkit::gyrostat::direct::report::equilibria_json(j, k, digits));
+    if v["ok"] == false && v["error"]["kind"] == "input" {
+        let field = v["error"]["field"].as_str().unwrap_or("").to_string();
+        let message = v["error"]["message"].as_str().unwrap_or("").to_string();
+        return Err(input_error(py, &field, "invalid", message));
+    }
+    Ok(v.to_string())
 }
 
 /// The doubles whose exact values pass the CLI's size limit without computing them (see
@@ -835,6 +874,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(counts, m)?)?;
     m.add_function(wrap_pyfunction!(counts_many, m)?)?;
     m.add_function(wrap_pyfunction!(solve_json, m)?)?;
+    m.add_function(wrap_pyfunction!(equilibria_json, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_len, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_points, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_run_shard, m)?)?;

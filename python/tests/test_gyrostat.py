@@ -255,3 +255,41 @@ def test_input_error_pickles():
     except InputError as e:
         e2 = pickle.loads(pickle.dumps(e))
         assert (e2.field, e2.kind, e2.message, str(e2)) == (e.field, e.kind, e.message, str(e))
+
+
+def test_solve_stability_matches_cli(cli_json):
+    ref = cli_json("solve", "--J", "1,2,3", "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9",
+                   "--digits", 8, "--resultant", "none", "--stability", "--format", "json")
+    got = gyrostat.solve(J0, A0, B0, digits=8, resultant="none", stability=True)
+    assert got == ref
+    verdicts = {o["stability"]["verdict"] for o in got["orientations"]}
+    assert verdicts <= {"lyapunov", "gyroscopic", "unstable", "undecided"}
+    # without the flag there is no stability key
+    assert "stability" not in gyrostat.solve(J0, A0, B0, digits=8, resultant="none")["orientations"][0]
+
+
+@pytest.mark.parametrize("J, k", [
+    (["1.1", "1.5", "1.9"], ["0.3", "-0.2", "0.25"]),
+    ([1, 2, 3], [0, 0, 0]),
+    (["1.144", "1.512", "1.950"], ["-1.618", "1.124", "0.554"]),
+])
+def test_equilibria_matches_cli(cli_json, J, k):
+    ref = cli_json("equilibria", "--J", ",".join(map(str, J)), "--k=" + ",".join(map(str, k)),
+                   "--digits", 10, "--format", "json")
+    got = gyrostat.equilibria(J, k, digits=10)
+    assert got == ref
+    n = got["counts"]["equilibria"]
+    assert n % 2 == 0 and 8 <= n <= 24
+    assert n == len(got["equilibria"])
+
+
+def test_equilibria_errors_name_the_field():
+    with pytest.raises(InputError) as e:
+        gyrostat.equilibria([3, 2, 1], [0, 0, 0])
+    assert e.value.field == "J"
+    with pytest.raises(InputError) as e:
+        gyrostat.equilibria([1, 2, 3], [0, 0])
+    assert e.value.field == "k"
+    with pytest.raises(InputError) as e:
+        gyrostat.equilibria([1, 2, 3], [0, 0, 0], digits=0)
+    assert e.value.field == "digits"

@@ -4,12 +4,10 @@
 
 use crate::{usage, CliError};
 use clap::{Args, ValueEnum};
-use resultant_toolkit::exact::{
-    certified_significant, format_significant, parse_number, Rational, RationalInterval,
-};
+use resultant_toolkit::exact::{format_significant, parse_number, Rational, RationalInterval};
 use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
-    DirectSolution, Equilibrium,
+    DirectSolution,
 };
 use resultant_toolkit::gyrostat::Number;
 use serde_json::{json, Value};
@@ -106,91 +104,7 @@ fn exact3(field: &str, v: &[Number; 3]) -> Result<[Rational; 3], CliError> {
     Ok([out[0].clone(), out[1].clone(), out[2].clone()])
 }
 
-/// A certified decimal string of an enclosure; an enclosure of a value too close to 0 to show
-/// `digits` digits prints as `0` with its bound: `"0 (|x| <= 1.2e-40)"`.
-fn decimal(v: &RationalInterval, digits: usize) -> String {
-    if v.lo == v.hi {
-        return format_significant(&v.lo, digits);
-    }
-    if let Some(s) = certified_significant(&v.lo, &v.hi, digits) {
-        return s;
-    }
-    if v.contains_zero() {
-        let m = if -v.lo.clone() > v.hi {
-            -v.lo.clone()
-        } else {
-            v.hi.clone()
-        };
-        return format!("0 (|x| <= {})", format_significant(&m, 2));
-    }
-    // not certified to `digits` digits: as many as are
-    for d in (1..digits).rev() {
-        if let Some(s) = certified_significant(&v.lo, &v.hi, d) {
-            return s;
-        }
-    }
-    format!(
-        "[{}, {}]",
-        format_significant(&v.lo, 3),
-        format_significant(&v.hi, 3)
-    )
-}
-
-fn verdict(e: &Equilibrium) -> (&'static str, String) {
-    (e.stability.kind.as_str(), e.stability.reason.clone())
-}
-
-fn counts_json(s: &DirectSolution) -> Value {
-    if s.continuum.is_some() {
-        return json!({"equilibria": null, "lyapunov": null, "gyroscopic": null, "unstable": null, "undecided": null});
-    }
-    let mut c = [0usize; 4];
-    for e in &s.equilibria {
-        match verdict(e).0 {
-            "lyapunov" => c[0] += 1,
-            "gyroscopic" => c[1] += 1,
-            "unstable" => c[2] += 1,
-            _ => c[3] += 1,
-        }
-    }
-    json!({"equilibria": s.equilibria.len(), "lyapunov": c[0], "gyroscopic": c[1], "unstable": c[2], "undecided": c[3]})
-}
-
-fn vec_json(v: &[RationalInterval], digits: usize) -> Value {
-    Value::Array(
-        v.iter()
-            .map(|c| Value::String(decimal(c, digits)))
-            .collect(),
-    )
-}
-
-fn solution_json(s: &DirectSolution, digits: usize) -> Value {
-    let eqs: Vec<Value> = s
-        .equilibria
-        .iter()
-        .map(|e| {
-            let (v, r) = verdict(e);
-            json!({
-                "alpha": vec_json(&e.alpha, digits),
-                "beta": vec_json(&e.beta, digits),
-                "gamma": vec_json(&e.gamma, digits),
-                "quaternion": vec_json(&e.quaternion, digits),
-                "residual": format_significant(&e.residual, 3),
-                "stability": {"verdict": v, "reason": r},
-            })
-        })
-        .collect();
-    let mut out = json!({
-        "ok": true,
-        "counts": counts_json(s),
-        "continuum": s.continuum.is_some(),
-        "equilibria": eqs,
-    });
-    if let Some(reason) = &s.continuum {
-        out["continuum_reason"] = Value::String(reason.clone());
-    }
-    out
-}
+use resultant_toolkit::gyrostat::direct::report::{counts_json, decimal, solution_json, verdict};
 
 fn solution_text(s: &DirectSolution, digits: usize) -> String {
     let mut t = String::new();
@@ -238,14 +152,7 @@ fn options(digits: usize) -> DirectOptions {
 }
 
 fn solve_case(j: [Number; 3], k: [Number; 3], digits: usize) -> Result<DirectSolution, Value> {
-    let p = DirectProblem::new(j, k).map_err(
-        |e| json!({"ok": false, "error": {"kind": "input", "field": e.field, "message": e.reason}}),
-    )?;
-    p.solve(&options(digits)).map_err(|e| match e {
-        DirectError::Undecided { reason } => {
-            json!({"ok": false, "error": {"kind": "undecided", "message": reason}})
-        }
-    })
+    resultant_toolkit::gyrostat::direct::report::solve_case(j, k, &options(digits))
 }
 
 /// Runs `equilibria`.

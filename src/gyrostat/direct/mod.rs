@@ -34,6 +34,7 @@ pub mod bifurcation;
 mod eliminant;
 mod lyapunov;
 mod reconstruct;
+pub mod report;
 mod special;
 
 pub use bifurcation::{bifurcations, BifurcationInterval, Bifurcations};
