@@ -140,26 +140,9 @@ fn normalize_and_negative_components() {
 }
 
 fn run_batch(input: &str, extra: &[&str]) -> (i32, Vec<serde_json::Value>) {
-    use std::io::Write;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
-        .args(["solve", "--batch", "-", "--digits", "8"])
-        .args(extra)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let lines = String::from_utf8_lossy(&out.stdout)
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    (out.status.code().unwrap_or(-1), lines)
+    let mut args = vec!["solve", "--batch", "-", "--digits", "8"];
+    args.extend(extra);
+    run_piped(&args, input)
 }
 
 const BATCH: &str = r#"{"id": "worked", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]}
