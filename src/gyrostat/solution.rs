@@ -328,30 +328,34 @@ fn exact_orientations(
     }
 }
 
-/// The rounding of every point of `[lo, hi]` to `digits` significant digits, if they agree.
-fn certified_f64(iv: &Interval, digits: usize) -> Option<String> {
-    certified_significant_f64(iv.lo, iv.hi, digits)
-}
-
-/// The double-double tier's orientation printed, or `None` if some value's enclosure does not
-/// certify its rounding.
-fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<PrintedOrientation> {
-    let one = |x: &Dd| certified_significant_dd(x, digits);
+/// A generic-branch orientation of the filter (`f64` or double-double enclosures of type `T`)
+/// printed with `one`, the certified rounding of one enclosure, or `None` if some value does
+/// not certify its rounding.
+#[allow(clippy::too_many_arguments)]
+fn print_generic<T>(
+    p: &Problem,
+    realises: Realises,
+    y: &T,
+    x: &T,
+    frame: [&[T; 3]; 4],
+    quaternion: &[T; 4],
+    digits: usize,
+    one: impl Fn(&T) -> Option<String>,
+) -> Option<PrintedOrientation> {
     let three =
-        |v: &[Dd; 3]| -> Option<[String; 3]> { Some([one(&v[0])?, one(&v[1])?, one(&v[2])?]) };
-    let q = &o.quaternion;
-    let alpha = three(&o.alpha)?;
-    let gamma = three(&o.gamma)?;
-    let k = three(&o.k)?;
+        |v: &[T; 3]| -> Option<[String; 3]> { Some([one(&v[0])?, one(&v[1])?, one(&v[2])?]) };
+    let [alpha, beta, gamma, k] = frame;
+    let (alpha, beta, gamma, k) = (three(alpha)?, three(beta)?, three(gamma)?, three(k)?);
+    let q = quaternion;
     let residual = printed_residual(p, &alpha, &gamma, &k, digits);
     Some(PrintedOrientation {
         branch: Branch::Generic,
-        realises: o.realises,
-        y: Some(one(&o.y)?),
-        x: Some(one(&o.x)?),
+        realises,
+        y: Some(one(y)?),
+        x: Some(one(x)?),
         multiplicity: 1,
         alpha,
-        beta: three(&o.beta)?,
+        beta,
         gamma,
         k,
         quaternion: [one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?],
@@ -363,37 +367,33 @@ fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<P
 /// The filter's orientation printed, or `None` if some value's `f64` enclosure does not
 /// certify its rounding.
 fn print_float(p: &Problem, o: &FloatOrientation, digits: usize) -> Option<PrintedOrientation> {
-    let three = |v: &[Interval; 3]| -> Option<[String; 3]> {
-        Some([
-            certified_f64(&v[0], digits)?,
-            certified_f64(&v[1], digits)?,
-            certified_f64(&v[2], digits)?,
-        ])
-    };
-    let q = &o.quaternion;
-    let alpha = three(&o.alpha)?;
-    let gamma = three(&o.gamma)?;
-    let k = three(&o.k)?;
-    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
-    Some(PrintedOrientation {
-        branch: Branch::Generic,
-        realises: o.realises,
-        y: Some(certified_f64(&o.y, digits)?),
-        x: Some(certified_f64(&o.x, digits)?),
-        multiplicity: 1,
-        alpha,
-        beta: three(&o.beta)?,
-        gamma,
-        k,
-        quaternion: [
-            certified_f64(&q[0], digits)?,
-            certified_f64(&q[1], digits)?,
-            certified_f64(&q[2], digits)?,
-            certified_f64(&q[3], digits)?,
-        ],
-        residual,
-        certified: true,
-    })
+    let frame = [&o.alpha, &o.beta, &o.gamma, &o.k];
+    print_generic(
+        p,
+        o.realises,
+        &o.y,
+        &o.x,
+        frame,
+        &o.quaternion,
+        digits,
+        |iv: &Interval| certified_significant_f64(iv.lo, iv.hi, digits),
+    )
+}
+
+/// The double-double tier's orientation printed, or `None` if some value's enclosure does not
+/// certify its rounding.
+fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<PrintedOrientation> {
+    let frame = [&o.alpha, &o.beta, &o.gamma, &o.k];
+    print_generic(
+        p,
+        o.realises,
+        &o.y,
+        &o.x,
+        frame,
+        &o.quaternion,
+        digits,
+        |x: &Dd| certified_significant_dd(x, digits),
+    )
 }
 
 /// The exact path's orientation printed; a value whose enclosure does not decide its rounding

@@ -9,7 +9,6 @@ use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::stability::{stability_report, StabilityReport, VerdictKind};
 use resultant_toolkit::gyrostat::{Orientation, Problem, SolveOptions};
 use resultant_toolkit::plot::stability::{StabilityPiece, StabilityRow, StabilityStrips};
-use resultant_toolkit::roots::RealAlgebraic;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -50,25 +49,7 @@ pub struct PlotStabilityArgs {
     pub height: Option<u32>,
 }
 
-/// A real algebraic number to `digits` significant digits, certified (the same rounding as
-/// the library's JSON).
-fn algebraic_string(x: &RealAlgebraic, digits: usize) -> String {
-    use resultant_toolkit::exact::{certified_significant, format_significant};
-    if let Some(r) = x.to_rational() {
-        return format_significant(&r, digits);
-    }
-    let mut a = x.clone();
-    let mut bits = (digits as f64 * 3.33).ceil() as u64 + 16;
-    for _ in 0..8 {
-        a.refine_relative(bits);
-        let (lo, hi) = a.interval();
-        if let Some(s) = certified_significant(&lo, &hi, digits) {
-            return s;
-        }
-        bits *= 2;
-    }
-    a.to_decimal(digits)
-}
+use resultant_toolkit::gyrostat::stability::algebraic_string;
 
 fn parse_k_beta(s: &str) -> Result<Rational, CliError> {
     parse_number(s.trim()).map_err(|e| usage(format!("--k-beta \"{s}\": {e}")))

@@ -36,7 +36,7 @@ pub(crate) mod formulas;
 mod output;
 
 pub use exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd, RangePiece};
-pub use output::{stability_json, stability_report, StabilityReport};
+pub use output::{algebraic_string, stability_json, stability_report, StabilityReport};
 
 use crate::exact::{Rational, RationalInterval};
 use crate::interval::Interval;
