@@ -207,13 +207,22 @@ fn merge_checks_completeness_and_names_the_ids() {
     ];
     let (code, err) = run(&args);
     assert_eq!(code, 2);
-    assert!(err.contains("1 ids without certified counts: 0"), "{err}");
+    // `sweep` writes rows as they finish, so the first row's id is whichever finished first
+    assert!(
+        err.contains(&format!("1 ids without certified counts: {}", rec.id)),
+        "{err}"
+    );
     let mut args = args.to_vec();
     args.push("--allow-uncertified");
     let (code, err) = run(&args);
     assert_eq!(code, 0, "{err}");
     rec.micros = 0;
-    assert_eq!(rows(&out)[0], rec);
+    let merged_rows = rows(&out);
+    let row = merged_rows
+        .iter()
+        .find(|r| r.id == rec.id)
+        .expect("the broken row is merged");
+    assert_eq!(*row, rec);
     // usage errors
     let (code, _) = run(&["sweep", "merge", "-o", s(&out)]);
     assert_eq!(code, 2);
