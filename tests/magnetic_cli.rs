@@ -182,3 +182,82 @@ fn regimes_accept_the_polar_orbit() {
     assert_eq!(rows[0]["beta"].as_f64(), Some(-12.0));
     assert!(rows[1]["delta1"].is_null() && rows[1]["beta"].is_null());
 }
+
+/// `--order leading` (and its spelling `--eps 0`): the limit eps -> 0. The intervals are the
+/// library's, the same for the exact criterion and (3.2) (they coincide in the limit), every
+/// certified end straddles a change of the leading-order verdict, and contradictory flags are
+/// refused naming them.
+#[test]
+fn stability_order_leading_is_the_limit_and_refuses_contradictions() {
+    use resultant_toolkit::magnetic::{classify_leading_detail, SignAC};
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "magnetic",
+            "stability",
+            "--system",
+            "2.5",
+            "--p",
+            "0",
+            "--sign-a-minus-c",
+            "-",
+            "--step",
+            "2",
+            "--tol",
+            "1e-6",
+            "--format",
+            "json",
+        ];
+        args.extend(extra);
+        let (rc, out, err) = cli(&args);
+        assert_eq!(rc, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v.as_array().unwrap()[0].clone()
+    };
+    let lead = run(&["--order", "leading"]);
+    assert_eq!(lead["order"], "leading");
+    assert_eq!(lead["eps"].as_f64().unwrap(), 0.0);
+    assert_eq!(run(&["--eps", "0"])["intervals"], lead["intervals"]);
+    let paper = run(&["--order", "leading", "--criterion", "paper"]);
+    assert_eq!(paper["intervals"], lead["intervals"]);
+    assert_eq!(run(&[])["order"], "exact");
+    let ivs = lead["intervals"].as_array().unwrap();
+    assert_eq!(ivs.len(), 1, "{ivs:?}");
+    for (end, stable_side_is_hi) in [(&ivs[0]["from"], true), (&ivs[0]["to"], false)] {
+        assert_eq!(end["kind"], "certified");
+        let (lo, hi) = (end["lo"].as_f64().unwrap(), end["hi"].as_f64().unwrap());
+        let cls = |i: f64| classify_leading_detail(System::S25, i, 0.0, SignAC::Minus, false).0;
+        let (inside, outside) = if stable_side_is_hi {
+            (hi, lo)
+        } else {
+            (lo, hi)
+        };
+        assert_eq!(cls(inside), PointClass::Stable);
+        assert_ne!(cls(outside), PointClass::Stable);
+    }
+    for (extra, needle) in [
+        (
+            &["--order", "leading", "--eps", "0.01"][..],
+            "exclude each other",
+        ),
+        (
+            &["--order", "leading", "--criterion", "lyapunov"][..],
+            "lyapunov",
+        ),
+        (&["--order", "leading", "--I", "90"][..], "polar"),
+    ] {
+        let mut args = vec![
+            "magnetic",
+            "stability",
+            "--system",
+            "2.5",
+            "--p",
+            "0",
+            "--sign-a-minus-c",
+            "-",
+        ];
+        args.extend(extra);
+        let (rc, _, err) = cli(&args);
+        assert_eq!(rc, 2, "{extra:?}: {err}");
+        assert!(err.contains(needle), "{extra:?}: {err}");
+    }
+}

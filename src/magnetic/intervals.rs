@@ -202,9 +202,21 @@ pub fn stability_intervals(
     eps: f64,
     opt: &IntervalOptions,
 ) -> Vec<StabilityInterval> {
+    scan_intervals(
+        &|i: f64| classify_detail(system, i, p, eps, opt.criterion),
+        opt,
+    )
+}
+
+/// The scan over the grid `step, 2 step, ..` and the certified pinning of every change of
+/// outcome, for any point classifier `cls` (the exact regimes here, the leading order in
+/// [`super::leading`]).
+pub(crate) fn scan_intervals(
+    cls: &dyn Fn(f64) -> (PointClass, Option<&'static str>),
+    opt: &IntervalOptions,
+) -> Vec<StabilityInterval> {
     let n = (90.0 / opt.step_deg).round() as usize;
     let grid: Vec<f64> = (1..n).map(|k| k as f64 * opt.step_deg).collect();
-    let cls = |i: f64| classify_detail(system, i, p, eps, opt.criterion);
     let classes: Vec<PointClass> = grid.iter().map(|&i| cls(i).0).collect();
     let mut out = Vec::new();
     let mut k = 0;
@@ -220,12 +232,12 @@ pub fn stability_intervals(
         let from = if start == 0 {
             End::GridEdge { at: grid[0] }
         } else {
-            pin(&cls, grid[start], grid[start - 1], opt.tol_deg)
+            pin(cls, grid[start], grid[start - 1], opt.tol_deg)
         };
         let to = if k + 1 == grid.len() {
             End::GridEdge { at: grid[k] }
         } else {
-            pin(&cls, grid[k], grid[k + 1], opt.tol_deg)
+            pin(cls, grid[k], grid[k + 1], opt.tol_deg)
         };
         out.push(StabilityInterval { from, to });
         k += 1;

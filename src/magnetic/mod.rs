@@ -7,6 +7,7 @@
 //! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | [`force`] | enclosure; exact derivatives by dual numbers ([`scalar`]) |
 //! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | [`regimes`] | enclosure; roots certified by sign change |
 //! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
+//! | the limit `eps -> 0` of the cubic: the paper's own order, where (3.2) and the exact criterion coincide | [`leading`] | certified verdict for all small `|eps|` of a sign |
 //! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`bigfix`] | enclosure |
 //! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`](fn@lyapunov) | certified definiteness |
 //! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | [`polar`] | enclosure; certified verdicts |
@@ -31,6 +32,7 @@ pub mod bigfix;
 pub mod force;
 pub mod geometry;
 pub mod intervals;
+pub mod leading;
 pub mod lyapunov;
 #[cfg(feature = "plot")]
 pub mod plot;
@@ -46,6 +48,9 @@ pub use geometry::{geometry, nu, nu_deg, Geometry};
 pub use intervals::{
     classify, classify_detail, stability_intervals, Criterion, End, IntervalOptions, PointClass,
     SignAC, StabilityInterval, PAPER_INTERVALS,
+};
+pub use leading::{
+    classify_leading_detail, leading_characteristic, stability_intervals_leading, LeadingCharPoly,
 };
 pub use lyapunov::{lyapunov, sylvester, Definiteness, LyapunovReport, LyapunovVerdict};
 pub use precise::{precise_characteristic, PreciseCharPoly};

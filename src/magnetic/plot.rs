@@ -3,7 +3,9 @@
 //! the paper's printed ones. Curves are float renderings of certified enclosures (midpoints);
 //! they are split where no regime exists or the value leaves the drawn range.
 
-use super::intervals::{stability_intervals, IntervalOptions, SignAC, PAPER_INTERVALS};
+use super::intervals::{
+    stability_intervals, IntervalOptions, SignAC, StabilityInterval, PAPER_INTERVALS,
+};
 use super::regimes::{regime, System};
 use super::resonance::beta;
 use crate::plot::{LegendPosition, LineChart, PlotError, Series, PALETTE};
@@ -121,20 +123,72 @@ pub fn plot_stability(
     eps: f64,
     opt: &IntervalOptions,
 ) -> Result<PathBuf, PlotError> {
-    std::fs::create_dir_all(dir).map_err(|e| PlotError::Backend {
-        path: dir.to_path_buf(),
-        reason: e.to_string(),
-    })?;
     let sign = if eps > 0.0 {
         SignAC::Plus
     } else {
         SignAC::Minus
     };
-    let sign_txt = if eps > 0.0 { "A > C" } else { "A < C" };
+    let intervals = |p: f64| Ok(stability_intervals(system, p, eps, opt));
+    draw_stability(
+        dir,
+        system,
+        ps,
+        sign,
+        &format!("|eps| = {}", eps.abs()),
+        "",
+        &intervals,
+    )
+}
+
+/// [`plot_stability`] at leading order (the limit `eps -> 0` with the sign of `A - C`,
+/// [`super::leading::stability_intervals_leading`]), into
+/// `magnetic_<system>_stability_<sign>_leading`.
+pub fn plot_stability_leading(
+    dir: &Path,
+    system: System,
+    ps: &[f64],
+    sign: SignAC,
+    opt: &IntervalOptions,
+) -> Result<PathBuf, PlotError> {
+    let intervals = |p: f64| {
+        super::leading::stability_intervals_leading(system, p, sign, opt).map_err(|e| {
+            PlotError::Backend {
+                path: dir.to_path_buf(),
+                reason: e.to_string(),
+            }
+        })
+    };
+    draw_stability(
+        dir,
+        system,
+        ps,
+        sign,
+        "leading order (eps -> 0)",
+        "_leading",
+        &intervals,
+    )
+}
+
+type IntervalsOf<'a> = dyn Fn(f64) -> Result<Vec<StabilityInterval>, PlotError> + 'a;
+
+fn draw_stability(
+    dir: &Path,
+    system: System,
+    ps: &[f64],
+    sign: SignAC,
+    order_txt: &str,
+    stem_suffix: &str,
+    intervals: &IntervalsOf,
+) -> Result<PathBuf, PlotError> {
+    std::fs::create_dir_all(dir).map_err(|e| PlotError::Backend {
+        path: dir.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    let plus = sign == SignAC::Plus;
+    let sign_txt = if plus { "A > C" } else { "A < C" };
     let mut chart = LineChart::new(format!(
-        "system ({}): stability intervals, {sign_txt}, |eps| = {}",
+        "system ({}): stability intervals, {sign_txt}, {order_txt}",
         system.name(),
-        eps.abs()
     ))
     .x_label("inclination I, degrees")
     .y_label("family parameter p")
@@ -148,7 +202,7 @@ pub fn plot_stability(
     let mut first_ours = true;
     let mut first_paper = true;
     for &p in ps {
-        for iv in stability_intervals(system, p, eps, opt) {
+        for iv in intervals(p)? {
             let name = if first_ours {
                 "certified (this toolkit)"
             } else {
@@ -176,9 +230,9 @@ pub fn plot_stability(
             }
         }
     }
-    let tag = if eps > 0.0 { "plus" } else { "minus" };
+    let tag = if plus { "plus" } else { "minus" };
     let stem = dir.join(format!(
-        "magnetic_{}_stability_{tag}",
+        "magnetic_{}_stability_{tag}{stem_suffix}",
         system.name().replace('.', "_")
     ));
     chart.write_both(&stem)?;

@@ -5,7 +5,8 @@ use clap::{Args, Subcommand, ValueEnum};
 use resultant_toolkit::magnetic::intervals::deg_min;
 use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_lyapunov, polar_regime};
 use resultant_toolkit::magnetic::{
-    beta, characteristic, lyapunov, precise_characteristic, regime, stability_intervals, Criterion,
+    beta, characteristic, leading_characteristic, leading_order_regime, lyapunov,
+    precise_characteristic, regime, stability_intervals, stability_intervals_leading, Criterion,
     End, IntervalOptions, LyapunovVerdict, SignAC, StabilityInterval, System, Verdict,
     PAPER_INTERVALS,
 };
@@ -47,6 +48,14 @@ enum CriterionArg {
     Paper,
     /// Lyapunov stability by the integral (1.5) (Sylvester on its Hessian; the bundle (3.3)).
     Lyapunov,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+enum OrderArg {
+    /// The exact regime and characteristic cubic at the given eps.
+    Exact,
+    /// The limit eps -> 0 (with the sign of A - C): the paper's order.
+    Leading,
 }
 
 #[derive(Args, Debug)]
@@ -96,8 +105,15 @@ struct StabilityArgs {
     #[arg(long = "sign-a-minus-c", allow_hyphen_values = true)]
     sign_a_minus_c: String,
     /// |A - C| / A in (0, 0.5] (the oblateness magnitude; the averaged model needs it small).
-    #[arg(long, default_value_t = 0.01)]
-    eps: f64,
+    /// Default 0.01. `--eps 0` means the limit, the same as `--order leading`.
+    #[arg(long)]
+    eps: Option<f64>,
+    /// exact: the exact regime and cubic at the given eps; leading: the limit eps -> 0 with the
+    /// sign of A - C, the paper's own order ((3.1) and (3.2) are leading-order formulas; in the
+    /// limit the exact criterion and (3.2) coincide). A leading-order verdict holds for every
+    /// sufficiently small |eps| of that sign. Not with --criterion lyapunov or --I 90.
+    #[arg(long, value_enum, default_value = "exact")]
+    order: OrderArg,
     /// Grid step in degrees, in (0, 10], of the scan of I before bisection (intervals shorter
     /// than it can be missed).
     #[arg(long, default_value_t = 0.25)]
@@ -244,6 +260,8 @@ struct StabilityRow {
     p: f64,
     sign_a_minus_c: String,
     eps: f64,
+    /// "exact" (at `eps`) or "leading" (the limit eps -> 0; `eps` is then 0).
+    order: &'static str,
     criterion: String,
     intervals: Vec<StabilityInterval>,
     paper: Option<Vec<(f64, f64)>>,
@@ -257,8 +275,16 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         "-" | "minus" => SignAC::Minus,
         other => bail!("--sign-a-minus-c: expected + or -, got {other:?}"),
     };
-    if !(a.eps > 0.0 && a.eps <= 0.5) {
-        bail!("--eps: |A - C|/A must be in (0, 0.5], got {}", a.eps);
+    let leading = match (a.order, a.eps) {
+        (OrderArg::Leading, Some(e)) if e != 0.0 => {
+            bail!("--eps {e} and --order leading exclude each other: the leading order is the limit eps -> 0")
+        }
+        (OrderArg::Leading, _) | (OrderArg::Exact, Some(0.0)) => true,
+        (OrderArg::Exact, _) => false,
+    };
+    let eps_abs = if leading { 0.0 } else { a.eps.unwrap_or(0.01) };
+    if !(leading || eps_abs > 0.0 && eps_abs <= 0.5) {
+        bail!("--eps: |A - C|/A must be in (0, 0.5] (or 0 for the limit), got {eps_abs}");
     }
     let step_ok = a.step > 0.0 && a.step <= 10.0;
     let tol_ok = a.tol > 0.0 && a.tol < a.step;
@@ -275,13 +301,27 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         tol_deg: a.tol,
         criterion,
     };
-    let eps = sign.sign() * a.eps;
-    if let Some(list) = &a.i {
-        return run_points(a, system, &ps, &parse_list("I", list)?, eps);
+    if leading && criterion == Criterion::Lyapunov {
+        bail!("--criterion lyapunov has no leading-order form: use --criterion exact or paper with --order leading");
     }
+    let eps = sign.sign() * eps_abs;
+    if let Some(list) = &a.i {
+        let is = parse_list("I", list)?;
+        if leading {
+            return run_points_leading(a, system, &ps, &is, sign);
+        }
+        return run_points(a, system, &ps, &is, eps);
+    }
+    let intervals_of = |p: f64| -> Result<Vec<StabilityInterval>> {
+        if leading {
+            Ok(stability_intervals_leading(system, p, sign, &opt)?)
+        } else {
+            Ok(stability_intervals(system, p, eps, &opt))
+        }
+    };
     let mut rows = Vec::new();
     for &p in &ps {
-        let iv = stability_intervals(system, p, eps, &opt);
+        let iv = intervals_of(p)?;
         let paper = PAPER_INTERVALS
             .iter()
             .find(|e| e.system == system.name() && e.p == p && e.sign == sign)
@@ -291,6 +331,7 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
             p,
             sign_a_minus_c: if sign == SignAC::Plus { "+" } else { "-" }.into(),
             eps,
+            order: if leading { "leading" } else { "exact" },
             criterion: format!("{criterion:?}"),
             intervals: iv,
             paper,
@@ -300,9 +341,14 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
         for r in &rows {
+            let eps_text = if leading {
+                "0 (the limit eps -> 0: leading order)".to_string()
+            } else {
+                r.eps.to_string()
+            };
             println!(
                 "system {} p = {} sign(A-C) = {} eps = {} criterion = {}",
-                r.system, r.p, r.sign_a_minus_c, r.eps, r.criterion
+                r.system, r.p, r.sign_a_minus_c, eps_text, r.criterion
             );
             if r.intervals.is_empty() {
                 println!("  no stability interval found on the grid");
@@ -323,8 +369,12 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         }
     }
     if let Some(dir) = &a.plot {
-        let stem = resultant_toolkit::magnetic::plot::plot_stability(dir, system, &ps, eps, &opt)
-            .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+        let stem = if leading {
+            resultant_toolkit::magnetic::plot::plot_stability_leading(dir, system, &ps, sign, &opt)
+        } else {
+            resultant_toolkit::magnetic::plot::plot_stability(dir, system, &ps, eps, &opt)
+        }
+        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
         eprintln!("wrote {}.png and .svg", stem.display());
     }
     Ok(())
@@ -385,6 +435,53 @@ fn verdict_reason(v: &Verdict) -> Option<String> {
         Verdict::Stable => None,
         Verdict::Unstable(r) | Verdict::Undecided(r) => Some((*r).into()),
     }
+}
+
+/// `--I` with `--order leading`: the verdict in the limit at each inclination.
+fn run_points_leading(
+    a: &StabilityArgs,
+    system: System,
+    ps: &[f64],
+    is: &[f64],
+    sign: SignAC,
+) -> Result<()> {
+    if is.contains(&90.0) {
+        bail!("--I 90 (the polar chart) has no leading-order mode: use --order exact with --eps");
+    }
+    let mut rows = Vec::new();
+    for &p in ps {
+        for &i in is {
+            let mut row = PointRow {
+                system: system.name().into(),
+                p,
+                i_deg: i,
+                eps: 0.0,
+                delta1: None,
+                delta4: None,
+                linear: "undecided".into(),
+                linear_reason: None,
+                precision: "leading order".into(),
+                condition_3_2: None,
+                lyapunov: None,
+                lyapunov_reason: Some("not computed at leading order".into()),
+                error: None,
+            };
+            match leading_order_regime(system, i, p)
+                .and_then(|r| leading_characteristic(system, i, p, sign).map(|lc| (r, lc)))
+            {
+                Ok((r, lc)) => {
+                    row.delta1 = Some(r.delta1().mid());
+                    row.delta4 = Some(r.delta4().mid());
+                    row.linear = lc.verdict.label().into();
+                    row.linear_reason = verdict_reason(&lc.verdict);
+                    row.condition_3_2 = lc.condition_3_2;
+                }
+                Err(e) => row.error = Some(e.to_string()),
+            }
+            rows.push(row);
+        }
+    }
+    print_points(a, &rows)
 }
 
 fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f64) -> Result<()> {
@@ -458,10 +555,14 @@ fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f6
             rows.push(row);
         }
     }
+    print_points(a, &rows)
+}
+
+fn print_points(a: &StabilityArgs, rows: &[PointRow]) -> Result<()> {
     if a.format == StabFormat::Json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        println!("{}", serde_json::to_string_pretty(rows)?);
     } else {
-        for r in &rows {
+        for r in rows {
             let f = |x: Option<f64>| x.map(|v| format!("{v:.12}")).unwrap_or("-".into());
             println!(
                 "system {} p = {} I = {} eps = {}: delta1 = {}, delta4 = {}",
