@@ -76,6 +76,9 @@ pub enum FilterFailure {
     /// orientation outside the generic branch: `alpha3 = 0` or `gamma1 = 0`).
     #[error("the circle has orientations outside the generic branch")]
     OutsideGenericBranch,
+    /// Two principal moments are equal (a symmetric body): left to the exact circle method.
+    #[error("a symmetric body (equal moments): solved by the exact circle method")]
+    SymmetricBody,
 }
 
 /// One orientation from the float filter, every quantity as a rigorous [`Interval`] enclosure.
@@ -499,6 +502,9 @@ impl Analysis {
 
 /// The tracked system, `R` and its certified roots, the real ones as wide as `width` says.
 fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure> {
+    if p.symmetry() != super::input::Symmetry::Triaxial {
+        return Err(FilterFailure::SymmetricBody);
+    }
     if p.b()[0] == 0u32 || p.b()[2] == 0u32 {
         return Err(FilterFailure::ResultantBranchAbsent);
     }

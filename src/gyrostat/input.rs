@@ -102,7 +102,8 @@ pub enum InputErrorKind {
     Parse,
     /// A principal moment is zero or negative.
     NonpositiveMoment,
-    /// The moments are not strictly increasing.
+    /// The moments are not increasing (`J1 <= J2 <= J3` fails; the name is kept from the
+    /// time equal moments were refused too).
     MomentsNotStrictlyOrdered,
     /// A direction vector is not a unit vector.
     NotUnit,
@@ -157,7 +158,23 @@ pub enum UnitStatus {
     },
 }
 
-/// The validated problem: exact rationals with `0 < J1 < J2 < J3` and (nearly) unit `a`, `b`.
+/// Which principal moments of a [`Problem`] are equal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Symmetry {
+    /// `J1 < J2 < J3`: paper 000's setting (resultant pipeline, special groups, circle method).
+    Triaxial,
+    /// Exactly two equal moments; `axis` (0-based) is the body axis of the distinct moment
+    /// (`2` for `J1 = J2 < J3`, `0` for `J1 < J2 = J3`). Solved by the circle method alone.
+    Axisymmetric {
+        /// The symmetry axis `e_s` (0-based index).
+        axis: usize,
+    },
+    /// `J1 = J2 = J3`: `alpha.J.gamma = 0` holds on the whole circle, a continuum.
+    Spherical,
+}
+
+/// The validated problem: exact rationals with `0 < J1 <= J2 <= J3` and (nearly) unit `a`, `b`
+/// (exactly unit when two moments are equal).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
     pub(crate) j: [Rational; 3],
@@ -242,9 +259,10 @@ impl Problem {
     /// Validates `J`, `a`, `b` given as user numbers.
     ///
     /// Errors (each names the field): a component that does not parse; a nonpositive moment;
-    /// moments not strictly increasing (the axes must be numbered so that `J1 < J2 < J3`); a
+    /// moments not increasing (the axes must be numbered so that `J1 <= J2 <= J3`); a
     /// vector that is not unit (exactly for integer/fraction input, within `1e-12` on `|v|^2`
-    /// for decimal/float input), unless `options.normalize` asks to replace it.
+    /// for decimal/float input; exactly when two moments are equal, a symmetric body, see
+    /// [`Symmetry`]), unless `options.normalize` asks to replace it.
     ///
     /// ```
     /// use resultant_toolkit::gyrostat::{Problem, InputOptions};
@@ -283,12 +301,12 @@ impl Problem {
                 });
             }
         }
-        if !(j[0] < j[1] && j[1] < j[2]) {
+        if !(j[0] <= j[1] && j[1] <= j[2]) {
             return Err(InputError {
                 kind: InputErrorKind::MomentsNotStrictlyOrdered,
                 field: Field::J,
                 message: format!(
-                    "moments ({}, {}, {}) are not strictly increasing; number the body axes so that J1 < J2 < J3 (and permute a accordingly); equal moments (a symmetric body) are not supported by this model",
+                    "moments ({}, {}, {}) are not increasing; number the body axes so that J1 <= J2 <= J3 (and permute a accordingly)",
                     short(&j[0]),
                     short(&j[1]),
                     short(&j[2])
@@ -299,6 +317,22 @@ impl Problem {
         let (b, b_inexact) = resolve3(Field::B, &b)?;
         let (a, a_status) = check_unit(Field::A, a, a_inexact, options)?;
         let (b, b_status) = check_unit(Field::B, b, b_inexact, options)?;
+        // a symmetric body is solved by the circle method alone (docs/theory.md, "Symmetric
+        // bodies"), which needs exactly unit a and b
+        if j[0] == j[1] || j[1] == j[2] {
+            for (field, st) in [(Field::A, &a_status), (Field::B, &b_status)] {
+                if let UnitStatus::Approximate { norm_squared } = st {
+                    return Err(InputError {
+                        kind: InputErrorKind::NotUnit,
+                        field,
+                        message: format!(
+                            "{field} is not exactly a unit vector (|{field}|^2 = {}); a symmetric body (equal moments) is solved only for exactly unit a and b; use the normalize option (--normalize) to replace it by a nearby exact unit vector",
+                            crate::exact::format_significant(norm_squared, 17)
+                        ),
+                    });
+                }
+            }
+        }
         Ok(Problem {
             j,
             a,
@@ -347,12 +381,27 @@ impl Problem {
         !matches!(self.a_status, UnitStatus::Approximate { .. })
             && !matches!(self.b_status, UnitStatus::Approximate { .. })
     }
-    /// `J21 = (J2 - J1)/(J3 - J1)`.
+    /// The symmetry of the body: which moments are equal.
+    pub fn symmetry(&self) -> Symmetry {
+        match (self.j[0] == self.j[1], self.j[1] == self.j[2]) {
+            (false, false) => Symmetry::Triaxial,
+            (true, false) => Symmetry::Axisymmetric { axis: 2 },
+            (false, true) => Symmetry::Axisymmetric { axis: 0 },
+            (true, true) => Symmetry::Spherical,
+        }
+    }
+    /// `J21 = (J2 - J1)/(J3 - J1)` (for a spherical body, where it is `0/0`: 0).
     pub fn j21(&self) -> Rational {
+        if self.j[0] == self.j[2] {
+            return Rational::from(0u32);
+        }
         (&self.j[1] - &self.j[0]) / (&self.j[2] - &self.j[0])
     }
-    /// `J32 = (J3 - J2)/(J3 - J1)` (`= 1 - J21`).
+    /// `J32 = (J3 - J2)/(J3 - J1)` (`= 1 - J21`; for a spherical body: 1).
     pub fn j32(&self) -> Rational {
+        if self.j[0] == self.j[2] {
+            return Rational::from(1u32);
+        }
         (&self.j[2] - &self.j[1]) / (&self.j[2] - &self.j[0])
     }
     /// The mirror problem, with `b' = (a_alpha, -a_beta, a_gamma)`.

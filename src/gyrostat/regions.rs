@@ -39,10 +39,13 @@ impl Problem {
     }
 
     /// The square-free part of `R` over `Z`, or `None` when the resultant branch does not
-    /// apply (`a_alpha = 0`, `a_gamma = 0`, or `R = 0` identically).
+    /// apply (a symmetric body, `a_alpha = 0`, `a_gamma = 0`, or `R = 0` identically).
     fn squarefree_resultant(&self) -> Option<ZPoly> {
         // the conditions of `resultant_branch_applies`, with R computed once
-        if self.b()[0] == 0u32 || self.b()[2] == 0u32 {
+        if self.symmetry() != super::input::Symmetry::Triaxial
+            || self.b()[0] == 0u32
+            || self.b()[2] == 0u32
+        {
             return None;
         }
         let r = self.resultant();

@@ -223,7 +223,9 @@ fn resultant_report(
 /// The notes of a report, `;`-separated.
 fn notes(p: &Problem, solution: &Solution) -> Option<String> {
     let mut notes: Vec<String> = Vec::new();
-    if solution.proved_by == ProvedBy::Exact && !p.resultant_branch_applies() {
+    if p.symmetry() != super::input::Symmetry::Triaxial {
+        notes.push("a symmetric body (equal moments): alpha.J.gamma = (J_s - J_o) alpha_s gamma_s, no resultant; orientations come from the circle method".into());
+    } else if solution.proved_by == ProvedBy::Exact && !p.resultant_branch_applies() {
         notes.push("the resultant branch does not apply (a_alpha = 0, a_gamma = 0 or R = 0); orientations come from the circle method".into());
     }
     for (name, st) in [("a", p.a_status()), ("b", p.b_status())] {

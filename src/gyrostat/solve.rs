@@ -6,7 +6,7 @@ use super::frame::{
     cross, dot, gyrostatic_moment, icross, idot, igyrostatic_moment, iquaternion, max_residual,
     round_out, round_out3, short_point, IVec3, Vec3,
 };
-use super::input::Problem;
+use super::input::{Problem, Symmetry};
 use super::roots_bridge::{isolate, refine, IsolatedRoot};
 use super::system::ReducedSystem;
 use crate::exact::{Rational, RationalInterval};
@@ -290,10 +290,14 @@ impl Problem {
         self.system().resultant()
     }
 
-    /// `true` iff the resultant branch applies: `a_alpha != 0` and `a_gamma != 0` (the paper
-    /// divides by both) and `R` is not identically zero.
+    /// `true` iff the resultant branch applies: a triaxial body ([`Symmetry::Triaxial`]: for
+    /// equal moments `F1`, `F2` describe only part of the solutions), `a_alpha != 0` and
+    /// `a_gamma != 0` (the paper divides by both) and `R` is not identically zero.
     pub fn resultant_branch_applies(&self) -> bool {
-        self.b()[0] != 0u32 && self.b()[2] != 0u32 && !self.resultant().is_zero()
+        self.symmetry() == Symmetry::Triaxial
+            && self.b()[0] != 0u32
+            && self.b()[2] != 0u32
+            && !self.resultant().is_zero()
     }
 
     /// The orientations found by the resultant pipeline (generic branch only); see
@@ -522,7 +526,12 @@ impl Problem {
         } else {
             Realises::B
         };
-        let rz = self.resultant().to_primitive_zpoly();
+        // a symmetric body has no R (its orientations report multiplicity 0)
+        let rz = if self.symmetry() == Symmetry::Triaxial {
+            self.resultant().to_primitive_zpoly()
+        } else {
+            ZPoly::zero()
+        };
         let roots_r = if rz.is_zero() {
             Vec::new()
         } else {
@@ -604,7 +613,29 @@ impl Problem {
         };
         let alpha_zero = [0, 1, 2].map(|i| zero_at(0, i));
         let gamma_zero = [0, 1, 2].map(|i| zero_at(2, i));
-        let branch = Branch::special_group(alpha_zero, gamma_zero).unwrap_or(Branch::Circle);
+        // a symmetric body's orientations have exact zeros (alpha_s = 0 or gamma_s = 0, and
+        // beta_s = +-1 where both): print them as 0, as the triaxial special groups do
+        let (alpha, beta, gamma) = if self.symmetry() == Symmetry::Triaxial {
+            (alpha, beta, gamma)
+        } else {
+            let exact = |col: usize, v: IVec3| -> IVec3 {
+                let mut v = v;
+                for (i, c) in v.iter_mut().enumerate() {
+                    if zero_at(col, i) {
+                        *c = ipoint(&Rational::from(0u32));
+                    }
+                }
+                v
+            };
+            (exact(0, alpha), exact(1, beta), exact(2, gamma))
+        };
+        // groups 1-4 are the triaxial body's special branches: a symmetric body's orientations
+        // are all `circle`
+        let branch = if self.symmetry() == Symmetry::Triaxial {
+            Branch::special_group(alpha_zero, gamma_zero).unwrap_or(Branch::Circle)
+        } else {
+            Branch::Circle
+        };
         // y = gamma2/gamma1 and x = alpha2/alpha3 where the denominator is not exactly 0 (an
         // enclosure that still contains 0 asks for more bits)
         let ratio = |num: &RationalInterval, den: &RationalInterval, zero: bool| {
@@ -697,6 +728,22 @@ impl Problem {
     /// every branch); otherwise from the resultant pipeline with the sign of `a.beta` decided
     /// on enclosures.
     pub fn counts_exact(&self) -> Counts {
+        if self.symmetry() != Symmetry::Triaxial {
+            // equal moments: no R (`real_roots: None`); the input is exactly unit (validated)
+            // and the circle method is complete (docs/theory.md, "Symmetric bodies")
+            let (nb, cont_b) = circle_count(self);
+            let (nm, cont_m) = if self.b()[1] == 0u32 {
+                (nb, cont_b)
+            } else {
+                circle_count(&self.mirror())
+            };
+            return Counts {
+                real_roots: None,
+                orientations_b: nb,
+                orientations_mirror: nm,
+                continuum: cont_b || cont_m,
+            };
+        }
         // R over Z and its isolated real roots (`system::exact_counts`)
         let exact = super::system::exact_counts::ExactCounts::new(self);
         let real_roots = exact.real_roots();
@@ -999,6 +1046,11 @@ impl Problem {
     /// assert_eq!(list.len(), 2);
     /// ```
     pub fn special_orientations(&self, options: &SolveOptions) -> (Vec<Orientation>, bool) {
+        if self.symmetry() != Symmetry::Triaxial {
+            // the groups' derivation needs J1 != J2 != J3; a symmetric body is solved by the
+            // circle method alone (`Problem::circle_orientations`)
+            return (Vec::new(), false);
+        }
         let a = self.a().clone();
         let [aa, _, ag] = self.b().clone();
         let mut out = Vec::new();

@@ -19,7 +19,7 @@ use serde_json::{json, Value};
 /// The three vectors of a single case.
 #[derive(Args, Debug, Clone)]
 pub struct CaseArgs {
-    /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (integers, fractions like 3/7, decimals).
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (integers, fractions like 3/7, decimals; equal moments: a symmetric body).
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: Option<String>,
     /// Body-fixed unit vector a = a1,a2,a3.
@@ -589,6 +589,13 @@ pub fn run_resultant(args: &ResultantArgs) -> Result<(), CliError> {
         )
     } else {
         let p = args.case.problem()?;
+        if p.symmetry() != resultant_toolkit::gyrostat::Symmetry::Triaxial {
+            return Err(crate::usage(
+                "J: two moments are equal (a symmetric body): F1, F2 and R assume J1 < J2 < J3 \
+                 and do not describe every orientation; `count` and `solve` solve a symmetric \
+                 body by the circle method (docs/theory.md, \"Symmetric bodies\")",
+            ));
+        }
         let (f1, f2) = SymbolicSystem::new(Moments::J21J32).instantiate_system(&p);
         let r = p.resultant();
         let by_power: Vec<MPoly> = (0..=8).map(|i| MPoly::constant(r.coeff(i))).collect();
