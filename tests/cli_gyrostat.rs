@@ -67,7 +67,7 @@ fn input_errors_exit_with_2_and_name_the_field() {
         "1/9,4/9,8/9",
     ]);
     assert_eq!(code, 2);
-    assert!(err.contains("J1 < J2 < J3"), "{err}");
+    assert!(err.contains("J1 <= J2 <= J3"), "{err}");
     let (code, _, err) = cli(&[
         "count",
         "--J",

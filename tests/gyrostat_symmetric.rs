@@ -323,3 +323,160 @@ fn cli_counts_and_solves_symmetric_bodies() {
     assert_eq!(code, 2, "{out}");
     assert!(out.contains("J: two moments are equal"), "{out}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// The direct problem: continua of a symmetric body, enumerated (docs/direct.md).
+
+fn cross3(u: &[f64; 3], v: &[f64; 3]) -> [f64; 3] {
+    [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ]
+}
+
+/// The frames `(alpha, beta, gamma)` (body coordinates) whose body axis `e_s` has orbital
+/// coordinates `u`, at angle `phi` about it.
+fn frame_with_axis(s: usize, u: [f64; 3], phi: f64) -> [[f64; 3]; 3] {
+    let n = |v: [f64; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|c| c / l)
+    };
+    let u = n(u);
+    let helper = if u[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let p = n(cross3(&u, &helper));
+    let r = cross3(&u, &p);
+    let v1 = [0, 1, 2].map(|i| phi.cos() * p[i] + phi.sin() * r[i]);
+    let v2 = cross3(&u, &v1);
+    let mut v = [[0.0; 3]; 3];
+    v[s] = u;
+    v[(s + 1) % 3] = v1;
+    v[(s + 2) % 3] = v2;
+    // alpha_i = v_i[0], beta_i = v_i[1], gamma_i = v_i[2]
+    [0, 1, 2].map(|row| [v[0][row], v[1][row], v[2][row]])
+}
+
+fn residual_e(j: &[f64; 3], k: &[f64; 3], f: &[[f64; 3]; 3]) -> f64 {
+    let [_, b, g] = f;
+    let jbk = [0, 1, 2].map(|i| j[i] * b[i] + k[i]);
+    let jg = [0, 1, 2].map(|i| j[i] * g[i]);
+    let l = cross3(b, &jbk);
+    let r = cross3(g, &jg);
+    (0..3)
+        .map(|i| (l[i] - 3.0 * r[i]).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn direct_problem_enumerates_the_continua_of_a_symmetric_body() {
+    use resultant_toolkit::gyrostat::direct::ContinuumFamily;
+    // (J, k_s, expected families): D = J_s - J_o; 2 + 2 [|k_s| < |D|] + 2 [|k_s| < 4 |D|]
+    let cases: [([&str; 3], usize, &str, usize); 6] = [
+        (["1", "1", "3"], 2, "0", 6),
+        (["1", "1", "3"], 2, "1", 6),
+        (["1", "1", "3"], 2, "-5", 4),
+        (["1", "1", "3"], 2, "9", 2),
+        (["1", "5/2", "5/2"], 0, "2/3", 6),
+        (["1", "5/2", "5/2"], 0, "-4", 4),
+    ];
+    for (j, s, ks, expect) in cases {
+        let mut k = ["0", "0", "0"];
+        k[s] = ks;
+        let sol = DirectProblem::new(j.map(Into::into), k.map(Into::into))
+            .unwrap()
+            .solve(&DirectOptions::default())
+            .unwrap();
+        assert!(sol.continuum.is_some() && sol.equilibria.is_empty());
+        assert_eq!(sol.continua.len(), expect, "{j:?} {k:?}");
+        let jf = j.map(|c| rational_to_f64_nearest(&q(c)));
+        let kf = k.map(|c| rational_to_f64_nearest(&q(c)));
+        let mut us = Vec::new();
+        for f in &sol.continua {
+            let ContinuumFamily::AxisCircle {
+                axis,
+                axis_in_orbit_frame,
+            } = f
+            else {
+                panic!("{f:?}")
+            };
+            assert_eq!(*axis, s);
+            let u = mid(axis_in_orbit_frame);
+            // every frame of the circle is an equilibrium
+            for phi in [0.0, 0.7, 2.1, 4.0] {
+                let fr = frame_with_axis(s, u, phi);
+                assert!(residual_e(&jf, &kf, &fr) < 1e-12, "{u:?} {phi}");
+            }
+            us.push(u);
+        }
+        // completeness: k tilted off the axis breaks the circles into isolated equilibria,
+        // each near a family; every family with beta_s != +-1 keeps at least two (the
+        // perturbation -eps beta_p is a sinusoid on the circle)
+        let mut kt = k.map(q);
+        kt[(s + 1) % 3] = Rational::from_signeds(1, 1000);
+        let pert = DirectProblem::from_rationals(j.map(q), kt)
+            .unwrap()
+            .solve(&DirectOptions::default())
+            .unwrap();
+        assert!(pert.continuum.is_none());
+        let mut near = vec![0usize; us.len()];
+        for e in &pert.equilibria {
+            let u = [mid(&e.alpha)[s], mid(&e.beta)[s], mid(&e.gamma)[s]];
+            let best = (0..us.len())
+                .min_by(|&x, &y| dist(&us[x], &u).total_cmp(&dist(&us[y], &u)))
+                .unwrap();
+            assert!(
+                dist(&us[best], &u) < 0.05,
+                "{u:?} is near no family of {us:?}"
+            );
+            near[best] += 1;
+        }
+        for (u, n) in us.iter().zip(&near) {
+            if u[1].abs() < 0.999 {
+                assert!(*n >= 2, "family {u:?} has {n} perturbed equilibria");
+            }
+        }
+    }
+    // spherical body: beta = +-k/|k|, or every orientation for k = 0
+    let sol = DirectProblem::new(
+        ["2", "2", "2"].map(Into::into),
+        ["3", "0", "4"].map(Into::into),
+    )
+    .unwrap()
+    .solve(&DirectOptions::default())
+    .unwrap();
+    assert_eq!(sol.continua.len(), 2);
+    for f in &sol.continua {
+        let ContinuumFamily::NormalCircle { beta } = f else {
+            panic!("{f:?}")
+        };
+        let b = mid(beta);
+        assert!((b[0].abs() - 0.6).abs() < 1e-15 && (b[2].abs() - 0.8).abs() < 1e-15);
+    }
+    let sol = DirectProblem::new(
+        ["2", "2", "2"].map(Into::into),
+        ["0", "0", "0"].map(Into::into),
+    )
+    .unwrap()
+    .solve(&DirectOptions::default())
+    .unwrap();
+    assert_eq!(sol.continua, vec![ContinuumFamily::Everything]);
+    // the CLI prints them
+    let (code, out) = cli(&[
+        "equilibria",
+        "--J",
+        "1,1,3",
+        "--k",
+        "0,0,1",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{out}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["continuum"], true);
+    assert_eq!(v["continua"].as_array().unwrap().len(), 6);
+    assert_eq!(v["continua"][0]["symmetry_axis"], "e3");
+}

@@ -13,7 +13,7 @@
 //!   `moments_not_strictly_ordered` error is about `J`, a `not_unit` error about `a` or `b`;
 //!   the error line serialises to `{"id", "line", "ok": false, "error": {"kind", "field",
 //!   "message"}}` in that key order;
-//! - an accepted case satisfies the validation it claims: `0 < J1 < J2 < J3`, `a` and `b`
+//! - an accepted case satisfies the validation it claims: `0 < J1 <= J2 <= J3`, `a` and `b`
 //!   exactly unit when so reported, within 1e-12 on `|v|^2` when approximate; its id is the
 //!   line's `"id"`; and the same case written back with exact `"p/q"` strings parses to the
 //!   same problem.
@@ -119,7 +119,7 @@ fn check_line(line: &BatchLine, options: InputOptions) {
             assert_eq!(case.id, obj.get("id").cloned().unwrap_or(Value::Null));
             let p = &case.problem;
             let [j1, j2, j3] = p.moments();
-            assert!(*j1 > 0u32 && j1 < j2 && j2 < j3);
+            assert!(*j1 > 0u32 && j1 <= j2 && j2 <= j3);
             for (v, st) in [(p.a(), p.a_status()), (p.b(), p.b_status())] {
                 let n2 = norm_squared(v);
                 match st {

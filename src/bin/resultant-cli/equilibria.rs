@@ -110,6 +110,31 @@ fn solution_text(s: &DirectSolution, digits: usize) -> String {
     let mut t = String::new();
     if let Some(r) = &s.continuum {
         t.push_str(&format!("continuum of equilibria: {r}\n"));
+        // the families, exactly enumerated (none is isolated)
+        let fam = resultant_toolkit::gyrostat::direct::report::continua_json(s, digits);
+        let list = fam.as_array().map(Vec::as_slice).unwrap_or_default();
+        t.push_str(&format!("families: {}\n", list.len()));
+        for (i, f) in list.iter().enumerate() {
+            let v = |key: &str| {
+                f[key].as_array().map(|a| {
+                    a.iter()
+                        .filter_map(|c| c.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+            };
+            let line = if let Some(u) = v("axis_in_orbit_frame") {
+                format!(
+                    "circle: symmetry axis {} along ({u}) in the orbital frame (alpha, beta, gamma)",
+                    f["symmetry_axis"].as_str().unwrap_or("?")
+                )
+            } else if let Some(b) = v("beta") {
+                format!("circle: beta = ({b}) in the body frame, any rotation about it")
+            } else {
+                "every orientation".to_string()
+            };
+            t.push_str(&format!("  #{}: {line}\n", i + 1));
+        }
         return t;
     }
     let c = counts_json(s);

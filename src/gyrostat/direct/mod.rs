@@ -31,6 +31,7 @@
 //! ```
 
 pub mod bifurcation;
+mod continua;
 mod eliminant;
 mod lyapunov;
 mod reconstruct;
@@ -38,6 +39,7 @@ pub mod report;
 mod special;
 
 pub use bifurcation::{bifurcations, BifurcationInterval, Bifurcations};
+pub use continua::ContinuumFamily;
 pub use lyapunov::LyapunovTest;
 
 use crate::exact::{f64_exact, parse_number, Integer, Rational, RationalInterval};
@@ -146,6 +148,9 @@ pub struct Equilibrium {
 pub struct DirectSolution {
     /// `Some(reason)` if the equilibria are not isolated (a continuum): no count is given.
     pub continuum: Option<String>,
+    /// For a continuum: every family of equilibria, exactly enumerated (docs/direct.md,
+    /// "Symmetric bodies"; none of them is isolated). Empty otherwise.
+    pub continua: Vec<ContinuumFamily>,
     /// Every equilibrium (empty for a continuum), in a deterministic order.
     pub equilibria: Vec<Equilibrium>,
     /// How many projections were tried (1 unless a projection was rejected).
@@ -247,11 +252,14 @@ impl DirectProblem {
         let cases = match special::cases(&self.j, &self.k) {
             Ok(c) => c,
             Err(reason) => {
+                let continua =
+                    continua::families(&self.j, &self.k, opts.bits.max(32)).unwrap_or_default();
                 return Ok(DirectSolution {
                     continuum: Some(reason),
+                    continua,
                     equilibria: Vec::new(),
                     projections_tried: 0,
-                })
+                });
             }
         };
         let (jz, kz) = self.integer_data();
@@ -340,6 +348,7 @@ impl DirectProblem {
         }
         Ok(DirectSolution {
             continuum: None,
+            continua: Vec::new(),
             equilibria: out,
             projections_tried: tried,
         })

@@ -99,8 +99,31 @@ pub fn solution_json(s: &DirectSolution, digits: usize) -> Value {
     });
     if let Some(reason) = &s.continuum {
         out["continuum_reason"] = Value::String(reason.clone());
+        out["continua"] = continua_json(s, digits);
     }
     out
+}
+
+/// The families of a continuum (`"continua"`, present only with `"continuum": true`): each
+/// `{"dimension": 1, "symmetry_axis": "e3", "axis_in_orbit_frame": [alpha_s, beta_s, gamma_s]}`
+/// (axisymmetric body, `k` on the axis), `{"dimension": 1, "beta": [..]}` (spherical body,
+/// `beta = +-k/|k|`) or `{"dimension": 3}` (spherical body, `k = 0`).
+pub fn continua_json(s: &DirectSolution, digits: usize) -> Value {
+    use super::ContinuumFamily as F;
+    Value::Array(
+        s.continua
+            .iter()
+            .map(|f| match f {
+                F::AxisCircle {
+                    axis,
+                    axis_in_orbit_frame,
+                } => json!({"dimension": 1, "symmetry_axis": format!("e{}", axis + 1),
+                            "axis_in_orbit_frame": vec_json(axis_in_orbit_frame, digits)}),
+                F::NormalCircle { beta } => json!({"dimension": 1, "beta": vec_json(beta, digits)}),
+                F::Everything => json!({"dimension": 3}),
+            })
+            .collect(),
+    )
 }
 
 /// Solves one case given as user numbers, or the failure object (`"kind": "input"` naming the
