@@ -426,7 +426,7 @@ pub struct SweepConfig {
     pub target: SweepTarget,
     /// The direction grid.
     pub grid: Grid,
-    /// The moments `J1 < J2 < J3` (with a `J2` range, `J2` is replaced at every step).
+    /// The moments `J1 <= J2 <= J3` (equal moments: a symmetric body, solved by the circle method) (with a `J2` range, `J2` is replaced at every step).
     pub moments: [Rational; 3],
     /// The fixed vector (`a` when sweeping `b`, `b` when sweeping `a`), exactly unit.
     pub other: [Rational; 3],
@@ -464,7 +464,7 @@ pub struct SweepRecord {
 
 impl SweepConfig {
     /// A sweep without a `J2` range and with the default tolerance `1e-9`. The moments must
-    /// satisfy `0 < J1 < J2 < J3` and `other` must be exactly unit.
+    /// satisfy `0 < J1 <= J2 <= J3` and `other` must be exactly unit.
     pub fn new(
         target: SweepTarget,
         kind: GridKind,

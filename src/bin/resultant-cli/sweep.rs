@@ -51,7 +51,7 @@ pub enum RowFormat {
 /// Arguments of `sweep`.
 #[derive(Args, Debug, Clone)]
 pub struct SweepArgs {
-    /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (with --j2-steps, J2 is replaced).
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (equal moments: a symmetric body) (with --j2-steps, J2 is replaced).
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: Option<String>,
     /// The fixed body-fixed unit vector a (required when sweeping b, the default target).
