@@ -1,7 +1,9 @@
 //! The exact path: an equilibrium in a real number field `Q(theta*)`, every sign decided
 //! exactly, and the `k_beta` ranges with real algebraic ends.
 
-use super::formulas::{cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3};
+use super::formulas::{
+    characteristic_coefficients, cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3,
+};
 use super::{decide, pick, StabilityError, Verdict, VerdictKind, Which};
 use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::circle::Circle;
@@ -485,9 +487,13 @@ impl ExactEquilibrium {
     /// `k_beta` enters only the two rows and columns orthogonal to `beta`). Each is a
     /// polynomial in `theta` (reduced modulo its defining polynomial).
     pub fn characteristic(&self) -> [[QPoly; 3]; 4] {
-        let f0 = self.quantities_at(&Rational::from(0)).p;
-        let f1 = self.quantities_at(&Rational::from(1)).p;
-        let fm = self.quantities_at(&Rational::from(-1)).p;
+        let ar = self.ar();
+        let j = self.j.clone().map(QPoly::constant);
+        let at = |kb: i64| {
+            let k = self.k_at(&Rational::from(kb));
+            characteristic_coefficients(&ar, &j, &self.beta, &self.gamma, &k)
+        };
+        let (f0, f1, fm) = (at(0), at(1), at(-1));
         let half = Rational::from_signeds(1, 2);
         std::array::from_fn(|i| {
             let a = f0[i].clone();
@@ -497,27 +503,53 @@ impl ExactEquilibrium {
         })
     }
 
-    /// The norm `N(f) = Res_theta(m, f)` (up to a constant factor) of `f in Q(theta)[s]`, a
-    /// polynomial over `Q` whose real roots include those of `f(theta*, s)`: the determinant
-    /// of the matrix of multiplication by `f` on the basis `1, theta, .., theta^(n-1)`.
-    #[allow(clippy::needless_range_loop)]
-    fn norm(&self, f: &[QPoly]) -> QPoly {
-        let ar = self.ar();
-        let n = self.field.0.degree().unwrap_or(0).max(1);
-        let mut mat = vec![vec![QPoly::zero(); n]; n];
-        for (p, fp) in f.iter().enumerate() {
-            let mut basis = QPoly::constant(one());
-            for col in 0..n {
-                let v = ar.mul(&basis, fp);
-                for (row, c) in v.coeffs().iter().enumerate() {
-                    if row < n {
-                        mat[row][col] = mat[row][col].add(&QPoly::monomial(c.clone(), p));
-                    }
-                }
-                basis = ar.mul(&basis, &QPoly::x());
+    /// The norm `N(f) = Res_theta(m, f)` (up to a nonzero constant factor) of
+    /// `f in Q(theta)[s]`, a polynomial over `Z` whose real roots include those of
+    /// `f(theta*, s)`. `f` and `m` are scaled to integer polynomials in `(theta, s)` and the
+    /// resultant in `theta` is taken by the subresultant chain over `Z[s]` (fraction-free: no
+    /// rational arithmetic, no gcds of coefficients); a constant factor does not change the
+    /// primitive part.
+    fn norm(&self, f: &[QPoly]) -> ZPoly {
+        let m = &self.field.0;
+        let n = m.degree().unwrap_or(0);
+        // the common denominator of every coefficient of f
+        let mut l = malachite::Natural::from(1u32);
+        for fp in f {
+            for c in fp.coeffs() {
+                l = malachite::base::num::arithmetic::traits::Lcm::lcm(l, c.denominator_ref());
             }
         }
-        det_poly(&mat)
+        let l = malachite::Integer::from(l);
+        let width = f.iter().map(|fp| fp.coeffs().len()).max().unwrap_or(0);
+        // F(theta) = sum_i theta^i (sum_p L f_p[i] s^p)
+        let rows: Vec<ZPoly> = (0..width)
+            .map(|i| {
+                ZPoly::new(
+                    f.iter()
+                        .map(|fp| {
+                            let c = fp.coeff(i);
+                            let (num, den) = crate::poly::split(&c);
+                            num * (&l / den)
+                        })
+                        .collect(),
+                )
+            })
+            .collect();
+        let big_f: crate::poly::UPoly<ZPoly> = crate::poly::UPoly::new(rows);
+        if big_f.is_zero() {
+            return ZPoly::zero();
+        }
+        if n == 0 {
+            return big_f.coeff(0);
+        }
+        let mz: crate::poly::UPoly<ZPoly> = crate::poly::UPoly::new(
+            m.to_primitive_zpoly()
+                .coeffs()
+                .iter()
+                .map(|c| ZPoly::constant(c.clone()))
+                .collect(),
+        );
+        crate::resultant::resultant(&mz, &big_f)
     }
 
     /// The verdict for every `k_beta` ([`KBetaRanges`]).
@@ -540,11 +572,10 @@ impl ExactEquilibrium {
         let det = p[0].clone();
         let mut cands: Vec<RangeEnd> = Vec::new();
         for (f, source) in [(&det, EndSource::DetC), (&disc, EndSource::Discriminant)] {
-            let nf = self.norm(f);
-            if nf.is_zero() {
+            let z = self.norm(f);
+            if z.is_zero() {
                 continue;
             }
-            let z = nf.to_primitive_zpoly();
             if z.degree().unwrap_or(0) == 0 {
                 continue;
             }
@@ -620,9 +651,17 @@ impl ExactEquilibrium {
         if let Some(q) = r.to_rational() {
             return self.classify(&q).kind == kind;
         }
-        // the verdict proved on a whole enclosure of r (k_beta an interval)
+        // the verdict proved on a whole enclosure of r (k_beta an interval): the f64 filter
+        // first, then rational enclosures
         let f = &self.filters;
         let mut rr = r.clone();
+        rr.refine(64);
+        let (lo, hi) = rr.interval();
+        let kb = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+        if let Some(v) = super::classify_float(&f.j, &f.beta, &f.gamma, &k) {
+            return v.kind == kind;
+        }
         for bits in [64i64, 160] {
             rr.refine(bits);
             let ri = theta_interval(&rr);
@@ -694,40 +733,6 @@ fn separate(cands: &mut [RangeEnd], i: usize) -> Rational {
         cands[i].value.refine(bits);
         cands[i + 1].value.refine(bits);
     }
-}
-
-/// Laplace expansion of a small square matrix of polynomials.
-fn det_poly(m: &[Vec<QPoly>]) -> QPoly {
-    let n = m.len();
-    if n == 1 {
-        return m[0][0].clone();
-    }
-    if n == 2 {
-        return m[0][0].mul(&m[1][1]).sub(&m[0][1].mul(&m[1][0]));
-    }
-    let mut acc = QPoly::zero();
-    for col in 0..n {
-        if m[0][col].is_zero() {
-            continue;
-        }
-        let minor: Vec<Vec<QPoly>> = m[1..]
-            .iter()
-            .map(|row| {
-                row.iter()
-                    .enumerate()
-                    .filter(|(c, _)| *c != col)
-                    .map(|(_, x)| x.clone())
-                    .collect()
-            })
-            .collect();
-        let t = m[0][col].mul(&det_poly(&minor));
-        acc = if col % 2 == 0 {
-            acc.add(&t)
-        } else {
-            acc.sub(&t)
-        };
-    }
-    acc
 }
 
 /// Polynomials in `k_beta` with coefficients in the number field.

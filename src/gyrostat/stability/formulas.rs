@@ -244,6 +244,73 @@ pub(crate) fn cubic_discriminant<A: Arith>(ar: &A, p: &[A::T; 4]) -> A::T {
     ar.sub(&s, &ar.scale_i(&a2d2, 27))
 }
 
+/// The coefficients `p0..p3` of `P(mu)` only (the even coefficients of `P(lambda)`), by the
+/// same formulas as [`quantities`] without the minors and the discriminant.
+pub(crate) fn characteristic_coefficients<A: Arith>(
+    ar: &A,
+    j: &[A::T; 3],
+    beta: &[A::T; 3],
+    gamma: &[A::T; 3],
+    k: &[A::T; 3],
+) -> [A::T; 4] {
+    let c = stiffness(ar, j, beta, gamma, k);
+    let g = gyroscopic(ar, j, beta, k);
+    let lam = char_poly(ar, j, &g, &c);
+    [
+        lam[0].clone(),
+        lam[2].clone(),
+        lam[4].clone(),
+        lam[6].clone(),
+    ]
+}
+
+/// The signs the verdict needs, from `f64` enclosures, using that `C` is symmetric and `G`
+/// skew-symmetric at an equilibrium: the enclosures of `C_rs` and `C_sr` both contain the same
+/// true value, so their intersection does (an empty intersection proves the enclosures hold
+/// no equilibrium: `None`). With `G = [g]` (`g = (G32, G13, G21)`) and `C` symmetric,
+/// `det(A + [g]) = det A + g^T A g` for the symmetric `A = J mu + C` gives
+///
+/// ```text
+/// p3 = J1 J2 J3,   p2 = J1 J2 C33 + J1 J3 C22 + J2 J3 C11 + g^T J g,
+/// p1 = J1 (C22 C33 - C23^2) + J2 (C11 C33 - C13^2) + J3 (C11 C22 - C12^2) + g^T C g,
+/// p0 = det C,
+/// ```
+///
+/// far fewer interval operations than the general `det(J lambda^2 + G lambda + C)`.
+/// Returns `[det C, C11, C11 C22 - C12^2, disc, p1, p2]`.
+pub(crate) fn float_signs(
+    j: &[Interval; 3],
+    beta: &[Interval; 3],
+    gamma: &[Interval; 3],
+    k: &[Interval; 3],
+) -> Option<[Interval; 6]> {
+    let ar = FloatIv;
+    let c0 = stiffness(&ar, j, beta, gamma, k);
+    let g0 = gyroscopic(&ar, j, beta, k);
+    let sym = |r: usize, s: usize| c0[r][s].intersect(&c0[s][r]);
+    let (c11, c22, c33) = (c0[0][0], c0[1][1], c0[2][2]);
+    let (c12, c13, c23) = (sym(0, 1)?, sym(0, 2)?, sym(1, 2)?);
+    let g = [
+        g0[2][1].intersect(&(-g0[1][2]))?,
+        g0[0][2].intersect(&(-g0[2][0]))?,
+        g0[1][0].intersect(&(-g0[0][1]))?,
+    ];
+    let m23 = c22 * c33 - c23 * c23;
+    let m13 = c11 * c33 - c13 * c13;
+    let m12 = c11 * c22 - c12 * c12;
+    let det = c11 * m23 - c12 * (c12 * c33 - c23 * c13) + c13 * (c12 * c23 - c22 * c13);
+    let gcg = c11 * g[0] * g[0]
+        + c22 * g[1] * g[1]
+        + c33 * g[2] * g[2]
+        + Interval::point(2.0) * (c12 * g[0] * g[1] + c13 * g[0] * g[2] + c23 * g[1] * g[2]);
+    let p1 = j[0] * m23 + j[1] * m13 + j[2] * m12 + gcg;
+    let gjg = j[0] * g[0] * g[0] + j[1] * g[1] * g[1] + j[2] * g[2] * g[2];
+    let p2 = j[0] * j[1] * c33 + j[0] * j[2] * c22 + j[1] * j[2] * c11 + gjg;
+    let p3 = j[0] * j[1] * j[2];
+    let disc = cubic_discriminant(&ar, &[det, p1, p2, p3]);
+    Some([det, c11, m12, disc, p1, p2])
+}
+
 /// Every quantity the verdict needs, at one equilibrium and one `k`.
 #[derive(Clone, Debug)]
 pub(crate) struct Quantities<T> {

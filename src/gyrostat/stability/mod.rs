@@ -40,7 +40,7 @@ pub use output::{algebraic_string, stability_json, stability_report, StabilityRe
 
 use crate::exact::{Rational, RationalInterval};
 use crate::interval::Interval;
-use formulas::{quantities, FloatIv, Quantities, RatIv};
+use formulas::{quantities, Quantities, RatIv};
 
 /// The stability class of an equilibrium (see the [module documentation](self)).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -279,7 +279,8 @@ pub fn classify_refining(
 
 /// The `f64` filter: the verdict from outward-rounded `f64` enclosures (e.g. a
 /// [`FloatOrientation`](super::FloatOrientation)'s `beta`, `gamma`, `k`). `None` when some sign
-/// it needs is not decided (then use the exact path); a verdict it returns is proved, and
+/// it needs is not decided, or when the enclosures of `C_rs` and `C_sr` are disjoint (then they
+/// hold no equilibrium; use the exact path); a verdict it returns is proved, and
 /// boundary cases are never returned (they cannot be decided on enclosures).
 ///
 /// ```
@@ -295,8 +296,19 @@ pub fn classify_float(
     gamma: &[Interval; 3],
     k: &[Interval; 3],
 ) -> Option<Verdict> {
-    let q = quantities(&FloatIv, j, beta, gamma, k);
-    let v = decide(&mut |w| pick(&q, w).sign().map(i32::from));
+    let [det, c11, m2, disc, p1, p2] = formulas::float_signs(j, beta, gamma, k)?;
+    let v = decide(&mut |w| {
+        match w {
+            Which::Det => det,
+            Which::C11 => c11,
+            Which::M2 => m2,
+            Which::Disc => disc,
+            Which::P1 => p1,
+            Which::P2 => p2,
+        }
+        .sign()
+        .map(i32::from)
+    });
     (v.kind != VerdictKind::Undecided).then_some(v)
 }
 

@@ -1,0 +1,44 @@
+//! Profile the stability analysis under callgrind (issue 19):
+//! `valgrind --tool=callgrind target/release/examples/stab_profile ranges|verdict N`.
+use resultant_toolkit::exact::Rational;
+use resultant_toolkit::gyrostat::stability::{classify_float, ExactEquilibrium};
+use resultant_toolkit::gyrostat::{filtered_orientations, InputOptions, Problem, SolveOptions};
+use resultant_toolkit::interval::Interval;
+use std::hint::black_box;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let what = args.get(1).map(String::as_str).unwrap_or("ranges");
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let p = Problem::from_numbers(
+        ["1", "2", "3"].map(Into::into),
+        ["2/7", "3/7", "6/7"].map(Into::into),
+        ["1/9", "4/9", "8/9"].map(Into::into),
+        InputOptions::default(),
+    )
+    .unwrap();
+    let list = p.orientations(&SolveOptions::default()).0;
+    let exact: Vec<ExactEquilibrium> = list
+        .iter()
+        .map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap())
+        .collect();
+    match what {
+        "ranges" => {
+            for _ in 0..n {
+                for e in &exact {
+                    black_box(e.k_beta_ranges());
+                }
+            }
+        }
+        _ => {
+            let fl = filtered_orientations(&p, &Rational::from(0)).unwrap();
+            let j = p.moments().clone().map(|x| Interval::from_rational(&x));
+            let o = &fl[0];
+            let kb = Interval::point(1.5);
+            for _ in 0..n {
+                let k: [Interval; 3] = std::array::from_fn(|i| o.k[i] + o.beta[i] * kb);
+                black_box(classify_float(&j, &o.beta, &o.gamma, &k));
+            }
+        }
+    }
+}
