@@ -812,6 +812,7 @@ fn evaluate(cfg: &SweepConfig, id: u64) -> Result<SweepRecord, String> {
                 certified: false,
                 error: Some(format!("internal failure: {msg}")),
                 micros: 0,
+                stability: None,
             })
         }
     }

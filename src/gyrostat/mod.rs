@@ -48,6 +48,7 @@ pub use solution::{
     PrintedOrientation, ProvedBy, Solution, SolvePath, SolveRequest, SolvedOrientation,
 };
 pub use solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
+pub use sweep::{csv_header, StabilityCount, SweepStability, CSV_STABILITY_COLUMNS};
 pub use sweep::{
     exact_direction, split_csv_line, Cell, ExactDirection, Grid, GridKind, RowError, Shard,
     SweepConfig, SweepError, SweepRecord, SweepTarget, CSV_HEADER, MAX_DIRECTIONS,

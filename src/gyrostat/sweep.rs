@@ -458,8 +458,112 @@ pub struct SweepRecord {
     pub certified: bool,
     /// Why the point has no counts.
     pub error: Option<String>,
-    /// Wall time of the evaluation, microseconds.
+    /// Wall time of the evaluation, microseconds (with [`SweepRecord::stability`], the
+    /// stability analysis included).
     pub micros: u64,
+    /// The stability columns (`sweep --stability`); `None`: not asked for (the row is then
+    /// exactly as without stability, in CSV and JSON).
+    pub stability: Option<SweepStability>,
+}
+
+/// A certified number of orientations, or `Undecided` when some orientation's verdict was not
+/// proved (a boundary case, or an orientation whose exact analysis is not available, such as a
+/// continuum): never a guess.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StabilityCount {
+    /// The proved number.
+    Count(usize),
+    /// Not every orientation was decided.
+    Undecided,
+}
+
+impl StabilityCount {
+    /// The number, or `"undecided"` (the CSV field and the JSON string).
+    pub fn as_text(&self) -> String {
+        match self {
+            StabilityCount::Count(n) => n.to_string(),
+            StabilityCount::Undecided => "undecided".to_string(),
+        }
+    }
+
+    fn parse(name: &str, s: &str) -> Result<StabilityCount, RowError> {
+        if s == "undecided" {
+            return Ok(StabilityCount::Undecided);
+        }
+        s.parse().map(StabilityCount::Count).map_err(|_| {
+            RowError(format!(
+                "field {name}: \"{s}\" is neither a count nor undecided"
+            ))
+        })
+    }
+}
+
+/// The stability columns of a sweep row: among the orientations realising `b` (those counted
+/// by `orientations_b`), how many are Lyapunov-stable (`C` positive definite, proved exactly,
+/// [`crate::gyrostat::stability`]) for some `k_beta` (the orientation's `k_beta` ranges have a
+/// `lyapunov` piece) and how many at the given `k_beta`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepStability {
+    /// The `k_beta` of [`SweepStability::at_k_beta`].
+    pub k_beta: Rational,
+    /// Orientations realising `b` that are Lyapunov-stable for some `k_beta`.
+    pub some_k_beta: StabilityCount,
+    /// Orientations realising `b` that are Lyapunov-stable at `k_beta`.
+    pub at_k_beta: StabilityCount,
+}
+
+impl SweepStability {
+    /// The stability columns of `problem` (exactly unit `a` and `b`, as every sweep point is).
+    /// An orientation on a continuum, one without an exact form, or one whose verdict (at
+    /// `k_beta`, or on some piece of its `k_beta` line) is `undecided` makes the affected
+    /// column [`StabilityCount::Undecided`].
+    ///
+    /// ```
+    /// use resultant_toolkit::exact::Rational;
+    /// use resultant_toolkit::gyrostat::{InputOptions, Problem, StabilityCount, SweepStability};
+    /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
+    ///     ["1/9", "4/9", "8/9"].map(Into::into), InputOptions::default()).unwrap();
+    /// let s = SweepStability::evaluate(&p, &Rational::from(0));
+    /// // the worked example: of the two orientations realising b, one has a Lyapunov range
+    /// // (k.beta > 32.45...), neither is Lyapunov-stable at k.beta = 0 (docs/stability.md)
+    /// assert_eq!((s.some_k_beta, s.at_k_beta), (StabilityCount::Count(1), StabilityCount::Count(0)));
+    /// ```
+    pub fn evaluate(problem: &Problem, k_beta: &Rational) -> SweepStability {
+        use super::solve::{Realises, SolveOptions};
+        use super::stability::{ExactEquilibrium, VerdictKind};
+        let undecided = SweepStability {
+            k_beta: k_beta.clone(),
+            some_k_beta: StabilityCount::Undecided,
+            at_k_beta: StabilityCount::Undecided,
+        };
+        let (list, continuum) = problem.orientations(&SolveOptions::default());
+        if continuum {
+            return undecided;
+        }
+        let (mut some, mut at) = (Some(0usize), Some(0usize));
+        for o in list.iter().filter(|o| o.realises != Realises::Mirror) {
+            let Ok(e) = ExactEquilibrium::from_orientation(problem, o) else {
+                return undecided;
+            };
+            let ranges = e.k_beta_ranges();
+            if ranges.of(VerdictKind::Lyapunov).next().is_some() {
+                some = some.map(|n| n + 1);
+            } else if ranges.of(VerdictKind::Undecided).next().is_some() {
+                some = None;
+            }
+            match e.classify(k_beta).kind {
+                VerdictKind::Lyapunov => at = at.map(|n| n + 1),
+                VerdictKind::Undecided => at = None,
+                _ => {}
+            }
+        }
+        let count = |n: Option<usize>| n.map_or(StabilityCount::Undecided, StabilityCount::Count);
+        SweepStability {
+            k_beta: k_beta.clone(),
+            some_k_beta: count(some),
+            at_k_beta: count(at),
+        }
+    }
 }
 
 impl SweepConfig {
@@ -583,12 +687,41 @@ impl SweepConfig {
             certified: true,
             error: None,
             micros,
+            stability: None,
         })
+    }
+
+    /// [`SweepConfig::evaluate`] with the stability columns at `k_beta`
+    /// ([`SweepStability::evaluate`]); the time includes both.
+    pub fn evaluate_with_stability(
+        &self,
+        id: u64,
+        counts: impl Fn(&Problem) -> Counts,
+        k_beta: &Rational,
+    ) -> Result<SweepRecord, SweepError> {
+        let t = Instant::now();
+        let mut rec = self.evaluate(id, counts)?;
+        let (_, _, _, p) = self.point(id)?;
+        rec.stability = Some(SweepStability::evaluate(&p, k_beta));
+        rec.micros = t.elapsed().as_micros() as u64;
+        Ok(rec)
     }
 }
 
 /// The CSV header of [`SweepRecord::to_csv`].
 pub const CSV_HEADER: &str = "id,lat,lon,lat_lo,lat_hi,lon_lo,lon_hi,ratio_index,j2,v1,v2,v3,deviation,real_roots,orientations_b,orientations_mirror,continuum,certified,time_us,error";
+
+/// The columns `sweep --stability` appends to [`CSV_HEADER`] (see [`SweepStability`]).
+pub const CSV_STABILITY_COLUMNS: &str = "k_beta,lyapunov_some_k_beta,lyapunov_at_k_beta";
+
+/// The CSV header of rows with (`true`) or without stability columns.
+pub fn csv_header(stability: bool) -> String {
+    if stability {
+        format!("{CSV_HEADER},{CSV_STABILITY_COLUMNS}")
+    } else {
+        CSV_HEADER.to_string()
+    }
+}
 
 fn fmt_f(x: f64) -> String {
     // shortest representation that round-trips
@@ -638,13 +771,14 @@ pub fn split_csv_line(line: &str) -> Option<Vec<String>> {
 pub struct RowError(pub String);
 
 impl SweepRecord {
-    /// One CSV line (no newline), columns as [`CSV_HEADER`]. Floats are written in the shortest
+    /// One CSV line (no newline), columns as [`CSV_HEADER`] (then
+    /// [`CSV_STABILITY_COLUMNS`] when the row has stability). Floats are written in the shortest
     /// form that reads back to the same `f64`; empty fields stand for absent values.
     pub fn to_csv(&self) -> String {
         let c = &self.cell;
         let counts = self.counts.as_ref();
         let opt = |o: Option<String>| o.unwrap_or_default();
-        [
+        let row = [
             self.id.to_string(),
             fmt_f(c.lat),
             fmt_f(c.lon),
@@ -666,14 +800,25 @@ impl SweepRecord {
             self.micros.to_string(),
             csv_quote(self.error.as_deref().unwrap_or("")),
         ]
-        .join(",")
+        .join(",");
+        match &self.stability {
+            None => row,
+            Some(st) => format!(
+                "{row},{},{},{}",
+                st.k_beta,
+                st.some_k_beta.as_text(),
+                st.at_k_beta.as_text()
+            ),
+        }
     }
 
     /// One JSON object (a JSON Lines row); absent values are `null`; rationals are strings.
+    /// With stability, the keys `k_beta` (a string), `lyapunov_some_k_beta` and
+    /// `lyapunov_at_k_beta` (a number or the string `"undecided"`) follow.
     pub fn to_json(&self) -> serde_json::Value {
         let c = &self.cell;
         let counts = self.counts.as_ref();
-        serde_json::json!({
+        let mut v = serde_json::json!({
             "id": self.id,
             "lat": c.lat,
             "lon": c.lon,
@@ -692,23 +837,38 @@ impl SweepRecord {
             "certified": self.certified,
             "time_us": self.micros,
             "error": self.error,
-        })
+        });
+        if let (Some(st), Some(obj)) = (&self.stability, v.as_object_mut()) {
+            let count = |c: &StabilityCount| match c {
+                StabilityCount::Count(n) => serde_json::json!(n),
+                StabilityCount::Undecided => serde_json::json!("undecided"),
+            };
+            obj.insert("k_beta".into(), st.k_beta.to_string().into());
+            obj.insert("lyapunov_some_k_beta".into(), count(&st.some_k_beta));
+            obj.insert("lyapunov_at_k_beta".into(), count(&st.at_k_beta));
+        }
+        v
     }
 
     /// Reads a row written by [`SweepRecord::to_csv`].
     pub fn from_csv(line: &str) -> Result<SweepRecord, RowError> {
         let f = split_csv_line(line).ok_or_else(|| RowError("unterminated quote".into()))?;
-        let names: Vec<&str> = CSV_HEADER.split(',').collect();
-        if f.len() != names.len() {
+        let mut names: Vec<&str> = CSV_HEADER.split(',').collect();
+        let plain = names.len();
+        names.extend(CSV_STABILITY_COLUMNS.split(','));
+        if f.len() != plain && f.len() != names.len() {
             return Err(RowError(format!(
-                "{} fields, expected {}",
+                "{} fields, expected {plain} (or {} with stability)",
                 f.len(),
                 names.len()
             )));
         }
+        names.truncate(f.len());
         let get = |name: &str| -> &str {
-            let i = names.iter().position(|n| *n == name).expect("known column");
-            f[i].as_str()
+            match names.iter().position(|n| *n == name) {
+                Some(i) => f[i].as_str(),
+                None => "",
+            }
         };
         let opt = |name: &str| -> Option<String> {
             let s = get(name);
@@ -782,5 +942,20 @@ fn build_record(get: &dyn Fn(&str) -> Option<String>) -> Result<SweepRecord, Row
         certified: num("certified", need("certified")?)?,
         error: get("error"),
         micros: num("time_us", need("time_us")?)?,
+        stability: match get("k_beta") {
+            None => None,
+            Some(kb) => Some(SweepStability {
+                k_beta: crate::exact::parse_number(&kb)
+                    .map_err(|e| RowError(format!("field k_beta: {e}")))?,
+                some_k_beta: StabilityCount::parse(
+                    "lyapunov_some_k_beta",
+                    &need("lyapunov_some_k_beta")?,
+                )?,
+                at_k_beta: StabilityCount::parse(
+                    "lyapunov_at_k_beta",
+                    &need("lyapunov_at_k_beta")?,
+                )?,
+            }),
+        },
     })
 }

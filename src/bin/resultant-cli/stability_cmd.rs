@@ -51,7 +51,7 @@ pub struct PlotStabilityArgs {
 
 use resultant_toolkit::gyrostat::stability::algebraic_string;
 
-fn parse_k_beta(s: &str) -> Result<Rational, CliError> {
+pub(crate) fn parse_k_beta(s: &str) -> Result<Rational, CliError> {
     parse_number(s.trim()).map_err(|e| usage(format!("--k-beta \"{s}\": {e}")))
 }
 

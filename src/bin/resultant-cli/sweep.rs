@@ -8,8 +8,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use resultant_toolkit::exact::Rational;
 use resultant_toolkit::gyrostat::{
-    Grid, GridKind, InputOptions, Number, Problem, Shard, SweepConfig, SweepRecord, SweepTarget,
-    CSV_HEADER,
+    csv_header, Grid, GridKind, InputOptions, Number, Problem, Shard, StabilityCount, SweepConfig,
+    SweepRecord, SweepTarget, CSV_HEADER,
 };
 use resultant_toolkit::plot::atlas::{
     Atlas, AtlasCell, AtlasValue, Projection, BODY_FRAME_AXES, ORBITAL_FRAME_AXES,
@@ -104,6 +104,15 @@ pub struct SweepArgs {
     /// cross-checks and timing).
     #[arg(long)]
     pub no_filter: bool,
+    /// Append the stability columns: k_beta, lyapunov_some_k_beta (orientations realising b
+    /// that are Lyapunov-stable for some k.beta) and lyapunov_at_k_beta (at --k-beta), each a
+    /// certified count or "undecided" (slower: every orientation's k.beta ranges are computed
+    /// exactly).
+    #[arg(long)]
+    pub stability: bool,
+    /// The k.beta of the lyapunov_at_k_beta column (with --stability).
+    #[arg(long = "k-beta", allow_hyphen_values = true, value_name = "K_BETA")]
+    pub k_beta: Option<String>,
     /// `sweep merge`: check and merge shard files.
     #[command(subcommand)]
     pub command: Option<SweepCommand>,
@@ -174,6 +183,17 @@ impl SweepArgs {
         Ok(cfg)
     }
 
+    /// The `k_beta` of the stability columns (`None` without `--stability`).
+    pub fn stability(&self) -> Result<Option<Rational>, CliError> {
+        match (self.stability, &self.k_beta) {
+            (false, Some(_)) => Err(usage("--k-beta needs --stability")),
+            (false, None) => Ok(None),
+            (true, kb) => {
+                crate::stability_cmd::parse_k_beta(kb.as_deref().unwrap_or("0")).map(Some)
+            }
+        }
+    }
+
     fn format(&self) -> RowFormat {
         if let Some(f) = self.format {
             return f;
@@ -213,6 +233,7 @@ fn scan_existing(
     format: RowFormat,
     cfg: &SweepConfig,
     shard: Shard,
+    stability: Option<&Rational>,
 ) -> Result<(HashSet<u64>, u64, bool), CliError> {
     let mut bytes = Vec::new();
     File::open(path)
@@ -235,11 +256,29 @@ fn scan_existing(
         let line = line.trim_end_matches('\r');
         pos = end;
         if format == RowFormat::Csv && line_no == 1 {
-            if line != CSV_HEADER {
-                return Err(usage(format!(
-                    "--resume: {} does not start with the sweep CSV header (is it a sweep output in CSV?)",
-                    path.display()
-                )));
+            if line != csv_header(stability.is_some()) {
+                let other = csv_header(stability.is_none());
+                return Err(usage(if line == other {
+                    format!(
+                        "--resume: {} was written {} --stability; resume it {} --stability",
+                        path.display(),
+                        if stability.is_some() {
+                            "without"
+                        } else {
+                            "with"
+                        },
+                        if stability.is_some() {
+                            "without"
+                        } else {
+                            "with"
+                        },
+                    )
+                } else {
+                    format!(
+                        "--resume: {} does not start with the sweep CSV header (is it a sweep output in CSV?)",
+                        path.display()
+                    )
+                }));
             }
             has_header = true;
             valid_end = end;
@@ -255,16 +294,41 @@ fn scan_existing(
                 path.display()
             ))
         })?;
-        check_row(&rec, cfg, shard).map_err(|e| {
-            usage(format!(
+        check_row(&rec, cfg, shard)
+            .and_then(|_| check_stability(&rec, stability))
+            .map_err(|e| {
+                usage(format!(
                 "--resume: line {line_no} of {}: {e}; the file was written by a different sweep",
                 path.display()
             ))
-        })?;
+            })?;
         done.insert(rec.id);
         valid_end = end;
     }
     Ok((done, valid_end as u64, has_header))
+}
+
+/// The row has the stability columns iff `stability` is given, at that `k_beta`.
+pub(crate) fn check_stability(
+    rec: &SweepRecord,
+    stability: Option<&Rational>,
+) -> Result<(), String> {
+    match (&rec.stability, stability) {
+        (None, None) => Ok(()),
+        (Some(st), Some(kb)) if st.k_beta == *kb => Ok(()),
+        (Some(st), Some(kb)) => Err(format!(
+            "point {} has the stability columns at k_beta = {}, not {kb}",
+            rec.id, st.k_beta
+        )),
+        (Some(_), None) => Err(format!(
+            "point {} has the stability columns (add --stability)",
+            rec.id
+        )),
+        (None, Some(_)) => Err(format!(
+            "point {} has no stability columns (drop --stability)",
+            rec.id
+        )),
+    }
 }
 
 pub(crate) fn check_row(rec: &SweepRecord, cfg: &SweepConfig, shard: Shard) -> Result<(), String> {
@@ -299,6 +363,7 @@ fn evaluate(
     id: u64,
     filter: bool,
     tally: &FilterTally,
+    stability: Option<&Rational>,
 ) -> Result<SweepRecord, String> {
     let counts = |p: &Problem| {
         if filter {
@@ -315,7 +380,10 @@ fn evaluate(
             p.counts_exact()
         }
     };
-    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cfg.evaluate(id, counts)));
+    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match stability {
+        None => cfg.evaluate(id, counts),
+        Some(kb) => cfg.evaluate_with_stability(id, counts, kb),
+    }));
     match run {
         Ok(r) => r.map_err(|e| e.to_string()),
         Err(panic) => {
@@ -336,6 +404,11 @@ fn evaluate(
                 certified: false,
                 error: Some(format!("internal failure: {msg}")),
                 micros: 0,
+                stability: stability.map(|kb| resultant_toolkit::gyrostat::SweepStability {
+                    k_beta: kb.clone(),
+                    some_k_beta: StabilityCount::Undecided,
+                    at_k_beta: StabilityCount::Undecided,
+                }),
             })
         }
     }
@@ -347,6 +420,8 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         return crate::sweep_merge::run_merge(args, m);
     }
     let cfg = args.config()?;
+    let stability = args.stability()?;
+    let header = csv_header(stability.is_some());
     let shard = match &args.shard {
         Some(s) => Shard::parse(s).map_err(usage)?,
         None => Shard::ALL,
@@ -359,7 +434,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
             }
             let mut w: Box<dyn Write> = Box::new(std::io::stdout().lock());
             if format == RowFormat::Csv {
-                writeln!(w, "{CSV_HEADER}").map_err(|e| CliError::Internal(e.to_string()))?;
+                writeln!(w, "{header}").map_err(|e| CliError::Internal(e.to_string()))?;
             }
             (w, HashSet::new())
         }
@@ -372,7 +447,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                 )));
             }
             let (done, valid_len, has_header) = if exists {
-                scan_existing(path, format, &cfg, shard)?
+                scan_existing(path, format, &cfg, shard, stability.as_ref())?
             } else {
                 (HashSet::new(), 0, false)
             };
@@ -391,7 +466,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                 .open(path)
                 .map_err(|e| usage(format!("cannot open {}: {e}", path.display())))?;
             if format == RowFormat::Csv && !has_header {
-                file.write_all(format!("{CSV_HEADER}\n").as_bytes())
+                file.write_all(format!("{header}\n").as_bytes())
                     .map_err(|e| CliError::Internal(e.to_string()))?;
             }
             (Box::new(file), done)
@@ -430,6 +505,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
         let pool_ref = &pool;
         let tally_ref = &tally;
         let filter = !args.no_filter;
+        let stability_ref = stability.as_ref();
         scope.spawn(move || {
             pool_ref.install(|| {
                 pending_ref
@@ -437,7 +513,7 @@ pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
                     .with_max_len(1)
                     .for_each_with(tx, |tx, &id| {
                         // a closed channel means the writer stopped: nothing left to do
-                        let _ = tx.send(evaluate(cfg_ref, id, filter, tally_ref));
+                        let _ = tx.send(evaluate(cfg_ref, id, filter, tally_ref, stability_ref));
                     });
             });
         });
@@ -552,6 +628,12 @@ pub enum CountArg {
     Mirror,
     /// Distinct real roots of R.
     Roots,
+    /// Orientations realising b that are Lyapunov-stable for some k.beta (a sweep with
+    /// --stability).
+    LyapunovSome,
+    /// Orientations realising b that are Lyapunov-stable at the sweep's --k-beta (a sweep with
+    /// --stability).
+    LyapunovAt,
 }
 
 /// Reads every row of a sweep output (CSV with header or JSON Lines); a torn last line is
@@ -566,7 +648,7 @@ pub fn read_rows(path: &Path) -> Result<Vec<SweepRecord>, CliError> {
     let mut lines = complete.lines().enumerate().peekable();
     let format = match lines.peek() {
         Some((_, l)) if l.trim_start().starts_with('{') => RowFormat::Jsonl,
-        Some((_, l)) if l.trim_end() == CSV_HEADER => {
+        Some((_, l)) if l.trim_end() == CSV_HEADER || l.trim_end() == csv_header(true) => {
             lines.next();
             RowFormat::Csv
         }
@@ -610,10 +692,38 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
             args.slice
         )));
     }
+    let lyapunov = matches!(args.count, CountArg::LyapunovSome | CountArg::LyapunovAt);
+    if lyapunov && rows.iter().all(|r| r.stability.is_none()) {
+        return Err(usage(format!(
+            "{}: --count {}: the rows have no stability columns (run the sweep with --stability)",
+            args.input.display(),
+            if args.count == CountArg::LyapunovSome {
+                "lyapunov-some"
+            } else {
+                "lyapunov-at"
+            }
+        )));
+    }
     let cells: Vec<AtlasCell> = rows
         .iter()
         .map(|r| {
             let value = match (&r.counts, r.certified) {
+                (Some(c), true) if c.continuum && args.count != CountArg::Roots => {
+                    AtlasValue::Continuum
+                }
+                (Some(_), true) if lyapunov => {
+                    let n = r.stability.as_ref().map(|st| {
+                        if args.count == CountArg::LyapunovSome {
+                            st.some_k_beta
+                        } else {
+                            st.at_k_beta
+                        }
+                    });
+                    match n {
+                        Some(StabilityCount::Count(n)) => AtlasValue::Count(n),
+                        _ => AtlasValue::Undecided,
+                    }
+                }
                 (Some(c), true) => {
                     if c.continuum && args.count != CountArg::Roots {
                         AtlasValue::Continuum
@@ -625,6 +735,8 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
                                 .real_roots
                                 .map(AtlasValue::Count)
                                 .unwrap_or(AtlasValue::Undecided),
+                            // handled above
+                            CountArg::LyapunovSome | CountArg::LyapunovAt => AtlasValue::Undecided,
                         }
                     }
                 }
@@ -639,10 +751,21 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
             }
         })
         .collect();
+    let at = rows
+        .iter()
+        .find_map(|r| r.stability.as_ref())
+        .map(|st| short_rational(&st.k_beta))
+        .unwrap_or_default();
     let what = match args.count {
-        CountArg::B => "orientations realising b",
-        CountArg::Mirror => "orientations realising the mirror b'",
-        CountArg::Roots => "distinct real roots of R",
+        CountArg::B => "orientations realising b".to_string(),
+        CountArg::Mirror => "orientations realising the mirror b'".to_string(),
+        CountArg::Roots => "distinct real roots of R".to_string(),
+        CountArg::LyapunovSome => {
+            "orientations realising b Lyapunov-stable for some k.beta".to_string()
+        }
+        CountArg::LyapunovAt => {
+            format!("orientations realising b Lyapunov-stable at k.beta = {at}")
+        }
     };
     let j2 = rows[0].j2.clone();
     let title = args.title.clone().unwrap_or_else(|| {
@@ -660,6 +783,7 @@ pub fn run_plot(cmd: &PlotCommand) -> Result<(), CliError> {
         title,
         legend_title: match args.count {
             CountArg::Roots => "real roots".into(),
+            CountArg::LyapunovSome | CountArg::LyapunovAt => "Lyapunov-stable".into(),
             _ => "orientations".into(),
         },
         cells,

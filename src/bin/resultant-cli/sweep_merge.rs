@@ -10,10 +10,10 @@
 //! Any problem is a usage error (exit 2) naming the ids: missing, duplicated (with the files),
 //! outside the grid, without certified counts, or not of this grid.
 
-use crate::sweep::{check_row, read_rows, row_line, RowFormat, SweepArgs};
+use crate::sweep::{check_row, check_stability, read_rows, row_line, RowFormat, SweepArgs};
 use crate::{usage, CliError};
 use clap::Args;
-use resultant_toolkit::gyrostat::{Shard, SweepRecord, CSV_HEADER};
+use resultant_toolkit::gyrostat::{csv_header, Shard, SweepRecord};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
@@ -80,6 +80,13 @@ pub fn run_merge(sweep: &SweepArgs, args: &MergeArgs) -> Result<(), CliError> {
     } else {
         None
     };
+    // with --stability before `merge`, every row must have the stability columns at that
+    // k_beta; without sweep flags, the rows must agree among themselves
+    let stability = if sweep.j.is_some() {
+        Some(sweep.stability()?)
+    } else {
+        None
+    };
     if args.output.exists() && !args.force {
         return Err(usage(format!(
             "{} exists; pass --force to overwrite it, or remove it",
@@ -140,6 +147,14 @@ pub fn run_merge(sweep: &SweepArgs, args: &MergeArgs) -> Result<(), CliError> {
         }
         if !rec.certified || rec.counts.is_none() {
             uncertified.push(*id);
+        }
+        let first_stability = rows.values().next().and_then(|(r, _)| r.stability.as_ref());
+        let expected = match &stability {
+            Some(s) => s.as_ref(),
+            None => first_stability.map(|s| &s.k_beta),
+        };
+        if let Err(e) = check_stability(rec, expected) {
+            mismatched.push(e);
         }
         match &cfg {
             Some(c) => {
@@ -219,7 +234,8 @@ pub fn run_merge(sweep: &SweepArgs, args: &MergeArgs) -> Result<(), CliError> {
             });
     let mut text = String::new();
     if format == RowFormat::Csv {
-        text.push_str(CSV_HEADER);
+        let with_stability = rows.values().any(|(r, _)| r.stability.is_some());
+        text.push_str(&csv_header(with_stability));
         text.push('\n');
     }
     for (rec, _) in rows.values() {

@@ -37,13 +37,18 @@ mod output;
 
 pub use exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd, RangePiece};
 pub use output::{algebraic_string, stability_json, stability_report, StabilityReport};
+pub use output::{KBetaRangesObject, StabilityObject};
 
 use crate::exact::{Rational, RationalInterval};
 use crate::interval::Interval;
 use formulas::{quantities, Quantities, RatIv};
 
-/// The stability class of an equilibrium (see the [module documentation](self)).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// The stability class of an equilibrium (see the [module documentation](self)); serialised
+/// as its JSON name ([`VerdictKind::as_str`]).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum VerdictKind {
     /// `C` positive definite: stable (Lyapunov, with the Jacobi integral).
     Lyapunov,
@@ -68,7 +73,7 @@ impl VerdictKind {
 }
 
 /// A verdict and the one-sentence reason (which minor of `C`, which root of `P`).
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Verdict {
     /// The class.
     pub kind: VerdictKind,

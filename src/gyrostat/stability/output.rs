@@ -10,7 +10,7 @@ use crate::gyrostat::input::Problem;
 use crate::gyrostat::solve::Orientation;
 use crate::interval::approximate_roots;
 use crate::roots::RealAlgebraic;
-use serde_json::{json, Value};
+use serde_json::Value;
 
 /// Everything `resultant-cli stability` reports for one orientation.
 #[derive(Debug, Clone)]
@@ -89,39 +89,75 @@ pub fn stability_json(
     Ok(stability_report(problem, o, k_beta, digits)?.to_json(digits))
 }
 
+/// The `"stability"` object of [`stability_json`] as a serde type: serialised, it gives
+/// exactly the JSON of the contract (the field order is the contract's).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct StabilityObject {
+    /// The `k_beta` used, to the requested digits.
+    pub k_beta: String,
+    /// The verdict there.
+    pub verdict: VerdictKind,
+    /// Why, in one sentence.
+    pub reason: String,
+    /// The eigenvalues of `C`, increasing, certified decimal strings.
+    #[serde(rename = "C_eigenvalues")]
+    pub c_eigenvalues: Vec<String>,
+    /// The roots `mu` of `P(mu)` as `[re, im]`.
+    pub mu: Vec<[String; 2]>,
+    /// The `k_beta` ranges of each verdict.
+    pub k_beta_ranges: KBetaRangesObject,
+}
+
+/// The `"k_beta_ranges"` member: open intervals `[lo, hi]` (`"-inf"`, `"inf"` for unbounded
+/// ends) of each verdict; `undecided` only when some range is undecided.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct KBetaRangesObject {
+    /// Where `C` is positive definite.
+    pub lyapunov: Vec<[String; 2]>,
+    /// Where the equilibrium is gyroscopically stable.
+    pub gyroscopic: Vec<[String; 2]>,
+    /// Where it is unstable.
+    pub unstable: Vec<[String; 2]>,
+    /// Undecided pieces (degenerate cases only); absent when there is none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub undecided: Option<Vec<[String; 2]>>,
+}
+
 impl StabilityReport {
-    /// The JSON object of [`stability_json`].
-    pub fn to_json(&self, digits: usize) -> Value {
+    /// The serde form of the `"stability"` object ([`StabilityObject`]).
+    pub fn to_object(&self, digits: usize) -> StabilityObject {
         let f = |(lo, hi): &(Rational, Rational)| fmt_enclosure(lo, hi, digits);
-        let mut ranges = serde_json::Map::new();
-        for kind in [
-            VerdictKind::Lyapunov,
-            VerdictKind::Gyroscopic,
-            VerdictKind::Unstable,
-            VerdictKind::Undecided,
-        ] {
-            let list: Vec<Value> = self
-                .ranges
+        let list = |kind: VerdictKind| -> Vec<[String; 2]> {
+            self.ranges
                 .of(kind)
                 .map(|p| {
-                    json!([
+                    [
                         end_string(p.lo.as_ref(), digits, "-inf"),
-                        end_string(p.hi.as_ref(), digits, "inf")
-                    ])
+                        end_string(p.hi.as_ref(), digits, "inf"),
+                    ]
                 })
-                .collect();
-            if kind != VerdictKind::Undecided || !list.is_empty() {
-                ranges.insert(kind.as_str().to_string(), Value::Array(list));
-            }
+                .collect()
+        };
+        let undecided = list(VerdictKind::Undecided);
+        StabilityObject {
+            k_beta: format_significant(&self.k_beta, digits),
+            verdict: self.verdict.kind,
+            reason: self.verdict.reason.clone(),
+            c_eigenvalues: self.c_eigenvalues.iter().map(f).collect(),
+            mu: self.mu.iter().map(|(re, im)| [f(re), f(im)]).collect(),
+            k_beta_ranges: KBetaRangesObject {
+                lyapunov: list(VerdictKind::Lyapunov),
+                gyroscopic: list(VerdictKind::Gyroscopic),
+                unstable: list(VerdictKind::Unstable),
+                undecided: (!undecided.is_empty()).then_some(undecided),
+            },
         }
-        json!({
-            "k_beta": format_significant(&self.k_beta, digits),
-            "verdict": self.verdict.kind.as_str(),
-            "reason": self.verdict.reason,
-            "C_eigenvalues": self.c_eigenvalues.iter().map(f).collect::<Vec<_>>(),
-            "mu": self.mu.iter().map(|(re, im)| json!([f(re), f(im)])).collect::<Vec<_>>(),
-            "k_beta_ranges": Value::Object(ranges),
-        })
+    }
+
+    /// The JSON object of [`stability_json`] (the serialisation of
+    /// [`StabilityReport::to_object`]).
+    pub fn to_json(&self, digits: usize) -> Value {
+        serde_json::to_value(self.to_object(digits)).expect("plain strings and arrays")
     }
 }
 
