@@ -22,8 +22,9 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 echo "== machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), $(date -u '+%Y-%m-%d %H:%M UTC')"
 (cd "$root" && cargo build --release --bin resultant-cli --example peer_instances 2>&1 | tail -n 1)
-cli="$root/target/release/resultant-cli"
-"$root/target/release/examples/peer_instances" "$out" "$N" "$SEED" 2>/dev/null
+target="${CARGO_TARGET_DIR:-$root/target}"
+cli="$target/release/resultant-cli"
+"$target/release/examples/peer_instances" "$out" "$N" "$SEED" 2>/dev/null
 inst="$out/float53.jsonl"
 
 # best wall clock of REPS runs of a command (stdout discarded), in seconds

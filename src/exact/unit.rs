@@ -74,6 +74,165 @@ impl UnitCheck {
     }
 }
 
+/// The double `x != 0` as `m 2^e` with `m` odd; `None` for zero and non-finite values.
+fn odd_decomposition(x: f64) -> Option<(u64, i64)> {
+    if x == 0.0 || !x.is_finite() {
+        return None;
+    }
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i64;
+    let fraction = bits & ((1u64 << 52) - 1);
+    let (m, e) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1u64 << 52), biased - 1075)
+    };
+    let tz = m.trailing_zeros();
+    Some((m >> tz, e + i64::from(tz)))
+}
+
+/// Limbs of the fixed-width accumulator of [`UnitCheck::of_f64`] (384 bits).
+const ACC_LIMBS: usize = 6;
+type Acc = [u64; ACC_LIMBS];
+
+/// `acc += q 2^shift` (the caller keeps the sum below `2^384`).
+fn acc_add_shifted(acc: &mut Acc, q: u128, shift: u32) {
+    let (limb, bit) = ((shift / 64) as usize, shift % 64);
+    // q 2^bit spans at most three limbs
+    let lo = (q << bit) as u64;
+    let mid = ((q << bit) >> 64) as u64;
+    let hi = if bit == 0 {
+        0
+    } else {
+        (q >> (128 - bit)) as u64
+    };
+    let mut carry = 0u64;
+    for (k, part) in [lo, mid, hi].into_iter().enumerate() {
+        if limb + k >= ACC_LIMBS {
+            debug_assert_eq!(part | carry, 0);
+            return;
+        }
+        let (s1, c1) = acc[limb + k].overflowing_add(part);
+        let (s2, c2) = s1.overflowing_add(carry);
+        acc[limb + k] = s2;
+        carry = u64::from(c1) + u64::from(c2);
+    }
+    let mut k = limb + 3;
+    while carry != 0 && k < ACC_LIMBS {
+        let (s, c) = acc[k].overflowing_add(carry);
+        acc[k] = s;
+        carry = u64::from(c);
+        k += 1;
+    }
+}
+
+/// The numerical order of two accumulators (most significant limb last).
+fn acc_cmp(a: &Acc, b: &Acc) -> std::cmp::Ordering {
+    a.iter().rev().cmp(b.iter().rev())
+}
+
+/// `|a - b|` and the ordering of `a` against `b`.
+fn acc_abs_diff(a: &Acc, b: &Acc) -> (Acc, std::cmp::Ordering) {
+    let ord = acc_cmp(a, b);
+    let (x, y) = if ord == std::cmp::Ordering::Less {
+        (b, a)
+    } else {
+        (a, b)
+    };
+    let mut out = [0u64; ACC_LIMBS];
+    let mut borrow = false;
+    for k in 0..ACC_LIMBS {
+        let (d1, b1) = x[k].overflowing_sub(y[k]);
+        let (d2, b2) = d1.overflowing_sub(u64::from(borrow));
+        out[k] = d2;
+        borrow = b1 || b2;
+    }
+    (out, ord)
+}
+
+fn acc_of(q: u128, shift: u32) -> Acc {
+    let mut acc = [0u64; ACC_LIMBS];
+    acc_add_shifted(&mut acc, q, shift);
+    acc
+}
+
+impl UnitCheck {
+    /// [`UnitCheck::of`] for a vector of doubles (the exact binary values of `v`), by exact
+    /// integer arithmetic in a fixed 384-bit accumulator instead of rationals: the same answer,
+    /// or `None` when the fixed width does not suffice (components whose magnitudes differ by
+    /// more than about `2^138`, or whose square is beyond `2^-270 .. 2^270` of 1) or for the
+    /// rare cases left to [`UnitCheck::of`] (a zero vector, `|v|^2 >= 2`, a deviation below
+    /// `2^-92` that the accumulator cannot scale).
+    ///
+    /// Each nonzero `v_i = m_i 2^e_i` (`m_i` odd, at most 53 bits), so
+    /// `|v|^2 = N 2^E` with `E = min 2 e_i` and `N = sum m_i^2 2^(2 e_i - E)`, an integer formed
+    /// exactly; then `|v|^2 = 1` iff `N = 2^-E`, and `| |v|^2 - 1 | <= t 2^f` (the exact value
+    /// of [`FLOAT_UNIT_TOLERANCE`], `t` odd) iff `|N - 2^-E| <= t 2^(f - E)`, compared exactly.
+    /// `norm_squared` is `N 2^E` as a rational, built once from the limbs.
+    ///
+    /// ```
+    /// use resultant_toolkit::exact::{f64_exact, UnitCheck};
+    /// let v = [0.6, 0.8, 0.0];
+    /// let exact = UnitCheck::of(&v.map(|x| f64_exact(x).unwrap()));
+    /// assert_eq!(UnitCheck::of_f64(&v), Some(exact));
+    /// assert_eq!(UnitCheck::of_f64(&[0.0, -1.0, 0.0]), Some(UnitCheck::Exact));
+    /// ```
+    pub fn of_f64(v: &[f64; 3]) -> Option<UnitCheck> {
+        let mut parts = [(0u64, 0i64); 3];
+        let mut n = 0;
+        for &x in v {
+            if !x.is_finite() {
+                return None;
+            }
+            if let Some(p) = odd_decomposition(x) {
+                parts[n] = p;
+                n += 1;
+            }
+        }
+        let parts = &parts[..n];
+        let e_min = parts.iter().map(|&(_, e)| 2 * e).min()?;
+        let e_max = parts.iter().map(|&(_, e)| 2 * e).max()?;
+        // the squares have at most 106 bits; two bits of headroom for the sum of three
+        if e_max - e_min > (64 * ACC_LIMBS as i64) - 108 {
+            return None;
+        }
+        let mut acc = [0u64; ACC_LIMBS];
+        for &(m, e) in parts {
+            let q = u128::from(m) * u128::from(m);
+            acc_add_shifted(&mut acc, q, (2 * e - e_min) as u32);
+        }
+        // |v|^2 = acc 2^e_min; 1 = 2^k 2^e_min
+        let k = -e_min;
+        if !(0..=(64 * ACC_LIMBS as i64) - 2).contains(&k) {
+            return None;
+        }
+        let one = acc_of(1, k as u32);
+        let (dev, ord) = acc_abs_diff(&acc, &one);
+        if ord == std::cmp::Ordering::Equal {
+            return Some(UnitCheck::Exact);
+        }
+        if ord == std::cmp::Ordering::Greater
+            && acc_cmp(&acc, &acc_of(1, k as u32 + 1)) != std::cmp::Ordering::Less
+        {
+            return None; // |v|^2 >= 2: an error path, left to the rationals
+        }
+        let (t, f) = odd_decomposition(FLOAT_UNIT_TOLERANCE).expect("a positive double");
+        let g = f + k; // the tolerance is t 2^g in units of 2^e_min
+        if g < 0 || g + 53 > (64 * ACC_LIMBS as i64) - 2 {
+            return None;
+        }
+        let tol = acc_of(u128::from(t), g as u32);
+        let within = acc_cmp(&dev, &tol) != std::cmp::Ordering::Greater;
+        let num = Natural::from_limbs_asc(&acc);
+        let norm_squared = Rational::from(num) >> (k as u64);
+        Some(if within {
+            UnitCheck::WithinTolerance { norm_squared }
+        } else {
+            UnitCheck::NotUnit { norm_squared }
+        })
+    }
+}
+
 /// A rational unit vector close to a given direction.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Normalized {
@@ -163,6 +322,86 @@ mod tests {
         let direct: Rational = mixed.iter().map(|c| c * c).sum();
         assert_eq!(norm_squared(&mixed), direct);
     }
+    /// The twin check: on doubles, [`UnitCheck::of_f64`] answers as [`UnitCheck::of`] on their
+    /// exact rationals whenever it answers. Covers: near-unit vectors inside and outside the
+    /// tolerance, the tolerance's edge walked ulp by ulp, exact `+-e_i`, zero components, tiny
+    /// and subnormal components (the fixed width declines), `|v|^2 >= 2` and the zero vector.
+    #[test]
+    fn float_unit_check_is_the_rational_check() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(29);
+        let twin = |v: [f64; 3]| -> bool {
+            let exact = UnitCheck::of(&v.map(|x| f64_exact(x).unwrap()));
+            match UnitCheck::of_f64(&v) {
+                Some(fast) => {
+                    assert_eq!(fast, exact, "{v:?}");
+                    true
+                }
+                None => false,
+            }
+        };
+        let (mut answered, mut within, mut outside) = (0, 0, 0);
+        for _ in 0..4000 {
+            let v: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
+            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            // deviations from ~1e-16 to ~1e-9 around the 1e-12 tolerance
+            let scale = 1.0 + rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-16..-9));
+            let u = v.map(|x| x / n * scale);
+            answered += usize::from(twin(u));
+            match UnitCheck::of_f64(&u) {
+                Some(UnitCheck::WithinTolerance { .. }) => within += 1,
+                Some(UnitCheck::NotUnit { .. }) => outside += 1,
+                _ => {}
+            }
+        }
+        assert_eq!(
+            answered, 4000,
+            "the fixed width covers every ordinary vector"
+        );
+        assert!(
+            within > 500 && outside > 500,
+            "{within} within, {outside} outside"
+        );
+        // the edge of the tolerance, ulp by ulp: |v|^2 - 1 crosses +-1e-12 exactly
+        for target in [1.0 + 1e-12, 1.0 - 1e-12] {
+            let (x, y) = (0.48f64, -0.36f64);
+            let mut z = (target - x * x - y * y).sqrt();
+            for _ in 0..8 {
+                z = z.next_down();
+            }
+            let mut seen = std::collections::BTreeSet::new();
+            for _ in 0..16 {
+                assert!(twin([x, y, z]));
+                seen.insert(matches!(
+                    UnitCheck::of_f64(&[x, y, z]),
+                    Some(UnitCheck::NotUnit { .. })
+                ));
+                z = z.next_up();
+            }
+            assert_eq!(seen.len(), 2, "the walk crosses the edge of the tolerance");
+        }
+        for v in [
+            [1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.6, 0.8, 0.0],
+            [0.6, 0.8, 1e-7],
+            [0.6, 0.8, 1e-30],
+            [1e-200, 1.0, 0.0],
+            [5e-324, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [3.0, 4.0, 12.0],
+            [0.5, 0.5, 0.5],
+            [0.0, 0.0, 0.0],
+            [1e300, 0.0, 0.0],
+        ] {
+            twin(v);
+        }
+        assert!(twin([0.0, 0.0, -1.0]) && twin([0.6, 0.8, 1e-7]) && twin([0.6, 0.8, 0.0]));
+        assert!(UnitCheck::of_f64(&[f64::NAN, 0.0, 0.0]).is_none());
+        assert!(UnitCheck::of_f64(&[f64::INFINITY, 0.0, 0.0]).is_none());
+    }
+
     use crate::exact::parse_number;
 
     fn vec3(s: [&str; 3]) -> [Rational; 3] {

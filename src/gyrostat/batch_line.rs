@@ -156,7 +156,7 @@ pub fn read_bounded_line<R: BufRead + ?Sized>(
             break;
         }
         any = true;
-        let (content, used, done) = match chunk.iter().position(|&c| c == b'\n') {
+        let (content, used, done) = match find_newline(chunk) {
             Some(i) => (i, i + 1, true),
             None => (chunk.len(), chunk.len(), false),
         };
@@ -185,6 +185,29 @@ pub fn read_bounded_line<R: BufRead + ?Sized>(
             .map(BatchLine::Text)
             .unwrap_or(BatchLine::NotUtf8),
     ))
+}
+
+/// The index of the first `\n` in `bytes`, eight bytes at a time: with `x` a word of `bytes`
+/// xor `0x0a` in every byte, `(x - 0x01..01) & !x & 0x80..80` has its lowest set bit in the
+/// first zero byte of `x` (the borrow can mark bytes above it, never below).
+fn find_newline(bytes: &[u8]) -> Option<usize> {
+    const LO: u64 = 0x0101_0101_0101_0101;
+    const HI: u64 = 0x8080_8080_8080_8080;
+    let mut words = bytes.chunks_exact(8);
+    let mut base = 0;
+    for w in &mut words {
+        let x = u64::from_le_bytes(w.try_into().expect("8 bytes")) ^ (LO * u64::from(b'\n'));
+        let found = x.wrapping_sub(LO) & !x & HI;
+        if found != 0 {
+            return Some(base + (found.trailing_zeros() / 8) as usize);
+        }
+        base += 8;
+    }
+    words
+        .remainder()
+        .iter()
+        .position(|&c| c == b'\n')
+        .map(|i| base + i)
 }
 
 /// The input a batch error is about (the JSON `"field"`).
@@ -325,15 +348,16 @@ fn vector_of(obj: &Value, field: BatchField) -> Result<[Number; 3], (BatchField,
     Ok([c(0)?, c(1)?, c(2)?])
 }
 
-fn k_beta_of(v: Option<&Value>) -> Result<Rational, String> {
-    match v {
-        None | Some(Value::Null) => Ok(Rational::from(0u32)),
-        Some(v) => number_of(v).and_then(|n| match n {
-            Number::Text(s) => parse_number(&s).map_err(|e| e.to_string()),
-            Number::Float(x) => f64_exact(x).ok_or_else(|| "not finite".to_string()),
-            Number::Exact(q) => Ok(q),
-        }),
-    }
+/// The exact value of `"k_beta"` (`0` when absent or `null`) within the size limit.
+fn k_beta_of(v: Option<&Number>) -> Result<Rational, String> {
+    let q = match v {
+        None => Rational::from(0u32),
+        Some(Number::Text(s)) => parse_number(s).map_err(|e| e.to_string())?,
+        Some(Number::Float(x)) => f64_exact(*x).ok_or_else(|| "not finite".to_string())?,
+        Some(Number::Exact(q)) => q.clone(),
+    };
+    check_size(&q)?;
+    Ok(q)
 }
 
 /// `Some(digits)` if `n` has more than [`MAX_BATCH_NUMBER_DIGITS`] decimal digits.
@@ -346,6 +370,37 @@ fn too_many_digits(n: &Natural) -> Option<usize> {
     }
     let bound = Natural::from(10u32).pow(MAX_BATCH_NUMBER_DIGITS);
     (n >= &bound).then(|| n.to_string().len())
+}
+
+/// `true` when the exact value of the double `x` has at most `BITS_WITHIN` (332) significant
+/// bits in its numerator and in its denominator, so that [`check_size`] accepts it; `false`
+/// when that needs the exact check (a long denominator, or not finite). Read off the bits of
+/// `x = m 2^e` (`m` odd) without building the rational.
+fn double_within_size(x: f64) -> bool {
+    const BITS_WITHIN: i64 = (MAX_BATCH_NUMBER_DIGITS * 3321928 / 1000000) as i64;
+    if x == 0.0 {
+        return true;
+    }
+    if !x.is_finite() {
+        return false;
+    }
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i64;
+    let fraction = bits & ((1u64 << 52) - 1);
+    let (m, e) = if biased == 0 {
+        (fraction, -1074)
+    } else {
+        (fraction | (1u64 << 52), biased - 1075)
+    };
+    let tz = i64::from(m.trailing_zeros());
+    let (m_bits, e) = (64 - i64::from((m >> tz).leading_zeros()), e + tz);
+    if e >= 0 {
+        // an integer m 2^e with denominator 1
+        m_bits + e <= BITS_WITHIN
+    } else {
+        // m / 2^-e in lowest terms (m odd): 2^-e has 1 - e significant bits
+        1 - e <= BITS_WITHIN
+    }
 }
 
 /// Checks the size of one exact value against [`MAX_BATCH_NUMBER_DIGITS`].
@@ -382,6 +437,7 @@ pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
     for (i, c) in v.iter().enumerate() {
         let q = match c {
             Number::Text(s) => parse_number(s).ok(),
+            Number::Float(x) if double_within_size(*x) => continue,
             Number::Float(x) => f64_exact(*x),
             Number::Exact(q) => Some(q.clone()),
         };
@@ -405,6 +461,30 @@ pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
 /// Guarantee: on success every number is the exact value of its notation, and the problem
 /// satisfies every check of [`Problem::from_numbers`]. Never panics, whatever the text.
 pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, BatchLineError> {
+    let raw = match fast::parse(text) {
+        Some(raw) => raw,
+        None => raw_line_of(text)?,
+    };
+    validate(raw, options)
+}
+
+/// A batch line's JSON content, before validation: what [`fast::parse`] (the common shape)
+/// and [`raw_line_of`] (any JSON) both produce. Everything after it is one code path.
+#[derive(Debug, Clone, PartialEq)]
+struct RawLine {
+    id: Value,
+    j: [Number; 3],
+    a: [Number; 3],
+    b: [Number; 3],
+    /// The exact value of `"k_beta"`, its size checked.
+    k_beta: Rational,
+    stability: bool,
+}
+
+/// The general reader of a batch line: any JSON through [`serde_json::Value`], with every
+/// structural error of the line (the checks of [`parse_batch_line`] up to `"stability"`,
+/// `k_beta`'s value and size included: they come before `"stability"`).
+fn raw_line_of(text: &str) -> Result<RawLine, BatchLineError> {
     let obj: Value = match serde_json::from_str(text) {
         Ok(v @ Value::Object(_)) => v,
         Ok(_) => {
@@ -415,30 +495,58 @@ pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, 
         Err(e) => return Err(BatchLineError::line(format!("malformed JSON: {e}"))),
     };
     let id = obj.get("id").cloned().unwrap_or(Value::Null);
-    let fail = |kind: InputErrorKind, field: BatchField, message: String| BatchLineError {
+    let fail = |field: BatchField, message: String| BatchLineError {
         id: id.clone(),
-        kind,
+        kind: InputErrorKind::Parse,
         field: Some(field),
         message,
     };
-    let parse_fail =
-        |(field, message): (BatchField, String)| fail(InputErrorKind::Parse, field, message);
+    let parse_fail = |(field, message): (BatchField, String)| fail(field, message);
     let j = vector_of(&obj, BatchField::J).map_err(parse_fail)?;
     let a = vector_of(&obj, BatchField::A).map_err(parse_fail)?;
     let b = vector_of(&obj, BatchField::B).map_err(parse_fail)?;
-    let k_beta = k_beta_of(obj.get("k_beta"))
-        .and_then(|q| check_size(&q).map(|()| q))
-        .map_err(|m| fail(InputErrorKind::Parse, BatchField::KBeta, m))?;
+    let k_beta = match obj.get("k_beta") {
+        None | Some(Value::Null) => None,
+        Some(v) => Some(number_of(v).map_err(|m| fail(BatchField::KBeta, m))?),
+    };
+    let k_beta = k_beta_of(k_beta.as_ref()).map_err(|m| fail(BatchField::KBeta, m))?;
     let stability = match obj.get("stability") {
         None | Some(Value::Null) => false,
         Some(Value::Bool(b)) => *b,
         Some(other) => {
             return Err(fail(
-                InputErrorKind::Parse,
                 BatchField::Stability,
                 format!("\"stability\" must be true, false or null, got {other}"),
             ))
         }
+    };
+    Ok(RawLine {
+        id,
+        j,
+        a,
+        b,
+        k_beta,
+        stability,
+    })
+}
+
+/// The checks of [`parse_batch_line`] after the line's structure and `k_beta`: the sizes of
+/// `J`, `a`, `b`, [`Problem::from_numbers`], and the size of a `normalize`
+/// replacement.
+fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineError> {
+    let RawLine {
+        id,
+        j,
+        a,
+        b,
+        k_beta,
+        stability,
+    } = raw;
+    let fail = |kind: InputErrorKind, field: BatchField, message: String| BatchLineError {
+        id: id.clone(),
+        kind,
+        field: Some(field),
+        message,
     };
     for (field, v) in [
         (BatchField::J, &j),
@@ -479,6 +587,254 @@ pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, 
         k_beta,
         stability,
     })
+}
+
+/// The fast reader of the common shape of a batch line: one pass over the bytes, no
+/// [`Value`] tree, numbers parsed by the standard library's correctly rounded `f64` parser.
+///
+/// It accepts a subset of JSON and answers `None` for anything else, which then goes to the
+/// general reader ([`raw_line_of`]): so a line it accepts has the [`RawLine`] the general
+/// reader gives, and every error comes from the general reader (the same messages). The subset:
+/// an object with the keys `"id"`, `"J"`, `"a"`, `"b"`, `"k_beta"`, `"stability"` at most once
+/// each (any other key, a repeated key or an escape in a key: `None`), JSON whitespace between
+/// tokens; `"J"`, `"a"`, `"b"` arrays of exactly three numbers or strings; `"id"` `null`, a string
+/// or an integer of at most 18 digits; `"k_beta"` `null`, a number or a string; `"stability"`
+/// `true`, `false` or `null`. A string with a backslash or a control character, a number
+/// longer than [`MAX_FAST_NUMBER`] characters or whose value is infinite, subnormal or an
+/// underflow to zero: `None`.
+///
+/// Why the values agree: a JSON string without escapes is its bytes; serde_json (with
+/// `float_roundtrip`) reads a number to the nearest double, or to a `u64`/`i64` whose
+/// conversion `as f64` rounds to nearest too, and `str::parse::<f64>` rounds the same text to
+/// nearest: the same double (`tests::fast_numbers_are_serde_json_numbers` checks it on random
+/// and on hard texts). The id is echoed through the same [`Value`] (`"x"` and `5`, `-5`
+/// serialise back to the bytes read).
+mod fast {
+    use super::{Number, RawLine};
+    use serde_json::Value;
+
+    /// Longest number text the fast reader parses (longer ones go to serde_json).
+    pub(super) const MAX_FAST_NUMBER: usize = 40;
+
+    pub(super) struct Cursor<'a> {
+        text: &'a str,
+        s: &'a [u8],
+        i: usize,
+    }
+
+    impl<'a> Cursor<'a> {
+        pub(super) fn new(text: &'a str) -> Self {
+            Cursor {
+                text,
+                s: text.as_bytes(),
+                i: 0,
+            }
+        }
+        /// `true` when only whitespace is left.
+        pub(super) fn at_end(&mut self) -> bool {
+            self.ws();
+            self.i == self.s.len()
+        }
+        fn ws(&mut self) {
+            while let Some(b' ' | b'\t' | b'\n' | b'\r') = self.s.get(self.i) {
+                self.i += 1;
+            }
+        }
+        fn peek(&self) -> Option<u8> {
+            self.s.get(self.i).copied()
+        }
+        fn eat(&mut self, c: u8) -> Option<()> {
+            self.ws();
+            (self.peek() == Some(c)).then(|| self.i += 1)
+        }
+        fn literal(&mut self, word: &[u8]) -> Option<()> {
+            self.s[self.i..]
+                .starts_with(word)
+                .then(|| self.i += word.len())
+        }
+        /// The digits from the cursor on; their number.
+        fn digits(&mut self) -> usize {
+            let from = self.i;
+            while self.s.get(self.i).is_some_and(u8::is_ascii_digit) {
+                self.i += 1;
+            }
+            self.i - from
+        }
+        /// A string without escapes or control characters, the cursor after its closing quote.
+        fn string(&mut self) -> Option<&'a str> {
+            self.ws();
+            if self.peek() != Some(b'"') {
+                return None;
+            }
+            let start = self.i + 1;
+            let mut end = start;
+            loop {
+                match *self.s.get(end)? {
+                    b'"' => break,
+                    b'\\' | 0..=0x1f => return None,
+                    _ => end += 1,
+                }
+            }
+            self.i = end + 1;
+            // the quotes are ASCII, so both ends are character boundaries
+            self.text.get(start..end)
+        }
+        /// A JSON number (the grammar `-?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?`); returns
+        /// its text and whether it is an integer (no fraction, no exponent).
+        fn number(&mut self) -> Option<(&'a str, bool)> {
+            self.ws();
+            let start = self.i;
+            if self.peek() == Some(b'-') {
+                self.i += 1;
+            }
+            match self.peek() {
+                Some(b'0') => self.i += 1,
+                Some(b'1'..=b'9') => {
+                    self.digits();
+                }
+                _ => return None,
+            }
+            let mut integer = true;
+            if self.peek() == Some(b'.') {
+                self.i += 1;
+                integer = false;
+                if self.digits() == 0 {
+                    return None;
+                }
+            }
+            if let Some(b'e' | b'E') = self.peek() {
+                self.i += 1;
+                integer = false;
+                if let Some(b'+' | b'-') = self.peek() {
+                    self.i += 1;
+                }
+                if self.digits() == 0 {
+                    return None;
+                }
+            }
+            if self.i - start > MAX_FAST_NUMBER {
+                return None;
+            }
+            // ASCII only between start and i: character boundaries
+            Some((self.text.get(start..self.i)?, integer))
+        }
+        /// A number as serde_json's `as_f64` gives it, or `None` (see the module comment).
+        pub(super) fn float(&mut self) -> Option<f64> {
+            let (text, _) = self.number()?;
+            let x: f64 = text.parse().ok()?;
+            if x.is_normal() {
+                return Some(x);
+            }
+            // zero only when the text is zero (not an underflow)
+            let nonzero_digit = text
+                .bytes()
+                .take_while(|&c| c != b'e' && c != b'E')
+                .any(|c| matches!(c, b'1'..=b'9'));
+            (x == 0.0 && !nonzero_digit).then_some(x)
+        }
+        /// A number or a string, as [`super::number_of`] reads it.
+        fn component(&mut self) -> Option<Number> {
+            self.ws();
+            if self.peek() == Some(b'"') {
+                return self.string().map(|s| Number::Text(s.to_string()));
+            }
+            self.float().map(Number::Float)
+        }
+        fn vector(&mut self) -> Option<[Number; 3]> {
+            self.eat(b'[')?;
+            let x = self.component()?;
+            self.eat(b',')?;
+            let y = self.component()?;
+            self.eat(b',')?;
+            let z = self.component()?;
+            self.eat(b']')?;
+            Some([x, y, z])
+        }
+        fn null(&mut self) -> bool {
+            self.ws();
+            self.literal(b"null").is_some()
+        }
+        fn id(&mut self) -> Option<Value> {
+            self.ws();
+            match self.peek()? {
+                b'"' => self.string().map(|s| Value::String(s.to_string())),
+                b'n' => self.null().then_some(Value::Null),
+                _ => {
+                    let (text, integer) = self.number()?;
+                    let digits = text.trim_start_matches('-');
+                    // "-0" is the double -0.0 for serde_json: left to it
+                    if !integer || digits.len() > 18 || text == "-0" {
+                        return None;
+                    }
+                    if text.starts_with('-') {
+                        text.parse::<i64>().ok().map(Value::from)
+                    } else {
+                        text.parse::<u64>().ok().map(Value::from)
+                    }
+                }
+            }
+        }
+    }
+
+    /// The common shape of a batch line, or `None` (the general reader decides).
+    pub(super) fn parse(text: &str) -> Option<RawLine> {
+        let mut c = Cursor::new(text);
+        let (mut id, mut j, mut a, mut b, mut k_beta, mut stability) =
+            (None, None, None, None, None, None);
+        c.eat(b'{')?;
+        c.ws();
+        if c.peek() != Some(b'}') {
+            loop {
+                let key = c.string()?;
+                c.eat(b':')?;
+                let fresh = match key {
+                    "id" => id.replace(c.id()?).is_none(),
+                    "J" => j.replace(c.vector()?).is_none(),
+                    "a" => a.replace(c.vector()?).is_none(),
+                    "b" => b.replace(c.vector()?).is_none(),
+                    "k_beta" => {
+                        c.ws();
+                        let v = if c.null() { None } else { Some(c.component()?) };
+                        k_beta.replace(v).is_none()
+                    }
+                    "stability" => {
+                        c.ws();
+                        let v = if c.literal(b"true").is_some() {
+                            true
+                        } else if c.literal(b"false").is_some() || c.null() {
+                            false
+                        } else {
+                            return None;
+                        };
+                        stability.replace(v).is_none()
+                    }
+                    _ => return None,
+                };
+                if !fresh {
+                    return None;
+                }
+                c.ws();
+                match c.peek()? {
+                    b',' => c.i += 1,
+                    b'}' => break,
+                    _ => return None,
+                }
+            }
+        }
+        c.eat(b'}')?;
+        if !c.at_end() {
+            return None;
+        }
+        let k_beta = super::k_beta_of(k_beta.flatten().as_ref()).ok()?;
+        Some(RawLine {
+            id: id.unwrap_or(Value::Null),
+            j: j?,
+            a: a?,
+            b: b?,
+            k_beta,
+            stability: stability.unwrap_or(false),
+        })
+    }
 }
 
 #[cfg(test)]
@@ -531,6 +887,211 @@ mod tests {
         );
         assert_eq!(b, BatchLine::Text("ab".into()));
         assert!(read_bounded_line(&mut r, 4).unwrap().is_none());
+    }
+
+    /// The fast reader's doubles are serde_json's: random texts (short and long mantissas,
+    /// wide exponents, integers past `u64` and `i64`) and hard ones (halfway cases, the
+    /// smallest normal, subnormals, overflow), compared bit for bit whenever the fast reader
+    /// answers; it declines exactly the texts it documents.
+    #[test]
+    fn fast_numbers_are_serde_json_numbers() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+        let mut texts: Vec<String> = [
+            "0",
+            "-0",
+            "0.0",
+            "-0.0",
+            "1",
+            "-1",
+            "0.1",
+            "0.5",
+            "1e23",
+            "1E23",
+            "1e+23",
+            "1e-5",
+            "9007199254740993",
+            "-9007199254740993",
+            "18446744073709551615",
+            "18446744073709551616",
+            "-9223372036854775808",
+            "-9223372036854775809",
+            "2.2250738585072014e-308",
+            "2.2250738585072011e-308",
+            "4.9e-324",
+            "1e-400",
+            "1.7976931348623157e308",
+            "1.7976931348623159e308",
+            "1e400",
+            "0e0",
+            "0.000e-999",
+            "0.1000000000000000055511151231257827021181583404541015625",
+            "8.98846567431158e307",
+            "2.4703282292062328e-324",
+            "123456789012345678901234567890",
+            "1.00000000000000011102230246251565404236316680908203125",
+        ]
+        .iter()
+        .map(|t| t.to_string())
+        .collect();
+        for _ in 0..20000 {
+            let digits: String = (0..rng.random_range(1..26))
+                .map(|_| char::from(b'0' + rng.random_range(0..10u8)))
+                .collect();
+            let int = digits.trim_start_matches('0');
+            let int = if int.is_empty() { "0" } else { int };
+            let mut t = String::new();
+            if rng.random_bool(0.5) {
+                t.push('-');
+            }
+            t.push_str(int);
+            if rng.random_bool(0.7) {
+                let frac: String = (0..rng.random_range(1..22))
+                    .map(|_| char::from(b'0' + rng.random_range(0..10u8)))
+                    .collect();
+                t.push('.');
+                t.push_str(&frac);
+            }
+            if rng.random_bool(0.5) {
+                t.push_str(&format!("e{}", rng.random_range(-330..330)));
+            }
+            texts.push(t);
+        }
+        let mut answered = 0;
+        for t in &texts {
+            let serde: Result<Value, _> = serde_json::from_str(&format!("[{t}]"));
+            let mut c = fast::Cursor::new(t);
+            let fast = c.float().filter(|_| c.at_end());
+            if let Some(x) = fast {
+                let y = serde.as_ref().ok().and_then(|v| v[0].as_f64());
+                assert_eq!(Some(x.to_bits()), y.map(f64::to_bits), "{t}");
+                answered += 1;
+            } else if let Ok(v) = &serde {
+                // declined: a long text, a subnormal or an underflow
+                let y = v[0].as_f64().unwrap();
+                assert!(
+                    t.len() > fast::MAX_FAST_NUMBER || !y.is_normal(),
+                    "{t} declined"
+                );
+            }
+        }
+        assert!(answered > 15000, "{answered}");
+    }
+
+    /// The lines of the fuzz corpus (`fuzz/corpus/batch_line`) and variations of the common
+    /// shape (key order, whitespace, id, `k_beta` and `stability` forms, repeated and unknown
+    /// keys, broken syntax): whenever the fast reader accepts a line, its [`RawLine`] is the
+    /// general reader's; and [`parse_batch_line`] gives what the general reader and the
+    /// validation give (the same case, or the same error), with and without `normalize`.
+    #[test]
+    fn fast_and_general_readers_agree() {
+        let mut lines: Vec<String> = Vec::new();
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fuzz/corpus/batch_line");
+        for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let data = std::fs::read(entry.path()).unwrap();
+            let mut r = Cursor::new(data);
+            while let Some(BatchLine::Text(t)) = read_bounded_line(&mut r, MAX_LINE_BYTES).unwrap()
+            {
+                lines.push(t);
+            }
+        }
+        let ids = [
+            "",
+            r#""id": 0, "#,
+            r#""id": 17, "#,
+            r#""id": -5, "#,
+            r#""id": -0, "#,
+            r#""id": "w", "#,
+            r#""id": "\u00e9", "#,
+            r#""id": "é ☃", "#,
+            r#""id": null, "#,
+            r#""id": 1.5, "#,
+            r#""id": 1e3, "#,
+            r#""id": [1, 2], "#,
+            r#""id": true, "#,
+            r#""id": 123456789012345678901, "#,
+            r#""id": "a\"b", "#,
+        ];
+        let vectors = [
+            r#""J": [1.2947790695358889e0, 6.5462815599399686e0, 7.7125633111201211e0], "a": [1.9291214751052019e-1, -4.4979742101735287e-1, 8.7204769559297468e-1], "b": [4.5152137716146118e-1, -4.3718507813324115e-1, -7.7781595086745892e-1]"#,
+            r#""J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"]"#,
+            r#""b":[0.6,0.8,0],"a":[0,0.6,0.8],"J":[1,2,3]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0.0], "b": ["1/9", "4/9", "8/9"]"#,
+            r#""J": [2, 1, 3], "a": [0.6, 0.8, 0.0], "b": ["1/9", "4/9", "8/9"]"#,
+            r#""J": [1, 2, 3], "a": [1, 1, 0], "b": ["1/9", "4/9", "8/9"]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 1e-7], "b": [1e-90, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 1e-400], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 1e400], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 01], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0, 0], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, null], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, "x"], "a": [0.6, 0.8, 0], "b": [0, 0.8, 0.6]"#,
+            r#""J": [1, 2, 3], "a": ["0.6", "0.8", "0"], "b": [0, "0.8", 0.6], "J": [1, 2, 4]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0], "b": [0, 0.8, 0.6], "other": {"x": [1]}"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0], "b": [0, 0.8, 0.6],"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0]"#,
+            r#""J": [1, 2, 3], "a": [0.6, 0.8, 0], "b": [0, 0.8, 0.6]} x"#,
+            "\"J\"\t:\r\n[ 1 ,2 , 3 ] , \"a\" : [0.6,0.8,0], \"b\":[ 0 , 0.8 , 0.6 ] ",
+        ];
+        let tails = [
+            "",
+            r#", "k_beta": 0.5"#,
+            r#", "k_beta": "1/3""#,
+            r#", "k_beta": null"#,
+            r#", "k_beta": true"#,
+            r#", "k_beta": "x""#,
+            r#", "k_beta": 1e-300"#,
+            r#", "stability": true"#,
+            r#", "stability": false"#,
+            r#", "stability": null"#,
+            r#", "stability": 1"#,
+            r#", "k_beta": "x", "stability": 1"#,
+            r#", "stability": true, "k_beta": -2"#,
+        ];
+        for id in ids {
+            for v in vectors {
+                for tail in tails {
+                    lines.push(format!("{{{id}{v}{tail}}}"));
+                }
+            }
+        }
+        lines.extend(["", " ", "{}", "[]", "{", "null", "{\"J\"}"].map(String::from));
+        let mut fast_lines = 0;
+        for line in &lines {
+            let general = raw_line_of(line);
+            if let Some(raw) = fast::parse(line) {
+                fast_lines += 1;
+                assert_eq!(Ok(&raw), general.as_ref(), "{line}");
+            }
+            for normalize in [false, true] {
+                let opts = InputOptions { normalize };
+                let twin = general.clone().and_then(|raw| validate(raw, opts));
+                assert_eq!(parse_batch_line(line, opts), twin, "{line}");
+            }
+        }
+        assert!(fast_lines > 500, "{fast_lines} of {} lines", lines.len());
+    }
+
+    /// The word-at-a-time search against the byte-by-byte one, on random bytes rich in `\n`,
+    /// `\x0b`, `\t` and high bytes (the neighbours the borrow could confuse).
+    #[test]
+    fn newline_search_is_the_bytewise_search() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for _ in 0..20000 {
+            let len = rng.random_range(0..40);
+            let mut bytes = Vec::with_capacity(len);
+            for _ in 0..len {
+                let c = [b'\n', 0x0b, 0x09, 0x8a, 0xff, 0x00, b'a'][rng.random_range(0..7)];
+                bytes.push(if rng.random_bool(0.8) { c.max(0x0b) } else { c });
+            }
+            assert_eq!(
+                find_newline(&bytes),
+                bytes.iter().position(|&c| c == b'\n'),
+                "{bytes:?}"
+            );
+        }
     }
 
     #[test]

@@ -182,9 +182,19 @@ fn resolve3(field: Field, v: &[Number; 3]) -> Result<([Rational; 3], bool), Inpu
     Ok((out.try_into().expect("3 components"), inexact))
 }
 
+/// The doubles of a vector given as three [`Number::Float`]s (the case that
+/// [`UnitCheck::of_f64`] classifies without rationals), else `None`.
+fn all_floats(v: &[Number; 3]) -> Option<[f64; 3]> {
+    match v {
+        [Number::Float(x), Number::Float(y), Number::Float(z)] => Some([*x, *y, *z]),
+        _ => None,
+    }
+}
+
 fn check_unit(
     field: Field,
     v: [Rational; 3],
+    floats: Option<[f64; 3]>,
     inexact: bool,
     opts: InputOptions,
 ) -> Result<([Rational; 3], UnitStatus), InputError> {
@@ -192,7 +202,12 @@ fn check_unit(
         Field::A => "a",
         _ => "b",
     };
-    match UnitCheck::of(&v) {
+    // doubles: the same classification by integer arithmetic on their bits (v holds their
+    // exact values), the rationals only when the fixed width does not suffice
+    let check = floats
+        .and_then(|f| UnitCheck::of_f64(&f))
+        .unwrap_or_else(|| UnitCheck::of(&v));
+    match check {
         UnitCheck::Exact => Ok((v, UnitStatus::Exact)),
         UnitCheck::WithinTolerance { norm_squared } if inexact && !opts.normalize => {
             Ok((v, UnitStatus::Approximate { norm_squared }))
@@ -295,10 +310,11 @@ impl Problem {
                 ),
             });
         }
+        let (a_floats, b_floats) = (all_floats(&a), all_floats(&b));
         let (a, a_inexact) = resolve3(Field::A, &a)?;
         let (b, b_inexact) = resolve3(Field::B, &b)?;
-        let (a, a_status) = check_unit(Field::A, a, a_inexact, options)?;
-        let (b, b_status) = check_unit(Field::B, b, b_inexact, options)?;
+        let (a, a_status) = check_unit(Field::A, a, a_floats, a_inexact, options)?;
+        let (b, b_status) = check_unit(Field::B, b, b_floats, b_inexact, options)?;
         Ok(Problem {
             j,
             a,
