@@ -22,7 +22,9 @@ mod circle;
 pub mod direct;
 mod fast;
 mod fast_precise;
+pub mod export;
 mod frame;
+pub mod frames;
 mod input;
 mod regions;
 pub mod report;
@@ -53,4 +55,6 @@ pub use sweep::{
     SweepConfig, SweepError, SweepRecord, SweepTarget, CSV_HEADER, MAX_DIRECTIONS,
 };
 pub use symbolic::{Moments, SymbolicSystem};
+pub use export::{apply_conventions, apply_export, ExportError, ExportReport, Orbit};
+pub use frames::{Conventions, EulerSequence, FrameOptions, OrbitalFrame, QuaternionOrder};
 pub use system::{primitive_resultant, ReducedSystem, XYPoly};

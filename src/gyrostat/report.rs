@@ -6,6 +6,7 @@
 //! from [`PrintedOrientation`] (certified roundings) or from exact values.
 
 use super::circle::Circle;
+use super::frames::Conventions;
 use super::input::{Problem, UnitStatus};
 use super::solution::{PrintedOrientation, ProvedBy, Solution, SolveRequest};
 use super::solve::{Counts, RootKind};
@@ -128,6 +129,17 @@ pub struct OrientationReport {
     /// not be made (inputs not exactly unit, a continuum).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stability: Option<Value>,
+    /// The DCM of the body relative to the report's frame (`--frame`): rows are body axes in
+    /// frame coordinates ([`frames::dcm_from_axes`](super::frames::dcm_from_axes)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dcm: Option<[[String; 3]; 3]>,
+    /// Euler angles in degrees relative to the report's frame (`--euler`), in the printed order
+    /// of [`EulerSequence`](super::frames::EulerSequence); `null` for an undecided angle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub euler_deg: Option<[Option<String>; 3]>,
+    /// Initial conditions for a simulator (`solve --export`, [`super::export`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub export: Option<super::export::ExportReport>,
 }
 
 impl From<&PrintedOrientation> for OrientationReport {
@@ -145,6 +157,9 @@ impl From<&PrintedOrientation> for OrientationReport {
             quaternion: o.quaternion.clone(),
             residual: o.residual.clone(),
             stability: None,
+            dcm: None,
+            euler_deg: None,
+            export: None,
         }
     }
 }
@@ -169,6 +184,9 @@ pub struct SolveReport {
     /// Notes: inputs not exactly unit or replaced, continua, spurious roots of `R`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// The conventions of every attitude number above (frame, quaternion order and meaning,
+    /// DCM direction, Euler sequence, units).
+    pub conventions: Conventions,
 }
 
 /// The resultant part of a report. When the float filter proved the counts it also proved that
@@ -303,6 +321,7 @@ pub fn solve_report(
             .map(OrientationReport::from)
             .collect(),
         note: notes(problem, solution),
+        conventions: Conventions::default(),
     }
 }
 
