@@ -417,3 +417,70 @@ pub fn export_csv_rows(report: &SolveReport) -> Vec<String> {
         })
         .collect()
 }
+
+/// The attitude of one equilibrium of the direct problem relative to a named frame, as
+/// certified decimals ([`apply_conventions`]'s counterpart for `equilibria`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Attitude {
+    /// The quaternion relative to the frame, in the options' order.
+    pub quaternion: [String; 4],
+    /// The DCM (rows: body axes in frame coordinates), when asked for.
+    pub dcm: Option<[[String; 3]; 3]>,
+    /// Euler angles in degrees, when asked for (`None` for an undecided angle).
+    pub euler_deg: Option<[Option<String>; 3]>,
+}
+
+/// The attitude of every equilibrium of `s` relative to `options.frame`, from its enclosures.
+pub fn direct_attitudes(
+    s: &super::direct::DirectSolution,
+    options: &FrameOptions,
+    digits: usize,
+) -> Vec<Attitude> {
+    let bits = bits_for(digits);
+    s.equilibria
+        .iter()
+        .map(|e| {
+            let q = frame_quaternion(options.frame, &e.quaternion, bits);
+            let c = dcm_from_axes(options.frame, [&e.alpha, &e.beta, &e.gamma], |x| x.neg());
+            Attitude {
+                quaternion: options.order.arrange(q.map(|x| decimal(&x, digits))),
+                dcm: options
+                    .dcm
+                    .then(|| c.clone().map(|row| row.map(|x| decimal(&x, digits)))),
+                euler_deg: options.euler.map(|sequence| {
+                    euler_angles_deg(&c, sequence)
+                        .map(|a| a.map(|a| decimal_of_interval(&a, digits.min(15))))
+                }),
+            }
+        })
+        .collect()
+}
+
+/// Re-expresses the JSON answer `out` of [`super::direct::report::solution_json`] for `s`
+/// relative to `options.frame`: each equilibrium's `"quaternion"` in the frame and order, with
+/// `"dcm"` and `"euler_deg"` when asked for, and `"conventions"` stated. With the default
+/// options `out` is unchanged.
+pub fn apply_conventions_direct(
+    out: &mut serde_json::Value,
+    s: &super::direct::DirectSolution,
+    options: &FrameOptions,
+    digits: usize,
+) {
+    out["conventions"] =
+        serde_json::to_value(Conventions::new(options)).expect("conventions serialise");
+    if *options == FrameOptions::default() {
+        return;
+    }
+    let attitudes = direct_attitudes(s, options, digits);
+    if let Some(list) = out["equilibria"].as_array_mut() {
+        for (e, a) in list.iter_mut().zip(attitudes) {
+            e["quaternion"] = serde_json::json!(a.quaternion);
+            if let Some(dcm) = a.dcm {
+                e["dcm"] = serde_json::json!(dcm);
+            }
+            if let Some(angles) = a.euler_deg {
+                e["euler_deg"] = serde_json::json!(angles);
+            }
+        }
+    }
+}

@@ -9,7 +9,8 @@ use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
     DirectSolution,
 };
-use resultant_toolkit::gyrostat::Number;
+use resultant_toolkit::gyrostat::export::{apply_conventions_direct, direct_attitudes};
+use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};
 use std::io::{BufRead, Write};
 use std::path::PathBuf;
@@ -54,6 +55,8 @@ pub struct EquilibriaArgs {
     /// JSON lines {"id", "J", "k"} from FILE or - (stdin): one JSON output line per input line.
     #[arg(long, value_name = "FILE|-")]
     batch: Option<String>,
+    #[command(flatten)]
+    frames: crate::gyrostat_cmd::FrameArgs,
 }
 
 /// Arguments of `plot bifurcation`.
@@ -106,7 +109,8 @@ fn exact3(field: &str, v: &[Number; 3]) -> Result<[Rational; 3], CliError> {
 
 use resultant_toolkit::gyrostat::direct::report::{counts_json, decimal, solution_json, verdict};
 
-fn solution_text(s: &DirectSolution, digits: usize) -> String {
+fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> String {
+    let attitudes = direct_attitudes(s, frames, digits);
     let mut t = String::new();
     if let Some(r) = &s.continuum {
         t.push_str(&format!("continuum of equilibria: {r}\n"));
@@ -137,7 +141,16 @@ fn solution_text(s: &DirectSolution, digits: usize) -> String {
         t.push_str(&format!("  alpha      = ({})\n", f(&e.alpha)));
         t.push_str(&format!("  beta       = ({})\n", f(&e.beta)));
         t.push_str(&format!("  gamma      = ({})\n", f(&e.gamma)));
-        t.push_str(&format!("  quaternion = ({})\n", f(&e.quaternion)));
+        let a = &attitudes[i];
+        t.push_str(&format!("  quaternion = ({})\n", a.quaternion.join(", ")));
+        if let Some(dcm) = &a.dcm {
+            let rows: Vec<String> = dcm.iter().map(|r| format!("({})", r.join(", "))).collect();
+            t.push_str(&format!("  dcm        = ({})\n", rows.join(", ")));
+        }
+        if let Some(angles) = &a.euler_deg {
+            let v: Vec<&str> = angles.iter().map(|x| x.as_deref().unwrap_or("undecided")).collect();
+            t.push_str(&format!("  euler_deg  = ({})\n", v.join(", ")));
+        }
         t.push_str(&format!(
             "  residual   = {}\n",
             format_significant(&e.residual, 3)
@@ -168,7 +181,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
                 "--batch takes the cases from its input: no --J, --k or --bifurcations",
             ));
         }
-        return run_batch(src, a.digits);
+        return run_batch(src, a.digits, &a.frames.options());
     }
     let j =
         a.j.as_deref()
@@ -193,8 +206,12 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
     match solve_case(jn, kn, a.digits) {
         Ok(s) => {
             match a.format {
-                EqFormat::Json => println!("{}", solution_json(&s, a.digits)),
-                EqFormat::Text => print!("{}", solution_text(&s, a.digits)),
+                EqFormat::Json => {
+                    let mut o = solution_json(&s, a.digits);
+                    apply_conventions_direct(&mut o, &s, &a.frames.options(), a.digits);
+                    println!("{o}")
+                }
+                EqFormat::Text => print!("{}", solution_text(&s, a.digits, &a.frames.options())),
             }
             Ok(())
         }
@@ -248,7 +265,7 @@ fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {
     }
 }
 
-fn run_batch(src: &str, digits: usize) -> Result<(), CliError> {
+fn run_batch(src: &str, digits: usize, frames: &FrameOptions) -> Result<(), CliError> {
     let reader: Box<dyn BufRead> = if src == "-" {
         Box::new(std::io::BufReader::new(std::io::stdin()))
     } else {
@@ -283,7 +300,11 @@ fn run_batch(src: &str, digits: usize) -> Result<(), CliError> {
                 json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}})
             }
             Ok((j, k)) => match solve_case(j, k, digits) {
-                Ok(s) => solution_json(&s, digits),
+                Ok(s) => {
+                    let mut o = solution_json(&s, digits);
+                    apply_conventions_direct(&mut o, &s, frames, digits);
+                    o
+                }
                 Err(e) => e,
             },
         };

@@ -7,10 +7,12 @@ use crate::{usage, CliError, OutputFormat};
 use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
+use resultant_toolkit::gyrostat::export::{bits_for, export_csv_header, export_csv_rows};
 use resultant_toolkit::gyrostat::{
-    add_stability, count_report, solve_report, Branch, Circle, InputOptions, Moments, Number,
-    Problem, ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
-    UnitStatus,
+    add_stability, apply_conventions, apply_export, count_report, solve_report, Branch, Circle,
+    EulerSequence, FrameOptions, InputOptions, Moments, Number, Orbit, OrbitalFrame, Problem,
+    QuaternionOrder, ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest,
+    SymbolicSystem, UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
 use resultant_toolkit::roots::{Bound, Interval as RootInterval};
@@ -74,6 +76,123 @@ impl CaseArgs {
     }
 }
 
+fn parse_frame(s: &str) -> Result<OrbitalFrame, String> {
+    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+}
+
+fn parse_order(s: &str) -> Result<QuaternionOrder, String> {
+    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+}
+
+fn parse_euler(s: &str) -> Result<EulerSequence, String> {
+    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+}
+
+/// The attitude conventions of the output (`docs/conventions.md`), shared by `solve`,
+/// `equilibria` and their batch modes.
+#[derive(Args, Debug, Clone)]
+pub struct FrameArgs {
+    /// The orbital frame the attitude (quaternion, DCM, --euler angles) is relative to:
+    /// vnc (the paper's alpha, beta, gamma: x along-track, y orbit normal, z radial outward; the
+    /// default), rsw = qsw = lvlh = ntw (x radial outward, y along-track, z orbit normal),
+    /// lvlh-ccsds (x along-track, y minus the orbit normal, z nadir), tnw (x along-track,
+    /// y towards the Earth, z orbit normal). Giving it also prints the DCM (key "dcm":
+    /// v_body = dcm v_frame, rows are body axes in frame coordinates). alpha, beta, gamma and
+    /// k stay body-frame vectors. Applies to every --batch line.
+    #[arg(long, value_name = "FRAME", value_parser = parse_frame)]
+    pub frame: Option<OrbitalFrame>,
+    /// Quaternion order: wxyz (scalar first, the default) or xyzw (scalar last, as scipy, ROS
+    /// and Eigen print it). Either way Hamilton's quaternion (ij = k) of the body relative to
+    /// the frame: v_body = q v_frame q^-1 (frame coordinates to body coordinates), w >= 0.
+    #[arg(long = "quaternion", value_name = "ORDER", default_value = "wxyz", value_parser = parse_order)]
+    pub quaternion: QuaternionOrder,
+    /// Euler angles of the body relative to the frame, in degrees (key "euler_deg"): 321
+    /// (yaw, pitch, roll: dcm = R1(roll) R2(pitch) R3(yaw)), 313 (phi, theta, psi: dcm =
+    /// R3(psi) R1(theta) R3(phi)) or 123 (phi, theta, psi: dcm = R3(psi) R2(theta) R1(phi)).
+    #[arg(long, value_name = "SEQ", value_parser = parse_euler)]
+    pub euler: Option<EulerSequence>,
+}
+
+impl FrameArgs {
+    /// The library's options of these flags.
+    pub fn options(&self) -> FrameOptions {
+        FrameOptions {
+            frame: self.frame.unwrap_or_default(),
+            order: self.quaternion,
+            euler: self.euler,
+            dcm: self.frame.is_some(),
+        }
+    }
+}
+
+/// `--export-format`.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExportFormat {
+    /// The solve JSON with an "export" object in every orientation.
+    Json,
+    /// A header line and one CSV line per orientation (single case only).
+    Csv,
+}
+
+/// `solve --export`: initial conditions for a simulator.
+#[derive(Args, Debug, Clone)]
+pub struct ExportArgs {
+    /// Add the initial conditions of a simulation to every orientation (key "export": the
+    /// attitude quaternion relative to --frame, the body rate omega*beta in rad/s (body frame),
+    /// the rotor momentum omega*k in N m s for J in kg m^2, the orbit rate). Needs the orbit:
+    /// --mean-motion, --altitude-km, or --r with --v.
+    #[arg(long)]
+    pub export: bool,
+    /// The orbit rate omega of the circular orbit, rad/s.
+    #[arg(long = "mean-motion", value_name = "RAD_S", allow_hyphen_values = true)]
+    pub mean_motion: Option<String>,
+    /// The altitude of the circular Earth orbit, km: omega = sqrt(mu/(R_E + H)^3),
+    /// mu = 398600.4418 km^3/s^2, R_E = 6378.137 km.
+    #[arg(long = "altitude-km", value_name = "H", allow_hyphen_values = true)]
+    pub altitude_km: Option<String>,
+    /// Inertial position, km (with --v): the orbit frame is built from r and v, omega =
+    /// |r x v|/|r|^2, and "quaternion_inertial" (the attitude relative to that inertial frame)
+    /// is added. The orbit must be circular: eccentricity <= 1e-3.
+    #[arg(long = "r", value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub r: Option<String>,
+    /// Inertial velocity, km/s (with --r).
+    #[arg(long = "v", value_name = "X,Y,Z", allow_hyphen_values = true)]
+    pub v: Option<String>,
+    /// The export's format: json or csv (csv: a header and one line per orientation).
+    #[arg(long = "export-format", value_enum, default_value_t = ExportFormat::Json)]
+    pub export_format: ExportFormat,
+}
+
+impl ExportArgs {
+    /// The orbit of `--export`, `None` without it; usage errors for orbit options without
+    /// `--export`, for none or several of them, and for bad values.
+    pub fn orbit(&self, digits: usize) -> Result<Option<Orbit>, CliError> {
+        if !self.export {
+            for (given, name) in [
+                (self.mean_motion.is_some(), "mean-motion"),
+                (self.altitude_km.is_some(), "altitude-km"),
+                (self.r.is_some(), "r"),
+                (self.v.is_some(), "v"),
+                (self.export_format != ExportFormat::Json, "export-format"),
+            ] {
+                if given {
+                    return Err(usage(format!("--{name} needs --export")));
+                }
+            }
+            return Ok(None);
+        }
+        Orbit::from_flags(
+            self.mean_motion.as_deref(),
+            self.altitude_km.as_deref(),
+            self.r.as_deref(),
+            self.v.as_deref(),
+            bits_for(digits),
+        )
+        .map(Some)
+        .map_err(|e| usage(e.to_string()))
+    }
+}
+
 /// The output formats of `count` and `solve` (LaTeX is `resultant`'s only).
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 pub enum CaseFormat {
@@ -130,6 +249,10 @@ pub struct SolveSettings {
     pub resultant: ResultantDetail,
     /// Add the stability analysis to every orientation (`--stability`).
     pub stability: bool,
+    /// The attitude conventions (`--frame`, `--quaternion`, `--euler`).
+    pub frame: FrameOptions,
+    /// The orbit of `--export`.
+    pub export: Option<Orbit>,
 }
 
 /// Solves `p` and arranges the report (`id` first in batch mode).
@@ -153,6 +276,10 @@ pub fn solve_case(
     let mut report = solve_report(p, &solution, k_beta, &options);
     if settings.stability || stability {
         add_stability(&mut report, p, k_beta, settings.digits);
+    }
+    apply_conventions(&mut report, &solution, &settings.frame);
+    if let Some(orbit) = &settings.export {
+        apply_export(&mut report, &solution, &settings.frame, orbit);
     }
     report
 }
@@ -216,6 +343,16 @@ fn print_text(p: &Problem, report: &SolveReport, show_resultant: bool) {
     if let Some(n) = &report.note {
         println!("note: {n}");
     }
+    let c = &report.conventions;
+    if c.frame != "vnc" || c.quaternion_order != "wxyz" || c.euler.is_some() {
+        println!(
+            "attitude relative to {} ({}); quaternion {} (Hamilton, v_body = q v_frame q^-1){}",
+            c.frame,
+            c.frame_axes,
+            c.quaternion_order,
+            c.euler.map_or(String::new(), |e| format!("; Euler {e} in degrees"))
+        );
+    }
     for (i, o) in report.orientations.iter().enumerate() {
         println!();
         let branch = o.branch;
@@ -245,6 +382,27 @@ fn print_text(p: &Problem, report: &SolveReport, show_resultant: bool) {
         ];
         for (key, vals) in rows {
             println!("  {key:<10} = ({})", vals.join(", "));
+        }
+        if let Some(dcm) = &o.dcm {
+            let rows: Vec<String> = dcm.iter().map(|r| format!("({})", r.join(", "))).collect();
+            println!("  dcm        = ({})", rows.join(", "));
+        }
+        if let Some(angles) = &o.euler_deg {
+            let a: Vec<&str> = angles.iter().map(|a| a.as_deref().unwrap_or("undecided")).collect();
+            println!("  euler_deg  = ({})", a.join(", "));
+        }
+        if let Some(e) = &o.export {
+            println!(
+                "  export     : frame {}, quaternion ({}), omega_body_rad_s ({}), rotor_momentum_Nms ({}), orbit_rate_rad_s {}",
+                e.frame,
+                e.quaternion.join(", "),
+                e.omega_body_rad_s.join(", "),
+                e.rotor_momentum_nms.join(", "),
+                e.orbit_rate_rad_s
+            );
+            if let Some(qi) = &e.quaternion_inertial {
+                println!("  export     : quaternion_inertial ({})", qi.join(", "));
+            }
         }
         println!("  residual   = {}", o.residual);
     }
@@ -278,6 +436,8 @@ pub fn run_example(args: &ExampleArgs) -> Result<(), CliError> {
         path: SolvePath::Auto,
         resultant: ResultantDetail::Exact,
         stability: false,
+        frame: FrameOptions::default(),
+        export: None,
     };
     let zero = Rational::from(0u32);
     let report = solve_case(&p, &zero, &settings, None, false);
@@ -354,6 +514,10 @@ pub struct SolveArgs {
     /// Output format: text for a person, json for a machine (--batch always writes JSON lines).
     #[arg(long, value_enum, default_value_t = CaseFormat::Text)]
     pub format: CaseFormat,
+    #[command(flatten)]
+    pub frames: FrameArgs,
+    #[command(flatten)]
+    pub export: ExportArgs,
 }
 
 pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
@@ -363,7 +527,15 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
         path: args.path.into(),
         resultant: args.resultant.into(),
         stability: args.stability,
+        frame: args.frames.options(),
+        export: args.export.orbit(args.digits)?,
     };
+    let csv = args.export.export && args.export.export_format == ExportFormat::Csv;
+    if csv && args.batch.is_some() {
+        return Err(usage(
+            "--export-format csv is for a single case (--batch writes JSON lines)".to_string(),
+        ));
+    }
     if let Some(file) = &args.batch {
         let stdout = std::io::stdout();
         let mut out = stdout.lock();
@@ -391,6 +563,19 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
     let k_beta =
         parse_number(&args.k_beta).map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
     let report = solve_case(&p, &k_beta, &settings, None, false);
+    if csv {
+        println!(
+            "{}",
+            export_csv_header(
+                settings.frame.order,
+                settings.export.as_ref().is_some_and(|o| o.inertial.is_some())
+            )
+        );
+        for row in export_csv_rows(&report) {
+            println!("{row}");
+        }
+        return Ok(());
+    }
     match args.format {
         CaseFormat::Json => println!("{}", to_json_line(&report)?),
         CaseFormat::Text => print_text(&p, &report, false),

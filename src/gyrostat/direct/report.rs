@@ -100,6 +100,8 @@ pub fn solution_json(s: &DirectSolution, digits: usize) -> Value {
     if let Some(reason) = &s.continuum {
         out["continuum_reason"] = Value::String(reason.clone());
     }
+    out["conventions"] = serde_json::to_value(crate::gyrostat::frames::Conventions::default())
+        .expect("conventions serialise");
     out
 }
 
