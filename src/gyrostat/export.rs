@@ -138,7 +138,11 @@ impl Orbit {
     /// `beta = h/|h|`, `alpha = beta x gamma` and the rate `|h| / |r|^2`, enclosed. Rejects
     /// `r = 0`, `r` parallel to `v` and an eccentricity above [`MAX_ECCENTRICITY`] (for
     /// `mu = 398600.4418 km^3/s^2`).
-    pub fn from_state(r: &[Rational; 3], v: &[Rational; 3], bits: u64) -> Result<Self, ExportError> {
+    pub fn from_state(
+        r: &[Rational; 3],
+        v: &[Rational; 3],
+        bits: u64,
+    ) -> Result<Self, ExportError> {
         let dot = |a: &[Rational; 3], b: &[Rational; 3]| -> Rational {
             &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
         };
@@ -153,7 +157,10 @@ impl Orbit {
         ];
         let hh = dot(&h, &h);
         if hh == 0u32 {
-            return Err(bad("v", "the velocity is zero or parallel to r (no orbit plane)"));
+            return Err(bad(
+                "v",
+                "the velocity is zero or parallel to r (no orbit plane)",
+            ));
         }
         // the eccentricity vector e = ((v^2 - mu/|r|) r - (r.v) v) / mu, checked in f64 (a
         // tolerance, not a proof)
@@ -174,7 +181,9 @@ impl Orbit {
             ));
         }
         let prec = bits + 40;
-        let norm_r = RationalInterval::point(rr.clone()).sqrt(prec).expect("positive");
+        let norm_r = RationalInterval::point(rr.clone())
+            .sqrt(prec)
+            .expect("positive");
         let norm_h = RationalInterval::point(hh).sqrt(prec).expect("positive");
         let unit = |v: &[Rational; 3], n: &RationalInterval| -> Option<IVec3> {
             Some([
@@ -229,9 +238,7 @@ impl Orbit {
             return Orbit::from_altitude_km(&rational("altitude-km", h)?, bits);
         }
         match (r, v) {
-            (Some(r), Some(v)) => {
-                Orbit::from_state(&rational3("r", r)?, &rational3("v", v)?, bits)
-            }
+            (Some(r), Some(v)) => Orbit::from_state(&rational3("r", r)?, &rational3("v", v)?, bits),
             (Some(_), None) => Err(bad("v", "--r needs --v (the inertial velocity, km/s)")),
             _ => Err(bad("r", "--v needs --r (the inertial position, km)")),
         }
@@ -272,7 +279,9 @@ pub fn apply_conventions(report: &mut SolveReport, solution: &Solution, options:
         let enclosure = solved.enclosures();
         if frame != OrbitalFrame::Vnc {
             o.quaternion = match &enclosure {
-                Some(e) => frame_quaternion(frame, &e.quaternion, bits).map(|c| decimal(&c, digits)),
+                Some(e) => {
+                    frame_quaternion(frame, &e.quaternion, bits).map(|c| decimal(&c, digits))
+                }
                 None => [0; 4].map(|_| UNDECIDED.to_string()),
             };
         }
@@ -405,7 +414,8 @@ pub fn export_csv_rows(report: &SolveReport) -> Vec<String> {
         .enumerate()
         .filter_map(|(i, o)| {
             let e = o.export.as_ref()?;
-            let mut cells: Vec<String> = vec![(i + 1).to_string(), o.realises.into(), e.frame.into()];
+            let mut cells: Vec<String> =
+                vec![(i + 1).to_string(), o.realises.into(), e.frame.into()];
             cells.extend(e.quaternion.iter().map(|s| field(s)));
             cells.extend(e.omega_body_rad_s.iter().map(|s| field(s)));
             cells.extend(e.rotor_momentum_nms.iter().map(|s| field(s)));

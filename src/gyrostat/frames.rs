@@ -33,7 +33,9 @@
 
 use super::frame::IVec3;
 use super::solution::SolvedOrientation;
-use crate::exact::{f64_exact, rational_to_f64_ceil, rational_to_f64_floor, Rational, RationalInterval};
+use crate::exact::{
+    f64_exact, rational_to_f64_ceil, rational_to_f64_floor, Rational, RationalInterval,
+};
 use crate::interval::{Dd, Interval};
 use serde::Serialize;
 use std::fmt;
@@ -391,7 +393,10 @@ fn three<T>(v: &[T; 3], f: impl Fn(&T) -> Option<RationalInterval>) -> Option<IV
     Some([f(&v[0])?, f(&v[1])?, f(&v[2])?])
 }
 
-fn four<T>(v: &[T; 4], f: impl Fn(&T) -> Option<RationalInterval>) -> Option<[RationalInterval; 4]> {
+fn four<T>(
+    v: &[T; 4],
+    f: impl Fn(&T) -> Option<RationalInterval>,
+) -> Option<[RationalInterval; 4]> {
     Some([f(&v[0])?, f(&v[1])?, f(&v[2])?, f(&v[3])?])
 }
 

@@ -20,9 +20,9 @@
 pub mod batch_line;
 mod circle;
 pub mod direct;
+pub mod export;
 mod fast;
 mod fast_precise;
-pub mod export;
 mod frame;
 pub mod frames;
 mod input;
@@ -38,9 +38,11 @@ mod system;
 
 pub use batch_line::{parse_batch_line, BatchCase, BatchLineError};
 pub use circle::Circle;
+pub use export::{apply_conventions, apply_export, ExportError, ExportReport, Orbit};
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
+pub use frames::{Conventions, EulerSequence, FrameOptions, OrbitalFrame, QuaternionOrder};
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
     add_stability, count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,
@@ -55,6 +57,4 @@ pub use sweep::{
     SweepConfig, SweepError, SweepRecord, SweepTarget, CSV_HEADER, MAX_DIRECTIONS,
 };
 pub use symbolic::{Moments, SymbolicSystem};
-pub use export::{apply_conventions, apply_export, ExportError, ExportReport, Orbit};
-pub use frames::{Conventions, EulerSequence, FrameOptions, OrbitalFrame, QuaternionOrder};
 pub use system::{primitive_resultant, ReducedSystem, XYPoly};

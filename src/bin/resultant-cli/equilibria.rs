@@ -148,7 +148,10 @@ fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> St
             t.push_str(&format!("  dcm        = ({})\n", rows.join(", ")));
         }
         if let Some(angles) = &a.euler_deg {
-            let v: Vec<&str> = angles.iter().map(|x| x.as_deref().unwrap_or("undecided")).collect();
+            let v: Vec<&str> = angles
+                .iter()
+                .map(|x| x.as_deref().unwrap_or("undecided"))
+                .collect();
             t.push_str(&format!("  euler_deg  = ({})\n", v.join(", ")));
         }
         t.push_str(&format!(

@@ -77,15 +77,18 @@ impl CaseArgs {
 }
 
 fn parse_frame(s: &str) -> Result<OrbitalFrame, String> {
-    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+    s.parse()
+        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
 }
 
 fn parse_order(s: &str) -> Result<QuaternionOrder, String> {
-    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+    s.parse()
+        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
 }
 
 fn parse_euler(s: &str) -> Result<EulerSequence, String> {
-    s.parse().map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+    s.parse()
+        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
 }
 
 /// The attitude conventions of the output (`docs/conventions.md`), shared by `solve`,
@@ -350,7 +353,8 @@ fn print_text(p: &Problem, report: &SolveReport, show_resultant: bool) {
             c.frame,
             c.frame_axes,
             c.quaternion_order,
-            c.euler.map_or(String::new(), |e| format!("; Euler {e} in degrees"))
+            c.euler
+                .map_or(String::new(), |e| format!("; Euler {e} in degrees"))
         );
     }
     for (i, o) in report.orientations.iter().enumerate() {
@@ -388,7 +392,10 @@ fn print_text(p: &Problem, report: &SolveReport, show_resultant: bool) {
             println!("  dcm        = ({})", rows.join(", "));
         }
         if let Some(angles) = &o.euler_deg {
-            let a: Vec<&str> = angles.iter().map(|a| a.as_deref().unwrap_or("undecided")).collect();
+            let a: Vec<&str> = angles
+                .iter()
+                .map(|a| a.as_deref().unwrap_or("undecided"))
+                .collect();
             println!("  euler_deg  = ({})", a.join(", "));
         }
         if let Some(e) = &o.export {
@@ -568,7 +575,10 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
             "{}",
             export_csv_header(
                 settings.frame.order,
-                settings.export.as_ref().is_some_and(|o| o.inertial.is_some())
+                settings
+                    .export
+                    .as_ref()
+                    .is_some_and(|o| o.inertial.is_some())
             )
         );
         for row in export_csv_rows(&report) {
