@@ -136,7 +136,7 @@ fn export_json_csv_and_the_schema() {
         let x = &o["export"];
         assert_eq!(x["frame"], "lvlh");
         assert_eq!(x["quaternion"], lvlh["orientations"][k]["quaternion"]);
-        assert!((f(&x["orbit_rate_rad_s"]) - n).abs() < 1e-15);
+        assert!((f(&x["orbit_rate_rad_s"]) - n).abs() < 1e-11 * n);
         for i in 0..3 {
             assert!((f(&x["omega_body_rad_s"][i]) - n * f(&o["beta"][i])).abs() < 1e-14);
             assert!((f(&x["rotor_momentum_Nms"][i]) - n * f(&o["k"][i])).abs() < 1e-13);

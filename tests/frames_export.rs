@@ -219,7 +219,7 @@ fn quaternion_dcm_and_euler_angles_agree_in_every_frame() {
                         QuaternionOrder::Xyzw => [q[3], q[0], q[1], q[2]],
                     };
                     assert!(q[0] >= 0.0, "w >= 0");
-                    let dcm = o.dcm.as_ref().unwrap().map(|row| row.map(|s| num(&s)));
+                    let dcm = o.dcm.clone().unwrap().map(|row| row.map(|s| num(&s)));
                     // the DCM is C P: C = [alpha | beta | gamma], P the frame's permutation
                     let c =
                         [0, 1, 2].map(|i| [num(&b.alpha[i]), num(&b.beta[i]), num(&b.gamma[i])]);
