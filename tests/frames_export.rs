@@ -380,6 +380,7 @@ fn exported_state_stays_at_rest_in_the_orbital_frame() {
         let kicked = [w0[0] + 1e-10 * n, w0[1], w0[2]];
         let growth = drift(j, h, n, p0, kicked, vnc, c0, 2) / 1e-10;
         let allowed = 1e-9f64.max(1e-13 * growth);
+        println!("drift over two orbits {at_rest:.2e}, growth factor {growth:.2e}");
         assert!(
             at_rest < allowed,
             "exported equilibrium drifted by {at_rest:e} (growth factor {growth:e})"
