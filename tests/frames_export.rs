@@ -434,17 +434,23 @@ fn report_vnc_quaternion(
 
 #[test]
 fn bad_orbits_are_rejected_with_the_option_named() {
-    let cases: [(Option<&str>, Option<&str>, Option<&str>, Option<&str>, &str); 8] = [
-        (None, None, None, None, "--export"),
-        (Some("0.001"), Some("500"), None, None, "--export"),
-        (Some("0"), None, None, None, "--mean-motion"),
-        (Some("x"), None, None, None, "--mean-motion"),
-        (None, Some("-6378.137"), None, None, "--altitude-km"),
-        (None, None, Some("7000,0,0"), None, "--v"),
-        (None, None, Some("7000,0,0"), Some("0,9,0"), "--v"),
-        (None, None, Some("7000,0"), Some("0,7.5,0"), "--r"),
+    type Flags<'a> = (
+        Option<&'a str>,
+        Option<&'a str>,
+        Option<&'a str>,
+        Option<&'a str>,
+    );
+    let cases: [(Flags, &str); 8] = [
+        ((None, None, None, None), "--export"),
+        ((Some("0.001"), Some("500"), None, None), "--export"),
+        ((Some("0"), None, None, None), "--mean-motion"),
+        ((Some("x"), None, None, None), "--mean-motion"),
+        ((None, Some("-6378.137"), None, None), "--altitude-km"),
+        ((None, None, Some("7000,0,0"), None), "--v"),
+        ((None, None, Some("7000,0,0"), Some("0,9,0")), "--v"),
+        ((None, None, Some("7000,0"), Some("0,7.5,0")), "--r"),
     ];
-    for (n, h, r, v, field) in cases {
+    for ((n, h, r, v), field) in cases {
         let e = Orbit::from_flags(n, h, r, v, 64).unwrap_err();
         assert!(e.to_string().starts_with(field), "{e}");
     }

@@ -174,7 +174,7 @@ impl Orbit {
             .map(|i| ((v2 - mu / rn) * rf[i] - rv * vf[i]) / mu)
             .collect();
         let ecc = (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]).sqrt();
-        if !(ecc <= MAX_ECCENTRICITY) {
+        if ecc.is_nan() || ecc > MAX_ECCENTRICITY {
             return Err(bad(
                 "v",
                 format!("the orbit of (r, v) is not circular: eccentricity {ecc:.3e} > {MAX_ECCENTRICITY:e} (for mu = {MU_EARTH_KM3_S2} km^3/s^2; the circular speed at |r| = {rn:.6} km is {:.9} km/s)", (mu / rn).sqrt()),

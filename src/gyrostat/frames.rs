@@ -630,7 +630,7 @@ mod tests {
     fn frame_quaternions_rotate_by_the_permutation() {
         for f in OrbitalFrame::ALL {
             let (u, s2) = f.quaternion_from_vnc();
-            let q = u.map(|c| Rational::from(c));
+            let q = u.map(Rational::from);
             // R(q) = (w^2 - |v|^2) I + 2 v v^T + 2 w [v x], times s^2
             let (w, v) = (&q[0], [&q[1], &q[2], &q[3]]);
             let vv: Rational = v.iter().map(|c| *c * *c).sum();
