@@ -43,6 +43,16 @@ use std::str::FromStr;
 
 /// A local orbital frame, as a signed permutation of VNC `(alpha, beta, gamma)` (PROBLEM.md
 /// section 6; Orekit's `LOFType` definitions on a circular orbit).
+///
+/// ```
+/// use resultant_toolkit::gyrostat::OrbitalFrame;
+/// let f: OrbitalFrame = "lvlh-ccsds".parse().unwrap();
+/// // x = alpha, y = -beta, z = -gamma
+/// assert_eq!(f.axes(), [(0, 1), (1, -1), (2, -1)]);
+/// assert_eq!(f.matrix(), [[1, 0, 0], [0, -1, 0], [0, 0, -1]]);
+/// assert_eq!(f.to_string(), "lvlh-ccsds");
+/// assert!("LVLH".parse::<OrbitalFrame>().is_err()); // the names are exact
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum OrbitalFrame {
     /// Velocity, Normal, Co-normal: `(alpha, beta, gamma)`, the paper's frame (the default).
