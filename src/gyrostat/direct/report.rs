@@ -101,6 +101,8 @@ pub fn solution_json(s: &DirectSolution, digits: usize) -> Value {
         out["continuum_reason"] = Value::String(reason.clone());
         out["continua"] = continua_json(s, digits);
     }
+    out["conventions"] = serde_json::to_value(crate::gyrostat::frames::Conventions::default())
+        .expect("conventions serialise");
     out
 }
 
