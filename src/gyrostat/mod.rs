@@ -23,6 +23,7 @@ pub mod direct;
 mod fast;
 mod fast_precise;
 mod frame;
+pub mod inertia;
 mod input;
 mod regions;
 pub mod report;

@@ -8,7 +8,7 @@ use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
-    add_stability, count_report, solve_report, Branch, Circle, InputOptions, Moments, Number,
+    add_stability, count_report, inertia::{InertiaTensor, PrincipalAxes}, solve_report, Branch, Circle, InputOptions, Moments, Number,
     Problem, ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
     UnitStatus,
 };
@@ -20,8 +20,26 @@ use serde_json::{json, Value};
 #[derive(Args, Debug, Clone)]
 pub struct CaseArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 < J2 < J3 (integers, fractions like 3/7, decimals).
+    /// In any order: the moments are then sorted, the body axes permuted (a rotation, a with
+    /// them) and the answers given in your axes again, with a note.
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: Option<String>,
+    /// Instead of --J: the full inertia tensor in your body axes, its matrix entries
+    /// Ixx,Iyy,Izz,Ixy,Ixz,Iyz (a product of inertia P_xy = int x y dm is Ixy = -P_xy). The
+    /// problem is solved in the principal axes (exact when the tensor is diagonal or its
+    /// eigenvalues and eigenvectors are rational, otherwise for the principal frame as rounded to
+    /// rationals, with a note) and alpha, beta, gamma, k and the quaternion are rotated back.
+    #[arg(
+        allow_hyphen_values = true,
+        long = "inertia",
+        value_name = "Ixx,Iyy,Izz,Ixy,Ixz,Iyz",
+        conflicts_with = "j"
+    )]
+    pub inertia: Option<String>,
+    /// Accept an --inertia tensor whose largest principal moment exceeds the sum of the other
+    /// two (J3 > J1 + J2: no rigid body has one).
+    #[arg(long = "allow-nonphysical")]
+    pub allow_nonphysical: bool,
     /// Body-fixed unit vector a = a1,a2,a3.
     #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
     pub a: Option<String>,
@@ -51,7 +69,66 @@ pub fn split3(field: &str, s: &str) -> Result<[Number; 3], CliError> {
 }
 
 impl CaseArgs {
+    /// The problem as solved (in the principal axes).
     pub fn problem(&self) -> Result<Problem, CliError> {
+        Ok(self.problem_and_axes()?.0)
+    }
+
+    /// The problem in the principal axes, and the rotation from the user's body axes when it is
+    /// not the identity (`--J` unsorted, or `--inertia`).
+    pub fn problem_and_axes(&self) -> Result<(Problem, Option<PrincipalAxes>), CliError> {
+        let need = |v: &Option<String>, name: &str| -> Result<String, CliError> {
+            v.clone().ok_or_else(|| {
+                CliError::Usage(format!("missing --{name}: a case needs --J (or --inertia), --a and --b"))
+            })
+        };
+        let options = InputOptions {
+            normalize: self.normalize,
+        };
+        let sized = |field: &str, v: [Number; 3]| -> Result<[Number; 3], CliError> {
+            check_number_sizes(&v).map_err(|m| CliError::Usage(format!("--{field} {m}")))?;
+            Ok(v)
+        };
+        let axes = if let Some(text) = &self.inertia {
+            let parts: Vec<Number> = text.split(',').map(|t| Number::Text(t.trim().to_string())).collect();
+            for chunk in parts.chunks(3) {
+                let three: [Number; 3] = std::array::from_fn(|i| chunk.get(i).cloned().unwrap_or(Number::Text("0".into())));
+                sized("inertia", three)?;
+            }
+            let t = InertiaTensor::parse(text).map_err(|e| CliError::Usage(format!("--{e}")))?;
+            t.check_physical(self.allow_nonphysical)
+                .map_err(|e| CliError::Usage(format!("--{e}")))?;
+            t.principal().map_err(|e| CliError::Usage(format!("--{e}")))?
+        } else {
+            match self.problem_as_given() {
+                Err(CliError::Usage(m)) if m.contains("not strictly increasing") => {
+                    let j = sized("J", split3("J", &need(&self.j, "J")?)?)?;
+                    let t = InertiaTensor::from_numbers([
+                        j[0].clone(),
+                        j[1].clone(),
+                        j[2].clone(),
+                        Number::Exact(Rational::from(0u32)),
+                        Number::Exact(Rational::from(0u32)),
+                        Number::Exact(Rational::from(0u32)),
+                    ])
+                    .map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?;
+                    t.principal().map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?
+                }
+                other => return other.map(|p| (p, None)),
+            }
+        };
+        let p = axes
+            .problem(
+                sized("a", split3("a", &need(&self.a, "a")?)?)?,
+                sized("b", split3("b", &need(&self.b, "b")?)?)?,
+                options,
+            )
+            .map_err(|e| CliError::Usage(e.to_string()))?;
+        Ok((p, (!axes.is_identity()).then_some(axes)))
+    }
+
+    /// `--J`, `--a`, `--b` exactly as given.
+    fn problem_as_given(&self) -> Result<Problem, CliError> {
         let need = |v: &Option<String>, name: &str| -> Result<String, CliError> {
             v.clone().ok_or_else(|| {
                 CliError::Usage(format!("missing --{name}: a case needs --J, --a and --b"))
@@ -140,12 +217,28 @@ pub fn solve_case(
     id: Option<Value>,
     stability: bool,
 ) -> SolveReport {
+    solve_case_in_axes(p, None, k_beta, settings, id, stability)
+}
+
+/// [`solve_case`] with the answers rotated from the principal axes of `p` to the user's body
+/// axes (`axes`), and the note saying so.
+pub fn solve_case_in_axes(
+    p: &Problem,
+    axes: Option<&PrincipalAxes>,
+    k_beta: &Rational,
+    settings: &SolveSettings,
+    id: Option<Value>,
+    stability: bool,
+) -> SolveReport {
     let request = SolveRequest {
         k_beta: k_beta.clone(),
         digits: settings.digits,
         path: settings.path,
     };
-    let solution = p.solve(&request);
+    let mut solution = p.solve(&request);
+    if let Some(axes) = axes {
+        solution = axes.rotate_solution(p, &solution, k_beta);
+    }
     let options = ReportOptions {
         resultant: settings.resultant,
         id,
@@ -153,6 +246,12 @@ pub fn solve_case(
     let mut report = solve_report(p, &solution, k_beta, &options);
     if settings.stability || stability {
         add_stability(&mut report, p, k_beta, settings.digits);
+    }
+    if let Some(note) = axes.and_then(PrincipalAxes::note) {
+        report.note = Some(match report.note.take() {
+            Some(n) => format!("{n}; {note}"),
+            None => note,
+        });
     }
     report
 }
@@ -326,7 +425,7 @@ pub struct SolveArgs {
     pub case: CaseArgs,
     /// Solve many cases: one JSON object per line from FILE (`-` for standard input), one JSON
     /// line out per input, in input order.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "inertia"])]
     pub batch: Option<String>,
     /// Worker threads for --batch (output order is unchanged).
     #[arg(long, default_value_t = 1)]
@@ -387,10 +486,10 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
             normalize,
         );
     }
-    let p = args.case.problem()?;
+    let (p, axes) = args.case.problem_and_axes()?;
     let k_beta =
         parse_number(&args.k_beta).map_err(|e| CliError::Usage(format!("--k-beta: {e}")))?;
-    let report = solve_case(&p, &k_beta, &settings, None, false);
+    let report = solve_case_in_axes(&p, axes.as_ref(), &k_beta, &settings, None, false);
     match args.format {
         CaseFormat::Json => println!("{}", to_json_line(&report)?),
         CaseFormat::Text => print_text(&p, &report, false),
@@ -406,7 +505,7 @@ pub struct CountArgs {
     /// Count many cases: the JSON-lines input of `solve --batch` from FILE (`-` for standard
     /// input); one line out per input, in input order:
     /// {"id", "ok": true, "counts": {..}, "continuum", "proved_by": "filter"|"exact"}.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "intervals", "no_filter"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "inertia", "intervals", "no_filter"])]
     pub batch: Option<String>,
     /// Worker threads for --batch (output order is unchanged).
     #[arg(long, default_value_t = 1)]
@@ -465,7 +564,8 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
             args.case.normalize,
         );
     }
-    let p = args.case.problem()?;
+    let (p, axes) = args.case.problem_and_axes()?;
+    let axes_note = axes.as_ref().and_then(PrincipalAxes::note);
     let intervals = args
         .intervals
         .iter()
@@ -502,7 +602,8 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
                    "path": if args.no_filter || declined.is_some() { "exact" } else { "filter" },
                    "filter_declined": declined.map(|w| w.to_string()),
                    "input": {"J": input.j, "a": input.a, "b": input.b}});
-            let normalized = normalized_lines(&p);
+            let mut normalized = normalized_lines(&p);
+            normalized.extend(axes_note.clone());
             if !normalized.is_empty() {
                 out["note"] = json!(normalized.join("; "));
             }
@@ -511,6 +612,9 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
         CaseFormat::Text => {
             for line in normalized_lines(&p) {
                 println!("{line}");
+            }
+            if let Some(n) = &axes_note {
+                println!("note: {n}");
             }
             match c.real_roots {
                 Some(n) => println!("distinct real roots of R: {n}"),

@@ -82,7 +82,11 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
             "--format latex is not available for stability; use text or json",
         ));
     }
-    let p = args.case.problem()?;
+    let (p, axes) = args.case.problem_and_axes()?;
+    // the verdicts, the eigenvalues of C and the k.beta ranges do not depend on the body axes
+    if let Some(note) = axes.as_ref().and_then(|a| a.note()) {
+        eprintln!("note: {note}");
+    }
     let k_beta = parse_k_beta(&args.k_beta)?;
     let (list, continuum) = reports(&p, &k_beta, args.digits)?;
     let d = args.digits;
@@ -209,7 +213,11 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
 
 /// Runs `plot stability`.
 pub fn run_plot_stability(args: &PlotStabilityArgs) -> Result<(), CliError> {
-    let p = args.case.problem()?;
+    let (p, axes) = args.case.problem_and_axes()?;
+    // the verdicts, the eigenvalues of C and the k.beta ranges do not depend on the body axes
+    if let Some(note) = axes.as_ref().and_then(|a| a.note()) {
+        eprintln!("note: {note}");
+    }
     let k_beta = parse_k_beta(&args.k_beta)?;
     let (list, _) = reports(&p, &k_beta, 8)?;
     if list.is_empty() {
