@@ -30,3 +30,5 @@ pub mod poly;
 pub mod resultant;
 pub mod roots;
 pub mod rotation;
+#[cfg(feature = "nalgebra")]
+pub mod nalgebra_interop;

@@ -10,6 +10,7 @@ mod decimal;
 mod decimal_fast;
 mod parse;
 mod rational_interval;
+pub mod serde_rational;
 mod unit;
 
 pub use convert::{

@@ -2,17 +2,62 @@
 //! evaluated on an isolating interval of an algebraic number.
 
 use malachite::Rational;
+use serde::{Deserialize, Serialize};
+use std::fmt;
 
 /// The closed interval `[lo, hi]`, `lo <= hi`, with rational ends.
 ///
 /// Every operation returns an interval containing all results of the operation on points of
 /// the operands (inclusion isotonicity); ends are exact, so no rounding error enters.
-#[derive(Debug, Clone, PartialEq, Eq)]
+///
+/// Serde: `{"lo": "p/q", "hi": "p/q"}` (exact strings); reading checks `lo <= hi`. `Display`
+/// prints `[lo, hi]` exactly.
+///
+/// ```
+/// use resultant_toolkit::exact::{ratio, RationalInterval};
+/// let i = RationalInterval::new(ratio(1, 3), ratio(1, 2));
+/// assert_eq!(i.to_string(), "[1/3, 1/2]");
+/// let text = serde_json::to_string(&i).unwrap();
+/// assert_eq!(text, r#"{"lo":"1/3","hi":"1/2"}"#);
+/// assert_eq!(serde_json::from_str::<RationalInterval>(&text).unwrap(), i);
+/// assert!(serde_json::from_str::<RationalInterval>(r#"{"lo":"1","hi":"0"}"#).is_err());
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "RawInterval")]
 pub struct RationalInterval {
     /// Lower end.
+    #[serde(with = "super::serde_rational")]
     pub lo: Rational,
     /// Upper end.
+    #[serde(with = "super::serde_rational")]
     pub hi: Rational,
+}
+
+/// The unchecked serde form of a [`RationalInterval`].
+#[derive(Deserialize)]
+struct RawInterval {
+    #[serde(with = "super::serde_rational")]
+    lo: Rational,
+    #[serde(with = "super::serde_rational")]
+    hi: Rational,
+}
+
+impl TryFrom<RawInterval> for RationalInterval {
+    type Error = String;
+    fn try_from(r: RawInterval) -> Result<Self, String> {
+        if r.lo <= r.hi {
+            Ok(RationalInterval { lo: r.lo, hi: r.hi })
+        } else {
+            Err(format!("interval with lo = {} > hi = {}", r.lo, r.hi))
+        }
+    }
+}
+
+impl fmt::Display for RationalInterval {
+    /// `[lo, hi]`, both ends exact.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{}, {}]", self.lo, self.hi)
+    }
 }
 
 impl RationalInterval {

@@ -82,7 +82,7 @@ pub enum FilterFailure {
 ///
 /// Guarantee: the exact equilibrium (for the exact rational inputs) lies inside every
 /// enclosure. Typical widths are `1e-15 .. 1e-13` relative for well-conditioned roots.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FloatOrientation {
     /// `b`, the mirror, or both (`a_beta = 0`).
     pub realises: Realises,

@@ -42,7 +42,7 @@ use crate::interval::{dd_two_prod as two_prod, dd_two_sum as two_sum, Dd, Interv
 /// (increasing `y`), with the same `realises`; each enclosure lies within the corresponding
 /// `f64` one up to rounding (both contain the same exact value). Typical relative widths:
 /// `1e-31 .. 1e-28` for well-conditioned roots.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct PreciseOrientation {
     /// `b`, the mirror, or both (`a_beta = 0`).
     pub realises: Realises,

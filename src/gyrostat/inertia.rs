@@ -99,9 +99,26 @@ fn err(kind: InertiaErrorKind, message: String) -> InertiaError {
 /// assert_eq!(axes.moments().map(|m| m.to_string()), ["1", "2", "3"]);
 /// assert!(axes.kind().is_exact());
 /// ```
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serde: `{"matrix": [[..], [..], [..]]}`, exact strings; reading takes the upper triangle.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "TensorRepr")]
 pub struct InertiaTensor {
+    #[serde(rename = "matrix")]
+    #[serde(with = "crate::exact::serde_rational::matrix3")]
     m: Mat3,
+}
+
+#[derive(serde::Deserialize)]
+struct TensorRepr {
+    #[serde(with = "crate::exact::serde_rational::matrix3")]
+    matrix: Mat3,
+}
+
+impl From<TensorRepr> for InertiaTensor {
+    fn from(r: TensorRepr) -> Self {
+        InertiaTensor::from_matrix(&r.matrix)
+    }
 }
 
 fn resolve(n: &Number) -> Result<Rational, String> {
@@ -254,8 +271,10 @@ impl InertiaTensor {
     }
 }
 
-/// How exact a [`PrincipalAxes`] is.
-#[derive(Debug, Clone, PartialEq)]
+/// How exact a [`PrincipalAxes`] is (serde, write only: `"permutation"`, `"exact"` or
+/// `{"rounded": {..}}`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum PrincipalKind {
     /// A diagonal tensor: the rotation is a signed permutation (the identity when the moments
     /// are already ascending), everything exact.
@@ -269,6 +288,7 @@ pub enum PrincipalKind {
         /// are rational.
         moment_enclosures: [RationalInterval; 3],
         /// `max |(P^T diag(J) P - I)_ij|`, exactly: how far the tensor solved is from the input.
+        #[serde(with = "crate::exact::serde_rational")]
         tensor_deviation: Rational,
     },
 }
@@ -282,9 +302,13 @@ impl PrincipalKind {
 
 /// Principal moments `J1 <= J2 <= J3` and the exact rotation `P` from the user's body axes to
 /// the principal axes (`v_p = P v_u`, rows of `P` = principal axes in user coordinates).
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Serde (write only): `{"moments": [..], "rotation": [[..]..], "kind": ..}`, exact strings.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct PrincipalAxes {
+    #[serde(with = "crate::exact::serde_rational::array3")]
     moments: [Rational; 3],
+    #[serde(with = "crate::exact::serde_rational::matrix3")]
     rotation: Mat3,
     kind: PrincipalKind,
 }

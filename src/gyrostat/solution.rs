@@ -42,7 +42,8 @@ use crate::exact::{
 use crate::interval::{Dd, Interval};
 
 /// Which algorithm [`Problem::solve`] may use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum SolvePath {
     /// The float filter first, the exact path where it declines or cannot certify the digits.
     #[default]
@@ -51,8 +52,9 @@ pub enum SolvePath {
     Exact,
 }
 
-/// What proved the counts of a [`Solution`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// What proved the counts of a [`Solution`] (serde: [`ProvedBy::as_str`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ProvedBy {
     /// The float filter: `f64` arithmetic with rigorous error bounds.
     Filter,
@@ -71,9 +73,10 @@ impl ProvedBy {
 }
 
 /// What [`Problem::solve`] is asked for.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SolveRequest {
     /// The free component `k.beta` of the gyrostatic moment.
+    #[serde(with = "crate::exact::serde_rational")]
     pub k_beta: Rational,
     /// Significant digits every printed value must be certified to (at least 1).
     pub digits: usize,
@@ -103,7 +106,10 @@ impl SolveRequest {
 
 /// One orientation of a [`Solution`], as enclosures from whichever path computed it (the
 /// variants are of similar use and are kept inline: a solution holds at most eight).
-#[derive(Clone, Debug)]
+///
+/// Serde (write only): `{"float": ..}`, `{"precise": ..}` or `{"exact": ..}`.
+#[derive(Clone, Debug, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 #[allow(clippy::large_enum_variant)]
 pub enum SolvedOrientation {
     /// The float filter's `f64` enclosures (generic branch, a simple root of `R`).
@@ -143,7 +149,7 @@ impl SolvedOrientation {
 
 /// An orientation as decimal strings: each the rounding to the requested significant digits of
 /// every point of its enclosure (see the [module documentation](self)).
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct PrintedOrientation {
     /// The branch that produced it.
     pub branch: Branch,
@@ -176,14 +182,16 @@ pub struct PrintedOrientation {
     pub certified: bool,
 }
 
-/// The answer of [`Problem::solve`].
-#[derive(Clone, Debug)]
+/// The answer of [`Problem::solve`]. Serde (write only): every field, `filter_declined` as
+/// its message (not the `solve --format json` contract, which is [`super::SolveReport`]).
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct Solution {
     /// The certified counts.
     pub counts: Counts,
     /// What proved them.
     pub proved_by: ProvedBy,
     /// Why the float filter declined, when it did (`None` when it answered or was off).
+    #[serde(serialize_with = "display_option")]
     pub filter_declined: Option<FilterFailure>,
     /// Every isolated orientation, in the order of [`Problem::orientations`].
     pub orientations: Vec<SolvedOrientation>,
@@ -197,6 +205,16 @@ pub struct Solution {
     /// The real roots of `R` that yield no orientation, with the reason (exact path only: when
     /// the filter answers there are none).
     pub spurious_roots: Vec<RootOfR>,
+}
+
+fn display_option<S: serde::Serializer, T: std::fmt::Display>(
+    v: &Option<T>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    match v {
+        Some(v) => s.collect_str(v),
+        None => s.serialize_none(),
+    }
 }
 
 /// Refinements of the exact path's root enclosures (each doubling the bits) before a value that

@@ -23,7 +23,10 @@ use malachite::base::num::arithmetic::traits::CheckedSqrt;
 /// `gamma = +-e3`, or `alpha = +-e1`, `gamma = +-e3`) carries the lower number. Membership is
 /// always decided exactly (on the exact solution in `Q(sqrt d)`, or by a gcd with the
 /// polynomial whose root the orientation is), never on a float.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+///
+/// Serde: the names of [`Branch::as_str`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Branch {
     /// Group 5, found by the resultant pipeline (`alpha3 != 0`, `gamma1 != 0`).
     Generic,
@@ -107,8 +110,10 @@ impl Branch {
 }
 
 /// Which pointing an orientation realises: `a` along `b`, along the mirror
-/// `b' = (a_alpha, -a_beta, a_gamma)`, or both (when `a_beta = 0`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// `b' = (a_alpha, -a_beta, a_gamma)`, or both (when `a_beta = 0`). Serde: the names of
+/// [`Realises::as_str`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Realises {
     /// `a.beta = a_beta`.
     B,
@@ -137,7 +142,10 @@ impl Realises {
 /// the root enclosure, next to its midpoint). Intermediate enclosures are rounded outward to a
 /// dyadic grid 32 bits finer than the root enclosure, which keeps them rigorous and their ends
 /// short.
-#[derive(Debug, Clone)]
+///
+/// Serde: every enclosure as `{"lo", "hi"}` exact strings ([`RationalInterval`]), the enums by
+/// name, the residual as an exact string.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Orientation {
     /// Its group in the paper's system (3) (`Group1`..`Group4`, decided exactly) or, for
     /// group 5, the algorithm that found it (`Generic`: the resultant pipeline; `Circle`:
@@ -162,13 +170,15 @@ pub struct Orientation {
     /// Unit quaternion `(w, x, y, z)`, scalar first, of the rotation orbital -> body.
     pub quaternion: [RationalInterval; 4],
     /// Maximum residual of the eight equations at the representative point (exact).
+    #[serde(with = "crate::exact::serde_rational")]
     pub residual: Rational,
 }
 
 /// Options of [`Problem::orientations`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SolveOptions {
     /// The free component `k.beta` of the gyrostatic moment (default 0).
+    #[serde(with = "crate::exact::serde_rational")]
     pub k_beta: Rational,
     /// Bits of the root enclosures (absolute width `2^-bits`); the default, 200 bits, gives
     /// about 60 correct digits for well-conditioned roots.
@@ -195,8 +205,10 @@ impl SolveOptions {
     }
 }
 
-/// What a real root of `R` is.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// What a real root of `R` is. Serde (write only): `{"orientations": n}` or
+/// `{"spurious": "reason"}`.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum RootKind {
     /// It yields this many orientations (1, or 2 where `F1`, `F2` are proportional).
     Orientations(usize),
@@ -205,7 +217,7 @@ pub enum RootKind {
 }
 
 /// A real root of `R` and its exact classification.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub struct RootOfR {
     /// An isolating interval of the root (refined, rational ends).
     pub y: RationalInterval,
@@ -215,8 +227,8 @@ pub struct RootOfR {
     pub kind: RootKind,
 }
 
-/// Certified counts.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Certified counts. Serde: the four fields by name.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Counts {
     /// Distinct real roots of `R`; `None` if `R` vanishes identically or the resultant branch
     /// does not apply (`a_alpha = 0` or `a_gamma = 0`).

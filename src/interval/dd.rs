@@ -96,7 +96,11 @@ pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
 /// assert!(x.hi().abs() + x.lo().abs() <= x.radius().unwrap());
 /// assert_eq!((third - Dd::exact(1.0 / 3.0)).sign(), Some(1)); // 1/3 > fl(1/3)
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Serde (write only: the radius is an invariant of the arithmetic, not an input):
+/// `{"hi": .., "lo": .., "rad": ..}`. `Display`: `hi + lo +- rad` in exponent notation
+/// (`+- unbounded` when no radius is claimed).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Dd {
     hi: f64,
     lo: f64,
@@ -434,6 +438,15 @@ impl std::ops::Mul<f64> for Dd {
     #[inline(always)]
     fn mul(self, y: f64) -> Dd {
         self * Dd::exact(y)
+    }
+}
+
+impl std::fmt::Display for Dd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.radius() {
+            Some(r) => write!(f, "{:e} + {:e} +- {:e}", self.hi, self.lo, r),
+            None => write!(f, "{:e} + {:e} +- unbounded", self.hi, self.lo),
+        }
     }
 }
 

@@ -93,12 +93,38 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 ///
 /// The fields are public for cheap construction and inspection; an interval with `lo > hi` or a
 /// NaN endpoint is not valid and must not be built by hand (use [`Interval::new`], which checks).
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Serde: `{"lo": .., "hi": ..}` as JSON numbers (an infinite end does not survive JSON, which
+/// has no infinity); reading checks `lo <= hi` and rejects NaN. `Display`: `[lo, hi]` in
+/// exponent notation, each end the exact double.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "IntervalRepr", into = "IntervalRepr")]
 pub struct Interval {
     /// Lower endpoint (may be `-inf`).
     pub lo: f64,
     /// Upper endpoint (may be `+inf`).
     pub hi: f64,
+}
+
+/// The serde form of an [`Interval`] (`{"lo", "hi"}`).
+#[derive(serde::Serialize, serde::Deserialize)]
+struct IntervalRepr {
+    lo: f64,
+    hi: f64,
+}
+
+impl From<Interval> for IntervalRepr {
+    fn from(i: Interval) -> Self {
+        IntervalRepr { lo: i.lo, hi: i.hi }
+    }
+}
+
+impl TryFrom<IntervalRepr> for Interval {
+    type Error = String;
+    /// `[lo, hi]`, checked as [`Interval::new`].
+    fn try_from(IntervalRepr { lo, hi }: IntervalRepr) -> Result<Self, String> {
+        Interval::new(lo, hi).ok_or_else(|| format!("not an interval: [{lo}, {hi}]"))
+    }
 }
 
 /// The smallest positive subnormal: the spacing of the doubles near zero.

@@ -56,6 +56,8 @@ const MAX_DEPTH: f64 = 1e-3 / U;
 /// assert_eq!(x.sign(), None); // zero is never certified by a bound
 /// assert_eq!((third - Tracked::exact(0.3)).sign(), Some(1));
 /// ```
+///
+/// `Display`: `value +- radius` in exponent notation (`+- unbounded` when no bound is claimed).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tracked {
     v: f64,
@@ -508,6 +510,15 @@ impl<const L: usize> std::ops::Neg for TrackedLanes<L> {
         TrackedLanes {
             v: self.v.map(|x| -x),
             ..self
+        }
+    }
+}
+
+impl std::fmt::Display for Tracked {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.radius() {
+            Some(r) => write!(f, "{:e} +- {:e}", self.v, r),
+            None => write!(f, "{:e} +- unbounded", self.v),
         }
     }
 }

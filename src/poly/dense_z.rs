@@ -408,6 +408,48 @@ pub(crate) fn ordering_sign(o: Ordering) -> i32 {
     }
 }
 
+/// Serde of [`ZPoly`]: the coefficients as exact decimal strings, lowest degree first
+/// (`[]` is the zero polynomial).
+impl serde::Serialize for ZPoly {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.coeffs().iter().map(|c| c.to_string()))
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for ZPoly {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let v = Vec::<String>::deserialize(d)?;
+        let c: Result<Vec<Integer>, D::Error> = v
+            .iter()
+            .map(|s| {
+                <Integer as std::str::FromStr>::from_str(s.trim())
+                    .map_err(|_| D::Error::custom(format!("not an integer coefficient: \"{s}\"")))
+            })
+            .collect();
+        Ok(ZPoly::new(c?))
+    }
+}
+
+/// Serde of [`QPoly`]: the coefficients as exact strings (`"-3/7"`), lowest degree first.
+impl serde::Serialize for QPoly {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.coeffs().iter().map(|c| c.to_string()))
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for QPoly {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        let v = Vec::<String>::deserialize(d)?;
+        let c: Result<Vec<Rational>, D::Error> = v
+            .iter()
+            .map(|s| crate::exact::parse_number(s).map_err(D::Error::custom))
+            .collect();
+        Ok(QPoly::new(c?))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

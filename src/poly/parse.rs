@@ -657,6 +657,54 @@ impl FromStr for MPoly {
     }
 }
 
+/// The variable of a univariate input: its only variable, `x` for a constant; parses through
+/// [`parse_mpoly`] (the one parser) and reports a second variable as
+/// [`PolyParseError::UnexpectedVariable`].
+fn univariate(input: &str) -> Result<(MPoly, String), PolyParseError> {
+    let p = parse_mpoly(input)?;
+    let var = p.vars().first().cloned().unwrap_or_else(|| "x".to_string());
+    Ok((p, var))
+}
+
+impl FromStr for QPoly {
+    type Err = PolyParseError;
+    /// A univariate polynomial over `Q` in whatever single variable it uses
+    /// ([`parse_qpoly`] with that variable).
+    ///
+    /// ```
+    /// use resultant_toolkit::poly::QPoly;
+    /// use resultant_toolkit::exact::ratio;
+    /// let p: QPoly = "t^2 - 1/2*t".parse().unwrap();
+    /// assert_eq!(p, QPoly::new(vec![ratio(0, 1), ratio(-1, 2), ratio(1, 1)]));
+    /// assert!("x*y".parse::<QPoly>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<QPoly, PolyParseError> {
+        let (p, var) = univariate(s)?;
+        p.to_qpoly(&var).map_err(|e| match e {
+            MPolyError::UnexpectedVariable { found, expected } => {
+                PolyParseError::UnexpectedVariable { found, expected }
+            }
+            other => internal_overflow(other, 1),
+        })
+    }
+}
+
+impl FromStr for ZPoly {
+    type Err = PolyParseError;
+    /// A univariate polynomial over `Z` in whatever single variable it uses
+    /// ([`parse_zpoly`] with that variable).
+    ///
+    /// ```
+    /// use resultant_toolkit::poly::ZPoly;
+    /// assert_eq!("x^2 - 2".parse::<ZPoly>().unwrap(), ZPoly::from_i64s(&[-2, 0, 1]));
+    /// assert!("x/2".parse::<ZPoly>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<ZPoly, PolyParseError> {
+        let (_, var) = univariate(s)?;
+        parse_zpoly(s, &var)
+    }
+}
+
 /// Parses a univariate polynomial over `Q` in the variable `var` (same syntax and limits as
 /// [`parse_mpoly`]); [`PolyParseError::UnexpectedVariable`] if another variable occurs.
 ///

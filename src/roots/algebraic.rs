@@ -522,3 +522,34 @@ impl fmt::Display for RealAlgebraic {
         }
     }
 }
+
+/// Serde: `{"polynomial": [coefficients, lowest first], "lo": "p/q", "hi": "p/q"}`, the
+/// defining square-free polynomial and the current isolating interval. Reading checks, by a
+/// Sturm count, that `[lo, hi]` isolates exactly one root ([`RealAlgebraic::new`]).
+impl serde::Serialize for RealAlgebraic {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let (lo, hi) = self.interval();
+        let mut st = s.serialize_struct("RealAlgebraic", 3)?;
+        st.serialize_field("polynomial", &self.poly)?;
+        st.serialize_field("lo", &lo.to_string())?;
+        st.serialize_field("hi", &hi.to_string())?;
+        st.end()
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for RealAlgebraic {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error;
+        #[derive(serde::Deserialize)]
+        struct Repr {
+            polynomial: ZPoly,
+            #[serde(with = "crate::exact::serde_rational")]
+            lo: Rational,
+            #[serde(with = "crate::exact::serde_rational")]
+            hi: Rational,
+        }
+        let r = Repr::deserialize(d)?;
+        RealAlgebraic::new(&r.polynomial, &r.lo, &r.hi).map_err(D::Error::custom)
+    }
+}

@@ -57,13 +57,16 @@ impl Default for RootOptions {
     }
 }
 
-/// One distinct real root found by [`real_roots`].
-#[derive(Clone, Debug)]
+/// One distinct real root found by [`real_roots`]. Serde: the ends as exact strings, `value` as
+/// [`RealAlgebraic`]'s serde form.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct RealRoot {
     /// Lower end of a closed isolating interval (no other root of the polynomial in
     /// `[lo, hi]`).
+    #[serde(with = "crate::exact::serde_rational")]
     pub lo: Rational,
     /// Upper end (`lo == hi` iff the root is the rational `lo`).
+    #[serde(with = "crate::exact::serde_rational")]
     pub hi: Rational,
     /// Multiplicity as a root of the input polynomial.
     pub multiplicity: usize,
@@ -74,8 +77,8 @@ pub struct RealRoot {
     pub decimal: String,
 }
 
-/// The result of [`real_roots`].
-#[derive(Clone, Debug)]
+/// The result of [`real_roots`] (serde: every field, polynomials as coefficient strings).
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct RealRoots {
     /// The degree of the input polynomial.
     pub degree: usize,

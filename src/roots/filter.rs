@@ -64,7 +64,7 @@ impl Bracket {
 }
 
 /// Which way the filter went (reported in [`super::RealRoots`]).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub struct FilterStats {
     /// Real roots proved by `f64` inclusion discs alone.
     pub float_roots: usize,

@@ -8,14 +8,17 @@ use malachite::Rational;
 ///
 /// `Unbounded` is `-infinity` when used as the lower end and `+infinity` as the upper end (the
 /// infinite end is never a member: intervals are subsets of the reals).
-#[derive(Clone, Debug, PartialEq, Eq)]
+///
+/// Serde: `"unbounded"`, `{"open": "p/q"}` or `{"closed": "p/q"}` (exact strings).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Bound {
     /// No bound: `-infinity` below, `+infinity` above.
     Unbounded,
     /// The end point is excluded.
-    Open(Rational),
+    Open(#[serde(with = "crate::exact::serde_rational")] Rational),
     /// The end point is included.
-    Closed(Rational),
+    Closed(#[serde(with = "crate::exact::serde_rational")] Rational),
 }
 
 impl Bound {
@@ -42,10 +45,43 @@ impl Bound {
 /// assert!(i.contains(&ratio(1, 1)) && !i.contains(&ratio(0, 1)));
 /// assert!(Interval::closed(ratio(2, 1), ratio(1, 1)).is_err());
 /// ```
-#[derive(Clone, Debug, PartialEq, Eq)]
+///
+/// Serde: `{"lower": Bound, "upper": Bound}`; reading checks `lower <= upper`. `Display`: the
+/// usual notation, `(0, 1]`, `[-1/2, inf)`, `(-inf, inf)`.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "IntervalRepr")]
 pub struct Interval {
     lower: Bound,
     upper: Bound,
+}
+
+/// The unchecked serde form of an [`Interval`].
+#[derive(serde::Deserialize)]
+struct IntervalRepr {
+    lower: Bound,
+    upper: Bound,
+}
+
+impl TryFrom<IntervalRepr> for Interval {
+    type Error = RootError;
+    fn try_from(r: IntervalRepr) -> Result<Self, RootError> {
+        Interval::new(r.lower, r.upper)
+    }
+}
+
+impl std::fmt::Display for Interval {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.lower {
+            Bound::Unbounded => f.write_str("(-inf")?,
+            Bound::Open(a) => write!(f, "({a}")?,
+            Bound::Closed(a) => write!(f, "[{a}")?,
+        }
+        match &self.upper {
+            Bound::Unbounded => f.write_str(", inf)"),
+            Bound::Open(b) => write!(f, ", {b})"),
+            Bound::Closed(b) => write!(f, ", {b}]"),
+        }
+    }
 }
 
 impl Interval {

@@ -322,6 +322,26 @@ pub(crate) fn sturm_isolate(p: &ZPoly) -> Vec<RootInterval> {
     out
 }
 
+impl std::fmt::Display for RootInterval {
+    /// `[lo, hi]` (exact ends; a point `[r, r]` when the root is known exactly).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "[{}, {}]", self.lo(), self.hi())
+    }
+}
+
+/// Serde (write only: a cell is only valid together with its polynomial):
+/// `{"lo": "p/q", "hi": "p/q", "exact": bool}`.
+impl serde::Serialize for RootInterval {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("RootInterval", 3)?;
+        st.serialize_field("lo", &self.lo().to_string())?;
+        st.serialize_field("hi", &self.hi().to_string())?;
+        st.serialize_field("exact", &self.exact)?;
+        st.end()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

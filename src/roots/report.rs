@@ -24,11 +24,13 @@ pub const MAX_REPORT_COEFF_DIGITS: usize = MAX_COEFF_DIGITS as usize;
 pub const MAX_REPORT_DIGITS: usize = 10_000;
 
 /// One distinct real root in a [`RootsReport`].
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct ReportedRoot {
     /// Lower end of the isolating interval.
+    #[serde(with = "crate::exact::serde_rational")]
     pub lo: Rational,
     /// Upper end (`lo == hi` iff the root is the rational `lo`, proved by `P(lo) = 0`).
+    #[serde(with = "crate::exact::serde_rational")]
     pub hi: Rational,
     /// The multiplicity of the root as a root of the input polynomial.
     pub multiplicity: usize,
@@ -38,7 +40,7 @@ pub struct ReportedRoot {
 }
 
 /// The real roots of a polynomial in an interval, as computed by [`real_roots_report`].
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct RootsReport {
     /// The degree of the input polynomial.
     pub degree: usize,
