@@ -23,6 +23,8 @@ pub mod exact;
 pub mod gyrostat;
 pub mod interval;
 pub mod magnetic;
+#[cfg(feature = "nalgebra")]
+pub mod nalgebra_interop;
 pub mod ode;
 #[cfg(feature = "plot")]
 pub mod plot;
@@ -30,5 +32,3 @@ pub mod poly;
 pub mod resultant;
 pub mod roots;
 pub mod rotation;
-#[cfg(feature = "nalgebra")]
-pub mod nalgebra_interop;

@@ -83,7 +83,11 @@ impl Midpoint for String {
 
 /// The midpoints of a 3-vector.
 pub fn vector3<T: Midpoint>(v: &[T; 3]) -> Vector3<f64> {
-    Vector3::new(v[0].midpoint_f64(), v[1].midpoint_f64(), v[2].midpoint_f64())
+    Vector3::new(
+        v[0].midpoint_f64(),
+        v[1].midpoint_f64(),
+        v[2].midpoint_f64(),
+    )
 }
 
 /// The midpoints of a row-major 3x3 matrix `m[row][column]` (the crate's layout, e.g. `C` and

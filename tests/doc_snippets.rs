@@ -62,6 +62,81 @@ fn readme_library_example_runs() {
     readme_library_example();
 }
 
+/// README.md, "Inertia tensors and Rust interop": the tensor, serde, FromStr.
+#[test]
+fn readme_inertia_and_serde() {
+    use resultant_toolkit::exact::Rational;
+    use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalKind};
+    use resultant_toolkit::gyrostat::{Counts, InputOptions, SolveRequest};
+    use resultant_toolkit::poly::QPoly;
+
+    // a product of inertia: principal moments (5 -+ sqrt 5)/2 and 4, irrational axes
+    let t = InertiaTensor::parse("2,3,4,1,0,0").unwrap();
+    t.check_physical(false).unwrap(); // positive definite, J3 <= J1 + J2
+    let axes = t.principal().unwrap();
+    assert!(matches!(axes.kind(), PrincipalKind::Rounded { .. })); // solved for the frame as rounded
+    let p = axes
+        .problem(
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            InputOptions::default(),
+        )
+        .unwrap();
+    let solution = axes.rotate_solution(
+        &p,
+        &p.solve(&SolveRequest::digits(12)),
+        &Rational::from(0u32),
+    );
+    println!("{}", axes.note().unwrap()); // the enclosures of the moments, the rotation, the deviation
+
+    // serde on the result types (the CLI's JSON contract is gyrostat::report, unchanged)
+    let json = serde_json::to_string(&solution.counts).unwrap();
+    let counts: Counts = serde_json::from_str(&json).unwrap();
+    assert_eq!(counts, solution.counts);
+    // polynomials parse with FromStr, the interval types print with Display
+    let r: QPoly = "y^2 - 1/2".parse().unwrap();
+    assert_eq!(r.degree(), Some(2));
+}
+
+/// README.md, "Inertia tensors and Rust interop": the `num` feature
+/// (`cargo test --test doc_snippets --features num`).
+#[cfg(feature = "num")]
+#[test]
+fn readme_num_interop() {
+    use num_bigint::BigInt;
+    use resultant_toolkit::exact::num_interop::{FromNum, ToNum};
+    use resultant_toolkit::exact::{Integer, Rational};
+
+    let z: Integer = "-123456789012345678901234567890".parse().unwrap();
+    let b: BigInt = z.to_num();
+    assert_eq!(Integer::from_num(&b), z);
+    let q = Rational::from_signeds(-22, 7);
+    assert_eq!(Rational::from_num(&q.to_num()), q);
+}
+
+/// README.md, "Inertia tensors and Rust interop": the `nalgebra` feature
+/// (`cargo test --test doc_snippets --features nalgebra`).
+#[cfg(feature = "nalgebra")]
+#[test]
+fn readme_nalgebra_interop() {
+    use nalgebra::Vector3;
+    use resultant_toolkit::gyrostat::{InputOptions, Problem, SolveRequest};
+    use resultant_toolkit::nalgebra_interop::Attitude;
+
+    let p = Problem::from_numbers(
+        ["1", "2", "3"].map(Into::into),
+        ["2/7", "3/7", "6/7"].map(Into::into),
+        ["1/9", "4/9", "8/9"].map(Into::into),
+        InputOptions::default(),
+    )
+    .unwrap();
+    let solution = p.solve(&SolveRequest::digits(15));
+    let o = &solution.orientations[0];
+    let q = o.unit_quaternion(); // orbital -> body
+    assert!((q * Vector3::x() - o.alpha_vector()).norm() < 1e-12); // the along-track axis
+    assert!((o.rotation().matrix() - o.dcm()).norm() < 1e-12);
+}
+
 fn squeeze(s: &str) -> String {
     s.chars().filter(|c| !c.is_whitespace()).collect()
 }

@@ -84,7 +84,11 @@ fn unit(rng: &mut ChaCha8Rng) -> [Rational; 3] {
         if n == 0 || p * qq * r == 0 {
             continue;
         }
-        return [q(2 * p * r, n), q(2 * qq * r, n), q(r * r - p * p - qq * qq, n)];
+        return [
+            q(2 * p * r, n),
+            q(2 * qq * r, n),
+            q(r * r - p * p - qq * qq, n),
+        ];
     }
 }
 
@@ -93,16 +97,32 @@ fn f(s: &str) -> f64 {
 }
 
 fn fv(m: &M, v: [f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|i| (0..3).map(|k| rational_to_f64_nearest(&m[i][k]) * v[k]).sum())
+    std::array::from_fn(|i| {
+        (0..3)
+            .map(|k| rational_to_f64_nearest(&m[i][k]) * v[k])
+            .sum()
+    })
 }
 
 /// The DCM `v_body = C v_orbital` of a scalar-first Hamilton quaternion.
 fn dcm(qv: [f64; 4]) -> [[f64; 3]; 3] {
     let [w, x, y, z] = qv;
     [
-        [w * w + x * x - y * y - z * z, 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-        [2.0 * (x * y + w * z), w * w - x * x + y * y - z * z, 2.0 * (y * z - w * x)],
-        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), w * w - x * x - y * y + z * z],
+        [
+            w * w + x * x - y * y - z * z,
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            w * w - x * x + y * y - z * z,
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            w * w - x * x - y * y + z * z,
+        ],
     ]
 }
 
@@ -126,9 +146,19 @@ fn tensor_input_matches_the_diagonal_case_under_random_rational_rotations() {
         let j = [q(js[0], 1), q(js[1], 1), q(js[2], 1)];
         let s = std::array::from_fn(|_| q(rng.random_range(-7i64..=7), rng.random_range(1i64..=5)));
         let r = cayley(s);
-        assert_eq!(mul(&r, &tr(&r)), eye(), "the Cayley transform is orthogonal");
+        assert_eq!(
+            mul(&r, &tr(&r)),
+            eye(),
+            "the Cayley transform is orthogonal"
+        );
         let d: M = std::array::from_fn(|i| {
-            std::array::from_fn(|k| if i == k { j[i].clone() } else { Rational::from(0u32) })
+            std::array::from_fn(|k| {
+                if i == k {
+                    j[i].clone()
+                } else {
+                    Rational::from(0u32)
+                }
+            })
         });
         let tensor = InertiaTensor::from_matrix(&mul(&mul(&r, &d), &tr(&r)));
         let (a, b) = (unit(&mut rng), unit(&mut rng));
@@ -139,13 +169,20 @@ fn tensor_input_matches_the_diagonal_case_under_random_rational_rotations() {
         assert_eq!(axes.moments(), &j);
         assert_eq!(axes.solved_tensor(), *tensor.matrix());
         let p_rot = axes
-            .problem(a_user.clone().map(Number::Exact), b.clone().map(Number::Exact), Default::default())
+            .problem(
+                a_user.clone().map(Number::Exact),
+                b.clone().map(Number::Exact),
+                Default::default(),
+            )
             .expect("valid");
         let p_diag = Problem::new(j.clone(), a.clone(), b.clone()).expect("valid");
         let request = SolveRequest::digits(15);
         let diag = p_diag.solve(&request);
         let rot = axes.rotate_solution(&p_rot, &p_rot.solve(&request), &Rational::from(0u32));
-        assert_eq!(diag.counts, rot.counts, "counts do not depend on the body axes");
+        assert_eq!(
+            diag.counts, rot.counts,
+            "counts do not depend on the body axes"
+        );
         assert_eq!(diag.printed.len(), rot.printed.len());
         // each rotated orientation is R times exactly one diagonal orientation
         let mut used = vec![false; diag.printed.len()];
@@ -189,12 +226,20 @@ fn a_diagonal_tensor_in_any_order_is_a_signed_permutation() {
     assert_eq!(mul(p, &tr(p)), eye());
     assert_eq!(mul(&mul(p, t.matrix()), &tr(p)), {
         let m: Mat3 = std::array::from_fn(|i| {
-            std::array::from_fn(|k| if i == k { axes.moments()[i].clone() } else { q(0, 1) })
+            std::array::from_fn(|k| {
+                if i == k {
+                    axes.moments()[i].clone()
+                } else {
+                    q(0, 1)
+                }
+            })
         });
         m
     });
     assert!(axes.note().is_some());
-    let sorted = InertiaTensor::diagonal([q(1, 1), q(2, 1), q(3, 1)]).principal().unwrap();
+    let sorted = InertiaTensor::diagonal([q(1, 1), q(2, 1), q(3, 1)])
+        .principal()
+        .unwrap();
     assert!(sorted.is_identity() && sorted.note().is_none());
 }
 
@@ -207,14 +252,27 @@ fn irrational_axes_are_rounded_to_an_exact_rotation_and_say_how_far() {
     let p = axes.rotation();
     assert_eq!(mul(p, &tr(p)), eye(), "exactly orthogonal");
     assert_eq!(det(p), q(1, 1));
-    let PrincipalKind::Rounded { moment_enclosures, tensor_deviation } = axes.kind().clone() else {
+    let PrincipalKind::Rounded {
+        moment_enclosures,
+        tensor_deviation,
+    } = axes.kind().clone()
+    else {
         panic!("irrational eigenvalues must be rounded")
     };
     let s5 = 5f64.sqrt();
-    for (e, truth) in moment_enclosures.iter().zip([(5.0 - s5) / 2.0, (5.0 + s5) / 2.0, 5.0]) {
+    for (e, truth) in moment_enclosures
+        .iter()
+        .zip([(5.0 - s5) / 2.0, (5.0 + s5) / 2.0, 5.0])
+    {
         assert!(e.width() < q(1, 1 << 40));
-        let (lo, hi) = (rational_to_f64_nearest(&e.lo), rational_to_f64_nearest(&e.hi));
-        assert!(lo <= truth + 1e-15 && truth - 1e-15 <= hi, "{truth} outside [{lo}, {hi}]");
+        let (lo, hi) = (
+            rational_to_f64_nearest(&e.lo),
+            rational_to_f64_nearest(&e.hi),
+        );
+        assert!(
+            lo <= truth + 1e-15 && truth - 1e-15 <= hi,
+            "{truth} outside [{lo}, {hi}]"
+        );
     }
     // each true moment lies in its enclosure exactly: lambda^2 - 5 lambda + 5 changes sign
     for e in &moment_enclosures[..2] {
@@ -241,11 +299,16 @@ fn irrational_axes_are_rounded_to_an_exact_rotation_and_say_how_far() {
     let a = [q(2, 7), q(3, 7), q(6, 7)];
     let b = [q(1, 9), q(4, 9), q(8, 9)];
     let pp = axes
-        .problem(a.clone().map(Number::Exact), b.clone().map(Number::Exact), Default::default())
+        .problem(
+            a.clone().map(Number::Exact),
+            b.clone().map(Number::Exact),
+            Default::default(),
+        )
         .unwrap();
     let sol = axes.rotate_solution(&pp, &pp.solve(&SolveRequest::digits(16)), &q(0, 1));
     assert!(!sol.printed.is_empty());
-    let tf: [[f64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|k| rational_to_f64_nearest(&solved[i][k])));
+    let tf: [[f64; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|k| rational_to_f64_nearest(&solved[i][k])));
     let dotf = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let tv = |v: [f64; 3]| -> [f64; 3] { std::array::from_fn(|i| dotf(tf[i], v)) };
     let af = a.each_ref().map(rational_to_f64_nearest);
@@ -268,7 +331,10 @@ fn rational_eigenvalues_with_irrational_axes_keep_exact_moments() {
     let t = InertiaTensor::from_components([q(2, 1), q(2, 1), q(5, 1), q(1, 1), q(0, 1), q(0, 1)]);
     let axes = t.principal().unwrap();
     assert_eq!(axes.moments(), &[q(1, 1), q(3, 1), q(5, 1)]);
-    let PrincipalKind::Rounded { moment_enclosures, .. } = axes.kind() else {
+    let PrincipalKind::Rounded {
+        moment_enclosures, ..
+    } = axes.kind()
+    else {
         panic!("sqrt 2 axes cannot be exact")
     };
     assert!(moment_enclosures.iter().all(|e| e.lo == e.hi));
@@ -283,24 +349,43 @@ fn repeated_moments_pass_through_to_the_model() {
     let p = axes.rotation();
     assert_eq!(mul(p, &tr(p)), eye());
     let err = axes
-        .problem(["2/7", "3/7", "6/7"].map(Into::into), ["1/9", "4/9", "8/9"].map(Into::into), Default::default())
+        .problem(
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            Default::default(),
+        )
         .unwrap_err();
     assert_eq!(err.kind, InputErrorKind::MomentsNotStrictlyOrdered);
 }
 
 #[test]
 fn non_physical_tensors_are_refused_with_the_reason() {
-    let e = InertiaTensor::parse("1,2,3,0,5,0").unwrap().check_physical(true).unwrap_err();
+    let e = InertiaTensor::parse("1,2,3,0,5,0")
+        .unwrap()
+        .check_physical(true)
+        .unwrap_err();
     assert_eq!(e.kind, InertiaErrorKind::NotPositiveDefinite);
     let t = InertiaTensor::parse("1,1,5,0,0,0").unwrap();
-    assert_eq!(t.check_physical(false).unwrap_err().kind, InertiaErrorKind::TriangleInequality);
+    assert_eq!(
+        t.check_physical(false).unwrap_err().kind,
+        InertiaErrorKind::TriangleInequality
+    );
     t.check_physical(true).unwrap();
     // J3 = J1 + J2 is the physical limit (a flat plate)
-    InertiaTensor::parse("1,2,3,0,0,0").unwrap().check_physical(false).unwrap();
+    InertiaTensor::parse("1,2,3,0,0,0")
+        .unwrap()
+        .check_physical(false)
+        .unwrap();
     // the same with products of inertia: eigenvalues 1, 3, 5 violate it (5 > 4)
     let rotated = InertiaTensor::parse("2,2,5,1,0,0").unwrap();
-    assert_eq!(rotated.check_physical(false).unwrap_err().kind, InertiaErrorKind::TriangleInequality);
-    assert_eq!(InertiaTensor::parse("1,2,3").unwrap_err().kind, InertiaErrorKind::Parse);
+    assert_eq!(
+        rotated.check_physical(false).unwrap_err().kind,
+        InertiaErrorKind::TriangleInequality
+    );
+    assert_eq!(
+        InertiaTensor::parse("1,2,3").unwrap_err().kind,
+        InertiaErrorKind::Parse
+    );
     let bad = InertiaTensor::parse("1,2,x,0,0,0").unwrap_err();
     assert!(bad.message.contains("Izz"), "{}", bad.message);
 }
@@ -319,7 +404,16 @@ fn cli(args: &[&str]) -> (bool, String, String) {
 
 #[test]
 fn cli_unsorted_j_and_inertia_are_the_sorted_case_in_the_users_axes() {
-    let base = ["--a", "2/7", "--b", "1/9,4/9,8/9", "--digits", "14", "--format", "json"];
+    let base = [
+        "--a",
+        "2/7",
+        "--b",
+        "1/9,4/9,8/9",
+        "--digits",
+        "14",
+        "--format",
+        "json",
+    ];
     let run = |j: [&str; 2], a: &str| -> serde_json::Value {
         let mut args = vec!["solve", j[0], j[1]];
         args.extend(base.iter().copied());
@@ -352,13 +446,32 @@ fn cli_unsorted_j_and_inertia_are_the_sorted_case_in_the_users_axes() {
         };
         let (cu, cs) = (dcm(qf(u)), dcm(qf(s)));
         for c in 0..3 {
-            assert!(close([cu[0][c], cu[1][c], cu[2][c]], [cs[2][c], cs[0][c], cs[1][c]], 1e-13));
+            assert!(close(
+                [cu[0][c], cu[1][c], cu[2][c]],
+                [cs[2][c], cs[0][c], cs[1][c]],
+                1e-13
+            ));
         }
     }
-    let (ok, _, err) = cli(&["count", "--inertia", "1,2,5,0,0,0", "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9"]);
+    let (ok, _, err) = cli(&[
+        "count",
+        "--inertia",
+        "1,2,5,0,0,0",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
     assert!(!ok && err.contains("J3 > J1 + J2"), "{err}");
     let (ok, out, err) = cli(&[
-        "count", "--inertia", "1,2,5,0,0,0", "--allow-nonphysical", "--a", "2/7,3/7,6/7", "--b", "1/9,4/9,8/9",
+        "count",
+        "--inertia",
+        "1,2,5,0,0,0",
+        "--allow-nonphysical",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
     ]);
     assert!(ok && out.contains("orientations realising b"), "{err}");
 }

@@ -63,7 +63,11 @@ impl FromNum<BigUint> for Natural {
 impl ToNum for Integer {
     type Num = BigInt;
     fn to_num(&self) -> BigInt {
-        let sign = if *self < 0u32 { Sign::Minus } else { Sign::Plus };
+        let sign = if *self < 0u32 {
+            Sign::Minus
+        } else {
+            Sign::Plus
+        };
         BigInt::from_biguint(sign, self.unsigned_abs_ref().to_num())
     }
 }
@@ -81,7 +85,11 @@ impl ToNum for Rational {
     type Num = BigRational;
     fn to_num(&self) -> BigRational {
         let (n, d) = self.to_numerator_and_denominator();
-        let sign = if *self < 0u32 { Sign::Minus } else { Sign::Plus };
+        let sign = if *self < 0u32 {
+            Sign::Minus
+        } else {
+            Sign::Plus
+        };
         // already in lowest terms with a positive denominator: no gcd needed
         BigRational::new_raw(
             BigInt::from_biguint(sign, n.to_num()),

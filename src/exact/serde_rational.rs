@@ -45,7 +45,8 @@ pub mod option {
     /// Reads `null` or an exact number string.
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Rational>, D::Error> {
         let s = Option::<String>::deserialize(d)?;
-        s.map(|s| parse_number(&s).map_err(D::Error::custom)).transpose()
+        s.map(|s| parse_number(&s).map_err(D::Error::custom))
+            .transpose()
     }
 }
 

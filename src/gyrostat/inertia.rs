@@ -167,7 +167,10 @@ impl InertiaTensor {
         const NAMES: [&str; 6] = ["Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"];
         let mut out = Vec::with_capacity(6);
         for (i, n) in c.iter().enumerate() {
-            out.push(resolve(n).map_err(|e| err(InertiaErrorKind::Parse, format!("{}: {e}", NAMES[i])))?);
+            out.push(
+                resolve(n)
+                    .map_err(|e| err(InertiaErrorKind::Parse, format!("{}: {e}", NAMES[i])))?,
+            );
         }
         Ok(Self::from_components(out.try_into().expect("6 components")))
     }
@@ -243,12 +246,18 @@ impl InertiaTensor {
         let half_trace = (&m[0][0] + &m[1][1] + &m[2][2]) / Rational::from(2u32);
         let s: Mat3 = std::array::from_fn(|i| {
             std::array::from_fn(|j| {
-                let d = if i == j { half_trace.clone() } else { Rational::from(0u32) };
+                let d = if i == j {
+                    half_trace.clone()
+                } else {
+                    Rational::from(0u32)
+                };
                 d - &m[i][j]
             })
         });
         let psd = (0..3).all(|i| s[i][i] >= 0u32)
-            && [(0, 1), (0, 2), (1, 2)].iter().all(|&(i, j)| minor2(&s, i, j) >= 0u32)
+            && [(0, 1), (0, 2), (1, 2)]
+                .iter()
+                .all(|&(i, j)| minor2(&s, i, j) >= 0u32)
             && det3(&s) >= 0u32;
         if !psd {
             return Err(err(
@@ -354,9 +363,7 @@ fn right_handed(mut rows: [Vec3; 3]) -> Mat3 {
 fn diagonal_axes(m: &Mat3) -> PrincipalAxes {
     let mut order = [0usize, 1, 2];
     order.sort_by(|&i, &j| m[i][i].cmp(&m[j][j])); // stable: equal moments keep their order
-    let rows: [Vec3; 3] = order.map(|k| {
-        std::array::from_fn(|c| Rational::from(u32::from(c == k)))
-    });
+    let rows: [Vec3; 3] = order.map(|k| std::array::from_fn(|c| Rational::from(u32::from(c == k))));
     PrincipalAxes {
         moments: order.map(|k| m[k][k].clone()),
         rotation: right_handed(rows),
@@ -385,14 +392,25 @@ fn null_vector(s: &Mat3) -> Option<Vec3> {
 /// A rational vector orthogonal to `u` (nonzero `u`).
 fn perpendicular(u: &Vec3) -> Vec3 {
     (0..3)
-        .map(|k| cross(u, &std::array::from_fn(|c| Rational::from(u32::from(c == k)))))
+        .map(|k| {
+            cross(
+                u,
+                &std::array::from_fn(|c| Rational::from(u32::from(c == k))),
+            )
+        })
         .max_by(|a, b| dot(a, a).cmp(&dot(b, b)))
         .expect("3 candidates")
 }
 
 fn shifted(m: &Mat3, lambda: &Rational) -> Mat3 {
     std::array::from_fn(|i| {
-        std::array::from_fn(|j| if i == j { &m[i][j] - lambda } else { m[i][j].clone() })
+        std::array::from_fn(|j| {
+            if i == j {
+                &m[i][j] - lambda
+            } else {
+                m[i][j].clone()
+            }
+        })
     })
 }
 
@@ -447,7 +465,11 @@ fn general_axes(m: &Mat3) -> PrincipalAxes {
     if distinct < 3 {
         // a repeated eigenvalue (rational: a root of gcd(p, p')); the double one is the root
         // of the square-free part where p' vanishes too. Not a triple root: m is not diagonal.
-        let deriv = ZPoly::new(vec![int(&c2), -int(&(Rational::from(2u32) * &tr)), Integer::from(3)]);
+        let deriv = ZPoly::new(vec![
+            int(&c2),
+            -int(&(Rational::from(2u32) * &tr)),
+            Integer::from(3),
+        ]);
         let double = exact
             .iter()
             .position(|e| e.as_ref().is_some_and(|q| deriv.sign_at(q) == 0))
@@ -471,7 +493,13 @@ fn general_axes(m: &Mat3) -> PrincipalAxes {
             let w1 = perpendicular(&u);
             let w2 = cross(&u, &w1);
             let mut others = vec![w1, w2].into_iter();
-            std::array::from_fn(|i| if i == simple { u.clone() } else { others.next().expect("2") })
+            std::array::from_fn(|i| {
+                if i == simple {
+                    u.clone()
+                } else {
+                    others.next().expect("2")
+                }
+            })
         }
     });
     if let Some(vs) = &rational_vectors {
@@ -545,7 +573,13 @@ fn frexp(x: f64) -> (f64, i32) {
 
 fn diag(j: &[Rational; 3]) -> Mat3 {
     std::array::from_fn(|i| {
-        std::array::from_fn(|k| if i == k { j[i].clone() } else { Rational::from(0u32) })
+        std::array::from_fn(|k| {
+            if i == k {
+                j[i].clone()
+            } else {
+                Rational::from(0u32)
+            }
+        })
     })
 }
 
@@ -599,7 +633,11 @@ fn rational_rotation_near(v: &[[f64; 3]; 3]) -> Mat3 {
     };
     let r0 = unit(v[0]);
     let p = fdot(&v[1], &r0);
-    let r1 = unit([v[1][0] - p * r0[0], v[1][1] - p * r0[1], v[1][2] - p * r0[2]]);
+    let r1 = unit([
+        v[1][0] - p * r0[0],
+        v[1][1] - p * r0[1],
+        v[1][2] - p * r0[2],
+    ]);
     let r2 = fcross(&r0, &r1);
     let r = [r0, r1, r2];
     // Shepperd on R (the rotation v -> R v)
@@ -623,8 +661,13 @@ fn rational_rotation_near(v: &[[f64; 3]; 3]) -> Mat3 {
             _ => r[1][2] + r[2][1],
         }
     };
-    let q: [f64; 4] =
-        std::array::from_fn(|i| if i == best { two_q / 2.0 } else { pair(best, i) / four_q });
+    let q: [f64; 4] = std::array::from_fn(|i| {
+        if i == best {
+            two_q / 2.0
+        } else {
+            pair(best, i) / four_q
+        }
+    });
     let grid = (1u64 << 48) as f64;
     let qr = q.map(|c| f64_exact((c * grid).round() / grid).expect("finite"));
     rotation_of_quaternion(&qr)
@@ -689,12 +732,7 @@ impl PrincipalAxes {
         b: [Number; 3],
         options: InputOptions,
     ) -> Result<Problem, InputError> {
-        let mut p = Problem::from_numbers(
-            self.moments.clone().map(Number::Exact),
-            a,
-            b,
-            options,
-        )?;
+        let mut p = Problem::from_numbers(self.moments.clone().map(Number::Exact), a, b, options)?;
         p.a = self.to_principal(&p.a);
         Ok(p)
     }
@@ -782,7 +820,9 @@ impl PrincipalAxes {
                 .zip(&solution.printed)
                 .map(|(o, principal)| o.as_ref().map(|o| print_rotated(o, principal, digits)))
                 .collect();
-            let done = printed.as_ref().is_some_and(|v| v.iter().all(|o| o.certified));
+            let done = printed
+                .as_ref()
+                .is_some_and(|v| v.iter().all(|o| o.certified));
             if done || round == 3 {
                 if let Some(printed) = printed {
                     return Solution {
@@ -818,6 +858,35 @@ impl PrincipalAxes {
             printed,
             ..solution.clone()
         }
+    }
+}
+
+impl PrincipalAxes {
+    /// A direct-problem solution of the principal problem (`J` = [`moments`](Self::moments),
+    /// `k_p = P k`) rotated to the user's body axes: `alpha`, `beta`, `gamma`, the DCM and the
+    /// equation's enclosure by `P^T` (exact interval arithmetic), the quaternion enclosed from
+    /// the rotated DCM (kept from the principal frame if that enclosure cannot be made, which
+    /// the caller sees as `None`). The count, residual and stability verdicts do not depend on
+    /// the body axes and are kept.
+    pub fn rotate_direct_solution(
+        &self,
+        s: &super::direct::DirectSolution,
+        bits: u64,
+    ) -> Option<super::direct::DirectSolution> {
+        if self.is_identity() {
+            return Some(s.clone());
+        }
+        let prec = bits + 32;
+        let mut out = s.clone();
+        for e in &mut out.equilibria {
+            e.alpha = self.to_user_interval(&e.alpha, prec);
+            e.beta = self.to_user_interval(&e.beta, prec);
+            e.gamma = self.to_user_interval(&e.gamma, prec);
+            e.equation_enclosure = self.to_user_interval(&e.equation_enclosure, prec);
+            e.dcm = std::array::from_fn(|i| [e.alpha[i].clone(), e.beta[i].clone(), e.gamma[i].clone()]);
+            e.quaternion = iquaternion(&e.alpha, &e.beta, &e.gamma, prec)?.map(|q| round_out(&q, prec));
+        }
+        Some(out)
     }
 }
 
@@ -869,7 +938,11 @@ fn as_rational(o: &SolvedOrientation) -> Orientation {
 
 /// The rotated enclosures printed; `y`, `x`, the multiplicity and the residual are the
 /// principal problem's.
-fn print_rotated(o: &Orientation, principal: &PrintedOrientation, digits: usize) -> PrintedOrientation {
+fn print_rotated(
+    o: &Orientation,
+    principal: &PrintedOrientation,
+    digits: usize,
+) -> PrintedOrientation {
     let mut certified = principal.certified;
     let mut show = |iv: &RationalInterval| -> String {
         certified_significant(&iv.lo, &iv.hi, digits).unwrap_or_else(|| {

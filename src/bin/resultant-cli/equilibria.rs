@@ -29,6 +29,19 @@ pub struct EquilibriaArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (exact: "3/2", "1.1", "1e-3").
     #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
     j: Option<String>,
+    /// Instead of --J: the full inertia tensor Ixx,Iyy,Izz,Ixy,Ixz,Iyz in your body axes (its
+    /// matrix entries; `solve --inertia`): solved in the principal axes, k rotated into them,
+    /// the frames rotated back, with a note. --J in any order is sorted the same way.
+    #[arg(
+        long = "inertia",
+        allow_hyphen_values = true,
+        value_name = "Ixx,Iyy,Izz,Ixy,Ixz,Iyz",
+        conflicts_with = "j"
+    )]
+    inertia: Option<String>,
+    /// Accept an --inertia tensor with J3 > J1 + J2.
+    #[arg(long = "allow-nonphysical")]
+    allow_nonphysical: bool,
     /// Gyrostatic moment k1,k2,k3 (body frame, divided by the orbital rate).
     #[arg(long = "k", allow_hyphen_values = true, value_name = "k1,k2,k3")]
     k: Option<String>,
@@ -170,9 +183,24 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
         }
         return run_batch(src, a.digits);
     }
+    if a.inertia.is_some() {
+        if a.bifurcations || a.batch.is_some() {
+            return Err(usage(
+                "--inertia takes one case with --k (no --bifurcations)",
+            ));
+        }
+        return run_in_axes(a);
+    }
     let j =
         a.j.as_deref()
             .ok_or_else(|| usage("missing --J J1,J2,J3"))?;
+    if !a.bifurcations {
+        if let Ok(jq) = exact3("J", &split3("J", j)?) {
+            if jq.iter().all(|x| *x > 0u32) && !(jq[0] <= jq[1] && jq[1] <= jq[2]) {
+                return run_in_axes(a);
+            }
+        }
+    }
     if a.bifurcations {
         let u = a
             .k_direction
@@ -216,6 +244,56 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
             }
         }
     }
+}
+
+/// `equilibria --inertia` (or `--J` unsorted): the principal problem, `k` rotated into it, the
+/// solution rotated back to the user's body axes.
+fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
+    use resultant_toolkit::gyrostat::inertia::InertiaTensor;
+    let tensor = match (&a.inertia, &a.j) {
+        (Some(t), _) => {
+            let t = InertiaTensor::parse(t).map_err(|e| usage(format!("--{e}")))?;
+            t.check_physical(a.allow_nonphysical)
+                .map_err(|e| usage(format!("--{e}")))?;
+            t
+        }
+        (None, Some(j)) => InertiaTensor::diagonal(exact3("J", &split3("J", j)?)?),
+        (None, None) => return Err(usage("missing --J J1,J2,J3")),
+    };
+    let axes = tensor.principal().map_err(|e| usage(format!("--{e}")))?;
+    if a.k_direction.is_some() || a.kappa_max.is_some() {
+        return Err(usage("--k-direction and --kappa-max need --bifurcations"));
+    }
+    let k =
+        a.k.as_deref()
+            .ok_or_else(|| usage("missing --k k1,k2,k3"))?;
+    let kp = axes.to_principal(&exact3("k", &split3("k", k)?)?);
+    let principal = solve_case(
+        axes.moments().clone().map(Number::Exact),
+        kp.map(Number::Exact),
+        a.digits,
+    )
+    .map_err(|v| {
+        usage(format!(
+            "--{}: {}",
+            v["error"]["field"].as_str().unwrap_or("J"),
+            v["error"]["message"].as_str().unwrap_or("")
+        ))
+    })?;
+    let bits = (a.digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 64;
+    let s = axes
+        .rotate_direct_solution(&principal, bits)
+        .ok_or_else(|| {
+            CliError::Internal("undecided: the rotated quaternion could not be enclosed".into())
+        })?;
+    if let Some(note) = axes.note() {
+        eprintln!("note: {note}");
+    }
+    match a.format {
+        EqFormat::Json => println!("{}", solution_json(&s, a.digits)),
+        EqFormat::Text => print!("{}", solution_text(&s, a.digits)),
+    }
+    Ok(())
 }
 
 fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {

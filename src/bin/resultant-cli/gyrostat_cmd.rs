@@ -8,9 +8,10 @@ use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
 use resultant_toolkit::gyrostat::{
-    add_stability, count_report, inertia::{InertiaTensor, PrincipalAxes}, solve_report, Branch, Circle, InputOptions, Moments, Number,
-    Problem, ReportOptions, ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem,
-    UnitStatus,
+    add_stability, count_report,
+    inertia::{InertiaTensor, PrincipalAxes},
+    solve_report, Branch, Circle, InputOptions, Moments, Number, Problem, ReportOptions,
+    ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem, UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
 use resultant_toolkit::roots::{Bound, Interval as RootInterval};
@@ -79,7 +80,9 @@ impl CaseArgs {
     pub fn problem_and_axes(&self) -> Result<(Problem, Option<PrincipalAxes>), CliError> {
         let need = |v: &Option<String>, name: &str| -> Result<String, CliError> {
             v.clone().ok_or_else(|| {
-                CliError::Usage(format!("missing --{name}: a case needs --J (or --inertia), --a and --b"))
+                CliError::Usage(format!(
+                    "missing --{name}: a case needs --J (or --inertia), --a and --b"
+                ))
             })
         };
         let options = InputOptions {
@@ -90,15 +93,21 @@ impl CaseArgs {
             Ok(v)
         };
         let axes = if let Some(text) = &self.inertia {
-            let parts: Vec<Number> = text.split(',').map(|t| Number::Text(t.trim().to_string())).collect();
+            let parts: Vec<Number> = text
+                .split(',')
+                .map(|t| Number::Text(t.trim().to_string()))
+                .collect();
             for chunk in parts.chunks(3) {
-                let three: [Number; 3] = std::array::from_fn(|i| chunk.get(i).cloned().unwrap_or(Number::Text("0".into())));
+                let three: [Number; 3] = std::array::from_fn(|i| {
+                    chunk.get(i).cloned().unwrap_or(Number::Text("0".into()))
+                });
                 sized("inertia", three)?;
             }
             let t = InertiaTensor::parse(text).map_err(|e| CliError::Usage(format!("--{e}")))?;
             t.check_physical(self.allow_nonphysical)
                 .map_err(|e| CliError::Usage(format!("--{e}")))?;
-            t.principal().map_err(|e| CliError::Usage(format!("--{e}")))?
+            t.principal()
+                .map_err(|e| CliError::Usage(format!("--{e}")))?
         } else {
             match self.problem_as_given() {
                 Err(CliError::Usage(m)) if m.contains("not strictly increasing") => {
@@ -112,7 +121,8 @@ impl CaseArgs {
                         Number::Exact(Rational::from(0u32)),
                     ])
                     .map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?;
-                    t.principal().map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?
+                    t.principal()
+                        .map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?
                 }
                 other => return other.map(|p| (p, None)),
             }
