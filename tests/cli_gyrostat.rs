@@ -66,8 +66,19 @@ fn input_errors_exit_with_2_and_name_the_field() {
         "--b",
         "1/9,4/9,8/9",
     ]);
+    // issue 21: moments in any order are sorted (the body axes permuted), with a note
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = cli(&[
+        "count",
+        "--J",
+        "0,1,3",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+    ]);
     assert_eq!(code, 2);
-    assert!(err.contains("J1 < J2 < J3"), "{err}");
+    assert!(err.contains("J1 = 0 is not positive"), "{err}");
     let (code, _, err) = cli(&[
         "count",
         "--J",

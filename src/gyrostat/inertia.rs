@@ -883,8 +883,11 @@ impl PrincipalAxes {
             e.beta = self.to_user_interval(&e.beta, prec);
             e.gamma = self.to_user_interval(&e.gamma, prec);
             e.equation_enclosure = self.to_user_interval(&e.equation_enclosure, prec);
-            e.dcm = std::array::from_fn(|i| [e.alpha[i].clone(), e.beta[i].clone(), e.gamma[i].clone()]);
-            e.quaternion = iquaternion(&e.alpha, &e.beta, &e.gamma, prec)?.map(|q| round_out(&q, prec));
+            e.dcm = std::array::from_fn(|i| {
+                [e.alpha[i].clone(), e.beta[i].clone(), e.gamma[i].clone()]
+            });
+            e.quaternion =
+                iquaternion(&e.alpha, &e.beta, &e.gamma, prec)?.map(|q| round_out(&q, prec));
         }
         Some(out)
     }
