@@ -40,7 +40,7 @@ fn inverse(m: &M) -> M {
         let r: Vec<usize> = (0..3).filter(|&k| k != i).collect();
         let s: Vec<usize> = (0..3).filter(|&k| k != j).collect();
         let minor = &m[r[0]][s[0]] * &m[r[1]][s[1]] - &m[r[0]][s[1]] * &m[r[1]][s[0]];
-        if (i + j) % 2 == 0 {
+        if (i + j).is_multiple_of(2) {
             minor
         } else {
             -minor
@@ -281,14 +281,17 @@ fn irrational_axes_are_rounded_to_an_exact_rotation_and_say_how_far() {
     }
     // the deviation is that of the tensor solved, recomputed here
     let solved = axes.solved_tensor();
-    let mut dev = q(0, 1);
-    for i in 0..3 {
-        for k in 0..3 {
-            let d = &solved[i][k] - &t.matrix()[i][k];
-            let d = if d < 0u32 { -d } else { d };
-            dev = dev.max(d);
-        }
-    }
+    let dev = (0..9)
+        .map(|n| {
+            let d = &solved[n / 3][n % 3] - &t.matrix()[n / 3][n % 3];
+            if d < 0u32 {
+                -d
+            } else {
+                d
+            }
+        })
+        .max()
+        .unwrap();
     assert_eq!(dev, tensor_deviation);
     assert!(tensor_deviation < q(1, 1_000_000_000_000));
     assert!(axes.note().unwrap().contains("as rounded"));
@@ -474,4 +477,48 @@ fn cli_unsorted_j_and_inertia_are_the_sorted_case_in_the_users_axes() {
         "1/9,4/9,8/9",
     ]);
     assert!(ok && out.contains("orientations realising b"), "{err}");
+}
+
+#[test]
+fn cli_equilibria_with_unsorted_moments_rotates_k_in_and_the_frames_back() {
+    let run = |j: &str, k: &str| -> serde_json::Value {
+        let (ok, out, err) = cli(&[
+            "equilibria",
+            "--J",
+            j,
+            "--k",
+            k,
+            "--digits",
+            "10",
+            "--format",
+            "json",
+        ]);
+        assert!(ok, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    // user axes (x, y, z) = principal (z, x, y), as above: k_user = (k3, k1, k2)
+    let sorted = run("1,2,3", "1/2,1/3,1/5");
+    let unsorted = run("3,1,2", "1/5,1/2,1/3");
+    assert_eq!(sorted["counts"], unsorted["counts"]);
+    let s = sorted["equilibria"].as_array().unwrap();
+    let u = unsorted["equilibria"].as_array().unwrap();
+    assert_eq!(s.len(), u.len());
+    // the same set of frames, each permuted: match by alpha and gamma
+    let perm = |v: &serde_json::Value| -> Vec<String> {
+        [2, 0, 1]
+            .iter()
+            .map(|&i| v[i].as_str().unwrap().to_string())
+            .collect()
+    };
+    for e in u {
+        let found = s.iter().any(|t| {
+            ["alpha", "beta", "gamma"].iter().all(|key| {
+                let ue: Vec<String> = (0..3)
+                    .map(|i| e[key][i].as_str().unwrap().to_string())
+                    .collect();
+                ue == perm(&t[*key])
+            }) && t["stability"]["verdict"] == e["stability"]["verdict"]
+        });
+        assert!(found, "{e}");
+    }
 }

@@ -284,6 +284,7 @@ impl InertiaTensor {
 /// `{"rounded": {..}}`).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
+#[allow(clippy::large_enum_variant)] // one per tensor, built once
 pub enum PrincipalKind {
     /// A diagonal tensor: the rotation is a signed permutation (the identity when the moments
     /// are already ascending), everything exact.
@@ -492,7 +493,7 @@ fn general_axes(m: &Mat3) -> PrincipalAxes {
             let u = null_vector(&shifted(m, &moments[simple])).expect("rank 2");
             let w1 = perpendicular(&u);
             let w2 = cross(&u, &w1);
-            let mut others = vec![w1, w2].into_iter();
+            let mut others = [w1, w2].into_iter();
             std::array::from_fn(|i| {
                 if i == simple {
                     u.clone()
