@@ -23,6 +23,8 @@ pub mod exact;
 pub mod gyrostat;
 pub mod interval;
 pub mod magnetic;
+#[cfg(feature = "nalgebra")]
+pub mod nalgebra_interop;
 pub mod ode;
 #[cfg(feature = "plot")]
 pub mod plot;

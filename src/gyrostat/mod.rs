@@ -25,6 +25,7 @@ mod fast;
 mod fast_precise;
 mod frame;
 pub mod frames;
+pub mod inertia;
 mod input;
 mod regions;
 pub mod report;
