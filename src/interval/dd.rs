@@ -367,6 +367,69 @@ impl Dd {
     }
 }
 
+/// `(p, e)` with `p = fl(a b)` and `p + e = a b` exactly, by Dekker's splitting (no fused
+/// multiply-add: no library call in the hot loops of the approximate operations). Exact
+/// unless `|a|` or `|b|` exceeds about `2^996` (the split overflows: the result is then not
+/// finite) or the product is near the underflow threshold. Bit for bit [`two_prod`]'s `e`
+/// whenever both are exact.
+#[inline(always)]
+pub(crate) fn two_prod_split(a: f64, b: f64) -> (f64, f64) {
+    #[inline(always)]
+    fn split(a: f64) -> (f64, f64) {
+        let t = 134217729.0 * a;
+        let hi = t - (t - a);
+        (hi, a - hi)
+    }
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// **Approximate** double-double arithmetic on the midpoints alone, for iterations whose
+/// output is checked exactly elsewhere (the Newton and Aberth steps of the roots filter,
+/// `src/roots/filter.rs`). The results carry **no** radius: they claim nothing
+/// ([`Dd::radius`] is `None`, [`Dd::sign`] undecided); read them with [`Dd::hi`], [`Dd::lo`]
+/// and [`Dd::mid_rational`]. Cheaper than the certified operators (the "sloppy" addition of
+/// Dekker and Bailey, no radius terms).
+impl Dd {
+    /// The approximate double-double number `hi + lo` (claims nothing, see above).
+    #[inline(always)]
+    pub fn approx(hi: f64, lo: f64) -> Dd {
+        Dd {
+            hi,
+            lo,
+            rad: f64::NAN,
+        }
+    }
+
+    /// The approximate sum of the midpoints: `two_sum` of the leading doubles, the trailing
+    /// ones added to its error, renormalised (claims nothing).
+    #[inline(always)]
+    pub fn approx_add(self, y: Dd) -> Dd {
+        let (s, e) = two_sum(self.hi, y.hi);
+        let e = e + self.lo + y.lo;
+        let (hi, lo) = two_sum(s, e);
+        Dd::approx(hi, lo)
+    }
+
+    /// The approximate product of the midpoints: the exact product of the leading doubles
+    /// plus the cross terms, renormalised (claims nothing).
+    #[inline(always)]
+    pub fn approx_mul(self, y: Dd) -> Dd {
+        let (p, e) = two_prod_split(self.hi, y.hi);
+        let e = e + (self.hi * y.lo + self.lo * y.hi);
+        let (hi, lo) = two_sum(p, e);
+        Dd::approx(hi, lo)
+    }
+
+    /// The approximate midpoint scaled by `f` (each double multiplied; claims nothing).
+    #[inline(always)]
+    pub fn approx_scale(self, f: f64) -> Dd {
+        Dd::approx(self.hi * f, self.lo * f)
+    }
+}
+
 impl std::ops::Add for Dd {
     type Output = Dd;
     #[inline(always)]

@@ -293,8 +293,9 @@ pub fn real_roots<P: RootsInput + ?Sized>(
                     let mid = (&lo + &hi) / Rational::from(2);
                     snap_cell(&signer, &lo, &hi, &mid, level(x0))
                 } else {
-                    dd.newton(x0, 8)
-                        .and_then(|x| snap_cell(&signer, &lo, &hi, &x.to_rational(), level(x.0)))
+                    dd.newton(x0, 8).and_then(|x| {
+                        snap_cell(&signer, &lo, &hi, &x.mid_rational()?, level(x.hi()))
+                    })
                 };
                 match snapped {
                     Some(c) => c,

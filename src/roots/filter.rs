@@ -22,9 +22,10 @@
 
 use super::descartes::{vca_isolate_checked, vca_window};
 use super::dyadic::{dyadic_to_rational, sign_dyadic};
-use super::isolate::{separate_root_ends_checked, RootInterval};
+use super::isolate::separate_root_ends_checked;
 use super::midrad::MidRad;
-use crate::interval::{inclusion_discs, pred as down, succ as up};
+use super::root_interval::RootInterval;
+use crate::interval::{inclusion_discs, pred as down, succ as up, Dd};
 use crate::poly::ZPoly;
 use malachite::base::num::arithmetic::traits::{CeilingRoot, FloorRoot, IsPowerOf2};
 use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
@@ -348,8 +349,8 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         return None;
     }
     let dd = DdPoly::new_scaled(a);
-    let mut zr: Vec<Dd> = start.iter().map(|z| Dd(z.0, 0.0)).collect();
-    let mut zi: Vec<Dd> = start.iter().map(|z| Dd(z.1, 0.0)).collect();
+    let mut zr: Vec<Dd> = start.iter().map(|z| Dd::approx(z.0, 0.0)).collect();
+    let mut zi: Vec<Dd> = start.iter().map(|z| Dd::approx(z.1, 0.0)).collect();
     let mut done = vec![false; n];
     let mut last = vec![f64::INFINITY; n];
     for _sweep in 0..40 {
@@ -359,8 +360,8 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
                 continue;
             }
             let (pr, pi) = dd.eval_complex(zr[i], zi[i]);
-            let (dr, di) = dd.deriv_complex(zr[i].0, zi[i].0);
-            if !(pr.0.is_finite() && pi.0.is_finite() && dr.is_finite() && di.is_finite()) {
+            let (dr, di) = dd.deriv_complex(zr[i].hi(), zi[i].hi());
+            if !(pr.hi().is_finite() && pi.hi().is_finite() && dr.is_finite() && di.is_finite()) {
                 return None;
             }
             // N = p / p'
@@ -368,13 +369,13 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
             if den == 0.0 {
                 return None;
             }
-            let nr = (pr.0 * dr + pi.0 * di) / den;
-            let ni = (pi.0 * dr - pr.0 * di) / den;
+            let nr = (pr.hi() * dr + pi.hi() * di) / den;
+            let ni = (pi.hi() * dr - pr.hi() * di) / den;
             let (mut sr, mut si) = (0.0, 0.0);
             for j in 0..n {
                 if j != i {
-                    let er = (zr[i].0 - zr[j].0) + (zr[i].1 - zr[j].1);
-                    let ei = (zi[i].0 - zi[j].0) + (zi[i].1 - zi[j].1);
+                    let er = (zr[i].hi() - zr[j].hi()) + (zr[i].lo() - zr[j].lo());
+                    let ei = (zi[i].hi() - zi[j].hi()) + (zi[i].lo() - zi[j].lo());
                     let m = 1.0 / (er * er + ei * ei);
                     sr += er * m;
                     si -= ei * m;
@@ -388,9 +389,9 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
             if !(wr.is_finite() && wi.is_finite()) {
                 return None;
             }
-            zr[i] = zr[i].add(Dd(-wr, 0.0));
-            zi[i] = zi[i].add(Dd(-wi, 0.0));
-            let z2 = zr[i].0 * zr[i].0 + zi[i].0 * zi[i].0;
+            zr[i] = zr[i].approx_add(Dd::approx(-wr, 0.0));
+            zi[i] = zi[i].approx_add(Dd::approx(-wi, 0.0));
+            let z2 = zr[i].hi() * zr[i].hi() + zi[i].hi() * zi[i].hi();
             let w2 = wr * wr + wi * wi;
             // converged, or stalled at the evaluation noise (the correction no longer halves
             // once it is below the f64 level)
@@ -415,8 +416,8 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
     }
     let mut pts = Vec::with_capacity(n);
     for i in 0..n {
-        let mag = zr[i].0.abs().max(zi[i].0.abs());
-        let real = zi[i].0.abs() <= 1e-24 * mag;
+        let mag = zr[i].hi().abs().max(zi[i].hi().abs());
+        let real = zi[i].hi().abs() <= 1e-24 * mag;
         let e = if mag == 0.0 {
             0
         } else {
@@ -424,8 +425,8 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         };
         let k = 80 - e;
         let to_int = |x: Dd| -> Integer {
-            let h = Rational::exact_from(x.0) * pow2(k);
-            let l = Rational::exact_from(x.1) * pow2(k);
+            let h = Rational::exact_from(x.hi()) * pow2(k);
+            let l = Rational::exact_from(x.lo()) * pow2(k);
             Integer::rounding_from(&(h + l), RoundingMode::Nearest).0
         };
         let c_re = to_int(zr[i]);
@@ -971,48 +972,6 @@ fn exact_cell(x: &Rational) -> RootInterval {
     }
 }
 
-/// Double-double arithmetic for the Newton steps of [`snap_cell`] (uncertified: only the
-/// exact signs decide).
-#[derive(Clone, Copy, Debug)]
-struct Dd(f64, f64);
-
-#[inline(always)]
-fn two_sum(a: f64, b: f64) -> Dd {
-    let s = a + b;
-    let bb = s - a;
-    Dd(s, (a - (s - bb)) + (b - bb))
-}
-
-#[inline(always)]
-fn split(a: f64) -> (f64, f64) {
-    let t = 134217729.0 * a;
-    let hi = t - (t - a);
-    (hi, a - hi)
-}
-
-#[inline(always)]
-fn two_prod(a: f64, b: f64) -> Dd {
-    let p = a * b;
-    let (ah, al) = split(a);
-    let (bh, bl) = split(b);
-    Dd(p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
-}
-
-impl Dd {
-    #[inline(always)]
-    fn add(self, o: Dd) -> Dd {
-        let s = two_sum(self.0, o.0);
-        let e = s.1 + self.1 + o.1;
-        two_sum(s.0, e)
-    }
-    #[inline(always)]
-    fn mul(self, o: Dd) -> Dd {
-        let p = two_prod(self.0, o.0);
-        let e = p.1 + (self.0 * o.1 + self.1 * o.0);
-        two_sum(p.0, e)
-    }
-}
-
 /// A polynomial prepared for double-double Newton steps: coefficients `a_k 2^-sh` as
 /// double-doubles.
 pub(crate) struct DdPoly {
@@ -1038,14 +997,14 @@ impl DdPoly {
                 } else {
                     Integer::from(0)
                 };
-                Dd(hi, f64::rounding_from(&rest, RoundingMode::Nearest).0)
+                Dd::approx(hi, f64::rounding_from(&rest, RoundingMode::Nearest).0)
             })
             .collect();
         let c1 = c
             .iter()
             .enumerate()
             .skip(1)
-            .map(|(k, x)| k as f64 * x.0)
+            .map(|(k, x)| k as f64 * x.hi())
             .collect();
         DdPoly { c, c1 }
     }
@@ -1062,7 +1021,7 @@ impl DdPoly {
         let sh = (bits - 900).max(0);
         let f = super::midrad::ldexp(1.0, sh - bits);
         for c in d.c.iter_mut() {
-            *c = Dd(c.0 * f, c.1 * f);
+            *c = c.approx_scale(f);
         }
         for c in d.c1.iter_mut() {
             *c *= f;
@@ -1073,12 +1032,12 @@ impl DdPoly {
     /// `p(x + i y)` in double-double complex Horner.
     fn eval_complex(&self, x: Dd, y: Dd) -> (Dd, Dd) {
         let n = self.c.len() - 1;
-        let (mut r, mut i) = (self.c[n], Dd(0.0, 0.0));
-        let (my, _) = (Dd(-y.0, -y.1), ());
+        let (mut r, mut i) = (self.c[n], Dd::approx(0.0, 0.0));
+        let my = Dd::approx(-y.hi(), -y.lo());
         for k in (0..n).rev() {
-            let nr = r.mul(x).add(i.mul(my));
-            let ni = r.mul(y).add(i.mul(x));
-            r = nr.add(self.c[k]);
+            let nr = r.approx_mul(x).approx_add(i.approx_mul(my));
+            let ni = r.approx_mul(y).approx_add(i.approx_mul(x));
+            r = nr.approx_add(self.c[k]);
             i = ni;
         }
         (r, i)
@@ -1098,43 +1057,31 @@ impl DdPoly {
 
     /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if
     /// something is not finite.
-    pub(crate) fn newton(&self, x0: f64, steps: usize) -> Option<Dd2> {
-        let mut x = Dd(x0, 0.0);
+    pub(crate) fn newton(&self, x0: f64, steps: usize) -> Option<Dd> {
+        let mut x = Dd::approx(x0, 0.0);
         for _ in 0..steps {
             let n = self.c.len() - 1;
             let mut p = self.c[n];
             for k in (0..n).rev() {
-                p = p.mul(x).add(self.c[k]);
+                p = p.approx_mul(x).approx_add(self.c[k]);
             }
             let mut dp = 0.0;
             for k in (0..self.c1.len()).rev() {
-                dp = dp * x.0 + self.c1[k];
+                dp = dp * x.hi() + self.c1[k];
             }
-            if !(p.0.is_finite() && dp.is_finite()) || dp == 0.0 {
+            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
                 return None;
             }
-            let corr = p.0 / dp;
+            let corr = p.hi() / dp;
             if !corr.is_finite() {
                 return None;
             }
-            x = x.add(Dd(-corr, 0.0));
-            if corr.abs() <= 1e-33 * x.0.abs() {
+            x = x.approx_add(Dd::approx(-corr, 0.0));
+            if corr.abs() <= 1e-33 * x.hi().abs() {
                 break;
             }
         }
-        Some(Dd2(x.0, x.1))
-    }
-}
-
-/// A double-double value `hi + lo` (both finite).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Dd2(pub(crate) f64, pub(crate) f64);
-
-impl Dd2 {
-    /// `floor((hi + lo) 2^k)` exactly.
-    /// The exact value `hi + lo`.
-    pub(crate) fn to_rational(self) -> Rational {
-        Rational::exact_from(self.0) + Rational::exact_from(self.1)
+        Some(x)
     }
 }
 
