@@ -68,9 +68,11 @@ pub(crate) use with_avx2;
 
 mod dd;
 mod elementary;
+pub mod fixed;
 mod inclusion;
 mod poly;
 mod quartic;
+pub mod scalar;
 mod tracked;
 
 pub use dd::Dd;

@@ -1,11 +1,11 @@
-//! Number types the model is evaluated in: `f64` (fast, uncertified), [`Interval`] (certified
+//! Number types the models are evaluated in (the magnetic model's formulas, `magnetic::force`): `f64` (fast, uncertified), [`Interval`] (certified
 //! enclosures) and forward-mode dual numbers [`Dual`] over either (exact derivatives).
 //!
 //! Every formula of the model is written once, generic over [`Scalar`]; evaluating it on
 //! `Dual<Dual<Interval, N>, M>` gives certified enclosures of the value, the gradient and the
 //! second derivatives, with no finite differences (those appear only as a cross-check in tests).
 
-use crate::interval::Interval;
+use super::Interval;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A number type closed under the field operations, `sin` and `cos`.

@@ -1,5 +1,5 @@
 //! The averaged force function (1.2)-(1.3), the averaged equations of motion (1.4) and their
-//! integral (1.5), generic over [`Scalar`](super::scalar::Scalar) so that they can be evaluated in `f64`, in certified
+//! integral (1.5), generic over [`Scalar`](crate::interval::scalar::Scalar) so that they can be evaluated in `f64`, in certified
 //! intervals, and differentiated exactly with [`Dual`] numbers.
 //!
 //! # Normalisation
@@ -27,7 +27,7 @@
 //! (PROBLEM.md section 2); without it `<U>` would not be a trigonometric polynomial consistent
 //! with the `G_AB` term and the systems (2.3)-(2.6) would not follow.
 
-use super::scalar::{Dual, Lift};
+use crate::interval::scalar::{Dual, Lift};
 use crate::interval::Interval;
 
 /// The slow angles on which `<U>` depends, in the order used for gradients:
@@ -60,7 +60,7 @@ pub mod idx {
 /// `B = A (1 - delta1 eps)`.
 ///
 /// The field type `T` is [`Interval`] (double precision enclosures) by default; the
-/// high-precision path ([`super::precise`]) uses [`super::bigfix::Fx`].
+/// high-precision path ([`super::precise`]) uses [`crate::interval::fixed::Fx`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ModelParams<T = Interval> {
     /// `sin I`.

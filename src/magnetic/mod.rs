@@ -7,7 +7,7 @@
 //! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | [`force`] | enclosure; exact derivatives by dual numbers ([`scalar`]) |
 //! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | [`regimes`] | enclosure; roots certified by sign change |
 //! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
-//! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`bigfix`] | enclosure |
+//! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`crate::interval::fixed`] | enclosure |
 //! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`](fn@lyapunov) | certified definiteness |
 //! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | [`polar`] | enclosure; certified verdicts |
 //! | stability intervals in `I`, the paper's printed intervals | [`intervals`] | ends certified, pinned to `tol` |
@@ -38,7 +38,8 @@ pub mod polar;
 pub mod precise;
 pub mod regimes;
 pub mod resonance;
-pub mod scalar;
+/// The number types of the model (moved to [`crate::interval::scalar`]; this path is kept).
+pub use crate::interval::scalar;
 pub mod stability;
 
 pub use force::{integral, jacobian, rhs, scaled_force, ModelParams};

@@ -44,9 +44,9 @@
 use super::force::{idx, integral_kinetic_part, rhs_from_gradient, ModelParams};
 use super::lyapunov::{lyapunov_from_hessian, LyapunovReport};
 use super::regimes::System;
-use super::scalar::{Dual, Lift, Scalar};
 use super::stability::{condition_3_2, decide_cubic, Verdict};
 use super::MagneticError;
+use crate::interval::scalar::{Dual, Lift, Scalar};
 use crate::interval::Interval;
 
 /// Which axes the angles of `L` refer to.

@@ -18,15 +18,15 @@
 //! A point that is still undecided here has its deciding quantity within about `2^-180` (relative
 //! to its terms) of zero: in practice the boundary itself, or a tangency.
 
-use super::bigfix::Fx;
 use super::force::{idx, jacobian, rhs, scaled_force_gradient, ModelParams};
 use super::regimes::{regime, System};
-use super::scalar::Scalar;
 use super::stability::{
     coefficients_from_blocks, condition_3_2_with, cubic_discriminant, decide_cubic_with, Verdict,
     X_IDX, Y_IDX,
 };
 use super::MagneticError;
+use crate::interval::fixed::{Fx, FX_PREC};
+use crate::interval::scalar::Scalar;
 use crate::interval::Interval;
 
 /// The result of the high-precision evaluation at one inclination.
@@ -151,12 +151,12 @@ pub fn precise_characteristic(
         (x0, f0) = (x1, f1);
         x1 = x2;
         f1 = residual(&x1).midpoint();
-        if step < -(super::bigfix::PREC as f64) + 40.0 {
+        if step < -(FX_PREC as f64) + 40.0 {
             break;
         }
     }
     // certify: opposite certified signs at x1 -+ h, inside the double bracket
-    let mut k = super::bigfix::PREC - 64;
+    let mut k = FX_PREC - 64;
     let mut d1 = None;
     while k > 40 {
         let a = x1.widen(k);

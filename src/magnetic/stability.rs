@@ -33,8 +33,8 @@
 
 use super::force::{force_gradient, jacobian, scaled_force_hessian};
 use super::regimes::Regime;
-use super::scalar::Scalar;
 use super::MagneticError;
+use crate::interval::scalar::Scalar;
 use crate::interval::Interval;
 use serde::Serialize;
 
@@ -164,7 +164,7 @@ fn det3<S: Scalar>(a: &[[S; 3]; 3]) -> S {
 }
 
 /// `(A1, A2, A3) = (-tr K, E2(K), -det K)` for `K = M N` (in any scalar type: `Interval`, or
-/// [`super::bigfix::Fx`] on the high-precision path).
+/// [`crate::interval::fixed::Fx`] on the high-precision path).
 pub fn coefficients_from_blocks<S: Scalar>(m: &[[S; 3]; 3], n: &[[S; 3]; 3]) -> [S; 3] {
     let k = mat_mul(m, n);
     let e = |i: usize, j: usize| k[i][j].clone();
