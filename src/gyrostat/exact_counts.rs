@@ -32,7 +32,7 @@ use super::IntegerSystem;
 use crate::exact::Rational;
 use crate::gyrostat::input::Problem;
 use crate::interval::Interval;
-use crate::poly::modular::coprime_mod_test;
+use crate::poly::coprime_mod_test;
 use crate::poly::ZPoly;
 use crate::roots::{
     float_enclosure, isolate_if_squarefree, isolate_real_roots, FloatPoly, IsolationMethod,

@@ -2,6 +2,7 @@
 //! decomposition, exact evaluation at rationals, root bounds.
 
 use super::dense::UPoly;
+use super::modular::{coprime_mod, squarefree_mod};
 use crate::error::AlgebraError;
 use malachite::base::num::arithmetic::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
 use malachite::base::num::logic::traits::SignificantBits;
@@ -67,7 +68,7 @@ impl ZPoly {
             } else {
                 (other, self)
             };
-            if super::modular::coprime_mod_test(hi, lo) {
+            if coprime_mod_test(hi, lo) {
                 return ZPoly::constant(Integer::from(
                     self.content()
                         .unsigned_abs()
@@ -128,7 +129,7 @@ impl ZPoly {
         if f.degree().unwrap_or(0) == 0 {
             return Vec::new();
         }
-        if super::modular::squarefree_mod_test(&f) {
+        if squarefree_mod_test(&f) {
             return vec![f];
         }
         let df = f.derivative();
@@ -163,7 +164,7 @@ impl ZPoly {
         if f.degree() == Some(0) {
             return ZPoly::constant(Integer::from(1));
         }
-        if super::modular::squarefree_mod_test(&f) {
+        if squarefree_mod_test(&f) {
             return f;
         }
         let g = f.gcd(&f.derivative());
@@ -176,8 +177,7 @@ impl ZPoly {
             None => false,
             Some(0) => true,
             Some(_) => {
-                super::modular::squarefree_mod_test(self)
-                    || self.gcd(&self.derivative()).degree() == Some(0)
+                squarefree_mod_test(self) || self.gcd(&self.derivative()).degree() == Some(0)
             }
         }
     }
@@ -406,6 +406,18 @@ pub(crate) fn ordering_sign(o: Ordering) -> i32 {
         Ordering::Equal => 0,
         Ordering::Greater => 1,
     }
+}
+
+/// `true` if `a` (degree >= 1) and `b` are proved coprime over `Q` modulo `2^61 - 1`
+/// (`poly::modular`; a `false` proves nothing).
+pub(crate) fn coprime_mod_test(a: &ZPoly, b: &ZPoly) -> bool {
+    coprime_mod(a.coeffs(), b.coeffs())
+}
+
+/// `true` if `p` is proved square-free by the modular test (`poly::modular`; a `false` proves
+/// nothing). Constants count as square-free.
+pub(crate) fn squarefree_mod_test(p: &ZPoly) -> bool {
+    squarefree_mod(p.coeffs())
 }
 
 #[cfg(test)]

@@ -11,6 +11,7 @@ pub mod print;
 mod ring;
 
 pub use dense::UPoly;
+pub(crate) use dense_z::{coprime_mod_test, squarefree_mod_test};
 pub use dense_z::{split, QPoly, ZPoly};
 pub use multi::{is_valid_variable_name, MPoly, MPolyError, Term, MAX_EXPONENT};
 pub use parse::{

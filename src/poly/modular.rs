@@ -8,7 +8,6 @@
 //! `G mod M` has degree `deg G >= 1` and divides both reductions. The converse can fail
 //! (unlucky primes); then the callers compute the exact gcd, so every answer is exact.
 
-use super::ZPoly;
 use malachite::Integer;
 
 /// The prime `2^61 - 1`.
@@ -53,9 +52,10 @@ fn reduce_integer(c: &Integer) -> u64 {
     }
 }
 
-/// The coefficients of `p mod M` in `[0, M)`, trailing zeros removed.
-pub(crate) fn reduce(p: &ZPoly) -> Vec<u64> {
-    let mut v: Vec<u64> = p.coeffs().iter().map(reduce_integer).collect();
+/// The coefficients `p mod M` in `[0, M)` of the coefficients `p` (lowest degree first),
+/// trailing zeros removed.
+pub(crate) fn reduce(p: &[Integer]) -> Vec<u64> {
+    let mut v: Vec<u64> = p.iter().map(reduce_integer).collect();
     while v.last() == Some(&0) {
         v.pop();
     }
@@ -93,13 +93,15 @@ pub(crate) fn gcd_degree(mut a: Vec<u64>, mut b: Vec<u64>) -> Option<usize> {
     a.len().checked_sub(1)
 }
 
-/// `true` if `a` (degree >= 1) and `b` are proved coprime over `Q` by the lemma of this module
-/// (a `false` proves nothing).
-pub(crate) fn coprime_mod_test(a: &ZPoly, b: &ZPoly) -> bool {
-    let Some(n) = a.degree() else {
+/// `true` if the polynomials with coefficients `a` (degree >= 1) and `b` (lowest degree first,
+/// no trailing zero, as `ZPoly::coeffs`) are proved coprime over `Q` by the lemma of this
+/// module (a `false` proves nothing). `ZPoly` calls it through
+/// `dense_z::coprime_mod_test`.
+pub(crate) fn coprime_mod(a: &[Integer], b: &[Integer]) -> bool {
+    let Some(n) = a.len().checked_sub(1) else {
         return false;
     };
-    if n == 0 || b.is_zero() {
+    if n == 0 || b.is_empty() {
         return false;
     }
     let ra = reduce(a);
@@ -109,10 +111,12 @@ pub(crate) fn coprime_mod_test(a: &ZPoly, b: &ZPoly) -> bool {
     gcd_degree(ra, reduce(b)) == Some(0)
 }
 
-/// `true` if `p` is proved square-free (`gcd(p, p') = 1` over `Q`) by the modular test; a
-/// `false` proves nothing. Constants count as square-free.
-pub(crate) fn squarefree_mod_test(p: &ZPoly) -> bool {
-    let Some(n) = p.degree() else {
+/// `true` if the polynomial with coefficients `p` (lowest degree first, no trailing zero) is
+/// proved square-free (`gcd(p, p') = 1` over `Q`) by the modular test; a `false` proves
+/// nothing. Constants count as square-free. `ZPoly` calls it through
+/// `dense_z::squarefree_mod_test`.
+pub(crate) fn squarefree_mod(p: &[Integer]) -> bool {
+    let Some(n) = p.len().checked_sub(1) else {
         return false;
     };
     if n == 0 {
@@ -134,6 +138,8 @@ pub(crate) fn squarefree_mod_test(p: &ZPoly) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::poly::dense_z::{coprime_mod_test, squarefree_mod_test};
+    use crate::poly::ZPoly;
 
     #[test]
     fn modular_tests_never_claim_a_false_coprimality() {

@@ -2,7 +2,7 @@
 
 use super::dyadic::dyadic_to_rational;
 use super::interval::Interval;
-use super::isolate::RootInterval;
+use super::root_interval::RootInterval;
 use super::sturm::count_real_roots;
 use super::tarski::tarski_query;
 use super::RootError;

@@ -14,8 +14,8 @@
 //! point is the constant term `q_r(0) = 0`: it is reported exactly and divided out.
 
 use super::dyadic::{common_twos, variations};
-use super::isolate::RootInterval;
 use super::midrad::MidRad;
+use super::root_interval::RootInterval;
 use crate::poly::ZPoly;
 use malachite::Integer;
 

@@ -33,6 +33,7 @@ mod isolate;
 mod midrad;
 mod refine;
 mod report;
+mod root_interval;
 mod squarefree;
 mod sturm;
 mod tarski;
@@ -46,12 +47,13 @@ pub use habicht::{
 };
 pub use interval::{Bound, Interval};
 pub(crate) use isolate::isolate_if_squarefree;
-pub use isolate::{count_distinct_real_roots, isolate_real_roots, IsolationMethod, RootInterval};
+pub use isolate::{count_distinct_real_roots, isolate_real_roots, IsolationMethod};
 pub(crate) use refine::{float_enclosure, FloatPoly};
 pub use report::{
     real_roots_report, ReportedRoot, RootsReport, MAX_REPORT_COEFF_DIGITS, MAX_REPORT_DEGREE,
     MAX_REPORT_DIGITS,
 };
+pub use root_interval::RootInterval;
 pub use sturm::{count_real_roots, SturmSequence};
 pub use tarski::{sign_counts, tarski_query, SignCounts};
 

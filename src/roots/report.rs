@@ -4,7 +4,8 @@
 
 use super::dyadic::sign_dyadic;
 use super::interval::{Bound, Interval};
-use super::isolate::{isolate_real_roots, IsolationMethod, RootInterval};
+use super::isolate::{isolate_real_roots, IsolationMethod};
+use super::root_interval::RootInterval;
 use super::squarefree::squarefree_mod_test;
 use super::RootError;
 use crate::error::AlgebraError;

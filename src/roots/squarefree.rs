@@ -6,7 +6,7 @@
 //! exact gcd is computed; so the answer is always exact. The test itself lives in
 //! `poly::modular`.
 
-pub(crate) use crate::poly::modular::squarefree_mod_test;
+pub(crate) use crate::poly::squarefree_mod_test;
 use crate::poly::ZPoly;
 
 /// The square-free part of a nonzero `p` (primitive, positive leading coefficient), skipping
