@@ -164,7 +164,7 @@ proptest! {
         prop_assume!(!g.is_zero());
         let fg = &f * &g;
         prop_assert_eq!(fg.checked_div_exact(&g), Some(f.clone()));
-        prop_assert_eq!(Ring::div_exact(&fg, &g), f.clone());
+        prop_assert_eq!(Ring::div_exact(&fg, &g).unwrap(), f.clone());
         if !g.is_constant() {
             // g divides f g + 1 only if g divides 1, i.e. g is a constant.
             let h = &fg + &MPoly::one();

@@ -138,7 +138,7 @@ pub fn det(mut m: Vec<Vec<Integer>>) -> Integer {
         for i in k + 1..n {
             for j in k + 1..n {
                 let v = &m[i][j] * &m[k][k] - &m[i][k] * &m[k][j];
-                m[i][j] = resultant_toolkit::poly::Ring::div_exact(&v, &prev);
+                m[i][j] = resultant_toolkit::poly::Ring::div_exact(&v, &prev).unwrap();
             }
         }
         prev = m[k][k].clone();

@@ -22,6 +22,23 @@ pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, format_significant_f64,
 };
 pub use malachite::{Integer, Natural, Rational};
+
+/// The big-number backend's arithmetic, conversion and rounding traits that the rest of the
+/// crate uses on [`Integer`], [`Natural`] and [`Rational`] (re-exported from malachite here
+/// and nowhere else; `tests/exact_backend_boundary.rs` checks that no other module names
+/// malachite). Import them as `crate::exact::traits::Name`.
+pub mod traits {
+    pub use malachite::base::num::arithmetic::traits::{
+        Abs, AddMulAssign, Ceiling, CeilingRoot, CheckedSqrt, DivExact, DivRound, DivisibleBy,
+        Floor, FloorRoot, FloorSqrt, Gcd, IsPowerOf2, Lcm, Mod, Pow, RoundToMultiple, ShrRound,
+        Sign, SubMulAssign, UnsignedAbs,
+    };
+    pub use malachite::base::num::comparison::traits::OrdAbs;
+    pub use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
+    pub use malachite::base::num::logic::traits::SignificantBits;
+    pub use malachite::base::rounding_modes::RoundingMode;
+    pub use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
+}
 pub use parse::{parse_number, NumberError, MAX_DECIMAL_EXPONENT, MAX_NUMBER_CHARS};
 pub use rational_interval::RationalInterval;
 pub use unit::{norm_squared, normalize_unit_vector, Normalized, UnitCheck, FLOAT_UNIT_TOLERANCE};

@@ -65,8 +65,8 @@
 //! ```
 
 use super::input::{InputErrorKind, InputOptions, Number, Problem, UnitStatus};
+use crate::exact::traits::Pow;
 use crate::exact::{f64_exact, parse_number, Natural, Rational};
-use malachite::base::num::arithmetic::traits::Pow;
 use serde_json::{json, Value};
 use std::fmt;
 use std::io::{self, BufRead};
@@ -340,7 +340,7 @@ fn k_beta_of(v: Option<&Value>) -> Result<Rational, String> {
 fn too_many_digits(n: &Natural) -> Option<usize> {
     // 2^BITS_WITHIN < 10^MAX_BATCH_NUMBER_DIGITS: anything with at most that many bits is within
     const BITS_WITHIN: u64 = MAX_BATCH_NUMBER_DIGITS * 3321928 / 1000000;
-    use malachite::base::num::logic::traits::SignificantBits;
+    use crate::exact::traits::SignificantBits;
     if n.significant_bits() <= BITS_WITHIN {
         return None;
     }

@@ -18,10 +18,10 @@
 
 use super::input::Problem;
 use crate::error::AlgebraError;
+use crate::exact::traits::OrdAbs;
 use crate::exact::Rational;
 use crate::poly::{QPoly, UPoly};
 use crate::resultant::sylvester_resultant;
-use malachite::base::num::comparison::traits::OrdAbs;
 
 use super::frame::{cross, dot, Vec3};
 

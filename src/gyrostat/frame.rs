@@ -171,8 +171,8 @@ pub(crate) fn iquaternion(
 /// of a reconstruction keeps the ends at about `prec` bits while widening each enclosure by at
 /// most `2^-prec` per end. Points (`lo == hi`) that are already on the grid stay points.
 pub(crate) fn round_out(v: &RationalInterval, prec: u64) -> RationalInterval {
-    use malachite::base::num::arithmetic::traits::{Ceiling, Floor};
-    use malachite::Natural;
+    use crate::exact::traits::{Ceiling, Floor};
+    use crate::exact::Natural;
     let scale = Rational::from(Natural::from(1u32) << prec);
     let lo = Rational::from((&v.lo * &scale).floor()) / &scale;
     let hi = Rational::from((&v.hi * &scale).ceiling()) / &scale;
@@ -191,8 +191,8 @@ pub(crate) fn round_out3(v: &IVec3, prec: u64) -> IVec3 {
 /// A short rational inside `v` near its midpoint: the midpoint rounded down to the grid
 /// `2^-prec`, or `lo` if that falls below `lo`.
 pub(crate) fn short_point(v: &RationalInterval, prec: u64) -> Rational {
-    use malachite::base::num::arithmetic::traits::Floor;
-    use malachite::Natural;
+    use crate::exact::traits::Floor;
+    use crate::exact::Natural;
     if v.lo == v.hi {
         return v.lo.clone();
     }

@@ -2,10 +2,10 @@
 //! ([`crate::roots`]): isolation of the real roots of a square-free integer polynomial and
 //! refinement of an isolating interval.
 
+use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::Rational;
 use crate::poly::ZPoly;
 use crate::roots::{isolate_real_roots, IsolationMethod, RootInterval};
-use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An isolating interval `[lo, hi]` of a real root of a square-free polynomial: exactly one root
 /// lies in it, and if `lo == hi` the root is that rational.
@@ -74,7 +74,7 @@ fn bisect(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
     if lo == hi {
         return root.clone();
     }
-    let width = Rational::from(1u32) / Rational::from(malachite::Natural::from(1u32) << bits);
+    let width = Rational::from(1u32) / Rational::from(crate::exact::Natural::from(1u32) << bits);
     let s_hi = p.sign_at(&hi);
     while &hi - &lo > width {
         let mid = (&lo + &hi) / Rational::from(2u32);
@@ -123,7 +123,7 @@ mod tests {
                 assert!(
                     &fine.hi - &fine.lo
                         <= Rational::from(1u32)
-                            / Rational::from(malachite::Natural::from(1u32) << 60u64)
+                            / Rational::from(crate::exact::Natural::from(1u32) << 60u64)
                 );
                 assert_eq!(
                     count_real_roots(

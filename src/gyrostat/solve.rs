@@ -9,9 +9,9 @@ use super::frame::{
 use super::input::Problem;
 use super::roots_bridge::{isolate, refine, IsolatedRoot};
 use super::system::ReducedSystem;
+use crate::exact::traits::CheckedSqrt;
 use crate::exact::{Rational, RationalInterval};
 use crate::poly::{QPoly, ZPoly};
-use malachite::base::num::arithmetic::traits::CheckedSqrt;
 
 /// Which branch of the paper's system (3) an orientation belongs to, and (for group 5) which
 /// algorithm produced it.

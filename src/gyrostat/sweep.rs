@@ -54,8 +54,8 @@
 
 use super::input::{Problem, UnitStatus};
 use super::solve::Counts;
+use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::{f64_exact, rational_to_f64_nearest, Rational};
-use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 use std::time::Instant;
 use thiserror::Error;
 

@@ -13,11 +13,11 @@
 //! degrees (2, 2), of degree at most 8 in `y`.
 
 use super::input::Problem;
+use crate::exact::traits::ExactFrom;
+use crate::exact::traits::{AddMulAssign, Lcm, SubMulAssign};
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
 use crate::resultant::first_subresultant_quadratics;
-use malachite::base::num::arithmetic::traits::{AddMulAssign, Lcm, SubMulAssign};
-use malachite::base::num::conversion::traits::ExactFrom;
 
 /// A polynomial in `x` whose coefficients are polynomials in `y`.
 pub type XYPoly = UPoly<QPoly>;
@@ -263,8 +263,7 @@ impl IntegerSystem {
             f1: [c1p, b1p, a1p],
             f2: [c2p, b2p, a2p],
             #[cfg(test)]
-            scale: malachite::base::num::arithmetic::traits::Pow::pow(Integer::from(d), 8)
-                * ((&s * &s) * (&s * &s)),
+            scale: crate::exact::traits::Pow::pow(Integer::from(d), 8) * ((&s * &s) * (&s * &s)),
         }
     }
 

@@ -43,11 +43,11 @@
 
 use super::scalar::{Lift, Scalar};
 use super::Interval;
+use crate::exact::traits::RoundingFrom;
+use crate::exact::traits::RoundingMode;
+use crate::exact::traits::{Abs, DivRound, FloorSqrt, ShrRound};
 use crate::exact::{rational_to_f64_ceil, rational_to_f64_floor};
-use malachite::base::num::arithmetic::traits::{Abs, DivRound, FloorSqrt, ShrRound};
-use malachite::base::num::conversion::traits::RoundingFrom;
-use malachite::base::rounding_modes::RoundingMode;
-use malachite::{Integer, Rational};
+use crate::exact::{Integer, Rational};
 use std::ops::{Add, Div, Mul, Neg, Sub};
 use std::sync::{Mutex, OnceLock};
 

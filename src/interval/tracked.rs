@@ -515,8 +515,8 @@ impl<const L: usize> std::ops::Neg for TrackedLanes<L> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::traits::Abs;
     use crate::exact::{f64_exact, Rational};
-    use malachite::base::num::arithmetic::traits::Abs;
     use rand::{Rng, SeedableRng};
 
     /// A value with the exact rational it stands for.

@@ -162,8 +162,14 @@ impl<R: Ring> UPoly<R> {
     }
 
     /// `self / c` coefficientwise, where `c` divides every coefficient (exact division).
-    pub fn div_exact_scalar(&self, c: &R) -> Self {
-        Self::new(self.coeffs.iter().map(|a| a.div_exact(c)).collect())
+    ///
+    /// # Errors
+    ///
+    /// The first error of [`Ring::div_exact`] on a coefficient (division by zero, or an
+    /// inexact division the ring detects).
+    pub fn div_exact_scalar(&self, c: &R) -> Result<Self, AlgebraError> {
+        let q: Result<Vec<R>, AlgebraError> = self.coeffs.iter().map(|a| a.div_exact(c)).collect();
+        Ok(Self::new(q?))
     }
 
     /// `self * x^n`.
@@ -358,8 +364,12 @@ impl<R: Ring> Ring for UPoly<R> {
     fn from_i64(n: i64) -> Self {
         UPoly::constant(R::from_i64(n))
     }
-    fn div_exact(&self, d: &Self) -> Self {
-        UPoly::div_exact(self, d).unwrap_or_else(|_| UPoly::zero())
+    fn div_exact(&self, d: &Self) -> Result<Self, AlgebraError> {
+        UPoly::div_exact(self, d)
+    }
+    const DEGREE_LIMIT: Option<u64> = R::DEGREE_LIMIT;
+    fn limit_degree(&self) -> u64 {
+        self.coeffs.iter().map(R::limit_degree).max().unwrap_or(0)
     }
     fn checked_div_exact(&self, d: &Self) -> Option<Self> {
         UPoly::div_exact(self, d).ok()

@@ -4,9 +4,9 @@
 use super::dense::UPoly;
 use super::modular::{coprime_mod, squarefree_mod};
 use crate::error::AlgebraError;
-use malachite::base::num::arithmetic::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::{Integer, Natural, Rational};
+use crate::exact::traits::SignificantBits;
+use crate::exact::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
+use crate::exact::{Integer, Natural, Rational};
 use std::cmp::Ordering;
 
 /// Dense polynomial with integer coefficients.
@@ -42,6 +42,7 @@ impl ZPoly {
             self.clone()
         } else {
             self.div_exact_scalar(&c)
+                .expect("the content (nonzero) divides every coefficient")
         }
     }
 

@@ -8,7 +8,7 @@
 //! `G mod M` has degree `deg G >= 1` and divides both reductions. The converse can fail
 //! (unlucky primes); then the callers compute the exact gcd, so every answer is exact.
 
-use malachite::Integer;
+use crate::exact::Integer;
 
 /// The prime `2^61 - 1`.
 pub(crate) const M: u64 = (1 << 61) - 1;
@@ -157,7 +157,7 @@ mod tests {
         assert!(a.gcd(&ZPoly::from_i64s(&[0, 1])).degree() == Some(0));
         assert!(squarefree_mod_test(&ZPoly::from_i64s(&[-2, 0, 1])));
         // the limb reduction against the definition
-        use malachite::base::num::arithmetic::traits::Mod;
+        use crate::exact::traits::Mod;
         for c in [
             Integer::from(0),
             Integer::from(-1),

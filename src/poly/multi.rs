@@ -46,9 +46,10 @@ mod kernel;
 
 use super::dense::UPoly;
 use super::ring::Ring;
+use crate::error::AlgebraError;
+use crate::exact::traits::{DivExact, Gcd, Lcm, Pow};
+use crate::exact::{Integer, Natural, Rational};
 use kernel::MonoKey;
-use malachite::base::num::arithmetic::traits::{DivExact, Gcd, Lcm, Pow};
-use malachite::{Integer, Natural, Rational};
 use std::cmp::Ordering;
 use std::fmt;
 use std::sync::Arc;
@@ -1382,7 +1383,7 @@ impl MPoly {
     /// The largest number of significant bits of a numerator or denominator of a coefficient
     /// (0 for the zero polynomial): a size measure used by the parser's limits.
     pub fn max_coeff_bits(&self) -> u64 {
-        use malachite::base::num::logic::traits::SignificantBits;
+        use crate::exact::traits::SignificantBits;
         self.coeffs
             .iter()
             .map(|c| {
@@ -1517,7 +1518,9 @@ impl From<i64> for MPoly {
 ///
 /// `mul_ref` (and hence `pow`) panics if a total degree of the product would exceed
 /// [`MAX_EXPONENT`] = 65535; use [`MPoly::checked_mul`] / [`MPoly::pow`] where degrees are not
-/// bounded in advance. `div_exact` returns zero when the precondition (exact divisibility) fails;
+/// bounded in advance; the resultant algorithms check [`Ring::DEGREE_LIMIT`] against their
+/// inputs first and return a typed error instead. `div_exact` returns
+/// [`AlgebraError::InexactDivision`] when the precondition (exact divisibility) fails;
 /// `checked_div_exact` returns `None`.
 impl Ring for MPoly {
     fn zero() -> Self {
@@ -1550,8 +1553,20 @@ impl Ring for MPoly {
     fn from_i64(n: i64) -> Self {
         MPoly::from_i64(n)
     }
-    fn div_exact(&self, d: &Self) -> Self {
-        self.checked_div_exact(d).unwrap_or_else(MPoly::zero)
+    fn div_exact(&self, d: &Self) -> Result<Self, AlgebraError> {
+        if d.is_zero() {
+            return Err(AlgebraError::DivisionByZero {
+                context: "exact division of multivariate polynomials",
+            });
+        }
+        self.checked_div_exact(d)
+            .ok_or(AlgebraError::InexactDivision {
+                context: "exact division of multivariate polynomials",
+            })
+    }
+    const DEGREE_LIMIT: Option<u64> = Some(MAX_EXPONENT as u64);
+    fn limit_degree(&self) -> u64 {
+        self.total_degree().unwrap_or(0) as u64
     }
     fn checked_div_exact(&self, d: &Self) -> Option<Self> {
         MPoly::checked_div_exact(self, d)

@@ -37,9 +37,9 @@
 
 use super::dense_z::{QPoly, ZPoly};
 use super::multi::{is_valid_variable_name, MPoly, MPolyError};
+use crate::exact::traits::Pow;
+use crate::exact::traits::SignificantBits;
 use crate::exact::{parse_number, Integer, NumberError, Rational};
-use malachite::base::num::arithmetic::traits::Pow;
-use malachite::base::num::logic::traits::SignificantBits;
 use std::str::FromStr;
 use thiserror::Error;
 

@@ -1,8 +1,9 @@
 //! The coefficient-ring abstraction shared by every polynomial type and by the resultant
 //! algorithms.
 
-use malachite::base::num::arithmetic::traits::{DivExact, DivisibleBy};
-use malachite::{Integer, Rational};
+use crate::error::AlgebraError;
+use crate::exact::traits::{DivExact, DivisibleBy};
+use crate::exact::{Integer, Rational};
 use std::fmt::Debug;
 
 /// A commutative ring with unity, given by reference-taking operations (so big-number
@@ -28,11 +29,16 @@ pub trait Ring: Clone + PartialEq + Debug {
     fn neg_ref(&self) -> Self;
     /// The image of a machine integer.
     fn from_i64(n: i64) -> Self;
-    /// The exact quotient `self / d`, where the caller guarantees that `d != 0` divides `self`
-    /// (as in every division of Bareiss elimination and the subresultant PRS). The result is
-    /// unspecified (but no panic, no UB) if that precondition fails; use
-    /// [`Ring::checked_div_exact`] when it is not known.
-    fn div_exact(&self, d: &Self) -> Self;
+    /// The exact quotient `self / d`, where `d != 0` must divide `self` (as in every division
+    /// of Bareiss elimination and the subresultant PRS).
+    ///
+    /// # Errors
+    ///
+    /// [`AlgebraError::DivisionByZero`] for `d == 0`; [`AlgebraError::InexactDivision`] when
+    /// the type detects that `d` does not divide `self` (the polynomial types always check,
+    /// as their division computes the remainder anyway; for [`Integer`] the quotient of a
+    /// non-divisible pair is unspecified, and [`Ring::checked_div_exact`] checks).
+    fn div_exact(&self, d: &Self) -> Result<Self, AlgebraError>;
     /// `Some(self / d)` if `d != 0` divides `self` in this ring, else `None`.
     fn checked_div_exact(&self, d: &Self) -> Option<Self>;
 
@@ -47,6 +53,17 @@ pub trait Ring: Clone + PartialEq + Debug {
     /// `self -= other`.
     fn sub_assign_ref(&mut self, other: &Self) {
         *self = self.sub_ref(other);
+    }
+    /// The largest "degree" a value may have before [`Ring::mul_ref`] overflows, `None` when
+    /// multiplication never fails (numbers, dense polynomials over them). `Some` for the
+    /// sparse multivariate polynomials ([`crate::poly::MAX_EXPONENT`]): the resultant
+    /// algorithms refuse, with a typed error, inputs whose intermediate results could pass
+    /// it (`resultant::degree_guard`).
+    const DEGREE_LIMIT: Option<u64> = None;
+    /// The degree measured against [`Ring::DEGREE_LIMIT`] (the total degree of a
+    /// multivariate polynomial; 0 for the types without a limit).
+    fn limit_degree(&self) -> u64 {
+        0
     }
     /// `self^e` by repeated squaring.
     fn pow(&self, mut e: u64) -> Self {
@@ -96,11 +113,13 @@ impl Ring for Integer {
     fn sub_assign_ref(&mut self, other: &Self) {
         *self -= other;
     }
-    fn div_exact(&self, d: &Self) -> Self {
+    fn div_exact(&self, d: &Self) -> Result<Self, AlgebraError> {
         if *d == 0 {
-            return Integer::from(0);
+            return Err(AlgebraError::DivisionByZero {
+                context: "exact integer division",
+            });
         }
-        DivExact::div_exact(self, d)
+        Ok(DivExact::div_exact(self, d))
     }
     fn checked_div_exact(&self, d: &Self) -> Option<Self> {
         if *d != 0 && self.divisible_by(d) {
@@ -142,11 +161,13 @@ impl Ring for Rational {
     fn sub_assign_ref(&mut self, other: &Self) {
         *self -= other;
     }
-    fn div_exact(&self, d: &Self) -> Self {
+    fn div_exact(&self, d: &Self) -> Result<Self, AlgebraError> {
         if *d == 0u32 {
-            return Rational::from(0u32);
+            return Err(AlgebraError::DivisionByZero {
+                context: "rational division",
+            });
         }
-        self / d
+        Ok(self / d)
     }
     fn checked_div_exact(&self, d: &Self) -> Option<Self> {
         if *d == 0u32 {

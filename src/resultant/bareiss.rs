@@ -13,7 +13,7 @@ use crate::poly::{Ring, UPoly};
 /// is not square.
 ///
 /// ```
-/// use malachite::Integer;
+/// use resultant_toolkit::exact::Integer;
 /// use resultant_toolkit::resultant::bareiss_determinant;
 /// let m = vec![
 ///     vec![Integer::from(2), Integer::from(3)],
@@ -52,7 +52,7 @@ pub fn bareiss_determinant<R: Ring>(mut m: Vec<Vec<R>>) -> Result<R, AlgebraErro
                 let t = row[j]
                     .mul_ref(&pivot_row[k])
                     .sub_ref(&row[k].mul_ref(&pivot_row[j]));
-                row[j] = t.div_exact(&prev);
+                row[j] = t.div_exact(&prev)?;
             }
             row[k] = R::zero();
         }
@@ -106,6 +106,7 @@ pub fn sylvester_resultant<R: Ring>(
     g: &UPoly<R>,
     n: usize,
 ) -> Result<R, AlgebraError> {
+    super::degree_guard(f, n, g, m)?;
     bareiss_determinant(sylvester_matrix(f, m, g, n)?)
 }
 

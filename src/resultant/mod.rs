@@ -28,9 +28,38 @@ mod subresultant;
 pub use bareiss::{
     bareiss_determinant, subresultant_by_determinants, sylvester_matrix, sylvester_resultant,
 };
-pub use subresultant::{resultant, SubresultantChain};
+pub use subresultant::{resultant, try_resultant, SubresultantChain};
 
+use crate::error::AlgebraError;
 use crate::poly::{Ring, UPoly};
+
+/// Refuses, with a typed error, a resultant of `f` (rows: `n` copies) and `g` (`m` copies)
+/// whose intermediate results could pass the coefficient ring's degree limit
+/// ([`Ring::DEGREE_LIMIT`]): every coefficient of a subresultant is a minor of the Sylvester
+/// matrix, of degree at most `n * deg(f's coefficients) + m * deg(g's coefficients)`, and the
+/// algorithms multiply at most two such values before an exact division. Nothing to check
+/// for rings without a limit.
+pub(crate) fn degree_guard<R: Ring>(
+    f: &UPoly<R>,
+    n: usize,
+    g: &UPoly<R>,
+    m: usize,
+) -> Result<(), AlgebraError> {
+    let Some(limit) = R::DEGREE_LIMIT else {
+        return Ok(());
+    };
+    let df = f.coeffs().iter().map(Ring::limit_degree).max().unwrap_or(0) as u128;
+    let dg = g.coeffs().iter().map(Ring::limit_degree).max().unwrap_or(0) as u128;
+    let bound = 2 * (n as u128 * df + m as u128 * dg);
+    if bound > limit as u128 {
+        return Err(AlgebraError::LimitExceeded {
+            what: "degree the resultant's intermediate coefficients may reach",
+            value: usize::try_from(bound).unwrap_or(usize::MAX),
+            limit: limit as usize,
+        });
+    }
+    Ok(())
+}
 
 /// `Res_x(f1, f2)` of two polynomials of formal degree 2, by the closed form
 /// `(A1 C2 - A2 C1)^2 - (A1 B2 - A2 B1)(B1 C2 - B2 C1)` for `f_i = A_i x^2 + B_i x + C_i`

@@ -48,6 +48,7 @@ impl<R: Ring> SubresultantChain<R> {
                 limit: p,
             });
         }
+        super::degree_guard(p_poly, q, q_poly, p)?;
         let len = if p > q { q + 1 } else { q };
         let mut subres = vec![UPoly::zero(); len];
         let lcq = q_poly.leading_coeff();
@@ -63,8 +64,8 @@ impl<R: Ring> SubresultantChain<R> {
             let delta = d - e;
             let c = if delta > 1 {
                 let n = (delta - 1) as u64;
-                let factor = lazard(&b.leading_coeff(), &s, n);
-                let c = b.scale(&factor).div_exact_scalar(&s);
+                let factor = lazard(&b.leading_coeff(), &s, n)?;
+                let c = b.scale(&factor).div_exact_scalar(&s)?;
                 subres[e] = c.clone();
                 c
             } else {
@@ -73,7 +74,7 @@ impl<R: Ring> SubresultantChain<R> {
             if e == 0 {
                 break;
             }
-            b = next_subresultant(&a, &b, &c, &s);
+            b = next_subresultant(&a, &b, &c, &s)?;
             a = c;
             s = a.leading_coeff();
         }
@@ -107,27 +108,32 @@ impl<R: Ring> SubresultantChain<R> {
 }
 
 /// `x^n / y^(n-1)` with exact divisions (Lazard's binary powering), `n >= 1`.
-fn lazard<R: Ring>(x: &R, y: &R, n: u64) -> R {
+fn lazard<R: Ring>(x: &R, y: &R, n: u64) -> Result<R, AlgebraError> {
     if n == 1 {
-        return x.clone();
+        return Ok(x.clone());
     }
     let mut a = 1u64 << (63 - n.leading_zeros());
     let mut c = x.clone();
     let mut rest = n - a;
     while a > 1 {
         a /= 2;
-        c = c.mul_ref(&c).div_exact(y);
+        c = c.mul_ref(&c).div_exact(y)?;
         if rest >= a {
-            c = c.mul_ref(x).div_exact(y);
+            c = c.mul_ref(x).div_exact(y)?;
             rest -= a;
         }
     }
-    c
+    Ok(c)
 }
 
 /// Ducos' reduction: from `A ~ S_d` (degree `d`), `B = S_{d-1}` (degree `e`), `C = S_e`
 /// (degree `e`) and `s = lc(A)` up to the chain's normalisation, computes `S_{e-1}`.
-fn next_subresultant<R: Ring>(a: &UPoly<R>, b: &UPoly<R>, c: &UPoly<R>, s: &R) -> UPoly<R> {
+fn next_subresultant<R: Ring>(
+    a: &UPoly<R>,
+    b: &UPoly<R>,
+    c: &UPoly<R>,
+    s: &R,
+) -> Result<UPoly<R>, AlgebraError> {
     let d = a.degree().expect("nonzero");
     let e = b.degree().expect("nonzero");
     let cd = c.leading_coeff();
@@ -142,25 +148,25 @@ fn next_subresultant<R: Ring>(a: &UPoly<R>, b: &UPoly<R>, c: &UPoly<R>, s: &R) -
     let mut h = reductum(c).neg();
     let mut acc = h.scale(&a.coeff(e));
     // reduce x*H modulo B so that deg < e
-    let step = |h: &UPoly<R>| -> UPoly<R> {
-        if h.degree() == Some(e - 1) {
+    let step = |h: &UPoly<R>| -> Result<UPoly<R>, AlgebraError> {
+        Ok(if h.degree() == Some(e - 1) {
             let h0 = h.leading_coeff();
             let mut v = h.coeffs().to_vec();
             v.pop();
             UPoly::new(v)
                 .shift_up(1)
-                .sub(&red_b.scale(&h0).div_exact_scalar(&b0))
+                .sub(&red_b.scale(&h0).div_exact_scalar(&b0)?)
         } else {
             h.shift_up(1)
-        }
+        })
     };
     for j in e + 1..d {
-        h = step(&h);
+        h = step(&h)?;
         acc = acc.add(&h.scale(&a.coeff(j)));
     }
     let low_a = UPoly::new(a.coeffs()[..e].to_vec());
     acc = acc.add(&low_a.scale(&cd));
-    let dterm = acc.div_exact_scalar(&a.leading_coeff());
+    let dterm = acc.div_exact_scalar(&a.leading_coeff())?;
     let result = if h.degree() == Some(e - 1) {
         let h0 = h.leading_coeff();
         let mut v = h.coeffs().to_vec();
@@ -181,11 +187,24 @@ fn next_subresultant<R: Ring>(a: &UPoly<R>, b: &UPoly<R>, c: &UPoly<R>, s: &R) -
     result.div_exact_scalar(&divisor)
 }
 
-/// `Res(f, g)` for the true degrees of `f` and `g` (zero if either is zero), by the
-/// subresultant chain; `Res(c, g) = c^{deg g}` for a constant `c`.
+/// `Res(f, g)` for the true degrees of `f` and `g`, by Ducos' subresultant chain
+/// ([`SubresultantChain`]); `Res(c, g) = c^{deg g}` for a constant `c`, and zero if either
+/// polynomial is zero. Infallible form of [`try_resultant`].
 ///
-/// Satisfies `Res(f, g) = (-1)^{deg f deg g} Res(g, f)` and
-/// `Res(f, g) = lc(f)^{deg g} prod_{f(r)=0} g(r)`.
+/// **Guarantee.** Exact: computed in the coefficient ring itself with exact divisions only
+/// (no fractions, no floating point); the tests cross-check it with the Sylvester
+/// determinant by Bareiss elimination ([`super::sylvester_resultant`]).
+///
+/// **Complexity.** `O(m n)` ring operations for degrees `m >= n` (Ducos' optimisation of the
+/// subresultant PRS), on coefficients of the size of minors of the Sylvester matrix.
+///
+/// # Panics
+///
+/// Exactly when [`try_resultant`] returns an error: for coefficients with a degree limit
+/// (multivariate polynomials, [`Ring::DEGREE_LIMIT`]) whose resultant could pass it. Use
+/// [`try_resultant`] on user input.
+///
+/// # Examples
 ///
 /// ```
 /// use resultant_toolkit::poly::ZPoly;
@@ -196,20 +215,54 @@ fn next_subresultant<R: Ring>(a: &UPoly<R>, b: &UPoly<R>, c: &UPoly<R>, s: &R) -
 /// assert_eq!(resultant(&f, &g).to_string(), "-1");
 /// ```
 pub fn resultant<R: Ring>(f: &UPoly<R>, g: &UPoly<R>) -> R {
+    match try_resultant(f, g) {
+        Ok(r) => r,
+        Err(e) => panic!("resultant: {e}"),
+    }
+}
+
+/// `Res(f, g)` as [`resultant`], with the degree limit of the coefficient ring checked first.
+///
+/// # Errors
+///
+/// [`AlgebraError::LimitExceeded`] when the coefficients have a degree limit
+/// ([`Ring::DEGREE_LIMIT`], the total degree 65535 of [`crate::poly::MPoly`]) and twice the
+/// bound `deg g * tdeg f + deg f * tdeg g` on the degree of the resultant's coefficients
+/// (every intermediate product of the chain is a product of two such minors) exceeds it;
+/// [`AlgebraError::InexactDivision`] if an exact division of the chain fails (a bug of the
+/// ring, never silent).
+///
+/// # Examples
+///
+/// ```
+/// use resultant_toolkit::poly::parse_mpoly;
+/// use resultant_toolkit::resultant::try_resultant;
+/// // Res_x(x^2 + y^2 - 1, x - y) = 2 y^2 - 1
+/// let f = parse_mpoly("x^2 + y^2 - 1").unwrap().to_univariate("x");
+/// let g = parse_mpoly("x - y").unwrap().to_univariate("x");
+/// assert_eq!(try_resultant(&f, &g).unwrap().to_string(), "2*y^2 - 1");
+/// // a resultant whose coefficients could pass the degree limit is refused, not a panic
+/// use resultant_toolkit::exact::Rational;
+/// use resultant_toolkit::poly::MPoly;
+/// let y = MPoly::monomial(Rational::from(1), &[("y", 20000)]).unwrap();
+/// let f = parse_mpoly("x^3").unwrap().add(&y).to_univariate("x");
+/// let g = parse_mpoly("x^3 + 1").unwrap().to_univariate("x");
+/// assert!(try_resultant(&f, &g).is_err());
+/// ```
+pub fn try_resultant<R: Ring>(f: &UPoly<R>, g: &UPoly<R>) -> Result<R, AlgebraError> {
     let (Some(m), Some(n)) = (f.degree(), g.degree()) else {
-        return R::zero();
+        return Ok(R::zero());
     };
+    super::degree_guard(f, n, g, m)?;
     if m == 0 {
-        return f.leading_coeff().pow(n as u64);
+        return Ok(f.leading_coeff().pow(n as u64));
     }
     if n == 0 {
-        return g.leading_coeff().pow(m as u64);
+        return Ok(g.leading_coeff().pow(m as u64));
     }
     if m < n {
-        let r = resultant(g, f);
-        return if (m * n) % 2 == 1 { r.neg_ref() } else { r };
+        let r = try_resultant(g, f)?;
+        return Ok(if (m * n) % 2 == 1 { r.neg_ref() } else { r });
     }
-    SubresultantChain::new(f, g)
-        .expect("degrees checked")
-        .resultant()
+    Ok(SubresultantChain::new(f, g)?.resultant())
 }

@@ -8,9 +8,9 @@ use super::tarski::tarski_query;
 use super::RootError;
 use crate::error::AlgebraError;
 use crate::exact::rational_to_f64_nearest;
+use crate::exact::traits::{Abs, Floor, Pow};
+use crate::exact::{Integer, Rational};
 use crate::poly::{split, ZPoly};
-use malachite::base::num::arithmetic::traits::{Abs, Floor, Pow};
-use malachite::{Integer, Rational};
 use std::cmp::Ordering;
 use std::fmt;
 
@@ -410,8 +410,8 @@ fn log2_floor(w: &Rational) -> i64 {
     e
 }
 
-use malachite::base::num::arithmetic::traits::IsPowerOf2;
-use malachite::base::num::logic::traits::SignificantBits;
+use crate::exact::traits::IsPowerOf2;
+use crate::exact::traits::SignificantBits;
 
 /// `10^e` as a rational.
 fn pow10(e: i64) -> Rational {

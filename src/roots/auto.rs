@@ -11,11 +11,11 @@ use super::{
     RealAlgebraic, RootError, MAX_REPORT_COEFF_DIGITS, MAX_REPORT_DEGREE, MAX_REPORT_DIGITS,
 };
 use crate::error::AlgebraError;
+use crate::exact::traits::RoundingFrom;
+use crate::exact::traits::RoundingMode;
+use crate::exact::traits::SignificantBits;
+use crate::exact::{Integer, Rational};
 use crate::poly::{QPoly, ZPoly};
-use malachite::base::num::conversion::traits::RoundingFrom;
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::base::rounding_modes::RoundingMode;
-use malachite::{Integer, Rational};
 
 /// How [`real_roots`] isolates the roots. Every method gives the same, proved answer; they
 /// differ in speed, and the exact ones are the test twins of [`Method::Auto`].
@@ -125,9 +125,17 @@ impl RootsInput for QPoly {
 /// square-free, or Yun's decomposition `P = s_1 s_2^2 ... s_k^k` gives the multiplicities; the
 /// square-free part is isolated by the method; the roots in the interval are refined.
 ///
-/// Errors: the zero polynomial; degree above [`MAX_REPORT_DEGREE`]; a coefficient of `P`
-/// longer than [`MAX_REPORT_COEFF_DIGITS`] digits; `digits` outside `1..=`[`MAX_REPORT_DIGITS`]
-/// ([`RootError::BadPrecision`]). A constant has no roots.
+/// **Complexity.** The exact Descartes/VCA fallback is polynomial in the degree and the
+/// coefficient size; the float filter costs `O(n^2)` `f64` operations per Aberth sweep for
+/// degree `n` plus exact sign evaluations at the window ends (`docs/performance_roots.md`).
+///
+/// # Errors
+///
+/// The zero polynomial; degree above [`MAX_REPORT_DEGREE`]; a coefficient of `P` longer
+/// than [`MAX_REPORT_COEFF_DIGITS`] digits; `digits` outside `1..=`[`MAX_REPORT_DIGITS`]
+/// ([`RootError::BadPrecision`]). A constant has no roots. No panics on any input.
+///
+/// # Examples
 ///
 /// ```
 /// use resultant_toolkit::poly::parse_qpoly;

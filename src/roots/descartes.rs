@@ -16,8 +16,8 @@
 use super::dyadic::{common_twos, variations};
 use super::midrad::MidRad;
 use super::root_interval::RootInterval;
+use crate::exact::Integer;
 use crate::poly::ZPoly;
-use malachite::Integer;
 
 /// The number of sign variations in the coefficient sequence of `p` (zeros skipped): by
 /// Descartes' rule an upper bound, of the same parity, for the number of positive roots counted

@@ -4,9 +4,9 @@
 //! `Rational` (no gcd normalisation): the sign of `p(c / 2^k)` is the sign of the integer
 //! `2^(k n) p(c / 2^k)` (for `k >= 0`, `n = deg p`), computed by a homogenised Horner scheme.
 
-use malachite::base::num::arithmetic::traits::Sign;
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::{Integer, Rational};
+use crate::exact::traits::Sign;
+use crate::exact::traits::SignificantBits;
+use crate::exact::{Integer, Rational};
 use std::cmp::Ordering;
 
 /// `2^(k n) p(c / 2^k)` for `k >= 0`, and `p(c 2^(-k))` for `k < 0`, with `n = deg p`

@@ -25,13 +25,13 @@ use super::dyadic::{dyadic_to_rational, sign_dyadic};
 use super::isolate::separate_root_ends_checked;
 use super::midrad::MidRad;
 use super::root_interval::RootInterval;
+use crate::exact::traits::RoundingMode;
+use crate::exact::traits::SignificantBits;
+use crate::exact::traits::{CeilingRoot, FloorRoot, IsPowerOf2};
+use crate::exact::traits::{ExactFrom, RoundingFrom};
+use crate::exact::{Integer, Natural, Rational};
 use crate::interval::{inclusion_discs, pred as down, succ as up, Dd};
 use crate::poly::ZPoly;
-use malachite::base::num::arithmetic::traits::{CeilingRoot, FloorRoot, IsPowerOf2};
-use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::base::rounding_modes::RoundingMode;
-use malachite::{Integer, Natural, Rational};
 use std::cmp::Ordering;
 
 /// One isolated real root of the square-free `s`.
@@ -705,7 +705,7 @@ fn isolate_substituted(
                 };
                 let (n, d) = (az.numerator_ref(), az.denominator_ref());
                 let (rn, rd) = (n.floor_root(g as u64), d.floor_root(g as u64));
-                use malachite::base::num::arithmetic::traits::Pow;
+                use crate::exact::traits::Pow;
                 if (&rn).pow(g as u64) == *n && (&rd).pow(g as u64) == *d {
                     // x = zeta^(1/g) is rational: exact roots of s
                     let x = Rational::from(rn) / Rational::from(rd);
@@ -845,7 +845,7 @@ fn root_at(t: &Rational, g: usize, m: i64, up: bool) -> Rational {
 
 /// `t^g` exactly.
 fn pow_rational(t: &Rational, g: usize) -> Rational {
-    use malachite::base::num::arithmetic::traits::Pow;
+    use crate::exact::traits::Pow;
     t.pow(g as u64)
 }
 
@@ -880,7 +880,7 @@ impl<'a> Signer<'a> {
         match &self.sparse {
             None => sign_dyadic(self.s.coeffs(), c, k),
             Some((q, g)) => {
-                use malachite::base::num::arithmetic::traits::Pow;
+                use crate::exact::traits::Pow;
                 sign_dyadic(q.coeffs(), &c.pow(*g as u64), k * *g as i64)
             }
         }

@@ -22,9 +22,9 @@ use super::dyadic::int_sign;
 use super::sturm::prem;
 use super::RootError;
 use crate::error::AlgebraError;
+use crate::exact::traits::{DivExact, Pow};
+use crate::exact::Integer;
 use crate::poly::ZPoly;
-use malachite::base::num::arithmetic::traits::{DivExact, Pow};
-use malachite::Integer;
 
 /// The signed subresultant sequence `sResP_p(P, Q), ..., sResP_0(P, Q)` of two integer
 /// polynomials with `deg Q < deg P`, with principal coefficients.

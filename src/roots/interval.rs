@@ -2,7 +2,7 @@
 
 use super::RootError;
 use crate::error::AlgebraError;
-use malachite::Rational;
+use crate::exact::Rational;
 
 /// One end of an [`Interval`].
 ///

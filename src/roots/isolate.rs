@@ -8,8 +8,8 @@ use super::root_interval::RootInterval;
 use super::sturm::SturmSequence;
 use super::RootError;
 use crate::error::AlgebraError;
+use crate::exact::Integer;
 use crate::poly::ZPoly;
-use malachite::Integer;
 
 /// Which isolation algorithm to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -139,7 +139,26 @@ pub(crate) fn separate_root_ends_checked(
 
 /// The number of distinct real roots of a nonzero `p` (exact), by the fastest method measured
 /// here: Descartes/VCA isolation of the square-free part (`docs/performance_roots.md`).
-/// Constants give 0; the zero polynomial is an error.
+///
+/// **Guarantee.** Exact: every counted root is isolated by Descartes' rule with one sign
+/// variation, in integer arithmetic. Cross-checked in the tests against Sturm
+/// ([`crate::roots::count_real_roots`]) and Sturm-Habicht ([`crate::roots::sturm_habicht_count`]).
+///
+/// # Errors
+///
+/// [`AlgebraError::ZeroPolynomial`] (as a [`RootError`]) for the zero polynomial; constants
+/// give 0.
+///
+/// # Examples
+///
+/// ```
+/// use resultant_toolkit::poly::ZPoly;
+/// use resultant_toolkit::roots::count_distinct_real_roots;
+/// // (x^2 - 2)^2 (x^2 + 1): two distinct real roots
+/// let p = ZPoly::from_i64s(&[-2, 0, 1]).pow(2).mul(&ZPoly::from_i64s(&[1, 0, 1]));
+/// assert_eq!(count_distinct_real_roots(&p).unwrap(), 2);
+/// assert!(count_distinct_real_roots(&ZPoly::zero()).is_err());
+/// ```
 pub fn count_distinct_real_roots(p: &ZPoly) -> Result<usize, RootError> {
     Ok(isolate_real_roots(p, IsolationMethod::Descartes)?.len())
 }

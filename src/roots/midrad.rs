@@ -16,10 +16,10 @@
 //!
 //! Non-finite midpoints or radii never decide anything. So a decided sign is the exact sign.
 
-use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::base::rounding_modes::RoundingMode;
-use malachite::Integer;
+use crate::exact::traits::RoundingMode;
+use crate::exact::traits::SignificantBits;
+use crate::exact::traits::{ExactFrom, RoundingFrom};
+use crate::exact::Integer;
 
 /// Radius slack for subnormal roundings (`2^-1072`).
 const TINY: f64 = f64::from_bits(4);
@@ -157,7 +157,7 @@ pub(crate) fn renormalize(q: &mut [MidRad]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use malachite::Rational;
+    use crate::exact::Rational;
 
     fn contains(x: MidRad, v: &Rational, s: i64) -> bool {
         // x encloses v 2^-s (an enclosure with a non-finite part decides nothing)

@@ -12,8 +12,8 @@
 #[cfg(test)]
 use super::dyadic::sign_dyadic;
 use super::dyadic::{eval_dyadic, int_sign};
-use malachite::base::num::arithmetic::traits::Abs;
-use malachite::Integer;
+use crate::exact::traits::Abs;
+use crate::exact::Integer;
 
 /// The outcome of a refinement.
 pub(crate) enum Refined {
@@ -177,8 +177,8 @@ enum Jump {
 /// root). One neighbour is tried when the float lands one cell off. `None`: no certified jump
 /// (the caller continues with QIR from the original cell). The float never decides anything.
 fn float_jump(a: &[Integer], c: &Integer, k: i64, s_lo: i32, l: i64) -> Option<Jump> {
-    use malachite::base::num::conversion::traits::RoundingFrom;
-    use malachite::base::rounding_modes::RoundingMode;
+    use crate::exact::traits::RoundingFrom;
+    use crate::exact::traits::RoundingMode;
     let maxb = a.iter().map(super::dyadic::bits).max()?;
     let sh = maxb.saturating_sub(60);
     let f: Vec<f64> = a
@@ -443,7 +443,7 @@ pub(crate) fn float_enclosure(
     k: i64,
     bits: i32,
 ) -> Option<(f64, f64)> {
-    use malachite::base::num::conversion::traits::ExactFrom;
+    use crate::exact::traits::ExactFrom;
     // the cell ends, exactly (else give up)
     if super::dyadic::bits(c) > 52 || !(-1000..=1000).contains(&k) {
         return None;
@@ -496,9 +496,9 @@ pub(crate) fn float_enclosure(
 #[cfg(test)]
 mod float_tests {
     use super::*;
+    use crate::exact::traits::ExactFrom;
+    use crate::exact::Rational;
     use crate::poly::ZPoly;
-    use malachite::base::num::conversion::traits::ExactFrom;
-    use malachite::Rational;
 
     #[test]
     fn float_enclosures_hold_the_root() {

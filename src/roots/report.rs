@@ -9,11 +9,11 @@ use super::root_interval::RootInterval;
 use super::squarefree::squarefree_mod_test;
 use super::RootError;
 use crate::error::AlgebraError;
+use crate::exact::traits::SignificantBits;
+use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::{certified_significant, format_significant};
+use crate::exact::{Integer, Rational};
 use crate::poly::{QPoly, ZPoly, MAX_COEFF_DIGITS, MAX_PARSE_DEGREE};
-use malachite::base::num::logic::traits::SignificantBits;
-use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
-use malachite::{Integer, Rational};
 use std::cmp::Ordering;
 
 /// Largest degree accepted by [`real_roots_report`] (the parser's limit [`MAX_PARSE_DEGREE`]).

@@ -5,8 +5,8 @@
 use super::dyadic::{dyadic_to_rational, sign_dyadic};
 use super::refine::{refine_cell, Refined};
 use super::RootError;
+use crate::exact::{Integer, Rational};
 use crate::poly::ZPoly;
-use malachite::{Integer, Rational};
 
 /// An isolating interval of one real root of a square-free integer polynomial, with dyadic ends.
 ///

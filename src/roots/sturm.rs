@@ -4,9 +4,9 @@ use super::dyadic::{int_sign, sign_dyadic, variations};
 use super::interval::{Bound, Interval};
 use super::RootError;
 use crate::error::AlgebraError;
+use crate::exact::traits::Abs;
+use crate::exact::{Integer, Rational};
 use crate::poly::ZPoly;
-use malachite::base::num::arithmetic::traits::Abs;
-use malachite::{Integer, Rational};
 
 /// The pseudo-remainder `lc(b)^(deg a - deg b + 1) a  mod  b` (remainder only, no quotient).
 /// `b` must be nonzero and `deg a >= deg b`.
@@ -47,6 +47,7 @@ pub(crate) fn primitive_same_sign(p: ZPoly) -> ZPoly {
         p
     } else {
         p.div_exact_scalar(&c)
+            .expect("the content (nonzero) divides every coefficient")
     }
 }
 

@@ -4,8 +4,8 @@ use super::interval::{Bound, Interval};
 use super::sturm::SturmSequence;
 use super::RootError;
 use crate::error::AlgebraError;
+use crate::exact::Rational;
 use crate::poly::ZPoly;
-use malachite::Rational;
 
 /// The Tarski query `TaQ(Q, P; I) = #{x in I : P(x) = 0, Q(x) > 0} - #{x in I : P(x) = 0, Q(x) < 0}`
 /// (distinct real roots of `P`, interval semantics of [`Interval`]). Exact.

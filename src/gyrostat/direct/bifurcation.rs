@@ -409,7 +409,7 @@ fn sample_between(
 
 /// The dyadic with the fewest bits in `(a, b)` (or `(a, b]` if `closed_hi`).
 fn shortest_in(a: &Rational, b: &Rational, closed_hi: bool) -> Rational {
-    use malachite::base::num::arithmetic::traits::Floor;
+    use crate::exact::traits::Floor;
     if closed_hi && b.denominator_ref() == &1u32 && a < b {
         return b.clone();
     }
@@ -431,7 +431,7 @@ fn shortest_in(a: &Rational, b: &Rational, closed_hi: bool) -> Rational {
 }
 
 fn lcm(a: &Integer, b: &Integer) -> Integer {
-    use malachite::base::num::arithmetic::traits::Gcd;
+    use crate::exact::traits::Gcd;
     let g = Integer::from(a.unsigned_abs_ref().gcd(b.unsigned_abs_ref()));
     Integer::from((a * b).unsigned_abs_ref().clone()) / g
 }

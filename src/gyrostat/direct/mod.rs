@@ -347,7 +347,7 @@ impl DirectProblem {
 }
 
 fn lcm(a: &Integer, b: &Integer) -> Integer {
-    use malachite::base::num::arithmetic::traits::Gcd;
+    use crate::exact::traits::Gcd;
     let g = Integer::from(a.unsigned_abs_ref().gcd(b.unsigned_abs_ref()));
     Integer::from((a * b).unsigned_abs_ref().clone()) / g
 }

@@ -39,7 +39,7 @@ pub(crate) fn eval_on(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInt
                 let (n, d) = crate::poly::split(q);
                 let deg = p.degree().unwrap_or(0) as u64;
                 let v = p.eval_homogeneous(&n, &d);
-                use malachite::base::num::arithmetic::traits::Pow;
+                use crate::exact::traits::Pow;
                 Rational::from_integers(v, d.pow(deg))
             };
             return RationalInterval::new(at(&x.lo), at(&x.hi));

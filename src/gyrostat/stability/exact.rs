@@ -3,6 +3,7 @@
 
 use super::formulas::{cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3};
 use super::{decide, pick, StabilityError, Verdict, VerdictKind, Which};
+use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::circle::Circle;
 use crate::gyrostat::frame::round_out;
@@ -11,7 +12,6 @@ use crate::gyrostat::solve::{ieval, Orientation, Realises};
 use crate::interval::Interval;
 use crate::poly::{QPoly, ZPoly};
 use crate::roots::RealAlgebraic;
-use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An equilibrium whose frame and moment lie in the real number field `Q(theta*)`, `theta*` a
 /// real root of a square-free `m` over `Q` (isolated): `beta`, `gamma`, `k` are polynomials in

@@ -3,8 +3,8 @@
 //! beyond) and, for multiplication, over the coefficient accumulator (`i128` fast path or
 //! malachite `Integer`).
 
-use malachite::base::num::arithmetic::traits::AddMulAssign;
-use malachite::Integer;
+use crate::exact::traits::AddMulAssign;
+use crate::exact::Integer;
 use std::collections::{BinaryHeap, HashMap};
 use std::hash::{BuildHasherDefault, Hash, Hasher};
 
@@ -301,7 +301,7 @@ impl DivAccum for Integer {
         true
     }
     fn sub_mul(&mut self, a: &Integer, b: &Integer) -> bool {
-        use malachite::base::num::arithmetic::traits::SubMulAssign;
+        use crate::exact::traits::SubMulAssign;
         self.sub_mul_assign(a, b);
         true
     }
@@ -309,7 +309,7 @@ impl DivAccum for Integer {
         *self == 0
     }
     fn div_by(&self, d: &Integer) -> Result<Option<Integer>, ()> {
-        use malachite::base::num::arithmetic::traits::{DivExact, DivisibleBy};
+        use crate::exact::traits::{DivExact, DivisibleBy};
         if self.divisible_by(d) {
             Ok(Some(self.div_exact(d)))
         } else {
