@@ -47,7 +47,7 @@ use crate::exact::{
 use crate::interval::{Dd, Interval};
 use crate::poly::ZPoly;
 use crate::roots::RealAlgebraic;
-use malachite::base::num::arithmetic::traits::{CheckedSqrt, Floor};
+use crate::exact::traits::{CheckedSqrt, Floor};
 use thiserror::Error;
 
 /// A 3x3 matrix of exact rationals, row-major (`m[row][column]`).
@@ -421,7 +421,7 @@ fn general_axes(m: &Mat3) -> PrincipalAxes {
     for row in m {
         for x in row {
             let den = x.to_denominator();
-            d = malachite::base::num::arithmetic::traits::Lcm::lcm(d, den);
+            d = crate::exact::traits::Lcm::lcm(d, den);
         }
     }
     let dq = Rational::from(d);

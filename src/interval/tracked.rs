@@ -526,8 +526,8 @@ impl std::fmt::Display for Tracked {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::exact::traits::Abs;
     use crate::exact::{f64_exact, Rational};
-    use malachite::base::num::arithmetic::traits::Abs;
     use rand::{Rng, SeedableRng};
 
     /// A value with the exact rational it stands for.

@@ -14,10 +14,10 @@
 //! point is the constant term `q_r(0) = 0`: it is reported exactly and divided out.
 
 use super::dyadic::{common_twos, variations};
-use super::isolate::RootInterval;
 use super::midrad::MidRad;
+use super::root_interval::RootInterval;
+use crate::exact::Integer;
 use crate::poly::ZPoly;
-use malachite::Integer;
 
 /// The number of sign variations in the coefficient sequence of `p` (zeros skipped): by
 /// Descartes' rule an upper bound, of the same parity, for the number of positive roots counted

@@ -5,6 +5,7 @@ use super::formulas::{
     characteristic_coefficients, cubic_discriminant, quantities, Arith, FieldArith, Quantities, M3,
 };
 use super::{decide, pick, StabilityError, Verdict, VerdictKind, Which};
+use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::circle::Circle;
 use crate::gyrostat::frame::round_out;
@@ -13,7 +14,6 @@ use crate::gyrostat::solve::{ieval, Orientation, Realises};
 use crate::interval::Interval;
 use crate::poly::{QPoly, ZPoly};
 use crate::roots::RealAlgebraic;
-use malachite::rational::rational::arithmetic::traits::SimplestRationalInInterval;
 
 /// An equilibrium whose frame and moment lie in the real number field `Q(theta*)`, `theta*` a
 /// real root of a square-free `m` over `Q` (isolated): `beta`, `gamma`, `k` are polynomials in
@@ -513,13 +513,13 @@ impl ExactEquilibrium {
         let m = &self.field.0;
         let n = m.degree().unwrap_or(0);
         // the common denominator of every coefficient of f
-        let mut l = malachite::Natural::from(1u32);
+        let mut l = crate::exact::Natural::from(1u32);
         for fp in f {
             for c in fp.coeffs() {
-                l = malachite::base::num::arithmetic::traits::Lcm::lcm(l, c.denominator_ref());
+                l = crate::exact::traits::Lcm::lcm(l, c.denominator_ref());
             }
         }
-        let l = malachite::Integer::from(l);
+        let l = crate::exact::Integer::from(l);
         let width = f.iter().map(|fp| fp.coeffs().len()).max().unwrap_or(0);
         // F(theta) = sum_i theta^i (sum_p L f_p[i] s^p)
         let rows: Vec<ZPoly> = (0..width)
