@@ -10,7 +10,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::exact::{rational_to_f64_nearest, Rational};
 use resultant_toolkit::gyrostat::inertia::{InertiaErrorKind, InertiaTensor, Mat3, PrincipalKind};
-use resultant_toolkit::gyrostat::{InputErrorKind, Number, Problem, SolveRequest};
+use resultant_toolkit::gyrostat::{Number, Problem, SolveRequest};
 
 type M = [[Rational; 3]; 3];
 
@@ -351,14 +351,19 @@ fn repeated_moments_pass_through_to_the_model() {
     assert_eq!(axes.moments(), &[q(1, 1), q(3, 1), q(3, 1)]);
     let p = axes.rotation();
     assert_eq!(mul(p, &tr(p)), eye());
-    let err = axes
+    // the rotated a stays exactly unit (an exact rational rotation), so the symmetric body is
+    // solved (by the circle method), with the distinct moment on the first principal axis
+    let problem = axes
         .problem(
             ["2/7", "3/7", "6/7"].map(Into::into),
             ["1/9", "4/9", "8/9"].map(Into::into),
             Default::default(),
         )
-        .unwrap_err();
-    assert_eq!(err.kind, InputErrorKind::MomentsNotStrictlyOrdered);
+        .unwrap();
+    assert_eq!(
+        problem.symmetry(),
+        resultant_toolkit::gyrostat::Symmetry::Axisymmetric { axis: 0 }
+    );
 }
 
 #[test]

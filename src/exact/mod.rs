@@ -42,6 +42,7 @@ pub mod traits {
 }
 pub use parse::{parse_number, NumberError, MAX_DECIMAL_EXPONENT, MAX_NUMBER_CHARS};
 pub use rational_interval::RationalInterval;
+pub(crate) use unit::odd_decomposition;
 pub use unit::{norm_squared, normalize_unit_vector, Normalized, UnitCheck, FLOAT_UNIT_TOLERANCE};
 
 #[cfg(feature = "num")]

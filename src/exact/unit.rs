@@ -75,7 +75,7 @@ impl UnitCheck {
 }
 
 /// The double `x != 0` as `m 2^e` with `m` odd; `None` for zero and non-finite values.
-fn odd_decomposition(x: f64) -> Option<(u64, i64)> {
+pub(crate) fn odd_decomposition(x: f64) -> Option<(u64, i64)> {
     if x == 0.0 || !x.is_finite() {
         return None;
     }

@@ -381,19 +381,10 @@ fn double_within_size(x: f64) -> bool {
     if x == 0.0 {
         return true;
     }
-    if !x.is_finite() {
-        return false;
-    }
-    let bits = x.to_bits();
-    let biased = ((bits >> 52) & 0x7ff) as i64;
-    let fraction = bits & ((1u64 << 52) - 1);
-    let (m, e) = if biased == 0 {
-        (fraction, -1074)
-    } else {
-        (fraction | (1u64 << 52), biased - 1075)
+    let Some((m, e)) = crate::exact::odd_decomposition(x) else {
+        return false; // not finite
     };
-    let tz = i64::from(m.trailing_zeros());
-    let (m_bits, e) = (64 - i64::from((m >> tz).leading_zeros()), e + tz);
+    let m_bits = 64 - i64::from(m.leading_zeros());
     if e >= 0 {
         // an integer m 2^e with denominator 1
         m_bits + e <= BITS_WITHIN

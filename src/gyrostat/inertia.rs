@@ -40,6 +40,7 @@ use super::frame::{iquaternion, round_out, IVec3, Vec3};
 use super::input::{InputError, InputOptions, Number, Problem};
 use super::solution::{PrintedOrientation, Solution, SolvedOrientation};
 use super::solve::{Orientation, SolveOptions};
+use crate::exact::traits::{CheckedSqrt, Floor};
 use crate::exact::{
     certified_significant, f64_exact, format_significant, parse_number, rational_to_f64_nearest,
     Integer, Natural, Rational, RationalInterval,
@@ -47,7 +48,6 @@ use crate::exact::{
 use crate::interval::{Dd, Interval};
 use crate::poly::ZPoly;
 use crate::roots::RealAlgebraic;
-use crate::exact::traits::{CheckedSqrt, Floor};
 use thiserror::Error;
 
 /// A 3x3 matrix of exact rationals, row-major (`m[row][column]`).

@@ -43,8 +43,8 @@ pub use export::{apply_conventions, apply_export, ExportError, ExportReport, Orb
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
-pub use input::Symmetry;
 pub use frames::{Conventions, EulerSequence, FrameOptions, OrbitalFrame, QuaternionOrder};
+pub use input::Symmetry;
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
     add_stability, count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,

@@ -261,14 +261,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
     let (jn, kn) = (split3("J", j)?, split3("k", k)?);
     match solve_case(jn, kn, a.digits) {
         Ok(s) => {
-            match a.format {
-                EqFormat::Json => {
-                    let mut o = solution_json(&s, a.digits);
-                    apply_conventions_direct(&mut o, &s, &a.frames.options(), a.digits);
-                    println!("{o}")
-                }
-                EqFormat::Text => print!("{}", solution_text(&s, a.digits, &a.frames.options())),
-            }
+            print_solution(&s, a);
             Ok(())
         }
         Err(v) => {
@@ -334,11 +327,20 @@ fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
     if let Some(note) = axes.note() {
         eprintln!("note: {note}");
     }
-    match a.format {
-        EqFormat::Json => println!("{}", solution_json(&s, a.digits)),
-        EqFormat::Text => print!("{}", solution_text(&s, a.digits)),
-    }
+    print_solution(&s, a);
     Ok(())
+}
+
+/// Prints one case's solution in the chosen format and conventions.
+fn print_solution(s: &DirectSolution, a: &EquilibriaArgs) {
+    match a.format {
+        EqFormat::Json => {
+            let mut o = solution_json(s, a.digits);
+            apply_conventions_direct(&mut o, s, &a.frames.options(), a.digits);
+            println!("{o}")
+        }
+        EqFormat::Text => print!("{}", solution_text(s, a.digits, &a.frames.options())),
+    }
 }
 
 fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {

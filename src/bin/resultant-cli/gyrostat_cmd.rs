@@ -11,9 +11,9 @@ use resultant_toolkit::gyrostat::export::{bits_for, export_csv_header, export_cs
 use resultant_toolkit::gyrostat::{
     add_stability, apply_conventions, apply_export, count_report,
     inertia::{InertiaTensor, PrincipalAxes},
-    solve_report, Branch, Circle, EulerSequence, FrameOptions, InputOptions, Moments, Number,
-    Orbit, OrbitalFrame, Problem, QuaternionOrder, ReportOptions, ResultantDetail, SolvePath,
-    SolveReport, SolveRequest, SymbolicSystem, UnitStatus,
+    solve_report, Branch, Circle, EulerSequence, FrameOptions, InputError, InputErrorKind,
+    InputOptions, Moments, Number, Orbit, OrbitalFrame, Problem, QuaternionOrder, ReportOptions,
+    ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem, UnitStatus,
 };
 use resultant_toolkit::poly::MPoly;
 use resultant_toolkit::roots::{Bound, Interval as RootInterval};
@@ -112,8 +112,8 @@ impl CaseArgs {
             t.principal()
                 .map_err(|e| CliError::Usage(format!("--{e}")))?
         } else {
-            match self.problem_as_given() {
-                Err(CliError::Usage(m)) if m.contains("not strictly increasing") => {
+            match self.problem_typed()? {
+                Err(e) if e.kind == InputErrorKind::MomentsNotStrictlyOrdered => {
                     let j = sized("J", split3("J", &need(&self.j, "J")?)?)?;
                     let t = InertiaTensor::from_numbers([
                         j[0].clone(),
@@ -127,7 +127,11 @@ impl CaseArgs {
                     t.principal()
                         .map_err(|e| CliError::Usage(format!("--J: {}", e.message)))?
                 }
-                other => return other.map(|p| (p, None)),
+                other => {
+                    return other
+                        .map(|p| (p, None))
+                        .map_err(|e| CliError::Usage(e.to_string()))
+                }
             }
         };
         let p = axes
@@ -142,6 +146,13 @@ impl CaseArgs {
 
     /// `--J`, `--a`, `--b` exactly as given.
     fn problem_as_given(&self) -> Result<Problem, CliError> {
+        self.problem_typed()?
+            .map_err(|e| CliError::Usage(e.to_string()))
+    }
+
+    /// The problem as given: a usage error (missing option, oversized number) outside, the
+    /// model's typed [`InputError`] inside (so that callers can dispatch on its kind).
+    fn problem_typed(&self) -> Result<Result<Problem, InputError>, CliError> {
         let need = |v: &Option<String>, name: &str| -> Result<String, CliError> {
             v.clone().ok_or_else(|| {
                 CliError::Usage(format!("missing --{name}: a case needs --J, --a and --b"))
@@ -152,15 +163,14 @@ impl CaseArgs {
             check_number_sizes(&v).map_err(|m| CliError::Usage(format!("--{field} {m}")))?;
             Ok(v)
         };
-        Problem::from_numbers(
+        Ok(Problem::from_numbers(
             sized("J", split3("J", &need(&self.j, "J")?)?)?,
             sized("a", split3("a", &need(&self.a, "a")?)?)?,
             sized("b", split3("b", &need(&self.b, "b")?)?)?,
             InputOptions {
                 normalize: self.normalize,
             },
-        )
-        .map_err(|e| CliError::Usage(e.to_string()))
+        ))
     }
 }
 

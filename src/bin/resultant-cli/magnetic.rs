@@ -422,6 +422,27 @@ struct PointRow {
     error: Option<String>,
 }
 
+impl PointRow {
+    /// A row with nothing decided yet.
+    fn undecided(system: System, p: f64, i_deg: f64, eps: f64, precision: &str) -> PointRow {
+        PointRow {
+            system: system.name().into(),
+            p,
+            i_deg,
+            eps,
+            delta1: None,
+            delta4: None,
+            linear: "undecided".into(),
+            linear_reason: None,
+            precision: precision.into(),
+            condition_3_2: None,
+            lyapunov: None,
+            lyapunov_reason: None,
+            error: None,
+        }
+    }
+}
+
 fn lyapunov_reason(v: &LyapunovVerdict) -> String {
     match v {
         LyapunovVerdict::Stable(s)
@@ -451,21 +472,8 @@ fn run_points_leading(
     let mut rows = Vec::new();
     for &p in ps {
         for &i in is {
-            let mut row = PointRow {
-                system: system.name().into(),
-                p,
-                i_deg: i,
-                eps: 0.0,
-                delta1: None,
-                delta4: None,
-                linear: "undecided".into(),
-                linear_reason: None,
-                precision: "leading order".into(),
-                condition_3_2: None,
-                lyapunov: None,
-                lyapunov_reason: Some("not computed at leading order".into()),
-                error: None,
-            };
+            let mut row = PointRow::undecided(system, p, i, 0.0, "leading order");
+            row.lyapunov_reason = Some("not computed at leading order".into());
             match leading_order_regime(system, i, p)
                 .and_then(|r| leading_characteristic(system, i, p, sign).map(|lc| (r, lc)))
             {
@@ -488,21 +496,7 @@ fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f6
     let mut rows = Vec::new();
     for &p in ps {
         for &i in is {
-            let mut row = PointRow {
-                system: system.name().into(),
-                p,
-                i_deg: i,
-                eps,
-                delta1: None,
-                delta4: None,
-                linear: "undecided".into(),
-                linear_reason: None,
-                precision: "double".into(),
-                condition_3_2: None,
-                lyapunov: None,
-                lyapunov_reason: None,
-                error: None,
-            };
+            let mut row = PointRow::undecided(system, p, i, eps, "double");
             if i == 90.0 {
                 let (Some(d1), Some(d4)) = (a.delta1, a.delta4) else {
                     bail!("--I 90 (polar orbit) needs --delta1 and --delta4 (the regime exists for any)");
