@@ -144,12 +144,6 @@ impl CaseArgs {
         Ok((p, (!axes.is_identity()).then_some(axes)))
     }
 
-    /// `--J`, `--a`, `--b` exactly as given.
-    fn problem_as_given(&self) -> Result<Problem, CliError> {
-        self.problem_typed()?
-            .map_err(|e| CliError::Usage(e.to_string()))
-    }
-
     /// The problem as given: a usage error (missing option, oversized number) outside, the
     /// model's typed [`InputError`] inside (so that callers can dispatch on its kind).
     fn problem_typed(&self) -> Result<Result<Problem, InputError>, CliError> {
