@@ -206,3 +206,31 @@ fn leading_intervals_match_between_criteria() {
     let err = stability_intervals_leading(System::S23, 0.0, SignAC::Plus, &lyap).unwrap_err();
     assert!(err.to_string().contains("criterion"), "{err}");
 }
+
+/// Erratum 10 (`docs/errata.md`), qualified: (2.4) needs `|delta1|, |delta4|` in the hundreds or
+/// thousands (`|delta1| >= 120`, `|delta4| >= 540`) for the paper's sample values `p = +-5, +-10`, but not uniformly in `p`: at
+/// `I = 60` degrees both leading-order `delta`s change sign (certified by their enclosures)
+/// between `p = -1.7495` and `p = -1.7493`, where they are a few hundredths.
+#[test]
+fn regime_24_is_large_at_the_papers_p_but_not_uniformly() {
+    for p in [-10.0, -5.0, 5.0, 10.0] {
+        for i_deg in [10.0, 30.0, 45.0, 60.0, 80.0] {
+            let r = leading_order_regime(System::S24, i_deg, p).unwrap();
+            assert!(
+                r.delta1().mig() > 120.0 && r.delta4().mig() > 500.0,
+                "(2.4) p = {p}, I = {i_deg}: delta1 {:?}, delta4 {:?}",
+                r.delta1(),
+                r.delta4()
+            );
+        }
+    }
+    let before = leading_order_regime(System::S24, 60.0, -1.7495).unwrap();
+    let after = leading_order_regime(System::S24, 60.0, -1.7493).unwrap();
+    assert!(before.delta1().lo > 0.0 && after.delta1().hi < 0.0);
+    assert!(before.delta4().lo > 0.0 && after.delta4().hi < 0.0);
+    let mid = leading_order_regime(System::S24, 60.0, -1.749345).unwrap();
+    for d in [mid.delta1(), mid.delta4()] {
+        assert!(d.mag() < 0.031 && d.mig() > 0.029, "{d:?}");
+    }
+    assert!(mid.delta1().hi < 0.0 && mid.delta4().lo > 0.0);
+}

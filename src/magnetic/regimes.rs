@@ -472,8 +472,8 @@ pub fn regime(system: System, i_deg: f64, p: f64, eps: f64) -> Result<Regime, Ma
 }
 
 /// Certifies that the moments `A = 1`, `B = 1 - delta1 eps`, `C = 1 - eps` are those of a body:
-/// positive and satisfying the triangle inequalities strictly (the paper's (2.4) needs
-/// `|delta1| > 10^3`, hence `|eps| < 10^-3` at least).
+/// positive and satisfying the triangle inequalities strictly (roughly `|delta1 eps| < 1`; the
+/// paper's (2.4) at `p = +-5, +-10` has `|delta1| >= 120`, hence `|eps| < 1/120` there).
 fn check_physical(prm: &ModelParams) -> Result<(), MagneticError> {
     let (a, b, c) = prm.moments::<Interval>();
     let tests = [b, c, b + c - a, a + c - b, a + b - c];
