@@ -27,12 +27,13 @@ pub enum EqFormat {
 /// Arguments of `equilibria`.
 #[derive(Args, Debug)]
 pub struct EquilibriaArgs {
-    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (exact: "3/2", "1.1", "1e-3").
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (exact: "3/2", "1.1", "1e-3"). No
+    /// default: a case needs --J (or --inertia) and --k (or --k-direction with --bifurcations).
     #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
     j: Option<String>,
     /// Instead of --J: the full inertia tensor Ixx,Iyy,Izz,Ixy,Ixz,Iyz in your body axes (its
     /// matrix entries; `solve --inertia`): solved in the principal axes, k rotated into them,
-    /// the frames rotated back, with a note. --J in any order is sorted the same way.
+    /// the frames rotated back, with a note. --J in any order is sorted the same way. No default.
     #[arg(
         long = "inertia",
         allow_hyphen_values = true,
@@ -43,10 +44,10 @@ pub struct EquilibriaArgs {
     /// Accept an --inertia tensor with J3 > J1 + J2.
     #[arg(long = "allow-nonphysical")]
     allow_nonphysical: bool,
-    /// Gyrostatic moment k1,k2,k3 (body frame, divided by the orbital rate).
+    /// Gyrostatic moment k1,k2,k3 (body frame, divided by the orbital rate). No default.
     #[arg(long = "k", allow_hyphen_values = true, value_name = "k1,k2,k3")]
     k: Option<String>,
-    /// Direction u of the ray k = kappa u (with --bifurcations).
+    /// Direction u of the ray k = kappa u (with --bifurcations; no default).
     #[arg(
         long = "k-direction",
         allow_hyphen_values = true,
@@ -65,7 +66,8 @@ pub struct EquilibriaArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     format: EqFormat,
-    /// JSON lines {"id", "J", "k"} from FILE or - (stdin): one JSON output line per input line.
+    /// JSON lines {"id", "J", "k"} from FILE or - (stdin): one JSON output line per input line,
+    /// in input order. Default: one case from --J and --k.
     #[arg(long, value_name = "FILE|-")]
     batch: Option<String>,
     #[command(flatten)]
@@ -75,10 +77,10 @@ pub struct EquilibriaArgs {
 /// Arguments of `plot bifurcation`.
 #[derive(Args, Debug, Clone)]
 pub struct PlotBifurcationArgs {
-    /// Principal moments J1,J2,J3.
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (required).
     #[arg(long = "J", allow_hyphen_values = true, value_name = "J1,J2,J3")]
     j: String,
-    /// Direction u of the ray k = kappa u.
+    /// Direction u of the ray k = kappa u (required).
     #[arg(
         long = "k-direction",
         allow_hyphen_values = true,

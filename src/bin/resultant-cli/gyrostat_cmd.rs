@@ -25,7 +25,7 @@ pub struct CaseArgs {
     /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (integers, fractions like 3/7, decimals;
     /// equal moments: a symmetric body). In any order: the moments are then sorted, the body
     /// axes permuted (a rotation, a with them) and the answers given in your axes again, with a
-    /// note.
+    /// note. No default: a single case needs --J (or --inertia), --a and --b.
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: Option<String>,
     /// Instead of --J: the full inertia tensor in your body axes, its matrix entries
@@ -33,6 +33,7 @@ pub struct CaseArgs {
     /// problem is solved in the principal axes (exact when the tensor is diagonal or its
     /// eigenvalues and eigenvectors are rational, otherwise for the principal frame as rounded to
     /// rationals, with a note) and alpha, beta, gamma, k and the quaternion are rotated back.
+    /// No default (--J is the usual input).
     #[arg(
         allow_hyphen_values = true,
         long = "inertia",
@@ -44,10 +45,11 @@ pub struct CaseArgs {
     /// two (J3 > J1 + J2: no rigid body has one).
     #[arg(long = "allow-nonphysical")]
     pub allow_nonphysical: bool,
-    /// Body-fixed unit vector a = a1,a2,a3.
+    /// Body-fixed unit vector a = a1,a2,a3 (exactly unit unless --normalize). No default.
     #[arg(allow_hyphen_values = true, long = "a", value_name = "a1,a2,a3")]
     pub a: Option<String>,
-    /// Orbital-frame unit vector b = a_alpha,a_beta,a_gamma.
+    /// Orbital-frame unit vector b = a_alpha,a_beta,a_gamma (exactly unit unless --normalize). No
+    /// default.
     #[arg(
         allow_hyphen_values = true,
         long = "b",
@@ -204,6 +206,7 @@ pub struct FrameArgs {
     /// Euler angles of the body relative to the frame, in degrees (key "euler_deg"): 321
     /// (yaw, pitch, roll: dcm = R1(roll) R2(pitch) R3(yaw)), 313 (phi, theta, psi: dcm =
     /// R3(psi) R1(theta) R3(phi)) or 123 (phi, theta, psi: dcm = R3(psi) R2(theta) R1(phi)).
+    /// Default: no Euler angles printed.
     #[arg(long, value_name = "SEQ", value_parser = parse_euler)]
     pub euler: Option<EulerSequence>,
 }
@@ -238,19 +241,20 @@ pub struct ExportArgs {
     /// --mean-motion, --altitude-km, or --r with --v.
     #[arg(long)]
     pub export: bool,
-    /// The orbit rate omega of the circular orbit, rad/s.
+    /// The orbit rate omega of the circular orbit, rad/s (no default: one of --mean-motion,
+    /// --altitude-km, --r/--v is needed with --export).
     #[arg(long = "mean-motion", value_name = "RAD_S", allow_hyphen_values = true)]
     pub mean_motion: Option<String>,
     /// The altitude of the circular Earth orbit, km: omega = sqrt(mu/(R_E + H)^3),
-    /// mu = 398600.4418 km^3/s^2, R_E = 6378.137 km.
+    /// mu = 398600.4418 km^3/s^2, R_E = 6378.137 km. No default.
     #[arg(long = "altitude-km", value_name = "H", allow_hyphen_values = true)]
     pub altitude_km: Option<String>,
     /// Inertial position, km (with --v): the orbit frame is built from r and v, omega =
     /// |r x v|/|r|^2, and "quaternion_inertial" (the attitude relative to that inertial frame)
-    /// is added. The orbit must be circular: eccentricity <= 1e-3.
+    /// is added. The orbit must be circular: eccentricity <= 1e-3. No default.
     #[arg(long = "r", value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub r: Option<String>,
-    /// Inertial velocity, km/s (with --r).
+    /// Inertial velocity, km/s (with --r). No default.
     #[arg(long = "v", value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub v: Option<String>,
     /// The export's format: json or csv (csv: a header and one line per orientation).
@@ -606,7 +610,7 @@ pub struct SolveArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Solve many cases: one JSON object per line from FILE (`-` for standard input), one JSON
-    /// line out per input, in input order.
+    /// line out per input, in input order (`docs/cli.md`). Default: one case from --J, --a, --b.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "inertia"])]
     pub batch: Option<String>,
     /// Worker threads for --batch (output order is unchanged).
@@ -714,14 +718,15 @@ pub struct CountArgs {
     pub case: CaseArgs,
     /// Count many cases: the JSON-lines input of `solve --batch` from FILE (`-` for standard
     /// input); one line out per input, in input order:
-    /// {"id", "ok": true, "counts": {..}, "continuum", "proved_by": "filter"|"exact"}.
+    /// {"id", "ok": true, "counts": {..}, "continuum", "proved_by": "filter"|"exact"}. Default:
+    /// one case from --J, --a, --b.
     #[arg(long, value_name = "FILE", conflicts_with_all = ["j", "a", "b", "inertia", "intervals", "no_filter"])]
     pub batch: Option<String>,
     /// Worker threads for --batch (output order is unchanged).
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
     /// Also count the distinct real roots of R with LO <= y <= HI (exact rationals or
-    /// decimals; `-inf` / `inf` for an unbounded end). Repeatable.
+    /// decimals; `-inf` / `inf` for an unbounded end). Repeatable. Default: none.
     #[arg(long = "interval", value_name = "LO,HI", allow_hyphen_values = true)]
     pub intervals: Vec<String>,
     /// Exact arithmetic only: switch the float filter off (same counts, slower).

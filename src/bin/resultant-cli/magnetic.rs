@@ -80,7 +80,7 @@ struct RegimesArgs {
     /// to report (default: none, reported as null).
     #[arg(long, allow_hyphen_values = true)]
     delta1: Option<f64>,
-    /// See --delta1.
+    /// delta4 of the polar regime at I = 90, reported with --delta1 (default: none).
     #[arg(long, allow_hyphen_values = true)]
     delta4: Option<f64>,
     /// Output format. Unlike `solve` and `magnetic stability` (text by default), the default is

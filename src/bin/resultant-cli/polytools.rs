@@ -48,7 +48,7 @@ pub struct RootsArgs {
     /// Batch mode: one JSON object per line from FILE or - (stdin), e.g.
     /// {"id": "t", "poly": "x^3 - 2*x + 1", "var": "x", "interval": ["0", "inf"], "digits": 20};
     /// one JSON line out per input line, in input order, with "id" and the fields of
-    /// --format json.
+    /// --format json. Default: the one polynomial of --poly.
     #[arg(long, value_name = "FILE|-", conflicts_with_all = ["poly", "interval", "var"])]
     pub batch: Option<String>,
     /// Worker threads for --batch.
@@ -83,13 +83,13 @@ impl RootMethod {
 /// Options of `res`.
 #[derive(Args, Debug)]
 pub struct ResArgs {
-    /// First polynomial.
+    /// First polynomial, e.g. "x^2*y - 3/7" (required).
     #[arg(long, allow_hyphen_values = true)]
     pub f: String,
-    /// Second polynomial.
+    /// Second polynomial (required).
     #[arg(long, allow_hyphen_values = true)]
     pub g: String,
-    /// The variable to eliminate.
+    /// The variable to eliminate (required).
     #[arg(long)]
     pub var: String,
     /// Formal degrees m,n (Sylvester matrix of size m+n), at least the true degrees (default:
@@ -104,7 +104,7 @@ pub struct ResArgs {
 /// Options of `sturm`.
 #[derive(Args, Debug)]
 pub struct SturmArgs {
-    /// The polynomial.
+    /// The polynomial, e.g. "x^3 - 2*x + 1" (required).
     #[arg(long, allow_hyphen_values = true)]
     pub poly: String,
     /// Its variable (default: the only variable that occurs, else x).
@@ -122,10 +122,10 @@ pub struct SturmArgs {
 /// Options of `tarski`.
 #[derive(Args, Debug)]
 pub struct TarskiArgs {
-    /// The polynomial whose real roots are counted.
+    /// The polynomial whose real roots are counted (required).
     #[arg(long, allow_hyphen_values = true)]
     pub p: String,
-    /// The polynomial whose sign is taken at the roots of p.
+    /// The polynomial whose sign is taken at the roots of p (required).
     #[arg(long, allow_hyphen_values = true)]
     pub q: String,
     /// The variable (default: the only variable that occurs, else x).

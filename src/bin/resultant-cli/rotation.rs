@@ -50,7 +50,8 @@ pub enum MethodArg {
 /// Arguments of `resultant-cli rotation`.
 #[derive(Debug, Args)]
 pub struct RotationArgs {
-    /// Paper preset: 1 (I = 2.322, 1.31, 1.425; chi < -3) or 2 (I = 0.919, 5.228, 1.666; chi > 0),
+    /// Paper preset (default: none, every value from the flags): 1 (I = 2.322, 1.31, 1.425;
+    /// chi < -3) or 2 (I = 0.919, 5.228, 1.666; chi > 0),
     /// both with A = 3.2, 2.6, 1.67, G = 1, k2 = 0.99, delta = lambda = pi/4. Explicit flags override.
     #[arg(long, value_parser = clap::value_parser!(u8).range(1..=2))]
     pub case: Option<u8>,

@@ -51,7 +51,7 @@ pub enum RowFormat {
 /// Arguments of `sweep`.
 #[derive(Args, Debug, Clone)]
 pub struct SweepArgs {
-    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (equal moments: a symmetric body) (with --j2-steps, J2 is replaced).
+    /// Principal moments J1,J2,J3 with 0 < J1 <= J2 <= J3 (equal moments: a symmetric body) (with --j2-steps, J2 is replaced). Required, no default.
     #[arg(allow_hyphen_values = true, long = "J", value_name = "J1,J2,J3")]
     pub j: Option<String>,
     /// The fixed body-fixed unit vector a (required when sweeping b, the default target).
@@ -77,12 +77,13 @@ pub struct SweepArgs {
     #[arg(long, default_value_t = 5.0)]
     pub resolution: f64,
     /// Sweep J2 over N exact values strictly between J1 and J3: J2 = J1 + (J3-J1) s/(N+1), s = 1..N.
+    /// Default: J2 as given by --J.
     #[arg(long, value_name = "N")]
     pub j2_steps: Option<u64>,
     /// Tolerance of the rational stereographic parameters of each exact vector (0 = one ulp).
     #[arg(long, default_value_t = 1e-9)]
     pub tolerance: f64,
-    /// Output file (rows are appended and flushed one by one); standard output if absent.
+    /// Output file (rows are appended and flushed one by one); default: standard output.
     #[arg(long, short = 'o')]
     pub output: Option<PathBuf>,
     /// Row format; by default from the extension of --output (.csv, .jsonl/.json), else csv.
@@ -110,7 +111,7 @@ pub struct SweepArgs {
     /// exactly).
     #[arg(long)]
     pub stability: bool,
-    /// The k.beta of the lyapunov_at_k_beta column (with --stability).
+    /// The k.beta of the lyapunov_at_k_beta column (with --stability; default 0).
     #[arg(long = "k-beta", allow_hyphen_values = true, value_name = "K_BETA")]
     pub k_beta: Option<String>,
     /// `sweep merge`: check and merge shard files.

@@ -24,7 +24,7 @@ pub struct MergeArgs {
     /// The shard files (CSV with header or JSON Lines, as `sweep` writes them).
     #[arg(required = true, value_name = "SHARD_FILES")]
     pub inputs: Vec<PathBuf>,
-    /// The merged file (.csv or .jsonl); it must not exist unless --force.
+    /// The merged file (.csv or .jsonl); it must not exist unless --force. Required.
     #[arg(long, short = 'o')]
     pub output: PathBuf,
     /// Row format of the output; by default from the extension of --output, else csv.
