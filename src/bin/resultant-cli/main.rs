@@ -56,7 +56,8 @@ enum Command {
     Sweep(sweep::SweepArgs),
     /// Certified stability of every orientation of one case and the k.beta ranges of each verdict.
     Stability(stability_cmd::StabilityArgs),
-    /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
+    /// Figures: `plot atlas` (a sweep output on the sphere), `plot bifurcation` (counts against
+    /// kappa), `plot stability` (k.beta verdicts per orientation); PNG or SVG by extension.
     #[command(subcommand)]
     Plot(sweep::PlotCommand),
     /// Distinct real roots of any polynomial: isolating intervals, multiplicities, certified values.
