@@ -123,7 +123,6 @@ pub fn primitive_resultant(r: &QPoly) -> ZPoly {
     r.to_primitive_zpoly()
 }
 
-#[path = "exact_counts.rs"]
 pub(super) mod exact_counts;
 
 /// The generic-branch system with integer coefficients, after clearing denominators once.
