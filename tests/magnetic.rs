@@ -7,22 +7,22 @@
 //! planted-root cubics.
 
 use proptest::prelude::*;
+use resultant_toolkit::interval::scalar::Dual;
 use resultant_toolkit::interval::Interval;
-use resultant_toolkit::magnetic::force::{
+use resultant_toolkit::magnetic::{
     angles_of, integral, jacobian, rhs, scaled_force, scaled_force_gradient, scaled_force_hessian,
     ModelParams,
 };
-use resultant_toolkit::magnetic::geometry::{geometry, nu, tan_nu_printed};
-use resultant_toolkit::magnetic::regimes::{
-    derived_system, leading_order_regime, polar_regime_exists, printed_system, regime,
-    regime_angles, System,
-};
-use resultant_toolkit::magnetic::scalar::Dual;
-use resultant_toolkit::magnetic::stability::{
+use resultant_toolkit::magnetic::{beta, resonance_width};
+use resultant_toolkit::magnetic::{
     characteristic, coefficients_from_blocks, condition_3_2, cubic_discriminant, decide_cubic,
     paper_a, paper_coefficients, Verdict, X_IDX, Y_IDX,
 };
-use resultant_toolkit::magnetic::{beta, resonance_width};
+use resultant_toolkit::magnetic::{
+    derived_system, leading_order_regime, polar_regime_exists, printed_system, regime,
+    regime_angles, System,
+};
+use resultant_toolkit::magnetic::{geometry, nu, tan_nu_printed};
 
 fn pt(x: f64) -> Interval {
     Interval::point(x)

@@ -1,7 +1,7 @@
 //! End-to-end tests of `resultant-cli magnetic`.
 
-use resultant_toolkit::magnetic::intervals::{classify, Criterion, PointClass};
 use resultant_toolkit::magnetic::{beta, leading_order_regime, System};
+use resultant_toolkit::magnetic::{classify, Criterion, PointClass};
 use std::process::Command;
 
 fn cli(args: &[&str]) -> (i32, String, String) {
@@ -119,8 +119,8 @@ fn stability_json_ends_are_certified() {
 
 #[test]
 fn stability_points_report_linear_and_lyapunov_verdicts_including_the_polar_orbit() {
-    use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_regime};
     use resultant_toolkit::magnetic::{characteristic, lyapunov, regime};
+    use resultant_toolkit::magnetic::{polar_characteristic, polar_regime};
     let (rc, out, err) = cli(&[
         "magnetic",
         "stability",

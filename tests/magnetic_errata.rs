@@ -1,7 +1,7 @@
 //! Paper 001's remaining errata (issue 23, points 8 and 9): the corrected (0.2) against the
 //! dipole (0.1) and its average (0.3); `delta1 = 0` at the pole is degenerate, not unstable.
 
-use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_regime};
+use resultant_toolkit::magnetic::{polar_characteristic, polar_regime};
 use resultant_toolkit::magnetic::{System, Verdict};
 
 /// The dipole field (0.1), `H r^3 / mu_e = k - 3 (k . e_r) e_r`, in `X1 Y1 Z1`, with

@@ -3,11 +3,11 @@
 //! computation: the exact regime solved at each `eps`, its Jacobian, its cubic) and against the
 //! paper's own leading-order formulas (3.1).
 
-use resultant_toolkit::magnetic::stability::{paper_a, paper_coefficients};
 use resultant_toolkit::magnetic::{
     characteristic, classify_detail, leading_characteristic, leading_order_regime, regime,
     stability_intervals_leading, Criterion, IntervalOptions, PointClass, SignAC, System, Verdict,
 };
+use resultant_toolkit::magnetic::{paper_a, paper_coefficients};
 
 const SYSTEMS: [System; 3] = [System::S23, System::S25, System::S26];
 

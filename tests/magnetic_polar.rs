@@ -5,16 +5,16 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use resultant_toolkit::interval::scalar::Dual;
 use resultant_toolkit::interval::Interval;
-use resultant_toolkit::magnetic::force::{scaled_force, ModelParams};
-use resultant_toolkit::magnetic::polar::{
-    geometric_force, geometric_parts, polar_characteristic, polar_integral, polar_jacobian,
-    polar_lyapunov, polar_regime, polar_rhs, printed_polar_parts, Chart,
-};
-use resultant_toolkit::magnetic::scalar::Dual;
 use resultant_toolkit::magnetic::{
     characteristic, lyapunov, regime, LyapunovVerdict, System, Verdict,
 };
+use resultant_toolkit::magnetic::{
+    geometric_force, geometric_parts, polar_characteristic, polar_integral, polar_jacobian,
+    polar_lyapunov, polar_regime, polar_rhs, printed_polar_parts, Chart,
+};
+use resultant_toolkit::magnetic::{scaled_force, ModelParams};
 
 fn params(si: f64, ci: f64, d: [f64; 4], eps: f64) -> ModelParams {
     ModelParams {

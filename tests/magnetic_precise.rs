@@ -11,17 +11,17 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use resultant_toolkit::interval::fixed::Fx;
+use resultant_toolkit::interval::scalar::{Dual, Scalar};
 use resultant_toolkit::interval::Interval;
-use resultant_toolkit::magnetic::bigfix::Fx;
-use resultant_toolkit::magnetic::force::{integral, integral_hessian};
-use resultant_toolkit::magnetic::intervals::{
-    classify, stability_intervals, Criterion, End, IntervalOptions, PointClass,
-};
-use resultant_toolkit::magnetic::scalar::{Dual, Scalar};
 use resultant_toolkit::magnetic::{
     characteristic, lyapunov, precise_characteristic, regime, sylvester, Definiteness,
     LyapunovVerdict, System, Verdict,
 };
+use resultant_toolkit::magnetic::{
+    classify, stability_intervals, Criterion, End, IntervalOptions, PointClass,
+};
+use resultant_toolkit::magnetic::{integral, integral_hessian};
 
 #[test]
 fn fixed_point_elementary_functions_are_tight_enclosures() {

@@ -2,9 +2,9 @@
 //! the paper's bars at their own p (they were 0.6 off), and the atlas names its axes in the
 //! orbital frame and leaves out legend classes with no cells.
 
-use resultant_toolkit::magnetic::plot::plot_stability;
 use resultant_toolkit::magnetic::{Criterion, IntervalOptions, SignAC, System, PAPER_INTERVALS};
 use resultant_toolkit::plot::atlas::{Atlas, AtlasCell, AtlasValue};
+use resultant_toolkit::plot::magnetic::plot_stability;
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {

@@ -1,7 +1,7 @@
 //! Certified multiprecision fixed-point interval arithmetic, [`Fixed<PREC>`] with `PREC`
 //! fractional bits (a const parameter, `64 <= PREC <= 1024`), for the high-precision
 //! re-evaluation of points that double-precision enclosures leave undecided. The magnetic
-//! model's high-precision path uses [`Fx`] = `Fixed<256>` (`magnetic::precise`).
+//! model's high-precision path uses [`Fx`] = `Fixed<256>` (`src/magnetic/precise.rs`).
 //!
 //! A `Fixed<PREC>` is a pair of integers `lo <= hi` standing for the real interval
 //! `[lo 2^-PREC, hi 2^-PREC]`. Addition and subtraction are exact; products and quotients are

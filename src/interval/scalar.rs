@@ -1,4 +1,4 @@
-//! Number types the models are evaluated in (the magnetic model's formulas, `magnetic::force`): `f64` (fast, uncertified), [`Interval`] (certified
+//! Number types the models are evaluated in (the magnetic model's formulas, `src/magnetic/force.rs`): `f64` (fast, uncertified), [`Interval`] (certified
 //! enclosures) and forward-mode dual numbers [`Dual`] over either (exact derivatives).
 //!
 //! Every formula of the model is written once, generic over [`Scalar`]; evaluating it on

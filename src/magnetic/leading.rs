@@ -42,9 +42,9 @@
 use super::force::{idx, jacobian, ModelParams};
 use super::intervals::{scan_intervals, IntervalOptions, PointClass, SignAC, StabilityInterval};
 use super::regimes::{leading_order_regime, System};
-use super::scalar::{Dual, Lift};
 use super::stability::{condition_3_2_with, decide_cubic_with, Verdict, X_IDX, Y_IDX};
 use super::MagneticError;
+use crate::interval::scalar::{Dual, Lift};
 use crate::interval::Interval;
 
 /// A number with one derivative, in `eps`: the parameter type of the leading-order evaluation.

@@ -61,7 +61,7 @@ pub enum Definiteness {
 ///
 /// ```
 /// use resultant_toolkit::interval::Interval;
-/// use resultant_toolkit::magnetic::lyapunov::{sylvester, Definiteness};
+/// use resultant_toolkit::magnetic::{sylvester, Definiteness};
 /// let p = Interval::point;
 /// let a = vec![vec![p(2.0), p(1.0)], vec![p(1.0), p(2.0)]];
 /// assert_eq!(sylvester(&a).0, Definiteness::Positive);

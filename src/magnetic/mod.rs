@@ -1,19 +1,19 @@
 //! Paper 001 (Ogarkova & Khentov, 1979): magneto-gravitational stabilisation of a triaxial,
 //! nearly spherical satellite on a circular orbit, with certified answers.
 //!
-//! | concern | module | guarantee |
+//! | concern | file (items re-exported here) | guarantee |
 //! |---|---|---|
-//! | averaged dipole field (0.3), cone angle `nu(I)`, `rho0`, `theta0` | [`geometry`](mod@geometry) | enclosure |
-//! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | [`force`] | enclosure; exact derivatives by dual numbers ([`scalar`]) |
-//! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | [`regimes`] | enclosure; roots certified by sign change |
-//! | characteristic polynomial (3.1), stability verdict, condition (3.2) | [`stability`] | "stable" / "unstable" / "undecided", certified |
-//! | the limit `eps -> 0` of the cubic: the paper's own order, where (3.2) and the exact criterion coincide | [`leading`] | certified verdict for all small `|eps|` of a sign |
-//! | the same at 256 bits for points double precision leaves undecided | [`precise`], [`crate::interval::fixed`] | enclosure |
-//! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | [`lyapunov`](fn@lyapunov) | certified definiteness |
-//! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | [`polar`] | enclosure; certified verdicts |
-//! | stability intervals in `I`, the paper's printed intervals | [`intervals`] | ends certified, pinned to `tol` |
-//! | resonance parameter `beta`, resonance-zone width | [`resonance`] | enclosure |
-//! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | [`plot`] | float renderings of enclosures |
+//! | averaged dipole field (0.3), cone angle `nu(I)`, `rho0`, `theta0` | `geometry.rs` | enclosure |
+//! | averaged force function (1.2)-(1.3), equations (1.4), integral (1.5), Jacobian | `force.rs` | enclosure; exact derivatives by dual numbers ([`crate::interval::scalar`]) |
+//! | regimes: linear systems (2.3)-(2.6), the exact regime at `eps != 0`, `L0` (2.1), polar orbit | `regimes.rs` | enclosure; roots certified by sign change |
+//! | characteristic polynomial (3.1), stability verdict, condition (3.2) | `stability.rs` | "stable" / "unstable" / "undecided", certified |
+//! | the limit `eps -> 0` of the cubic: the paper's own order, where (3.2) and the exact criterion coincide | `leading.rs` | certified verdict for all small `|eps|` of a sign |
+//! | the same at 256 bits for points double precision leaves undecided | `precise.rs`, [`crate::interval::fixed`] | enclosure |
+//! | Lyapunov stability by the integral (1.5) (the bundle (3.3)), Sylvester's criterion | `lyapunov.rs` | certified definiteness |
+//! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | `polar.rs` | enclosure; certified verdicts |
+//! | stability intervals in `I`, the paper's printed intervals | `intervals.rs` | ends certified, pinned to `tol` |
+//! | resonance parameter `beta`, resonance-zone width | `resonance.rs` | enclosure |
+//! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | [`crate::plot::magnetic`] | float renderings of enclosures |
 //!
 //! Units and normalisation: `A = 1`, `omega0 = 1`, `eps = (A - C)/A` signed (its sign is the sign
 //! of `A - C`), `B = A (1 - delta1 eps)`, `C = A (1 - eps)`. The averaged equations are the
@@ -28,36 +28,52 @@
 //! assert!(matches!(cp.verdict, Verdict::Stable | Verdict::Unstable(_) | Verdict::Undecided(_)));
 //! ```
 
-pub mod bigfix;
-pub mod force;
-pub mod geometry;
-pub mod intervals;
-pub mod leading;
-pub mod lyapunov;
-#[cfg(feature = "plot")]
-pub mod plot;
-pub mod polar;
-pub mod precise;
-pub mod regimes;
-pub mod resonance;
-/// The number types of the model (moved to [`crate::interval::scalar`]; this path is kept).
-pub use crate::interval::scalar;
-pub mod stability;
+mod force;
+mod geometry;
+mod intervals;
+mod leading;
+mod lyapunov;
+mod polar;
+mod precise;
+mod regimes;
+mod resonance;
+mod stability;
 
-pub use force::{integral, jacobian, rhs, scaled_force, ModelParams};
-pub use geometry::{geometry, nu, nu_deg, Geometry};
+pub use force::{
+    angles_of, force, force_gradient, integral, integral_hessian, integral_kinetic_part, jacobian,
+    rhs, rhs_from_gradient, scaled_force, scaled_force_gradient, scaled_force_hessian, ModelParams,
+    ANGLE_NAMES, STATE_NAMES,
+};
+pub use geometry::{averaged_field, deg_to_rad, geometry, nu, nu_deg, tan_nu_printed, Geometry};
 pub use intervals::{
-    classify, classify_detail, stability_intervals, Criterion, End, IntervalOptions, PointClass,
-    SignAC, StabilityInterval, PAPER_INTERVALS,
+    classify, classify_detail, deg_min, stability_intervals, Criterion, End, IntervalOptions,
+    PaperIntervals, PointClass, SignAC, StabilityInterval, PAPER_INTERVALS,
 };
 pub use leading::{
-    classify_leading_detail, leading_characteristic, stability_intervals_leading, LeadingCharPoly,
+    classify_leading_detail, leading_characteristic, leading_coefficients,
+    stability_intervals_leading, LeadingCharPoly,
 };
-pub use lyapunov::{lyapunov, sylvester, Definiteness, LyapunovReport, LyapunovVerdict};
+pub use lyapunov::{
+    lyapunov, lyapunov_from_hessian, sylvester, Definiteness, LyapunovReport, LyapunovVerdict,
+    ORDER,
+};
+pub use polar::{
+    faddeev_leverrier, geometric_force, geometric_parts, polar_characteristic, polar_integral,
+    polar_jacobian, polar_lyapunov, polar_regime, polar_rhs, printed_polar_parts, Chart,
+    PolarCharPoly, PolarRegime,
+};
 pub use precise::{precise_characteristic, PreciseCharPoly};
-pub use regimes::{leading_order_regime, polar_regime_exists, regime, Regime, System};
+pub use regimes::{
+    derived_conditions, derived_system, l0, leading_order_regime, model_params,
+    polar_regime_exists, printed_system, regime, regime_angles, LinearEquation, Regime, System,
+    MAX_EPS, NONPHYSICAL,
+};
 pub use resonance::{beta, resonance_width};
-pub use stability::{characteristic, condition_3_2, decide_cubic, CharPoly, Verdict};
+pub use stability::{
+    characteristic, coefficients_from_blocks, condition_3_2, condition_3_2_with,
+    cubic_discriminant, decide_cubic, decide_cubic_with, paper_a, paper_coefficients, CharPoly,
+    Verdict, X_IDX, Y_IDX,
+};
 
 use thiserror::Error;
 

@@ -23,6 +23,7 @@
 
 pub mod atlas;
 pub mod bifurcation;
+pub mod magnetic;
 pub mod stability;
 
 use plotters::coord::Shift;

@@ -1,17 +1,28 @@
 //! `resultant-cli magnetic ...`: regimes and certified stability of paper 001.
 
-use anyhow::{bail, Context, Result};
+use crate::{usage, CliError};
 use clap::{Args, Subcommand, ValueEnum};
-use resultant_toolkit::magnetic::intervals::deg_min;
-use resultant_toolkit::magnetic::polar::{polar_characteristic, polar_lyapunov, polar_regime};
+use resultant_toolkit::magnetic::deg_min;
 use resultant_toolkit::magnetic::{
     beta, characteristic, leading_characteristic, leading_order_regime, lyapunov,
     precise_characteristic, regime, stability_intervals, stability_intervals_leading, Criterion,
     End, IntervalOptions, LyapunovVerdict, SignAC, StabilityInterval, System, Verdict,
     PAPER_INTERVALS,
 };
+use resultant_toolkit::magnetic::{polar_characteristic, polar_lyapunov, polar_regime};
 use serde::Serialize;
 use std::path::PathBuf;
+
+/// Results of this subcommand: [`CliError::Usage`] for input errors (exit 2),
+/// [`CliError::Internal`] for failures to write the figures (exit 1).
+type Result<T> = std::result::Result<T, CliError>;
+
+/// `return Err(usage(format!(...)))`.
+macro_rules! bail {
+    ($($t:tt)*) => {
+        return Err(usage(format!($($t)*)))
+    };
+}
 
 /// Arguments of `magnetic`.
 #[derive(Args, Debug)]
@@ -150,7 +161,7 @@ fn parse_list(name: &str, s: &str) -> Result<Vec<f64>> {
         .map(|t| {
             t.trim()
                 .parse::<f64>()
-                .with_context(|| format!("--{name}: {t:?} is not a number"))
+                .map_err(|e| usage(format!("--{name}: {t:?} is not a number: {e}")))
         })
         .collect()
 }
@@ -167,22 +178,15 @@ struct RegimeRow {
 }
 
 /// Runs `magnetic`: input errors exit with 2, failures to write plots with 1.
-pub fn run(args: &MagneticArgs) -> std::result::Result<(), crate::CliError> {
-    let r = match &args.command {
+pub fn run(args: &MagneticArgs) -> Result<()> {
+    match &args.command {
         MagneticCommand::Regimes(a) => run_regimes(a),
         MagneticCommand::Stability(a) => run_stability(a),
-    };
-    r.map_err(|e| {
-        if e.to_string().starts_with("plot:") {
-            crate::CliError::Internal(format!("{e:#}"))
-        } else {
-            crate::CliError::Usage(format!("{e:#}"))
-        }
-    })
+    }
 }
 
 fn run_regimes(a: &RegimesArgs) -> Result<()> {
-    let system: System = a.system.parse()?;
+    let system: System = a.system.parse().map_err(usage)?;
     let ps = parse_list("p", &a.p)?;
     let is = parse_list("I", &a.i)?;
     let mut rows = Vec::new();
@@ -221,13 +225,16 @@ fn run_regimes(a: &RegimesArgs) -> Result<()> {
                     delta4: None,
                     beta: None,
                 },
-                Err(e) => return Err(e.into()),
+                Err(e) => return Err(usage(e)),
             };
             rows.push(row);
         }
     }
     match a.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&rows)?),
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).map_err(|e| CliError::Internal(e.to_string()))?
+        ),
         Format::Csv => {
             println!("system,p,I_deg,delta1,delta4,beta");
             let f = |x: Option<f64>| x.map(|v| format!("{v:.17e}")).unwrap_or_default();
@@ -245,8 +252,8 @@ fn run_regimes(a: &RegimesArgs) -> Result<()> {
         }
     }
     if let Some(dir) = &a.plot {
-        let stems = resultant_toolkit::magnetic::plot::plot_regimes(dir, system, &ps, a.eps)
-            .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+        let stems = resultant_toolkit::plot::magnetic::plot_regimes(dir, system, &ps, a.eps)
+            .map_err(|e| CliError::Internal(format!("plot: {e}")))?;
         for s in stems {
             eprintln!("wrote {}.png and .svg", s.display());
         }
@@ -268,7 +275,7 @@ struct StabilityRow {
 }
 
 fn run_stability(a: &StabilityArgs) -> Result<()> {
-    let system: System = a.system.parse()?;
+    let system: System = a.system.parse().map_err(usage)?;
     let ps = parse_list("p", &a.p)?;
     let sign = match a.sign_a_minus_c.trim() {
         "+" | "plus" => SignAC::Plus,
@@ -314,7 +321,7 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
     }
     let intervals_of = |p: f64| -> Result<Vec<StabilityInterval>> {
         if leading {
-            Ok(stability_intervals_leading(system, p, sign, &opt)?)
+            stability_intervals_leading(system, p, sign, &opt).map_err(usage)
         } else {
             Ok(stability_intervals(system, p, eps, &opt))
         }
@@ -338,7 +345,10 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
         });
     }
     if a.format == StabFormat::Json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).map_err(|e| CliError::Internal(e.to_string()))?
+        );
     } else {
         for r in &rows {
             let eps_text = if leading {
@@ -370,11 +380,11 @@ fn run_stability(a: &StabilityArgs) -> Result<()> {
     }
     if let Some(dir) = &a.plot {
         let stem = if leading {
-            resultant_toolkit::magnetic::plot::plot_stability_leading(dir, system, &ps, sign, &opt)
+            resultant_toolkit::plot::magnetic::plot_stability_leading(dir, system, &ps, sign, &opt)
         } else {
-            resultant_toolkit::magnetic::plot::plot_stability(dir, system, &ps, eps, &opt)
+            resultant_toolkit::plot::magnetic::plot_stability(dir, system, &ps, eps, &opt)
         }
-        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+        .map_err(|e| CliError::Internal(format!("plot: {e}")))?;
         eprintln!("wrote {}.png and .svg", stem.display());
     }
     Ok(())
@@ -554,7 +564,10 @@ fn run_points(a: &StabilityArgs, system: System, ps: &[f64], is: &[f64], eps: f6
 
 fn print_points(a: &StabilityArgs, rows: &[PointRow]) -> Result<()> {
     if a.format == StabFormat::Json {
-        println!("{}", serde_json::to_string_pretty(rows)?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(rows).map_err(|e| CliError::Internal(e.to_string()))?
+        );
     } else {
         for r in rows {
             let f = |x: Option<f64>| x.map(|v| format!("{v:.12}")).unwrap_or("-".into());

@@ -1,14 +1,13 @@
-//! Figures of paper 001 through the shared plot layer [`crate::plot`]: `delta1(I)`,
+//! Figures of paper 001 (the magnetic model, [`crate::magnetic`]) in the plot layer: `delta1(I)`,
 //! `delta4(I)` (figs. 3-8), `beta(I)` (fig. 9) and the certified stability intervals next to
 //! the paper's printed ones. Curves are float renderings of certified enclosures (midpoints);
 //! they are split where no regime exists or the value leaves the drawn range.
 
-use super::intervals::{
-    stability_intervals, IntervalOptions, SignAC, StabilityInterval, PAPER_INTERVALS,
+use super::{LegendPosition, LineChart, PlotError, Series, PALETTE};
+use crate::magnetic::{
+    beta, regime, stability_intervals, stability_intervals_leading, IntervalOptions, SignAC,
+    StabilityInterval, System, PAPER_INTERVALS,
 };
-use super::regimes::{regime, System};
-use super::resonance::beta;
-use crate::plot::{LegendPosition, LineChart, PlotError, Series, PALETTE};
 use std::path::{Path, PathBuf};
 
 /// Splits a sampled curve into segments at missing values and values beyond `|y| > clip`.
@@ -141,7 +140,7 @@ pub fn plot_stability(
 }
 
 /// [`plot_stability`] at leading order (the limit `eps -> 0` with the sign of `A - C`,
-/// [`super::leading::stability_intervals_leading`]), into
+/// [`stability_intervals_leading`]), into
 /// `magnetic_<system>_stability_<sign>_leading`.
 pub fn plot_stability_leading(
     dir: &Path,
@@ -151,11 +150,9 @@ pub fn plot_stability_leading(
     opt: &IntervalOptions,
 ) -> Result<PathBuf, PlotError> {
     let intervals = |p: f64| {
-        super::leading::stability_intervals_leading(system, p, sign, opt).map_err(|e| {
-            PlotError::Backend {
-                path: dir.to_path_buf(),
-                reason: e.to_string(),
-            }
+        stability_intervals_leading(system, p, sign, opt).map_err(|e| PlotError::Backend {
+            path: dir.to_path_buf(),
+            reason: e.to_string(),
         })
     };
     draw_stability(
