@@ -24,6 +24,7 @@
 pub mod atlas;
 pub mod bifurcation;
 pub mod magnetic;
+pub mod rotation;
 pub mod stability;
 
 use plotters::coord::Shift;

@@ -105,10 +105,7 @@ fn main() -> ExitCode {
         Command::Res(a) => polytools::run_res(&a),
         Command::Sturm(a) => polytools::run_sturm(&a),
         Command::Tarski(a) => polytools::run_tarski(&a),
-        // input errors exit with 2 inside `rotation::run`; what reaches here is internal
-        Command::Rotation(args) => {
-            rotation::run(*args).map_err(|e| CliError::Internal(format!("{e:#}")))
-        }
+        Command::Rotation(args) => rotation::run(*args),
         Command::Magnetic(a) => magnetic::run(&a),
         Command::Equilibria(a) => equilibria::run(&a),
     };

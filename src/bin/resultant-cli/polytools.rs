@@ -156,12 +156,45 @@ pub(crate) fn parse(field: &str, input: &str) -> Result<MPoly, CliError> {
 }
 
 /// The variable: given, or the only one occurring in `polys`, or `x`.
-pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, CliError> {
+/// Why [`pick_var`] could not choose the variable.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) enum VarError {
+    /// `--var` is not an identifier.
+    InvalidName(String),
+    /// No `--var`, and the input has several variables (listed).
+    Ambiguous(Vec<String>),
+}
+
+impl VarError {
+    /// The message without the option name.
+    pub(crate) fn reason(&self) -> String {
+        match self {
+            VarError::InvalidName(v) => {
+                format!("{v:?}: expected an identifier [A-Za-z_][A-Za-z0-9_]*")
+            }
+            VarError::Ambiguous(vs) => format!(
+                "the input has several variables ({}); name the variable with --var",
+                vs.join(", ")
+            ),
+        }
+    }
+}
+
+impl From<VarError> for CliError {
+    fn from(e: VarError) -> CliError {
+        match e {
+            VarError::InvalidName(_) => CliError::Usage(format!("--var {}", e.reason())),
+            VarError::Ambiguous(_) => CliError::Usage(e.reason()),
+        }
+    }
+}
+
+/// The variable of a univariate command: `--var` if given (checked), else the one variable
+/// that occurs in `polys` (`x` if none does).
+pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, VarError> {
     if let Some(v) = var {
         if !resultant_toolkit::poly::is_valid_variable_name(v) {
-            return Err(CliError::Usage(format!(
-                "--var {v:?}: expected an identifier [A-Za-z_][A-Za-z0-9_]*"
-            )));
+            return Err(VarError::InvalidName(v.clone()));
         }
         return Ok(v.clone());
     }
@@ -176,10 +209,7 @@ pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String,
     match vs.len() {
         0 => Ok("x".to_string()),
         1 => Ok(vs.remove(0)),
-        _ => Err(CliError::Usage(format!(
-            "the input has several variables ({}); name the variable with --var",
-            vs.join(", ")
-        ))),
+        _ => Err(VarError::Ambiguous(vs)),
     }
 }
 
@@ -189,19 +219,23 @@ pub(crate) fn univariate(field: &str, p: &MPoly, var: &str) -> Result<QPoly, Cli
 }
 
 pub(crate) fn parse_end(field: &str, s: &str, lower: bool) -> Result<Bound, CliError> {
+    parse_bound(s, lower).map_err(|m| CliError::Usage(format!("--{field}: {m}")))
+}
+
+/// One interval end (`-inf`/`inf` allowed at the matching end), or why not (without the
+/// option name).
+pub(crate) fn parse_bound(s: &str, lower: bool) -> Result<Bound, String> {
     let t = s.trim();
     match t {
         "-inf" | "-infinity" if lower => Ok(Bound::Unbounded),
         "inf" | "+inf" | "infinity" | "+infinity" if !lower => Ok(Bound::Unbounded),
-        "-inf" | "inf" | "+inf" | "-infinity" | "infinity" | "+infinity" => {
-            Err(CliError::Usage(format!(
-                "--{field}: {t} is not allowed as the {} end",
-                if lower { "lower" } else { "upper" }
-            )))
-        }
+        "-inf" | "inf" | "+inf" | "-infinity" | "infinity" | "+infinity" => Err(format!(
+            "{t} is not allowed as the {} end",
+            if lower { "lower" } else { "upper" }
+        )),
         _ => parse_number(t)
             .map(Bound::Closed)
-            .map_err(|e| CliError::Usage(format!("--{field}: {e}"))),
+            .map_err(|e| e.to_string()),
     }
 }
 

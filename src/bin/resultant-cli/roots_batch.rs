@@ -7,7 +7,7 @@
 //! command line's `--digits`). Output: `{"id": ..., <the fields of roots --format json>}`, or
 //! `{"id": ..., "line": N, "ok": false, "error": {"kind", "field", "message"}}` naming the field.
 
-use crate::polytools::{parse_end, pick_var, roots_json, univariate};
+use crate::polytools::{parse_bound, pick_var, roots_json, VarError};
 use crate::CliError;
 use rayon::prelude::*;
 use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
@@ -32,9 +32,7 @@ fn end_of(v: &Value, lower: bool) -> Result<Bound, String> {
         Value::Number(n) => n.to_string(),
         _ => return Err("each end must be a string or a number".into()),
     };
-    parse_end("interval", &text, lower).map_err(|e| match e {
-        CliError::Usage(m) | CliError::Internal(m) => m.trim_start_matches("--interval: ").into(),
-    })
+    parse_bound(&text, lower)
 }
 
 /// Solves one line; always returns the output object.
@@ -139,20 +137,12 @@ fn solve(line_no: usize, line: &BatchLine, defaults: &RootOptions) -> Value {
     };
     let var = match pick_var(&var, &[&m]) {
         Ok(v) => v,
-        Err(CliError::Usage(msg)) | Err(CliError::Internal(msg)) => {
-            let field = if msg.starts_with("--var") {
-                "var"
-            } else {
-                "poly"
-            };
-            return bad(field, msg.trim_start_matches("--var ").into());
-        }
+        Err(e @ VarError::InvalidName(_)) => return bad("var", e.reason()),
+        Err(e @ VarError::Ambiguous(_)) => return bad("poly", e.reason()),
     };
-    let p = match univariate("poly", &m, &var) {
+    let p = match m.to_qpoly(&var) {
         Ok(p) => p,
-        Err(CliError::Usage(msg)) | Err(CliError::Internal(msg)) => {
-            return bad("poly", msg.trim_start_matches("--poly: ").into())
-        }
+        Err(e) => return bad("poly", e.to_string()),
     };
     match real_roots(&p, &interval, &opts) {
         Ok(r) => {

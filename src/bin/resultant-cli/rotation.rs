@@ -3,18 +3,19 @@
 //! Prints chi, N (exact rationals and decimals), T(0) and, per output time, the state
 //! `{tau, G, T, k2, delta, lambda}` as JSON or CSV; `--plot DIR` writes the figures.
 
-use anyhow::{anyhow, Context, Result};
+use crate::CliError;
 use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, rational_to_f64_nearest, Rational};
-use resultant_toolkit::plot::{
-    Figure, LegendPosition, LineChart, LineChart3d, Panel, RGBColor, Series, Series3,
-};
+use resultant_toolkit::plot::rotation::plot_rotation;
 use resultant_toolkit::rotation::{
     chi_n_exact, evolve, t_from_k2_exact, Evolution, EvolveOptions, Initial, Method, ModelStop,
-    NuMode, Sample, Satellite, StopReason,
+    NuMode, Satellite, StopReason,
 };
 use serde_json::json;
 use std::path::{Path, PathBuf};
+
+/// Input checks of this subcommand: the message of a usage error (exit 2).
+type Result<T> = std::result::Result<T, String>;
 
 /// How the true anomaly enters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -113,13 +114,6 @@ pub struct RotationArgs {
     pub plot: Option<PathBuf>,
 }
 
-/// Input problems exit with code 2 (the CLI's convention), internal failures with 1.
-struct InputError(anyhow::Error);
-
-fn input<T>(r: Result<T>) -> std::result::Result<T, InputError> {
-    r.map_err(InputError)
-}
-
 struct Prepared {
     a_q: [Rational; 3],
     diag_q: [Rational; 3],
@@ -131,7 +125,7 @@ struct Prepared {
 }
 
 fn parse_q(field: &str, s: &str) -> Result<Rational> {
-    parse_number(s.trim()).map_err(|e| anyhow!("--{field}: {e}"))
+    parse_number(s.trim()).map_err(|e| format!("--{field}: {e}"))
 }
 
 fn prepare(args: &RotationArgs) -> Result<Prepared> {
@@ -144,15 +138,15 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
     let a_s: Vec<String> = match (&args.a, preset) {
         (Some(v), _) => v.clone(),
         (None, true) => pa.iter().map(|s| s.to_string()).collect(),
-        (None, false) => return Err(anyhow!("--A is required (or use --case 1|2)")),
+        (None, false) => return Err("--A is required (or use --case 1|2)".to_string()),
     };
     let d_s: Vec<String> = match (&args.drag, preset) {
         (Some(v), _) => v.clone(),
         (None, true) => pd.iter().map(|s| s.to_string()).collect(),
-        (None, false) => return Err(anyhow!("--drag is required (or use --case 1|2)")),
+        (None, false) => return Err("--drag is required (or use --case 1|2)".to_string()),
     };
     if a_s.len() != 3 {
-        return Err(anyhow!(
+        return Err(format!(
             "--A: expected 3 comma-separated values, got {}",
             a_s.len()
         ));
@@ -179,7 +173,7 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
             [d_q[0].clone(), d_q[4].clone(), d_q[8].clone()]
         }
         n => {
-            return Err(anyhow!(
+            return Err(format!(
                 "--drag: expected 3 (diagonal) or 9 (matrix) values, got {n}"
             ))
         }
@@ -191,13 +185,13 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
         a3: a_f[2],
         drag,
     };
-    sat.validate().map_err(|e| anyhow!("{e}"))?;
+    sat.validate().map_err(|e| format!("{e}"))?;
     let pi4 = std::f64::consts::FRAC_PI_4;
     let get = |field: &str, v: &Option<String>, default: Option<&str>| -> Result<Rational> {
         match (v, default, preset) {
             (Some(s), _, _) => parse_q(field, s),
             (None, Some(d), true) => parse_q(field, d),
-            (None, _, _) => Err(anyhow!("--{field} is required (or use --case 1|2)")),
+            (None, _, _) => Err(format!("--{field} is required (or use --case 1|2)")),
         }
     };
     let g_q = get("G", &args.g, Some("1"))?;
@@ -206,7 +200,7 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
         match v {
             Some(s) => Ok(rational_to_f64_nearest(&parse_q(field, s)?)),
             None if preset => Ok(pi4),
-            None => Err(anyhow!("--{field} is required (or use --case 1|2)")),
+            None => Err(format!("--{field} is required (or use --case 1|2)")),
         }
     };
     let init = Initial {
@@ -221,13 +215,13 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
         NuModeArg::Fast => NuMode::Fast {
             eps: args
                 .eps
-                .ok_or_else(|| anyhow!("--eps is required with --nu-mode fast"))?,
+                .ok_or_else(|| "--eps is required with --nu-mode fast".to_string())?,
             nu0: args.nu0,
         },
     };
     check_taus(&args.tau)?;
     if !(args.rtol.is_finite() && (1e-15..=0.1).contains(&args.rtol)) {
-        return Err(anyhow!(
+        return Err(format!(
             "--rtol: must be a number in [1e-15, 0.1] (the absolute tolerance is rtol/100), got {}",
             args.rtol
         ));
@@ -257,17 +251,17 @@ fn prepare(args: &RotationArgs) -> Result<Prepared> {
 /// `--tau`: finite, `>= 0`, non-decreasing.
 fn check_taus(taus: &[f64]) -> Result<()> {
     if taus.is_empty() {
-        return Err(anyhow!("--tau: give at least one output time"));
+        return Err("--tau: give at least one output time".to_string());
     }
     for (i, &t) in taus.iter().enumerate() {
         if !(t.is_finite() && t >= 0.0) {
-            return Err(anyhow!(
+            return Err(format!(
                 "--tau: output times must be finite and >= 0; entry {} is {t}",
                 i + 1
             ));
         }
         if i > 0 && t < taus[i - 1] {
-            return Err(anyhow!(
+            return Err(format!(
                 "--tau: output times must be non-decreasing; entry {} ({t}) is below entry {} ({})",
                 i + 1,
                 i,
@@ -285,32 +279,18 @@ fn exact_json(q: &Option<Rational>) -> serde_json::Value {
     }
 }
 
-/// Runs the subcommand.
-pub fn run(args: RotationArgs) -> Result<()> {
-    match run_inner(&args) {
-        Ok(()) => Ok(()),
-        Err(RunError::Input(InputError(e))) => {
-            eprintln!("error: {e:#}");
-            std::process::exit(2);
-        }
-        Err(RunError::Internal(e)) => Err(e),
-    }
-}
-
-enum RunError {
-    Input(InputError),
-    Internal(anyhow::Error),
-}
-
-fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
-    let p = input(prepare(args)).map_err(RunError::Input)?;
+/// Runs the subcommand: input problems are [`CliError::Usage`] (exit 2), failures of the
+/// integrator or of the figures [`CliError::Internal`] (exit 1).
+pub fn run(args: RotationArgs) -> std::result::Result<(), CliError> {
+    let args = &args;
+    let p = prepare(args).map_err(CliError::Usage)?;
     let ex = chi_n_exact(&p.a_q, &p.diag_q);
     let t0_q = t_from_k2_exact(&p.a_q, &p.g_q, &p.k2_q);
     let ev = evolve(&p.sat, &p.init, &args.tau, &p.opts).map_err(|e| {
         use resultant_toolkit::rotation::RotationError as E;
         match e {
-            E::Ode(_) => RunError::Internal(anyhow!("{e}")),
-            _ => RunError::Input(InputError(anyhow!("{e}"))),
+            E::Ode(_) => CliError::Internal(e.to_string()),
+            _ => CliError::Usage(e.to_string()),
         }
     })?;
     let mode = match p.opts.nu_mode {
@@ -334,7 +314,8 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
             });
             println!(
                 "{}",
-                serde_json::to_string_pretty(&doc).map_err(|e| RunError::Internal(e.into()))?
+                serde_json::to_string_pretty(&doc)
+                    .map_err(|e| CliError::Internal(e.to_string()))?
             );
         }
         FormatArg::Csv => {
@@ -362,7 +343,7 @@ fn run_inner(args: &RotationArgs) -> std::result::Result<(), RunError> {
         eprintln!("note: stopped: {}", stop_sentence(st));
     }
     if let Some(dir) = &args.plot {
-        plot_all(&p, &ev, args, dir).map_err(RunError::Internal)?;
+        plot_all(&p, &ev, args, dir)?;
     }
     Ok(())
 }
@@ -396,124 +377,33 @@ fn stop_json(st: &ModelStop) -> serde_json::Value {
     })
 }
 
-fn plot_all(p: &Prepared, ev: &Evolution, args: &RotationArgs, dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+/// The figures of `--plot DIR`: the evolution again on a fine grid (for smooth curves) up to
+/// the last output time (or the last valid time of a stopped run), drawn by
+/// [`plot_rotation`] with the output times marked.
+fn plot_all(
+    p: &Prepared,
+    ev: &Evolution,
+    args: &RotationArgs,
+    dir: &Path,
+) -> std::result::Result<(), CliError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| CliError::Internal(format!("creating {}: {e}", dir.display())))?;
     let tmax = match &ev.stop {
         Some(st) => st.last_valid_tau,
         None => args.tau.iter().copied().fold(0.0f64, f64::max),
     };
     if tmax <= 0.0 {
-        return Err(anyhow!("--plot needs a positive output time in --tau"));
+        return Err(CliError::Internal(
+            "--plot needs a positive output time in --tau".into(),
+        ));
     }
     // a fine grid for smooth curves
     let n = 600;
     let grid: Vec<f64> = (0..=n).map(|i| tmax * i as f64 / n as f64).collect();
-    let fine = evolve(&p.sat, &p.init, &grid, &p.opts).map_err(|e| anyhow!("{e}"))?;
-    let s = &fine.samples;
-    let chi_txt = match ev.chi {
-        Some(c) => format!("chi = {c:.4}"),
-        None => "chi undefined".into(),
-    };
-    let mode_txt = match p.opts.nu_mode {
-        NuMode::Averaged => "nu averaged".to_string(),
-        NuMode::Fast { eps, .. } => format!("nu = nu0 + tau/eps, eps = {eps}"),
-        NuMode::Frozen { nu0 } => format!("nu frozen at {nu0}"),
-    };
-    let col =
-        |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> { s.iter().map(|x| (x.tau, f(x))).collect() };
-    let marks = |f: fn(&Sample) -> f64| -> Vec<(f64, f64)> {
-        ev.samples.iter().map(|x| (x.tau, f(x))).collect()
-    };
-    let panel = |title: &str, y: &str, f: fn(&Sample) -> f64, name: &str| {
-        Panel::Line(
-            LineChart::new(title)
-                .x_label("slow time tau")
-                .y_label(y)
-                .series(Series::new(name, col(f)))
-                .series(Series::points("output times", marks(f)).color(RGBColor(213, 94, 0)))
-                .legend(LegendPosition::UpperRight),
-        )
-    };
-    let fig = Figure::grid(
-        vec![
-            panel(
-                &format!("Angular momentum G ({chi_txt}, {mode_txt})"),
-                "G",
-                |x| x.g,
-                "G(tau)",
-            ),
-            panel("Kinetic energy T", "T", |x| x.t, "T(tau)"),
-            panel("Squared modulus k^2", "k^2", |x| x.k2, "k^2(tau)"),
-        ],
-        1,
-        (1000, 1400),
-    );
-    fig.write_both(dir.join("rotation_evolution"))
-        .map_err(|e| anyhow!("{e}"))?;
-
-    let h: Vec<[f64; 3]> = s.iter().map(|x| x.momentum()).collect();
-    let r = h
-        .iter()
-        .flat_map(|v| v.iter())
-        .fold(0.0f64, |m, v| m.max(v.abs()))
-        * 1.05;
-    let proj = |title: &str, xl: &str, yl: &str, i: usize, j: usize| {
-        Panel::Line(
-            LineChart::new(title)
-                .x_label(xl)
-                .y_label(yl)
-                .series(Series::new(
-                    "G hodograph",
-                    h.iter().map(|v| (v[i], v[j])).collect(),
-                ))
-                .series(
-                    Series::points("start", vec![(h[0][i], h[0][j])]).color(RGBColor(213, 94, 0)),
-                )
-                .x_range(-r, r)
-                .y_range(-r, r)
-                .equal_aspect()
-                .legend(LegendPosition::LowerRight),
-        )
-    };
-    let three = Panel::Line3d(
-        LineChart3d::new(format!("Hodograph of G in 3D ({mode_txt})"))
-            .axis_labels("x1", "x2", "x3")
-            .series(Series3::new(
-                "G(tau)",
-                h.iter().map(|v| (v[0], v[1], v[2])).collect(),
-            ))
-            .cube(r),
-    );
-    let fig = Figure::grid(
-        vec![
-            proj(
-                "Projection on the orbit plane x1-x2",
-                "G1 (x1)",
-                "G2 (x2)",
-                0,
-                1,
-            ),
-            proj(
-                "Projection on x1-x3",
-                "G1 (x1)",
-                "G3 (x3, orbit normal)",
-                0,
-                2,
-            ),
-            proj(
-                "Projection on x2-x3",
-                "G2 (x2)",
-                "G3 (x3, orbit normal)",
-                1,
-                2,
-            ),
-            three,
-        ],
-        2,
-        (1400, 1400),
-    );
-    fig.write_both(dir.join("rotation_hodograph"))
-        .map_err(|e| anyhow!("{e}"))?;
+    let fine =
+        evolve(&p.sat, &p.init, &grid, &p.opts).map_err(|e| CliError::Internal(e.to_string()))?;
+    plot_rotation(dir, &fine.samples, &ev.samples, ev.chi, &p.opts.nu_mode)
+        .map_err(|e| CliError::Internal(e.to_string()))?;
     eprintln!(
         "wrote {0}/rotation_evolution.{{png,svg}} and {0}/rotation_hodograph.{{png,svg}}",
         dir.display()
