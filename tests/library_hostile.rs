@@ -1,15 +1,17 @@
 //! Hostile and random input to the PUBLIC library functions (not the CLI, which
 //! `tests/hostile_input.rs` and the CLI tests cover): polynomial parsing, resultants, real
-//! roots and root counts, problem validation, the magnetic and rotation entry points. Each
-//! property asserts that the call returns (an `Ok` or a typed error: both are fine) without a
-//! panic, and, where an answer comes back, one cheap independent check of it (a parsed
-//! polynomial re-parses to itself; the real roots of a product with a known factor include
-//! that factor's root; a count agrees with the isolation). The whole file runs in a few
-//! seconds in release.
+//! roots and root counts, problem validation, sweep configurations, the magnetic and rotation
+//! entry points. Each property asserts that the call returns (an `Ok` or a typed error: both
+//! are fine) without a panic, and, where an answer comes back, one cheap independent check of
+//! it (a parsed polynomial re-parses to itself; the real roots of a product with a known
+//! factor include that factor's root; a count agrees with the isolation; a sweep point's
+//! vector is exactly unit). The whole file runs in a few seconds in release.
 
 use proptest::prelude::*;
-use resultant_toolkit::exact::Rational;
-use resultant_toolkit::gyrostat::{InputOptions, Number, Problem};
+use resultant_toolkit::exact::{norm_squared, Rational};
+use resultant_toolkit::gyrostat::{
+    GridKind, InputOptions, Number, Problem, SweepConfig, SweepTarget,
+};
 use resultant_toolkit::magnetic::{classify, regime, Criterion, System};
 use resultant_toolkit::poly::{parse_mpoly, parse_qpoly, parse_zpoly, MPoly, UPoly, ZPoly};
 use resultant_toolkit::resultant::try_resultant;
@@ -181,4 +183,59 @@ fn huge_degrees_are_refused_or_handled() {
     assert!(real_roots(&z, &Interval::real_line(), &RootOptions::default()).is_err());
     let zero = UPoly::<MPoly>::zero();
     assert!(try_resultant(&zero, &f).unwrap().is_zero());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// A sweep config built from hostile floats is refused with a typed error or valid; a
+    /// valid one answers `point` (every id, in range or not) without a panic, and an id in
+    /// range gives an exactly unit swept vector.
+    #[test]
+    fn sweep_configs_never_panic(
+        res in float(),
+        tol in float(),
+        steps in prop::option::of(0u64..4),
+        id in any::<u64>(),
+    ) {
+        let q = |s: &str| s.parse::<Rational>().unwrap();
+        let Ok(cfg) = SweepConfig::new(
+            SweepTarget::B,
+            GridKind::LatLon,
+            res,
+            [q("1"), q("2"), q("3")],
+            [q("2/7"), q("3/7"), q("6/7")],
+        ) else {
+            return Ok(());
+        };
+        let _ = cfg.clone().with_j2_steps(steps);
+        let Ok(cfg) = cfg.with_tolerance(tol) else {
+            prop_assert!(!(0.0..=0.1).contains(&tol));
+            return Ok(());
+        };
+        prop_assert!(cfg.tolerance().is_finite());
+        let _ = cfg.point(id);
+        if let Ok((_, _, exact, p)) = cfg.point(id % cfg.len()) {
+            prop_assert_eq!(norm_squared(&exact.vector), Rational::from(1));
+            prop_assert_eq!(p.b(), &exact.vector);
+        }
+    }
+}
+
+#[test]
+fn nan_and_out_of_range_sweep_tolerances_are_refused() {
+    let q = |s: &str| s.parse::<Rational>().unwrap();
+    let cfg = SweepConfig::new(
+        SweepTarget::A,
+        GridKind::EqualArea,
+        45.0,
+        [q("1"), q("2"), q("3")],
+        [q("1/9"), q("4/9"), q("8/9")],
+    )
+    .unwrap();
+    for t in [f64::NAN, f64::INFINITY, -1e-12, 0.2] {
+        assert!(cfg.clone().with_tolerance(t).is_err(), "{t}");
+    }
+    assert!(cfg.clone().with_j2_steps(Some(0)).is_err());
+    assert!(cfg.point(cfg.len()).is_err());
 }

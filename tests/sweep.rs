@@ -91,17 +91,16 @@ fn equal_area_cells_have_equal_area_and_tile_the_sphere() {
 
 #[test]
 fn grid_vectors_are_exactly_unit_and_close_to_nominal() {
-    let cfg = SweepConfig {
-        tolerance: 1e-6,
-        ..SweepConfig::new(
-            SweepTarget::B,
-            GridKind::EqualArea,
-            20.0,
-            [q("1"), q("2"), q("3")],
-            [q("2/7"), q("3/7"), q("6/7")],
-        )
-        .unwrap()
-    };
+    let cfg = SweepConfig::new(
+        SweepTarget::B,
+        GridKind::EqualArea,
+        20.0,
+        [q("1"), q("2"), q("3")],
+        [q("2/7"), q("3/7"), q("6/7")],
+    )
+    .unwrap()
+    .with_tolerance(1e-6)
+    .unwrap();
     for id in 0..cfg.len() {
         let (cell, _, exact, p) = cfg.point(id).unwrap();
         assert_eq!(norm_squared(&exact.vector), 1u32);
@@ -143,7 +142,7 @@ fn shards_partition_the_grid() {
 
 #[test]
 fn j2_range_is_exact_and_strictly_inside() {
-    let mut cfg = SweepConfig::new(
+    let cfg = SweepConfig::new(
         SweepTarget::A,
         GridKind::LatLon,
         90.0,
@@ -151,18 +150,16 @@ fn j2_range_is_exact_and_strictly_inside() {
         [q("1/9"), q("4/9"), q("8/9")],
     )
     .unwrap();
-    cfg.j2_steps = Some(3);
-    cfg.validate().unwrap();
-    assert_eq!(cfg.len(), 3 * cfg.grid.len());
+    let cfg = cfg.with_j2_steps(Some(3)).unwrap();
+    assert_eq!(cfg.len(), 3 * cfg.grid().len());
     assert_eq!(cfg.j2(0), q("2"));
     assert_eq!(cfg.j2(1), q("3"));
     assert_eq!(cfg.j2(2), q("4"));
-    let (_, step, exact, p) = cfg.point(cfg.grid.len() + 1).unwrap();
+    let (_, step, exact, p) = cfg.point(cfg.grid().len() + 1).unwrap();
     assert_eq!(step, 1);
     assert_eq!(p.moments()[1], q("3"));
     assert_eq!(p.a(), &exact.vector);
-    cfg.j2_steps = Some(0);
-    assert!(cfg.validate().is_err());
+    assert!(cfg.with_j2_steps(Some(0)).is_err());
 }
 
 fn bin() -> Command {

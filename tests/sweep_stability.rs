@@ -32,16 +32,16 @@ fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 /// A coarse tolerance keeps the exact vectors' rationals small: the exact `k_beta` ranges
 /// cost grows quickly with their size (docs/sweeps.md).
 fn config(res: f64) -> SweepConfig {
-    let mut cfg = SweepConfig::new(
+    SweepConfig::new(
         SweepTarget::B,
         GridKind::LatLon,
         res,
         [q("1"), q("2"), q("3")],
         [q("2/7"), q("3/7"), q("6/7")],
     )
-    .unwrap();
-    cfg.tolerance = 1e-3;
-    cfg
+    .unwrap()
+    .with_tolerance(1e-3)
+    .unwrap()
 }
 
 /// The stability columns of every point of a coarse grid, at two `k_beta`, against the pitch

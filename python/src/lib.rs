@@ -667,16 +667,15 @@ fn sweep_config(
         SweepTarget::B => p.a().clone(),
         SweepTarget::A => p.b().clone(),
     };
-    let cfg = SweepConfig {
+    SweepConfig::from_parts(
         target,
-        grid: Grid::new(kind, resolution).map_err(|e| sweep_error(py, &e))?,
-        moments: p.moments().clone(),
-        other: fixed,
+        Grid::new(kind, resolution).map_err(|e| sweep_error(py, &e))?,
+        p.moments().clone(),
+        fixed,
         j2_steps,
         tolerance,
-    };
-    cfg.validate().map_err(|e| sweep_error(py, &e))?;
-    Ok(cfg)
+    )
+    .map_err(|e| sweep_error(py, &e))
 }
 
 fn sweep_error(py: Python<'_>, e: &SweepError) -> PyErr {

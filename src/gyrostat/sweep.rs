@@ -420,21 +420,31 @@ impl Shard {
 }
 
 /// A full sweep: the grid, the fixed data, the optional `J2` range and the vector tolerance.
+///
+/// The fields are private: every `SweepConfig` is built by a constructor that checks it
+/// ([`SweepConfig::new`], [`SweepConfig::from_parts`]) and changed only through the checked
+/// [`SweepConfig::with_j2_steps`] and [`SweepConfig::with_tolerance`], so a config in hand is
+/// valid (moments `0 < J1 <= J2 <= J3`, `other` exactly unit, steps `>= 1` and not too many
+/// points, tolerance in `[0, 0.1]`) and [`SweepConfig::point`] never meets a bad one.
+///
+/// ```
+/// use resultant_toolkit::exact::ratio;
+/// use resultant_toolkit::gyrostat::{GridKind, SweepConfig, SweepTarget};
+/// let j = [ratio(1, 1), ratio(2, 1), ratio(3, 1)];
+/// let a = [ratio(2, 7), ratio(3, 7), ratio(6, 7)];
+/// let cfg = SweepConfig::new(SweepTarget::B, GridKind::LatLon, 90.0, j, a).unwrap();
+/// let cfg = cfg.with_tolerance(1e-3).unwrap().with_j2_steps(Some(2)).unwrap();
+/// assert_eq!(cfg.len(), 2 * cfg.grid().len());
+/// assert!(cfg.clone().with_tolerance(f64::NAN).is_err());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepConfig {
-    /// The vector that moves.
-    pub target: SweepTarget,
-    /// The direction grid.
-    pub grid: Grid,
-    /// The moments `J1 <= J2 <= J3` (equal moments: a symmetric body, solved by the circle method) (with a `J2` range, `J2` is replaced at every step).
-    pub moments: [Rational; 3],
-    /// The fixed vector (`a` when sweeping `b`, `b` when sweeping `a`), exactly unit.
-    pub other: [Rational; 3],
-    /// `Some(N)`: `J2 = J1 + (J3 - J1) s/(N + 1)` for `s = 1..=N` (exact, strictly between
-    /// `J1` and `J3`); `None`: the given `J2`.
-    pub j2_steps: Option<u64>,
-    /// Tolerance of the stereographic parameters of the exact vectors (see [`exact_direction`]).
-    pub tolerance: f64,
+    target: SweepTarget,
+    grid: Grid,
+    moments: [Rational; 3],
+    other: [Rational; 3],
+    j2_steps: Option<u64>,
+    tolerance: f64,
 }
 
 /// The result of one grid point.
@@ -569,6 +579,11 @@ impl SweepStability {
 impl SweepConfig {
     /// A sweep without a `J2` range and with the default tolerance `1e-9`. The moments must
     /// satisfy `0 < J1 <= J2 <= J3` and `other` must be exactly unit.
+    ///
+    /// # Errors
+    ///
+    /// [`SweepError::Resolution`] for a bad grid, [`SweepError::Input`] for bad moments or a
+    /// fixed vector that is not exactly unit.
     pub fn new(
         target: SweepTarget,
         kind: GridKind,
@@ -576,20 +591,98 @@ impl SweepConfig {
         moments: [Rational; 3],
         other: [Rational; 3],
     ) -> Result<SweepConfig, SweepError> {
-        let cfg = SweepConfig {
+        SweepConfig::from_parts(
             target,
-            grid: Grid::new(kind, resolution)?,
+            Grid::new(kind, resolution)?,
             moments,
             other,
-            j2_steps: None,
-            tolerance: 1e-9,
+            None,
+            1e-9,
+        )
+    }
+
+    /// A sweep from all its parts, checked as [`SweepConfig::new`] is, and the steps and the
+    /// tolerance as in [`SweepConfig::with_j2_steps`] and [`SweepConfig::with_tolerance`].
+    ///
+    /// - `j2_steps`: `Some(N)`: `J2 = J1 + (J3 - J1) s/(N + 1)` for `s = 1..=N` (exact, strictly
+    ///   between `J1` and `J3`); `None`: the given `J2`;
+    /// - `tolerance`: of the stereographic parameters of the exact vectors (see
+    ///   [`exact_direction`]), in `[0, 0.1]`.
+    pub fn from_parts(
+        target: SweepTarget,
+        grid: Grid,
+        moments: [Rational; 3],
+        other: [Rational; 3],
+        j2_steps: Option<u64>,
+        tolerance: f64,
+    ) -> Result<SweepConfig, SweepError> {
+        let cfg = SweepConfig {
+            target,
+            grid,
+            moments,
+            other,
+            j2_steps,
+            tolerance,
         };
         cfg.validate()?;
         Ok(cfg)
     }
 
+    /// The same sweep with a `J2` range of `n` steps (`Some(n)`, `n >= 1`) or none.
+    ///
+    /// # Errors
+    ///
+    /// [`SweepError::Steps`] for `Some(0)` or more than `2^40` points in all.
+    pub fn with_j2_steps(mut self, j2_steps: Option<u64>) -> Result<SweepConfig, SweepError> {
+        self.j2_steps = j2_steps;
+        self.validate()?;
+        Ok(self)
+    }
+
+    /// The same sweep with another vector tolerance.
+    ///
+    /// # Errors
+    ///
+    /// [`SweepError::Tolerance`] unless `tolerance` is in `[0, 0.1]` (NaN included).
+    pub fn with_tolerance(mut self, tolerance: f64) -> Result<SweepConfig, SweepError> {
+        self.tolerance = tolerance;
+        self.validate()?;
+        Ok(self)
+    }
+
+    /// The vector that moves.
+    pub fn target(&self) -> SweepTarget {
+        self.target
+    }
+
+    /// The direction grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The moments `J1 <= J2 <= J3` (equal moments: a symmetric body, solved by the circle
+    /// method); with a `J2` range, `J2` is replaced at every step ([`SweepConfig::j2`]).
+    pub fn moments(&self) -> &[Rational; 3] {
+        &self.moments
+    }
+
+    /// The fixed vector (`a` when sweeping `b`, `b` when sweeping `a`), exactly unit.
+    pub fn other(&self) -> &[Rational; 3] {
+        &self.other
+    }
+
+    /// The `J2` range: `Some(N)` steps, or `None` (the given `J2`).
+    pub fn j2_steps(&self) -> Option<u64> {
+        self.j2_steps
+    }
+
+    /// The tolerance of the stereographic parameters of the exact vectors.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
     /// Checks the moments, the fixed vector, the steps and the tolerance.
-    pub fn validate(&self) -> Result<(), SweepError> {
+    fn validate(&self) -> Result<(), SweepError> {
         if !(self.tolerance.is_finite() && (0.0..=0.1).contains(&self.tolerance)) {
             return Err(SweepError::Tolerance(format!(
                 "{} is not in [0, 0.1]",
@@ -644,6 +737,11 @@ impl SweepConfig {
     }
 
     /// The cell, step and the exact problem of point `id`.
+    ///
+    /// # Errors
+    ///
+    /// [`SweepError::Id`] for an id outside the grid; [`SweepError::Input`] if the point's
+    /// problem is refused (not expected for a checked config).
     pub fn point(&self, id: u64) -> Result<(Cell, u64, ExactDirection, Problem), SweepError> {
         if id >= self.len() {
             return Err(SweepError::Id {
@@ -652,9 +750,18 @@ impl SweepConfig {
             });
         }
         let (step, dir) = (id / self.grid.len(), id % self.grid.len());
-        let cell = self.grid.cell(dir).expect("index < len");
-        let exact = exact_direction(cell.direction(), self.tolerance)
-            .expect("unit nominal direction, valid tolerance");
+        let cell = self.grid.cell(dir).ok_or(SweepError::Id {
+            id,
+            len: self.len(),
+        })?;
+        // the constructors keep the tolerance in [0, 0.1], where an exact direction always
+        // exists; the error is for completeness, never a panic
+        let exact = exact_direction(cell.direction(), self.tolerance).ok_or_else(|| {
+            SweepError::Tolerance(format!(
+                "{} gives no exact unit vector near the grid direction",
+                self.tolerance
+            ))
+        })?;
         let mut j = self.moments.clone();
         j[1] = self.j2(step);
         let (a, b) = match self.target {

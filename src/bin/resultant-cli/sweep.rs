@@ -171,16 +171,15 @@ impl SweepArgs {
             GridArg::Latlon => GridKind::LatLon,
             GridArg::EqualArea => GridKind::EqualArea,
         };
-        let cfg = SweepConfig {
+        SweepConfig::from_parts(
             target,
-            grid: Grid::new(kind, self.resolution).map_err(usage)?,
-            moments: p.moments().clone(),
+            Grid::new(kind, self.resolution).map_err(usage)?,
+            p.moments().clone(),
             other,
-            j2_steps: self.j2_steps,
-            tolerance: self.tolerance,
-        };
-        cfg.validate().map_err(usage)?;
-        Ok(cfg)
+            self.j2_steps,
+            self.tolerance,
+        )
+        .map_err(usage)
     }
 
     /// The `k_beta` of the stability columns (`None` without `--stability`).
