@@ -5,7 +5,7 @@
 use crate::exact::traits::SimplestRationalInInterval;
 use crate::exact::Rational;
 use crate::poly::ZPoly;
-use crate::roots::{isolate_real_roots, IsolationMethod, RootInterval};
+use crate::roots::{isolate_real_roots, IsolationMethod, RootError, RootInterval};
 
 /// An isolating interval `[lo, hi]` of a real root of a square-free polynomial: exactly one root
 /// lies in it, and if `lo == hi` the root is that rational.
@@ -45,27 +45,38 @@ pub fn isolate(p: &ZPoly) -> Vec<IsolatedRoot> {
 /// Refines an isolating interval of a root of the square-free `p` until `hi - lo <= 2^-bits`
 /// (Abbott's QIR with exact sign checks, [`RootInterval::refine`]); a rational root (the
 /// simplest rational of the final interval, tried exactly) is returned as a point.
-pub fn refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
+///
+/// # Errors
+///
+/// [`RootError::NotIsolating`] when `p` does not change sign on the root's cell (the
+/// precondition, `root` isolating a root of the square-free `p`, fails); the unrefined
+/// interval is never passed off as refined.
+pub fn try_refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> Result<IsolatedRoot, RootError> {
     let Some(mut cell) = root.cell.clone() else {
-        return bisect(p, root, bits);
+        return Ok(bisect(p, root, bits));
     };
-    if cell.refine(p, bits as i64).is_err() {
-        // cannot happen for an isolating interval of a square-free p; keep the interval
-        return root.clone();
-    }
+    cell.refine(p, bits as i64)?;
     let out = IsolatedRoot::from_cell(cell);
     if out.lo == out.hi {
-        return out;
+        return Ok(out);
     }
     let c = Rational::simplest_rational_in_closed_interval(&out.lo, &out.hi);
     if p.sign_at(&c) == 0 {
-        return IsolatedRoot {
+        return Ok(IsolatedRoot {
             lo: c.clone(),
             hi: c,
             cell: None,
-        };
+        });
     }
-    out
+    Ok(out)
+}
+
+/// [`try_refine`] for callers that hold the precondition: on the error (which an isolating
+/// interval of a square-free `p` cannot produce) the interval is returned unrefined, so
+/// such a caller must not rely on the width. New code should call [`try_refine`]; the callers
+/// in `solve.rs` are still to be switched (issue 17).
+pub fn refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
+    try_refine(p, root, bits).unwrap_or_else(|_| root.clone())
 }
 
 /// Bisection with exact signs, for an interval that is not a dyadic cell.
@@ -119,7 +130,7 @@ mod tests {
                     r.lo,
                     r.hi
                 );
-                let fine = refine(&p, r, 60);
+                let fine = try_refine(&p, r, 60).unwrap();
                 assert!(
                     &fine.hi - &fine.lo
                         <= Rational::from(1u32)
