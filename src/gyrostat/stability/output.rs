@@ -30,10 +30,52 @@ pub struct StabilityReport {
     pub equilibrium: ExactEquilibrium,
 }
 
-/// The [`StabilityReport`] of an orientation of `problem` at `k_beta`, every enclosure about
-/// `2^-bits` wide or better (`bits` chosen from `digits`).
+/// The stability of one equilibrium orientation `o` of `problem` at the gyrostatic-moment
+/// component `k_beta`, with the verdict for every other `k_beta`: the entry point of
+/// `resultant-cli stability` and `solve --stability`.
 ///
-/// Errors: see [`ExactEquilibrium::from_orientation`].
+/// Computes, for the linearisation `J theta'' + G theta' + C theta = 0` about `o` (module
+/// documentation), the [`Verdict`] at `k_beta`, enclosures of the eigenvalues of `C` and of
+/// the roots `mu = lambda^2` of `P(mu) = det(J mu + G sqrt(mu) + C)`, and the
+/// [`KBetaRanges`]: the real `k_beta` line cut at the real algebraic zeros of `det C` and of
+/// the discriminant of `P`, each open piece with its verdict.
+///
+/// **Guarantee.** Exact: the equilibrium is represented in the number field `Q(t*)` of its
+/// root of the circle quartic ([`ExactEquilibrium`]), every sign deciding a verdict is proved
+/// there (an `"undecided"` verdict names the vanishing quantity, never a guess), and every
+/// enclosure is rigorous, about `2^-bits` wide or better with `bits` chosen from `digits`.
+///
+/// **Complexity.** Dominated by the exact norms in `Q(t*)` (resultants of polynomials of
+/// degree at most 4 in `t` with the problem's rationals as coefficients) and by isolating the
+/// range ends; polynomial in the bit sizes of the inputs, milliseconds for the paper's cases.
+///
+/// # Errors
+///
+/// [`StabilityError::BadInput`] for `digits` outside `1..=1000`; the errors of
+/// [`ExactEquilibrium::from_orientation`]: [`StabilityError::NotExactlyUnit`] (`a` or `b`
+/// not exactly unit), [`StabilityError::Continuum`], [`StabilityError::Unmatched`]. No panic.
+///
+/// # Examples
+///
+/// ```
+/// use resultant_toolkit::exact::Rational;
+/// use resultant_toolkit::gyrostat::stability::stability_report;
+/// use resultant_toolkit::gyrostat::{InputOptions, Problem, SolveOptions};
+/// use resultant_toolkit::poly::ZPoly;
+/// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into),
+///     ["2/7", "3/7", "6/7"].map(Into::into), ["1/9", "4/9", "8/9"].map(Into::into),
+///     InputOptions::default()).unwrap();
+/// let (list, _) = p.orientations(&SolveOptions::for_digits(20));
+/// let r = stability_report(&p, &list[0], &Rational::from(0u32), 10).unwrap();
+/// // the verdict at k_beta = 0 is the one of the range piece that contains 0 (exact signs)
+/// let x = ZPoly::from_i64s(&[0, 1]);
+/// let at_zero = r.ranges.pieces.iter().find(|piece| {
+///     piece.lo.as_ref().is_none_or(|e| e.value.sign_of(&x) < 0)
+///         && piece.hi.as_ref().is_none_or(|e| e.value.sign_of(&x) > 0)
+/// });
+/// assert_eq!(at_zero.map(|piece| piece.kind), Some(r.verdict.kind));
+/// assert!(stability_report(&p, &list[0], &Rational::from(0u32), 0).is_err());
+/// ```
 pub fn stability_report(
     problem: &Problem,
     o: &Orientation,
