@@ -240,10 +240,7 @@ unsafe fn aberth_fixed_avx2<const N: usize>(mr: &MidRad, starts: Option<&[C]>) -
 }
 
 #[inline(always)]
-fn aberth_fixed_body<const N: usize>(
-    mr: &MidRad,
-    starts: Option<&[C]>,
-) -> (Buf<C>, bool) {
+fn aberth_fixed_body<const N: usize>(mr: &MidRad, starts: Option<&[C]>) -> (Buf<C>, bool) {
     let c = &mr.mid[..N + 1];
     let ec = &mr.err_complex[..N + 1];
     let (mut zr, mut zi) = ([0.0; N], [0.0; N]);
