@@ -339,7 +339,9 @@ fn resultant(py: Python<'_>, f: &str, g: &str, var: &str) -> PyResult<String> {
             ),
         ));
     }
-    Ok(py.detach(|| resultant_toolkit::resultant::resultant(&fu, &gu).to_text()))
+    py.detach(|| resultant_toolkit::resultant::try_resultant(&fu, &gu))
+        .map(|r| r.to_text())
+        .map_err(|e| input_error(py, "f", "invalid", e.to_string()))
 }
 
 // ---------------------------------------------------------------------------------------------

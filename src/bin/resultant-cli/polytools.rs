@@ -1,10 +1,10 @@
 //! General polynomial tools: `roots`, `res`, `sturm`, `tarski` on any polynomial the user types.
 
-use crate::{CliError, OutputFormat};
+use crate::{usage, CliError, OutputFormat};
 use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::poly::{parse_mpoly, MPoly, PolyParseError, QPoly, UPoly, MAX_EXPONENT};
-use resultant_toolkit::resultant::{resultant, sylvester_resultant};
+use resultant_toolkit::resultant::{sylvester_resultant, try_resultant};
 use resultant_toolkit::roots::{
     real_roots, sign_counts, Bound, Interval, Method, RealRoots, RootOptions, SturmSequence,
     MAX_REPORT_DEGREE,
@@ -400,7 +400,9 @@ pub fn run_res(a: &ResArgs) -> Result<(), CliError> {
     let r = if a.formal_degrees.is_some() {
         sylvester_resultant(&fu, m, &gu, n).map_err(|e| CliError::Internal(e.to_string()))?
     } else {
-        resultant(&fu, &gu)
+        // the bound above is at least the library's degree guard, so this error is not
+        // expected; it is reported, never a panic
+        try_resultant(&fu, &gu).map_err(usage)?
     };
     match a.format {
         OutputFormat::Json => println!("{}", r.to_json_value()),
