@@ -13,7 +13,7 @@
 //! | polar orbit `I = 90`: the chart `(rho1, Sigma1)` of (2.7)-(2.8), regimes, stability | `polar.rs` | enclosure; certified verdicts |
 //! | stability intervals in `I`, the paper's printed intervals | `intervals.rs` | ends certified, pinned to `tol` |
 //! | resonance parameter `beta`, resonance-zone width | `resonance.rs` | enclosure |
-//! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | [`crate::plot::magnetic`] | float renderings of enclosures |
+//! | figures: `delta1(I)`, `delta4(I)`, `beta(I)`, stability intervals | `plot::magnetic` (feature `plot`) | float renderings of enclosures |
 //!
 //! Units and normalisation: `A = 1`, `omega0 = 1`, `eps = (A - C)/A` signed (its sign is the sign
 //! of `A - C`), `B = A (1 - delta1 eps)`, `C = A (1 - eps)`. The averaged equations are the
