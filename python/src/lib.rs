@@ -339,7 +339,9 @@ fn resultant(py: Python<'_>, f: &str, g: &str, var: &str) -> PyResult<String> {
             ),
         ));
     }
-    Ok(py.detach(|| resultant_toolkit::resultant::resultant(&fu, &gu).to_text()))
+    py.detach(|| resultant_toolkit::resultant::try_resultant(&fu, &gu))
+        .map(|r| r.to_text())
+        .map_err(|e| input_error(py, "f", "invalid", e.to_string()))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -667,16 +669,15 @@ fn sweep_config(
         SweepTarget::B => p.a().clone(),
         SweepTarget::A => p.b().clone(),
     };
-    let cfg = SweepConfig {
+    SweepConfig::from_parts(
         target,
-        grid: Grid::new(kind, resolution).map_err(|e| sweep_error(py, &e))?,
-        moments: p.moments().clone(),
-        other: fixed,
+        Grid::new(kind, resolution).map_err(|e| sweep_error(py, &e))?,
+        p.moments().clone(),
+        fixed,
         j2_steps,
         tolerance,
-    };
-    cfg.validate().map_err(|e| sweep_error(py, &e))?;
-    Ok(cfg)
+    )
+    .map_err(|e| sweep_error(py, &e))
 }
 
 fn sweep_error(py: Python<'_>, e: &SweepError) -> PyErr {

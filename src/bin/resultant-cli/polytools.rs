@@ -1,10 +1,10 @@
 //! General polynomial tools: `roots`, `res`, `sturm`, `tarski` on any polynomial the user types.
 
-use crate::{CliError, OutputFormat};
+use crate::{usage, CliError, OutputFormat};
 use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::poly::{parse_mpoly, MPoly, PolyParseError, QPoly, UPoly, MAX_EXPONENT};
-use resultant_toolkit::resultant::{resultant, sylvester_resultant};
+use resultant_toolkit::resultant::{sylvester_resultant, try_resultant};
 use resultant_toolkit::roots::{
     real_roots, sign_counts, Bound, Interval, Method, RealRoots, RootOptions, SturmSequence,
     MAX_REPORT_DEGREE,
@@ -156,12 +156,45 @@ pub(crate) fn parse(field: &str, input: &str) -> Result<MPoly, CliError> {
 }
 
 /// The variable: given, or the only one occurring in `polys`, or `x`.
-pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, CliError> {
+/// Why [`pick_var`] could not choose the variable.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) enum VarError {
+    /// `--var` is not an identifier.
+    InvalidName(String),
+    /// No `--var`, and the input has several variables (listed).
+    Ambiguous(Vec<String>),
+}
+
+impl VarError {
+    /// The message without the option name.
+    pub(crate) fn reason(&self) -> String {
+        match self {
+            VarError::InvalidName(v) => {
+                format!("{v:?}: expected an identifier [A-Za-z_][A-Za-z0-9_]*")
+            }
+            VarError::Ambiguous(vs) => format!(
+                "the input has several variables ({}); name the variable with --var",
+                vs.join(", ")
+            ),
+        }
+    }
+}
+
+impl From<VarError> for CliError {
+    fn from(e: VarError) -> CliError {
+        match e {
+            VarError::InvalidName(_) => CliError::Usage(format!("--var {}", e.reason())),
+            VarError::Ambiguous(_) => CliError::Usage(e.reason()),
+        }
+    }
+}
+
+/// The variable of a univariate command: `--var` if given (checked), else the one variable
+/// that occurs in `polys` (`x` if none does).
+pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String, VarError> {
     if let Some(v) = var {
         if !resultant_toolkit::poly::is_valid_variable_name(v) {
-            return Err(CliError::Usage(format!(
-                "--var {v:?}: expected an identifier [A-Za-z_][A-Za-z0-9_]*"
-            )));
+            return Err(VarError::InvalidName(v.clone()));
         }
         return Ok(v.clone());
     }
@@ -176,10 +209,7 @@ pub(crate) fn pick_var(var: &Option<String>, polys: &[&MPoly]) -> Result<String,
     match vs.len() {
         0 => Ok("x".to_string()),
         1 => Ok(vs.remove(0)),
-        _ => Err(CliError::Usage(format!(
-            "the input has several variables ({}); name the variable with --var",
-            vs.join(", ")
-        ))),
+        _ => Err(VarError::Ambiguous(vs)),
     }
 }
 
@@ -189,19 +219,23 @@ pub(crate) fn univariate(field: &str, p: &MPoly, var: &str) -> Result<QPoly, Cli
 }
 
 pub(crate) fn parse_end(field: &str, s: &str, lower: bool) -> Result<Bound, CliError> {
+    parse_bound(s, lower).map_err(|m| CliError::Usage(format!("--{field}: {m}")))
+}
+
+/// One interval end (`-inf`/`inf` allowed at the matching end), or why not (without the
+/// option name).
+pub(crate) fn parse_bound(s: &str, lower: bool) -> Result<Bound, String> {
     let t = s.trim();
     match t {
         "-inf" | "-infinity" if lower => Ok(Bound::Unbounded),
         "inf" | "+inf" | "infinity" | "+infinity" if !lower => Ok(Bound::Unbounded),
-        "-inf" | "inf" | "+inf" | "-infinity" | "infinity" | "+infinity" => {
-            Err(CliError::Usage(format!(
-                "--{field}: {t} is not allowed as the {} end",
-                if lower { "lower" } else { "upper" }
-            )))
-        }
+        "-inf" | "inf" | "+inf" | "-infinity" | "infinity" | "+infinity" => Err(format!(
+            "{t} is not allowed as the {} end",
+            if lower { "lower" } else { "upper" }
+        )),
         _ => parse_number(t)
             .map(Bound::Closed)
-            .map_err(|e| CliError::Usage(format!("--{field}: {e}"))),
+            .map_err(|e| e.to_string()),
     }
 }
 
@@ -366,7 +400,9 @@ pub fn run_res(a: &ResArgs) -> Result<(), CliError> {
     let r = if a.formal_degrees.is_some() {
         sylvester_resultant(&fu, m, &gu, n).map_err(|e| CliError::Internal(e.to_string()))?
     } else {
-        resultant(&fu, &gu)
+        // the bound above is at least the library's degree guard, so this error is not
+        // expected; it is reported, never a panic
+        try_resultant(&fu, &gu).map_err(usage)?
     };
     match a.format {
         OutputFormat::Json => println!("{}", r.to_json_value()),
