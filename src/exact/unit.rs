@@ -178,59 +178,91 @@ impl UnitCheck {
     /// assert_eq!(UnitCheck::of_f64(&[0.0, -1.0, 0.0]), Some(UnitCheck::Exact));
     /// ```
     pub fn of_f64(v: &[f64; 3]) -> Option<UnitCheck> {
-        let mut parts = [(0u64, 0i64); 3];
-        let mut n = 0;
-        for &x in v {
-            if !x.is_finite() {
-                return None;
-            }
-            if let Some(p) = odd_decomposition(x) {
-                parts[n] = p;
-                n += 1;
-            }
-        }
-        let parts = &parts[..n];
-        let e_min = parts.iter().map(|&(_, e)| 2 * e).min()?;
-        let e_max = parts.iter().map(|&(_, e)| 2 * e).max()?;
-        // the squares have at most 106 bits; two bits of headroom for the sum of three
-        if e_max - e_min > (64 * ACC_LIMBS as i64) - 108 {
-            return None;
-        }
-        let mut acc = [0u64; ACC_LIMBS];
-        for &(m, e) in parts {
-            let q = u128::from(m) * u128::from(m);
-            acc_add_shifted(&mut acc, q, (2 * e - e_min) as u32);
-        }
-        // |v|^2 = acc 2^e_min; 1 = 2^k 2^e_min
-        let k = -e_min;
-        if !(0..=(64 * ACC_LIMBS as i64) - 2).contains(&k) {
-            return None;
-        }
-        let one = acc_of(1, k as u32);
-        let (dev, ord) = acc_abs_diff(&acc, &one);
-        if ord == std::cmp::Ordering::Equal {
+        let (class, acc, k) = classify_f64(v)?;
+        if class == UnitClass::Exact {
             return Some(UnitCheck::Exact);
         }
-        if ord == std::cmp::Ordering::Greater
-            && acc_cmp(&acc, &acc_of(1, k as u32 + 1)) != std::cmp::Ordering::Less
-        {
-            return None; // |v|^2 >= 2: an error path, left to the rationals
-        }
-        let (t, f) = odd_decomposition(FLOAT_UNIT_TOLERANCE).expect("a positive double");
-        let g = f + k; // the tolerance is t 2^g in units of 2^e_min
-        if g < 0 || g + 53 > (64 * ACC_LIMBS as i64) - 2 {
-            return None;
-        }
-        let tol = acc_of(u128::from(t), g as u32);
-        let within = acc_cmp(&dev, &tol) != std::cmp::Ordering::Greater;
         let num = Natural::from_limbs_asc(&acc);
-        let norm_squared = Rational::from(num) >> (k as u64);
-        Some(if within {
+        let norm_squared = Rational::from(num) >> k;
+        Some(if class == UnitClass::WithinTolerance {
             UnitCheck::WithinTolerance { norm_squared }
         } else {
             UnitCheck::NotUnit { norm_squared }
         })
     }
+
+    /// The class of [`UnitCheck::of_f64`] alone (no rational `norm_squared` is built): the same
+    /// exact integer arithmetic, the same `None` cases.
+    pub(crate) fn class_of_f64(v: &[f64; 3]) -> Option<UnitClass> {
+        classify_f64(v).map(|(class, _, _)| class)
+    }
+}
+
+/// The class of a [`UnitCheck`], without its `norm_squared`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum UnitClass {
+    /// [`UnitCheck::Exact`].
+    Exact,
+    /// [`UnitCheck::WithinTolerance`].
+    WithinTolerance,
+    /// [`UnitCheck::NotUnit`].
+    NotUnit,
+}
+
+/// The exact classification of [`UnitCheck::of_f64`]: the class, the accumulator `N` and the
+/// shift `k = -E` with `|v|^2 = N 2^-k`.
+fn classify_f64(v: &[f64; 3]) -> Option<(UnitClass, Acc, u64)> {
+    let mut parts = [(0u64, 0i64); 3];
+    let mut n = 0;
+    for &x in v {
+        if !x.is_finite() {
+            return None;
+        }
+        if let Some(p) = odd_decomposition(x) {
+            parts[n] = p;
+            n += 1;
+        }
+    }
+    let parts = &parts[..n];
+    let e_min = parts.iter().map(|&(_, e)| 2 * e).min()?;
+    let e_max = parts.iter().map(|&(_, e)| 2 * e).max()?;
+    // the squares have at most 106 bits; two bits of headroom for the sum of three
+    if e_max - e_min > (64 * ACC_LIMBS as i64) - 108 {
+        return None;
+    }
+    let mut acc = [0u64; ACC_LIMBS];
+    for &(m, e) in parts {
+        let q = u128::from(m) * u128::from(m);
+        acc_add_shifted(&mut acc, q, (2 * e - e_min) as u32);
+    }
+    // |v|^2 = acc 2^e_min; 1 = 2^k 2^e_min
+    let k = -e_min;
+    if !(0..=(64 * ACC_LIMBS as i64) - 2).contains(&k) {
+        return None;
+    }
+    let one = acc_of(1, k as u32);
+    let (dev, ord) = acc_abs_diff(&acc, &one);
+    if ord == std::cmp::Ordering::Equal {
+        return Some((UnitClass::Exact, acc, k as u64));
+    }
+    if ord == std::cmp::Ordering::Greater
+        && acc_cmp(&acc, &acc_of(1, k as u32 + 1)) != std::cmp::Ordering::Less
+    {
+        return None; // |v|^2 >= 2: an error path, left to the rationals
+    }
+    let (t, f) = odd_decomposition(FLOAT_UNIT_TOLERANCE).expect("a positive double");
+    let g = f + k; // the tolerance is t 2^g in units of 2^e_min
+    if g < 0 || g + 53 > (64 * ACC_LIMBS as i64) - 2 {
+        return None;
+    }
+    let tol = acc_of(u128::from(t), g as u32);
+    let within = acc_cmp(&dev, &tol) != std::cmp::Ordering::Greater;
+    let class = if within {
+        UnitClass::WithinTolerance
+    } else {
+        UnitClass::NotUnit
+    };
+    Some((class, acc, k as u64))
 }
 
 /// A rational unit vector close to a given direction.

@@ -64,7 +64,7 @@
 //! assert_eq!(err.message, "\"J\" must have three components, it has 2");
 //! ```
 
-use super::input::{InputErrorKind, InputOptions, Number, Problem, UnitStatus};
+use super::input::{InputErrorKind, InputOptions, Number, Problem};
 use crate::exact::traits::Pow;
 use crate::exact::{f64_exact, parse_number, Natural, Rational};
 use serde_json::{json, Value};
@@ -550,11 +550,13 @@ fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineE
         .map_err(|e| fail(e.kind, e.field.into(), e.message))?;
     // `normalize` can replace a vector by one with much longer terms (a tiny component turns
     // into a rational with a long denominator): the limit holds for the values solved too.
-    for (field, v, st) in [
-        (BatchField::A, problem.a(), problem.a_status()),
-        (BatchField::B, problem.b(), problem.b_status()),
-    ] {
-        if matches!(st, UnitStatus::Normalized { .. }) {
+    let normalized = problem.normalized();
+    for (field, normalized) in [(BatchField::A, normalized[0]), (BatchField::B, normalized[1])] {
+        if normalized {
+            let v = match field {
+                BatchField::A => problem.a(),
+                _ => problem.b(),
+            };
             for (i, q) in v.iter().enumerate() {
                 check_size(q).map_err(|m| {
                     let m = m.replacen("the exact value", "its exact unit replacement", 1);

@@ -134,6 +134,9 @@ const UNBOUNDED: FilterFailure =
 
 impl FloatImage {
     fn of(p: &Problem) -> Result<FloatImage, FilterFailure> {
+        if let Some(f) = p.float_inputs() {
+            return FloatImage::of_doubles(f);
+        }
         let ji = p.moments().each_ref().map(Interval::from_rational);
         let track3 = |v: &[Rational; 3]| -> Result<[Tracked; 3], FilterFailure> {
             Ok([tracked(&v[0])?, tracked(&v[1])?, tracked(&v[2])?])
@@ -156,6 +159,26 @@ impl FloatImage {
             j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
             j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
             b_sign,
+        })
+    }
+
+    /// [`FloatImage::of`] for inputs given as doubles: each input is its own exact image (the
+    /// point enclosure that [`Interval::from_rational`] gives its exact value; `-0` read as
+    /// `+0`, as the rational zero converts), so the same image without a rational.
+    fn of_doubles([j, a, b]: [[f64; 3]; 3]) -> Result<FloatImage, FilterFailure> {
+        let point = |x: f64| Interval::point(x + 0.0);
+        let ji = j.map(point);
+        let from = |iv: Interval| Tracked::from_interval(iv).ok_or(BEYOND_RANGE);
+        let track3 = |v: [f64; 3]| -> Result<[Tracked; 3], FilterFailure> {
+            Ok([from(point(v[0]))?, from(point(v[1]))?, from(point(v[2]))?])
+        };
+        Ok(FloatImage {
+            j: [from(ji[0])?, from(ji[1])?, from(ji[2])?],
+            a: track3(a)?,
+            b: track3(b)?,
+            j21: from((ji[1] - ji[0]) / (ji[2] - ji[0]))?,
+            j32: from((ji[2] - ji[1]) / (ji[2] - ji[0]))?,
+            b_sign: b.map(|x| i8::from(x > 0.0) - i8::from(x < 0.0)),
         })
     }
 }
@@ -333,18 +356,23 @@ fn midpoint_radius<const N: usize>(
 /// the input. The tracked images decide most pairs at once: two reals whose enclosures of
 /// `|a_i|` and `|b_j|` are disjoint differ; only overlapping pairs are compared exactly.
 fn special_branch(p: &Problem, f: &FloatImage) -> bool {
-    let b = p.b();
     let apart = |x: Tracked, y: Tracked| {
         let (x, y) = (x.to_interval().abs(), y.to_interval().abs());
         x.hi < y.lo || y.hi < x.lo
     };
-    p.a().iter().zip(&f.a).any(|(ai, &ta)| {
+    let floats = p.float_inputs();
+    (0..3).any(|i| {
         [0, 2].iter().any(|&j| {
-            if apart(ta, f.b[j]) {
+            if apart(f.a[i], f.b[j]) {
                 return false;
             }
+            if let Some([_, a, b]) = floats {
+                // doubles are equal iff their exact values are
+                return a[i] == b[j] || -a[i] == b[j];
+            }
+            let (ai, bj) = (&p.a()[i], &p.b()[j]);
             let m = -ai.clone();
-            *ai == b[j] || m == b[j]
+            *ai == *bj || m == *bj
         })
     })
 }
@@ -505,7 +533,7 @@ fn analyse(p: &Problem, width: RealRootWidth) -> Result<Analysis, FilterFailure>
     if p.symmetry() != super::input::Symmetry::Triaxial {
         return Err(FilterFailure::SymmetricBody);
     }
-    if p.b()[0] == 0u32 || p.b()[2] == 0u32 {
+    if p.b_sign(0) == 0 || p.b_sign(2) == 0 {
         return Err(FilterFailure::ResultantBranchAbsent);
     }
     let image = FloatImage::of(p)?;

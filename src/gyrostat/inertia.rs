@@ -733,9 +733,9 @@ impl PrincipalAxes {
         b: [Number; 3],
         options: InputOptions,
     ) -> Result<Problem, InputError> {
-        let mut p = Problem::from_numbers(self.moments.clone().map(Number::Exact), a, b, options)?;
-        p.a = self.to_principal(&p.a);
-        Ok(p)
+        let p = Problem::from_numbers(self.moments.clone().map(Number::Exact), a, b, options)?;
+        let a = self.to_principal(p.a());
+        Ok(p.with_a(a))
     }
 
     /// One line for the user: what was sorted, rotated or rounded, and in which axes the

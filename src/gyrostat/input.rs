@@ -2,9 +2,11 @@
 //! `a` and the orbital-frame unit vector `b = (a_alpha, a_beta, a_gamma)`.
 
 use crate::exact::{
-    f64_exact, normalize_unit_vector, parse_number, NumberError, Rational, UnitCheck,
+    f64_exact, norm_squared, normalize_unit_vector, parse_number, NumberError, Rational,
+    UnitCheck, UnitClass,
 };
 use std::fmt;
+use std::sync::OnceLock;
 use thiserror::Error;
 
 /// A number as a user supplies it.
@@ -175,13 +177,94 @@ pub enum Symmetry {
 
 /// The validated problem: exact rationals with `0 < J1 <= J2 <= J3` and (nearly) unit `a`, `b`
 /// (exactly unit when two moments are equal).
-#[derive(Debug, Clone, PartialEq)]
+///
+/// When `J`, `a` and `b` were all given as doubles ([`Number::Float`]) and are valid as given,
+/// the problem keeps the doubles and builds their exact rational values (and the exact
+/// `|v|^2` of an [`UnitStatus::Approximate`] vector) only on first use: the float filter reads
+/// the doubles themselves, so an instance it certifies never builds a rational. The values are
+/// the same either way (a double's rational is its exact binary value).
+#[derive(Debug, Clone)]
 pub struct Problem {
-    pub(crate) j: [Rational; 3],
-    pub(crate) a: [Rational; 3],
-    pub(crate) b: [Rational; 3],
-    pub(crate) a_status: UnitStatus,
-    pub(crate) b_status: UnitStatus,
+    j: Components,
+    a: Components,
+    b: Components,
+    a_status: Status,
+    b_status: Status,
+}
+
+/// Three exact components, or three doubles whose exact values are built on first use.
+#[derive(Debug, Clone)]
+struct Components {
+    /// The doubles, when the components were given as doubles.
+    floats: Option<[f64; 3]>,
+    /// The exact values (always set when `floats` is `None`).
+    exact: OnceLock<[Rational; 3]>,
+}
+
+impl Components {
+    fn of_rationals(v: [Rational; 3]) -> Components {
+        Components {
+            floats: None,
+            exact: OnceLock::from(v),
+        }
+    }
+    fn of_floats(v: [f64; 3]) -> Components {
+        Components {
+            floats: Some(v),
+            exact: OnceLock::new(),
+        }
+    }
+    fn get(&self) -> &[Rational; 3] {
+        self.exact.get_or_init(|| {
+            let f = self.floats.expect("components without values");
+            f.map(|x| f64_exact(x).expect("a validated double is finite"))
+        })
+    }
+}
+
+/// How a vector relates to the unit sphere: its kind at once, the [`UnitStatus`] (with the
+/// exact `|v|^2` of an approximate vector given as doubles) on first use.
+#[derive(Debug, Clone)]
+struct Status {
+    /// `UnitStatus::Approximate`.
+    approximate: bool,
+    /// `UnitStatus::Normalized`.
+    normalized: bool,
+    /// The status (set at once unless `approximate` for a vector given as doubles).
+    status: OnceLock<UnitStatus>,
+}
+
+impl Status {
+    fn of(status: UnitStatus) -> Status {
+        Status {
+            approximate: matches!(status, UnitStatus::Approximate { .. }),
+            normalized: matches!(status, UnitStatus::Normalized { .. }),
+            status: OnceLock::from(status),
+        }
+    }
+    fn approximate_later() -> Status {
+        Status {
+            approximate: true,
+            normalized: false,
+            status: OnceLock::new(),
+        }
+    }
+    fn get(&self, v: &Components) -> &UnitStatus {
+        self.status.get_or_init(|| UnitStatus::Approximate {
+            norm_squared: norm_squared(v.get()),
+        })
+    }
+}
+
+/// Equal when the exact values and statuses are equal (however they were given).
+impl PartialEq for Problem {
+    fn eq(&self, other: &Problem) -> bool {
+        self.moments() == other.moments()
+            && self.a() == other.a()
+            && self.b() == other.b()
+            && self.a_status() == other.a_status()
+            && self.b_status() == other.b_status()
+    }
 }
 
 fn resolve3(field: Field, v: &[Number; 3]) -> Result<([Rational; 3], bool), InputError> {
@@ -302,6 +385,11 @@ impl Problem {
         b: [Number; 3],
         options: InputOptions,
     ) -> Result<Problem, InputError> {
+        if let (Some(jf), Some(af), Some(bf)) = (all_floats(&j), all_floats(&a), all_floats(&b)) {
+            if let Some(p) = Problem::of_valid_floats(jf, af, bf, options) {
+                return Ok(p);
+            }
+        }
         let (j, _) = resolve3(Field::J, &j)?;
         for (i, m) in j.iter().enumerate() {
             if *m <= 0u32 {
@@ -350,11 +438,56 @@ impl Problem {
             }
         }
         Ok(Problem {
-            j,
-            a,
-            b,
-            a_status,
-            b_status,
+            j: Components::of_rationals(j),
+            a: Components::of_rationals(a),
+            b: Components::of_rationals(b),
+            a_status: Status::of(a_status),
+            b_status: Status::of(b_status),
+        })
+    }
+
+    /// [`Problem::from_numbers`] for inputs given as doubles that are valid as given, without
+    /// building a rational: finite, `0 < J1 <= J2 <= J3` (the order of doubles is the order of
+    /// their exact values), `a`, `b` classified exactly by [`UnitCheck::of_f64`]'s integer
+    /// arithmetic as exactly unit, or within the float tolerance when `options.normalize` is
+    /// off, and exactly unit when two moments are equal. `None` for anything else (every
+    /// error, every replacement, every case `of_f64` leaves to the rationals): the general
+    /// path then gives the same answer or error as before. On success the problem equals the
+    /// general path's: the same exact values, the same statuses.
+    fn of_valid_floats(
+        j: [f64; 3],
+        a: [f64; 3],
+        b: [f64; 3],
+        options: InputOptions,
+    ) -> Option<Problem> {
+        if !j.iter().chain(&a).chain(&b).all(|x| x.is_finite()) {
+            return None;
+        }
+        if !(j[0] > 0.0 && j[1] > 0.0 && j[2] > 0.0 && j[0] <= j[1] && j[1] <= j[2]) {
+            return None;
+        }
+        let approximate = |v: &[f64; 3]| match UnitCheck::class_of_f64(v)? {
+            UnitClass::Exact => Some(false),
+            UnitClass::WithinTolerance if !options.normalize => Some(true),
+            _ => None,
+        };
+        let (a_approx, b_approx) = (approximate(&a)?, approximate(&b)?);
+        if (j[0] == j[1] || j[1] == j[2]) && (a_approx || b_approx) {
+            return None;
+        }
+        let status = |approx: bool| {
+            if approx {
+                Status::approximate_later()
+            } else {
+                Status::of(UnitStatus::Exact)
+            }
+        };
+        Some(Problem {
+            j: Components::of_floats(j),
+            a: Components::of_floats(a),
+            b: Components::of_floats(b),
+            a_status: status(a_approx),
+            b_status: status(b_approx),
         })
     }
 
@@ -374,32 +507,60 @@ impl Problem {
 
     /// The principal moments `(J1, J2, J3)`.
     pub fn moments(&self) -> &[Rational; 3] {
-        &self.j
+        self.j.get()
     }
     /// The body-fixed vector `a`.
     pub fn a(&self) -> &[Rational; 3] {
-        &self.a
+        self.a.get()
     }
     /// The orbital-frame vector `b = (a_alpha, a_beta, a_gamma)`.
     pub fn b(&self) -> &[Rational; 3] {
-        &self.b
+        self.b.get()
+    }
+    /// `J`, `a`, `b` as the doubles they were given as, when all nine were given as doubles
+    /// (their exact values are [`Problem::moments`], [`Problem::a`], [`Problem::b`]).
+    pub(crate) fn float_inputs(&self) -> Option<[[f64; 3]; 3]> {
+        Some([self.j.floats?, self.a.floats?, self.b.floats?])
+    }
+    /// The sign (-1, 0, 1) of `b_i` (0-based), without building a rational when `b` was given
+    /// as doubles.
+    pub(crate) fn b_sign(&self, i: usize) -> i8 {
+        match self.b.floats {
+            Some(f) => i8::from(f[i] > 0.0) - i8::from(f[i] < 0.0),
+            None => {
+                let q = &self.b()[i];
+                i8::from(*q > 0u32) - i8::from(*q < 0u32)
+            }
+        }
     }
     /// How `a` relates to the unit sphere.
     pub fn a_status(&self) -> &UnitStatus {
-        &self.a_status
+        self.a_status.get(&self.a)
     }
     /// How `b` relates to the unit sphere.
     pub fn b_status(&self) -> &UnitStatus {
-        &self.b_status
+        self.b_status.get(&self.b)
+    }
+    /// Whether `a` and `b` were replaced by exact unit vectors (`UnitStatus::Normalized`),
+    /// without building a status.
+    pub(crate) fn normalized(&self) -> [bool; 2] {
+        [self.a_status.normalized, self.b_status.normalized]
     }
     /// `true` iff `|a|^2 = |b|^2 = 1` exactly (then `R` splits into two quartics).
     pub fn is_exactly_unit(&self) -> bool {
-        !matches!(self.a_status, UnitStatus::Approximate { .. })
-            && !matches!(self.b_status, UnitStatus::Approximate { .. })
+        !self.a_status.approximate && !self.b_status.approximate
     }
     /// The symmetry of the body: which moments are equal.
     pub fn symmetry(&self) -> Symmetry {
-        match (self.j[0] == self.j[1], self.j[1] == self.j[2]) {
+        let (e01, e12) = match self.j.floats {
+            // doubles are equal iff their exact values are
+            Some(j) => (j[0] == j[1], j[1] == j[2]),
+            None => {
+                let j = self.moments();
+                (j[0] == j[1], j[1] == j[2])
+            }
+        };
+        match (e01, e12) {
             (false, false) => Symmetry::Triaxial,
             (true, false) => Symmetry::Axisymmetric { axis: 2 },
             (false, true) => Symmetry::Axisymmetric { axis: 0 },
@@ -408,22 +569,40 @@ impl Problem {
     }
     /// `J21 = (J2 - J1)/(J3 - J1)` (for a spherical body, where it is `0/0`: 0).
     pub fn j21(&self) -> Rational {
-        if self.j[0] == self.j[2] {
+        let j = self.moments();
+        if j[0] == j[2] {
             return Rational::from(0u32);
         }
-        (&self.j[1] - &self.j[0]) / (&self.j[2] - &self.j[0])
+        (&j[1] - &j[0]) / (&j[2] - &j[0])
     }
     /// `J32 = (J3 - J2)/(J3 - J1)` (`= 1 - J21`; for a spherical body: 1).
     pub fn j32(&self) -> Rational {
-        if self.j[0] == self.j[2] {
+        let j = self.moments();
+        if j[0] == j[2] {
             return Rational::from(1u32);
         }
-        (&self.j[2] - &self.j[1]) / (&self.j[2] - &self.j[0])
+        (&j[2] - &j[1]) / (&j[2] - &j[0])
+    }
+    /// The same problem with `a` replaced by `a` (of the same exact `|a|^2`, e.g. `a` rotated
+    /// exactly): the unit status of the old `a` is kept.
+    pub(crate) fn with_a(mut self, a: [Rational; 3]) -> Problem {
+        let status = self.a_status().clone();
+        self.a = Components::of_rationals(a);
+        self.a_status = Status::of(status);
+        self
     }
     /// The mirror problem, with `b' = (a_alpha, -a_beta, a_gamma)`.
     pub fn mirror(&self) -> Problem {
         let mut m = self.clone();
-        m.b[1] = -m.b[1].clone();
+        m.b = match self.b.floats {
+            Some([x, y, z]) => Components::of_floats([x, -y, z]),
+            None => {
+                let mut v = self.b().clone();
+                v[1] = -v[1].clone();
+                Components::of_rationals(v)
+            }
+        };
+        // |b'|^2 = |b|^2: the status stays (an unbuilt one is built from b' alike)
         m
     }
 }
