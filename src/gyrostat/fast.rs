@@ -1085,6 +1085,105 @@ mod tests {
         ]
     }
 
+    /// A problem given as doubles (the lazy path of `Problem::from_numbers`, which keeps the
+    /// doubles) against the same values through the general path (`J` written as the exact
+    /// decimal expansion of its doubles, `a`, `b` as doubles): the same validation result and
+    /// error, equal problems and statuses, bit-identical float images (`FloatImage::of_doubles`
+    /// against the rationals' enclosures), the same filter counts, orientations and refusals,
+    /// for the mirror too. Instances: random float53 ones, and ones with zero, `-0`, tiny,
+    /// subnormal and huge components, exactly unit and non-unit vectors, equal and unordered
+    /// moments, `b = +-a`, with and without `normalize`.
+    #[test]
+    fn doubles_kept_as_doubles_are_the_rationals() {
+        let mut rng = ChaCha8Rng::seed_from_u64(20261225);
+        let specials: [[f64; 3]; 12] = [
+            [0.6, 0.8, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, -1.0, -0.0],
+            [-0.0, 0.6, 0.8],
+            [0.28, 0.96, 1e-300],
+            [5e-324, 1.0, 0.0],
+            [1.0, 1e-200, 0.0],
+            [0.5, 0.5, 0.5],
+            [1e300, 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+            [f64::NAN, 0.0, 1.0],
+            [0.6, -0.8, 0.0],
+        ];
+        let exact_text = |x: f64| Number::Text(format!("{x:.800e}"));
+        let (mut fast, mut checked) = (0, 0);
+        for case in 0..3000 {
+            let mut j: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(0.1..10.0));
+            j.sort_by(f64::total_cmp);
+            let mut a = float_unit(&mut rng);
+            let mut b = float_unit(&mut rng);
+            match case % 10 {
+                0 => a = specials[rng.random_range(0..specials.len())],
+                1 => b = specials[rng.random_range(0..specials.len())],
+                2 => j[1] = j[rng.random_range(0..3)],
+                3 => b = if rng.random_bool(0.5) { a } else { a.map(|x| -x) },
+                4 => j = [j[2], j[0], j[1]],
+                5 => j[0] = [0.0, -1.0, 1e-300, 1e300, f64::INFINITY][rng.random_range(0..5)],
+                6 => b[1] = -0.0 * b[1].signum(),
+                _ => {}
+            }
+            let normalize = case % 7 == 0;
+            let options = InputOptions { normalize };
+            let floats = Problem::from_numbers(
+                j.map(Number::Float),
+                a.map(Number::Float),
+                b.map(Number::Float),
+                options,
+            );
+            if j.iter().any(|x| !x.is_finite()) {
+                assert!(floats.is_err());
+                continue;
+            }
+            let general = Problem::from_numbers(
+                j.map(exact_text),
+                a.map(Number::Float),
+                b.map(Number::Float),
+                options,
+            );
+            let (pf, pg) = match (floats, general) {
+                (Ok(pf), Ok(pg)) => (pf, pg),
+                (Err(ef), Err(eg)) => {
+                    assert_eq!(ef, eg, "case {case}");
+                    continue;
+                }
+                (f, g) => panic!("case {case}: {f:?} against {g:?}"),
+            };
+            assert!(pg.float_inputs().is_none());
+            fast += usize::from(pf.float_inputs().is_some());
+            for (pf, pg) in [(pf.clone(), pg.clone()), (pf.mirror(), pg.mirror())] {
+                assert_eq!(pf, pg, "case {case}");
+                assert_eq!(pf.is_exactly_unit(), pg.is_exactly_unit());
+                assert_eq!(pf.symmetry(), pg.symmetry());
+                assert_eq!(pf.normalized(), pg.normalized());
+                assert_eq!((0..3).map(|i| pf.b_sign(i)).collect::<Vec<_>>(),
+                    (0..3).map(|i| pg.b_sign(i)).collect::<Vec<_>>());
+                match (FloatImage::of(&pf), FloatImage::of(&pg)) {
+                    (Ok(f), Ok(g)) => {
+                        let show = |i: &FloatImage| {
+                            format!("{:?} {:?} {:?} {:?} {:?} {:?}", i.j, i.a, i.b, i.j21, i.j32, i.b_sign)
+                        };
+                        assert_eq!(show(&f), show(&g), "case {case}");
+                    }
+                    (f, g) => assert_eq!(f.err(), g.err()),
+                }
+                // a fresh pair, so that the filter meets the unbuilt rationals
+                let (f, g) = (pf.clone(), pg.clone());
+                assert_eq!(filtered_counts(&f), filtered_counts(&g), "case {case}");
+                let k = Rational::from(0u32);
+                assert_eq!(filtered_solution(&pf, &k), filtered_solution(&pg, &k));
+                checked += 1;
+            }
+        }
+        // most instances take the lazy path, and many are solved both ways
+        assert!(fast > 1500, "{fast}");
+        assert!(checked > 3000, "{checked}");
+    }
+
     fn float_unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
         let v: [f64; 3] = [0, 1, 2].map(|_| rng.random_range(-1.0..1.0));
         let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt().max(1e-3);

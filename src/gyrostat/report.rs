@@ -365,6 +365,71 @@ pub struct CountReport {
     pub proved_by: &'static str,
 }
 
+impl CountReport {
+    /// The report as one line of JSON: the same bytes as `serde_json::to_string(self)`
+    /// (`{"id":...,"ok":true,"counts":{...},"continuum":...,"proved_by":"..."}`, the id
+    /// left out when `None`), written directly (the id through `serde_json` unless it is an
+    /// integer). Test: `tests::count_line_is_serde_json`.
+    pub fn to_json_line(&self) -> String {
+        let mut s = String::with_capacity(128);
+        s.push('{');
+        if let Some(id) = &self.id {
+            s.push_str("\"id\":");
+            match id {
+                Value::Number(n) if n.is_u64() => push_decimal(&mut s, false, n.as_u64().expect("u64")),
+                Value::Number(n) if n.is_i64() => {
+                    let v = n.as_i64().expect("an i64");
+                    push_decimal(&mut s, v < 0, v.unsigned_abs());
+                }
+                other => s.push_str(&other.to_string()),
+            }
+            s.push(',');
+        }
+        s.push_str(if self.ok { "\"ok\":true" } else { "\"ok\":false" });
+        s.push_str(",\"counts\":{\"real_roots\":");
+        match self.counts.real_roots {
+            Some(n) => push_decimal(&mut s, false, n as u64),
+            None => s.push_str("null"),
+        }
+        s.push_str(",\"orientations_b\":");
+        push_decimal(&mut s, false, self.counts.orientations_b as u64);
+        s.push_str(",\"orientations_mirror\":");
+        push_decimal(&mut s, false, self.counts.orientations_mirror as u64);
+        s.push_str(if self.continuum {
+            "},\"continuum\":true,\"proved_by\":"
+        } else {
+            "},\"continuum\":false,\"proved_by\":"
+        });
+        if self.proved_by.bytes().all(|c| c.is_ascii_alphanumeric() || c == b'_') {
+            s.push('"');
+            s.push_str(self.proved_by);
+            s.push('"');
+        } else {
+            s.push_str(&Value::from(self.proved_by).to_string());
+        }
+        s.push('}');
+        s
+    }
+}
+
+/// Appends `-n` (when `negative`) or `n` in decimal, as JSON writes an integer.
+fn push_decimal(s: &mut String, negative: bool, mut n: u64) {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    if negative {
+        s.push('-');
+    }
+    s.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
+}
+
 /// [`Problem::counts`] as a count report, with what proved it.
 pub fn count_report(problem: &Problem, id: Option<Value>) -> CountReport {
     let (counts, declined) = problem.counts_traced();
@@ -378,5 +443,59 @@ pub fn count_report(problem: &Problem, id: Option<Value>) -> CountReport {
         } else {
             ProvedBy::Filter.as_str()
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    /// `CountReport::to_json_line` prints the bytes `serde_json` prints, over ids of every
+    /// JSON kind (integers at the `i64`/`u64` edges, floats, strings that need escapes,
+    /// objects), with and without `real_roots` and the continuum, by both provers.
+    #[test]
+    fn count_line_is_serde_json() {
+        let ids = [
+            None,
+            Some(json!(0)),
+            Some(json!(17)),
+            Some(json!(-5)),
+            Some(json!(u64::MAX)),
+            Some(json!(i64::MIN)),
+            Some(json!(2.5)),
+            Some(json!(-0.0)),
+            Some(json!(1e300)),
+            Some(json!("x")),
+            Some(json!("a \"quoted\" \\ line\n\u{1}é")),
+            Some(json!(null)),
+            Some(json!(true)),
+            Some(json!({"k": [1, "2"]})),
+        ];
+        let mut n = 0;
+        for id in ids {
+            for real_roots in [None, Some(0), Some(8)] {
+                for (b, m) in [(0, 0), (2, 4), (12, 3)] {
+                    for continuum in [false, true] {
+                        for proved_by in ["filter", "exact"] {
+                            let r = CountReport {
+                                id: id.clone(),
+                                ok: true,
+                                counts: CountsReport {
+                                    real_roots,
+                                    orientations_b: b,
+                                    orientations_mirror: m,
+                                },
+                                continuum,
+                                proved_by,
+                            };
+                            assert_eq!(r.to_json_line(), serde_json::to_string(&r).unwrap());
+                            n += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(n, 14 * 3 * 3 * 2 * 2);
     }
 }

@@ -766,10 +766,8 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
             &mut out,
             args.jobs,
             |case| {
-                let report = count_report(&case.problem, Some(case.id.clone()));
-                serde_json::to_string(&report).unwrap_or_else(|e| {
-                    json!({"id": case.id, "ok": false, "error": {"kind": "internal", "field": null, "message": e.to_string()}}).to_string()
-                })
+                // the bytes serde_json would print (CountReport::to_json_line), written directly
+                count_report(&case.problem, Some(case.id.clone())).to_json_line()
             },
             args.case.normalize,
         );
