@@ -551,7 +551,10 @@ fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineE
     // `normalize` can replace a vector by one with much longer terms (a tiny component turns
     // into a rational with a long denominator): the limit holds for the values solved too.
     let normalized = problem.normalized();
-    for (field, normalized) in [(BatchField::A, normalized[0]), (BatchField::B, normalized[1])] {
+    for (field, normalized) in [
+        (BatchField::A, normalized[0]),
+        (BatchField::B, normalized[1]),
+    ] {
         if normalized {
             let v = match field {
                 BatchField::A => problem.a(),

@@ -1121,7 +1121,13 @@ mod tests {
                 0 => a = specials[rng.random_range(0..specials.len())],
                 1 => b = specials[rng.random_range(0..specials.len())],
                 2 => j[1] = j[rng.random_range(0..3)],
-                3 => b = if rng.random_bool(0.5) { a } else { a.map(|x| -x) },
+                3 => {
+                    b = if rng.random_bool(0.5) {
+                        a
+                    } else {
+                        a.map(|x| -x)
+                    }
+                }
                 4 => j = [j[2], j[0], j[1]],
                 5 => j[0] = [0.0, -1.0, 1e-300, 1e300, f64::INFINITY][rng.random_range(0..5)],
                 6 => b[1] = -0.0 * b[1].signum(),
@@ -1160,12 +1166,17 @@ mod tests {
                 assert_eq!(pf.is_exactly_unit(), pg.is_exactly_unit());
                 assert_eq!(pf.symmetry(), pg.symmetry());
                 assert_eq!(pf.normalized(), pg.normalized());
-                assert_eq!((0..3).map(|i| pf.b_sign(i)).collect::<Vec<_>>(),
-                    (0..3).map(|i| pg.b_sign(i)).collect::<Vec<_>>());
+                assert_eq!(
+                    (0..3).map(|i| pf.b_sign(i)).collect::<Vec<_>>(),
+                    (0..3).map(|i| pg.b_sign(i)).collect::<Vec<_>>()
+                );
                 match (FloatImage::of(&pf), FloatImage::of(&pg)) {
                     (Ok(f), Ok(g)) => {
                         let show = |i: &FloatImage| {
-                            format!("{:?} {:?} {:?} {:?} {:?} {:?}", i.j, i.a, i.b, i.j21, i.j32, i.b_sign)
+                            format!(
+                                "{:?} {:?} {:?} {:?} {:?} {:?}",
+                                i.j, i.a, i.b, i.j21, i.j32, i.b_sign
+                            )
                         };
                         assert_eq!(show(&f), show(&g), "case {case}");
                     }

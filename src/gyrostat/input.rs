@@ -2,8 +2,8 @@
 //! `a` and the orbital-frame unit vector `b = (a_alpha, a_beta, a_gamma)`.
 
 use crate::exact::{
-    f64_exact, norm_squared, normalize_unit_vector, parse_number, NumberError, Rational,
-    UnitCheck, UnitClass,
+    f64_exact, norm_squared, normalize_unit_vector, parse_number, NumberError, Rational, UnitCheck,
+    UnitClass,
 };
 use std::fmt;
 use std::sync::OnceLock;

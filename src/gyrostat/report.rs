@@ -376,7 +376,9 @@ impl CountReport {
         if let Some(id) = &self.id {
             s.push_str("\"id\":");
             match id {
-                Value::Number(n) if n.is_u64() => push_decimal(&mut s, false, n.as_u64().expect("u64")),
+                Value::Number(n) if n.is_u64() => {
+                    push_decimal(&mut s, false, n.as_u64().expect("u64"))
+                }
                 Value::Number(n) if n.is_i64() => {
                     let v = n.as_i64().expect("an i64");
                     push_decimal(&mut s, v < 0, v.unsigned_abs());
@@ -385,7 +387,11 @@ impl CountReport {
             }
             s.push(',');
         }
-        s.push_str(if self.ok { "\"ok\":true" } else { "\"ok\":false" });
+        s.push_str(if self.ok {
+            "\"ok\":true"
+        } else {
+            "\"ok\":false"
+        });
         s.push_str(",\"counts\":{\"real_roots\":");
         match self.counts.real_roots {
             Some(n) => push_decimal(&mut s, false, n as u64),
@@ -400,7 +406,11 @@ impl CountReport {
         } else {
             "},\"continuum\":false,\"proved_by\":"
         });
-        if self.proved_by.bytes().all(|c| c.is_ascii_alphanumeric() || c == b'_') {
+        if self
+            .proved_by
+            .bytes()
+            .all(|c| c.is_ascii_alphanumeric() || c == b'_')
+        {
             s.push('"');
             s.push_str(self.proved_by);
             s.push('"');
