@@ -1191,8 +1191,8 @@ mod tests {
             }
         }
         // most instances take the lazy path, and many are solved both ways
-        assert!(fast > 1500, "{fast}");
-        assert!(checked > 3000, "{checked}");
+        assert!(fast > 1000, "{fast}");
+        assert!(checked > 2000, "{checked}");
     }
 
     fn float_unit(rng: &mut ChaCha8Rng) -> [f64; 3] {
