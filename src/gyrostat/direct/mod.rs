@@ -32,6 +32,7 @@
 
 pub mod bifurcation;
 mod continua;
+mod dyadic;
 mod eliminant;
 mod lyapunov;
 mod reconstruct;
@@ -249,6 +250,21 @@ impl DirectProblem {
     /// equilibrium. A continuum is reported as such (no count). Errors: [`DirectError`] with
     /// the reason when no projection passed every check within `max_projections`.
     pub fn solve(&self, opts: &DirectOptions) -> Result<DirectSolution, DirectError> {
+        self.solve_with(opts, true)
+    }
+
+    /// [`DirectProblem::solve`] with the generic branch reconstructed by the rational-interval
+    /// code only (the reference that the dyadic reconstruction reproduces value for value; see
+    /// `docs/direct.md`). For the tests that compare the two; slower, same answer.
+    #[doc(hidden)]
+    pub fn solve_rational_reconstruction(
+        &self,
+        opts: &DirectOptions,
+    ) -> Result<DirectSolution, DirectError> {
+        self.solve_with(opts, false)
+    }
+
+    fn solve_with(&self, opts: &DirectOptions, dyadic: bool) -> Result<DirectSolution, DirectError> {
         let cases = match special::cases(&self.j, &self.k) {
             Ok(c) => c,
             Err(reason) => {
@@ -309,17 +325,37 @@ impl DirectProblem {
                 x.refine(bits as i64 + 16);
                 let (lo, hi) = x.interval();
                 let xi = RationalInterval::new(lo, hi);
-                if let Some(e) = reconstruct::generic(
-                    &jd,
-                    &kd,
-                    &proj.t,
-                    &proj.s11,
-                    &proj.s10,
-                    &xi,
-                    pt.multiple,
-                    bits,
-                    &d,
-                ) {
+                // the dyadic reconstruction (the same enclosures, no gcds), else the rational
+                // one (a non-dyadic input, or a failed enclosure that the rational code then
+                // reports the same way)
+                let fast = if dyadic {
+                    dyadic::generic(
+                        &jd,
+                        &kd,
+                        &proj.t,
+                        &proj.s11,
+                        &proj.s10,
+                        &xi,
+                        pt.multiple,
+                        bits,
+                        &d,
+                    )
+                } else {
+                    None
+                };
+                if let Some(e) = fast.or_else(|| {
+                    reconstruct::generic(
+                        &jd,
+                        &kd,
+                        &proj.t,
+                        &proj.s11,
+                        &proj.s10,
+                        &xi,
+                        pt.multiple,
+                        bits,
+                        &d,
+                    )
+                }) {
                     done = Some(e);
                     break;
                 }

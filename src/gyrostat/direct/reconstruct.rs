@@ -25,27 +25,34 @@ pub(crate) fn horner(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInte
 /// `p(X)` is the hull of the exact values at the ends (integer homogeneous evaluation, no
 /// gcds); otherwise [`horner`].
 pub(crate) fn eval_on(p: &ZPoly, x: &RationalInterval, prec: u64) -> RationalInterval {
+    if monotone_on(p, x) {
+        let at = |q: &Rational| -> Rational {
+            let (n, d) = crate::poly::split(q);
+            let deg = p.degree().unwrap_or(0) as u64;
+            let v = p.eval_homogeneous(&n, &d);
+            use crate::exact::traits::Pow;
+            Rational::from_integers(v, d.pow(deg))
+        };
+        return RationalInterval::new(at(&x.lo), at(&x.hi));
+    }
+    horner(p, x, prec)
+}
+
+/// `true` if `p'` is proved nonzero on `X` (an `f64` interval Horner evaluation of `p'` with
+/// outward rounding excludes 0), so that `p` is monotone on `X`.
+pub(crate) fn monotone_on(p: &ZPoly, x: &RationalInterval) -> bool {
     use crate::interval::Interval as F;
     let lo = F::from_rational(&x.lo).lo;
     let hi = F::from_rational(&x.hi).hi;
-    if let Some(xf) = F::new(lo, hi) {
-        let dp = p.derivative();
-        let mut acc = F::point(0.0);
-        for c in dp.coeffs().iter().rev() {
-            acc = acc * xf + F::from_rational(&Rational::from(c.clone()));
-        }
-        if acc.is_positive() || acc.is_negative() {
-            let at = |q: &Rational| -> Rational {
-                let (n, d) = crate::poly::split(q);
-                let deg = p.degree().unwrap_or(0) as u64;
-                let v = p.eval_homogeneous(&n, &d);
-                use crate::exact::traits::Pow;
-                Rational::from_integers(v, d.pow(deg))
-            };
-            return RationalInterval::new(at(&x.lo), at(&x.hi));
-        }
+    let Some(xf) = F::new(lo, hi) else {
+        return false;
+    };
+    let dp = p.derivative();
+    let mut acc = F::point(0.0);
+    for c in dp.coeffs().iter().rev() {
+        acc = acc * xf + F::from_rational(&Rational::from(c.clone()));
     }
-    horner(p, x, prec)
+    acc.is_positive() || acc.is_negative()
 }
 
 pub(crate) fn ivec(v: &Vec3) -> IVec3 {
@@ -123,7 +130,12 @@ fn residual_at_midpoint(
 /// The classifier of `gyrostat::stability` on the enclosures: its `f64` filter (outward-rounded
 /// enclosures of the rational ones), else the rational enclosures themselves. The verdicts are
 /// unchanged by the common scaling of `(J, k)`.
-fn verdict(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> crate::gyrostat::stability::Verdict {
+pub(crate) fn verdict(
+    j: &Vec3,
+    k: &Vec3,
+    beta: &IVec3,
+    gamma: &IVec3,
+) -> crate::gyrostat::stability::Verdict {
     use crate::gyrostat::stability::{classify_enclosure, classify_float};
     use crate::interval::Interval as F;
     let enc = |v: &RationalInterval| -> F {
