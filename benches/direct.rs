@@ -3,7 +3,10 @@
 //! generic `(J, k)` with small rational inputs. Seeded: every run measures the same inputs.
 //!
 //! * `reference`: `PROBLEM.md`'s first instance `J = (1.1, 1.5, 1.9)`, `k = (0.3, -0.2, 0.25)`;
-//! * `small`: a pool of 16 instances, `J` three distinct tenths in [0.5, 3], `k` eighths in [-2, 2].
+//! * `small`: a pool of 16 instances, `J` three distinct tenths in [0.5, 3], `k` eighths in [-2, 2];
+//! * `reference_rational`, `small_rational`: the same with the generic branch reconstructed by
+//!   the rational-interval code (`solve_rational_reconstruction`, the path before the dyadic
+//!   one, same answers): the speed-up of the dyadic reconstruction as a ratio in one run.
 //!
 //! `cargo bench --bench direct -- --warm-up-time 1 --measurement-time 2`
 
@@ -54,5 +57,32 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+fn bench_rational(c: &mut Criterion) {
+    let opts = DirectOptions::for_digits(17);
+    let reference = DirectProblem::new(
+        ["1.1", "1.5", "1.9"].map(Into::into),
+        ["0.3", "-0.2", "0.25"].map(Into::into),
+    )
+    .unwrap();
+    c.bench_function("direct/reference_rational", |b| {
+        b.iter(|| {
+            black_box(
+                reference
+                    .solve_rational_reconstruction(&opts)
+                    .unwrap()
+                    .count(),
+            )
+        })
+    });
+    let pool = small_pool();
+    let mut i = 0;
+    c.bench_function("direct/small_rational", |b| {
+        b.iter(|| {
+            i = (i + 1) % pool.len();
+            black_box(pool[i].solve_rational_reconstruction(&opts).unwrap().count())
+        })
+    });
+}
+
+criterion_group!(benches, bench, bench_rational);
 criterion_main!(benches);

@@ -142,17 +142,37 @@ impl Dy {
 
     /// `floor` or `ceiling` (by `rm`) of `(self / o) 2^prec`, times `2^-prec`; `o != 0`.
     fn div_round(&self, o: &Dy, prec: u64, rm: RoundingMode) -> Dy {
-        let s = self.e - o.e + prec as i64;
-        let (num, den) = if s >= 0 {
-            (&self.m << (s as u64), o.m.clone())
-        } else {
-            (self.m.clone(), &o.m << ((-s) as u64))
-        };
+        let (num, den) = self.quotient_operands(o, prec);
         let (m, _) = num.div_round(den, rm);
         Dy {
             m,
             e: -(prec as i64),
         }
+    }
+
+    /// Integers `num`, `den` with `num / den = (self / o) 2^prec`.
+    fn quotient_operands(&self, o: &Dy, prec: u64) -> (Integer, Integer) {
+        let s = self.e - o.e + prec as i64;
+        if s >= 0 {
+            (&self.m << (s as u64), o.m.clone())
+        } else {
+            (self.m.clone(), &o.m << ((-s) as u64))
+        }
+    }
+
+    /// Both `floor` and `ceiling` of `(self / o) 2^prec`, times `2^-prec`, from one integer
+    /// division (`ceiling = floor + 1` unless the division is exact); `o != 0`.
+    fn div_floor_ceil(&self, o: &Dy, prec: u64) -> (Dy, Dy) {
+        let (num, den) = self.quotient_operands(o, prec);
+        let (q, o) = num.div_round(den, RoundingMode::Floor);
+        let exact = o == Ordering::Equal;
+        let e = -(prec as i64);
+        let c = if exact {
+            q.clone()
+        } else {
+            &q + Integer::from(1u32)
+        };
+        (Dy { m: q, e }, Dy { m: c, e })
     }
 
     fn max(self, o: Dy) -> Dy {
@@ -278,13 +298,9 @@ impl DyI {
         if o.contains_zero() {
             return None;
         }
-        let f = RoundingMode::Floor;
-        let c = RoundingMode::Ceiling;
         if self.is_point() && o.is_point() {
-            return Some(DyI {
-                lo: self.lo.div_round(&o.lo, prec, f),
-                hi: self.lo.div_round(&o.lo, prec, c),
-            });
+            let (lo, hi) = self.lo.div_floor_ceil(&o.lo, prec);
+            return Some(DyI { lo, hi });
         }
         // the four end quotients; floor and ceiling commute with min and max
         let pairs = [
@@ -296,8 +312,7 @@ impl DyI {
         let mut lo: Option<Dy> = None;
         let mut hi: Option<Dy> = None;
         for (a, b) in pairs {
-            let l = a.div_round(b, prec, f);
-            let h = a.div_round(b, prec, c);
+            let (l, h) = a.div_floor_ceil(b, prec);
             lo = Some(match lo {
                 None => l,
                 Some(x) => x.min(l),
@@ -534,19 +549,46 @@ pub(crate) fn generic(
     });
     let a = normalize(&v, prec + 16)?;
     let kv: V3 = [0, 1, 2].map(|i| DyI::int(&ki[i]));
-    let one_eq = |alpha: V3| -> Option<Equilibrium> {
-        let m = cross(&alpha, &jvec(&ji, &alpha));
-        let ak = dot(&alpha, &kv);
-        let g0 = m[0].div_round(&ak, prec)?;
-        let g1 = m[1].div_round(&ak, prec)?;
-        let g2 = m[2].div_round(&ak, prec)?;
-        let gamma = [g0.neg(), g1.neg(), g2.neg()];
-        let beta = round3(&cross(&gamma, &alpha), prec);
-        let alpha = round3(&alpha, prec);
-        finish(&ji, &kv, j, k, alpha, beta, gamma, degenerate, prec, &di, scale)
-    };
-    let neg = [a[0].neg(), a[1].neg(), a[2].neg()];
-    Some([one_eq(a)?, one_eq(neg)?])
+    // gamma = -m/(alpha.k), beta = gamma x alpha; for -alpha the rational code computes
+    // exactly -gamma and the same beta (m is even in alpha, alpha.k odd, interval products of
+    // two negated factors have the same four end products, and rounding commutes with
+    // negation), so they are computed once
+    let m = cross(&a, &jvec(&ji, &a));
+    let ak = dot(&a, &kv);
+    let g0 = m[0].div_round(&ak, prec)?;
+    let g1 = m[1].div_round(&ak, prec)?;
+    let g2 = m[2].div_round(&ak, prec)?;
+    let gamma = [g0.neg(), g1.neg(), g2.neg()];
+    let beta = round3(&cross(&gamma, &a), prec);
+    let neg_a = [a[0].neg(), a[1].neg(), a[2].neg()];
+    let neg_gamma = [g0, g1, g2];
+    let first = finish(
+        &ji,
+        &kv,
+        j,
+        k,
+        round3(&a, prec),
+        beta.clone(),
+        gamma,
+        degenerate,
+        prec,
+        &di,
+        scale,
+    )?;
+    let second = finish(
+        &ji,
+        &kv,
+        j,
+        k,
+        round3(&neg_a, prec),
+        beta,
+        neg_gamma,
+        degenerate,
+        prec,
+        &di,
+        scale,
+    )?;
+    Some([first, second])
 }
 
 /// `reconstruct::finish` for the generic branch.
