@@ -79,7 +79,12 @@ fn bench_rational(c: &mut Criterion) {
     c.bench_function("direct/small_rational", |b| {
         b.iter(|| {
             i = (i + 1) % pool.len();
-            black_box(pool[i].solve_rational_reconstruction(&opts).unwrap().count())
+            black_box(
+                pool[i]
+                    .solve_rational_reconstruction(&opts)
+                    .unwrap()
+                    .count(),
+            )
         })
     });
 }

@@ -30,7 +30,11 @@ fn same(p: &DirectProblem, opts: &DirectOptions) -> usize {
             assert_eq!(f, e, "{p:?}");
             0
         }
-        (f, e) => panic!("{p:?}: fast {:?}, exact {:?}", f.map(|s| s.count()), e.map(|s| s.count())),
+        (f, e) => panic!(
+            "{p:?}: fast {:?}, exact {:?}",
+            f.map(|s| s.count()),
+            e.map(|s| s.count())
+        ),
     }
 }
 

@@ -265,17 +265,38 @@ impl DyI {
         }
     }
 
-    /// Product: the minimum and maximum of the four end products.
+    /// Product: the minimum and maximum of the four end products, chosen by the signs of the
+    /// ends (two products except when both factors straddle 0).
     fn mul(&self, o: &DyI) -> DyI {
         if self.is_point() && o.is_point() {
             return DyI::point(self.lo.mul(&o.lo));
         }
-        let a = self.lo.mul(&o.lo);
-        let b = self.lo.mul(&o.hi);
-        let c = self.hi.mul(&o.lo);
-        let d = self.hi.mul(&o.hi);
-        let lo = a.clone().min(b.clone()).min(c.clone()).min(d.clone());
-        let hi = a.max(b).max(c).max(d);
+        let (a, b, c, d) = (&self.lo, &self.hi, &o.lo, &o.hi);
+        let nonneg = |x: &Dy| x.sign() != Ordering::Less;
+        let nonpos = |x: &Dy| x.sign() != Ordering::Greater;
+        let (lo, hi) = if nonneg(a) {
+            if nonneg(c) {
+                (a.mul(c), b.mul(d))
+            } else if nonpos(d) {
+                (b.mul(c), a.mul(d))
+            } else {
+                (b.mul(c), b.mul(d))
+            }
+        } else if nonpos(b) {
+            if nonneg(c) {
+                (a.mul(d), b.mul(c))
+            } else if nonpos(d) {
+                (b.mul(d), a.mul(c))
+            } else {
+                (a.mul(d), a.mul(c))
+            }
+        } else if nonneg(c) {
+            (a.mul(d), b.mul(d))
+        } else if nonpos(d) {
+            (b.mul(c), a.mul(c))
+        } else {
+            (a.mul(d).min(b.mul(c)), a.mul(c).max(b.mul(d)))
+        };
         DyI { lo, hi }
     }
 
@@ -302,29 +323,24 @@ impl DyI {
             let (lo, hi) = self.lo.div_floor_ceil(&o.lo, prec);
             return Some(DyI { lo, hi });
         }
-        // the four end quotients; floor and ceiling commute with min and max
-        let pairs = [
-            (&self.lo, &o.hi),
-            (&self.lo, &o.lo),
-            (&self.hi, &o.hi),
-            (&self.hi, &o.lo),
-        ];
-        let mut lo: Option<Dy> = None;
-        let mut hi: Option<Dy> = None;
-        for (a, b) in pairs {
-            let (l, h) = a.div_floor_ceil(b, prec);
-            lo = Some(match lo {
-                None => l,
-                Some(x) => x.min(l),
-            });
-            hi = Some(match hi {
-                None => h,
-                Some(x) => x.max(h),
-            });
-        }
+        // the smallest and the largest of the four end quotients, by the signs (the divisor
+        // has one strict sign); floor and ceiling are monotone
+        let (x, y) = (&self.lo, &self.hi);
+        let nonneg = |v: &Dy| v.sign() != Ordering::Less;
+        let (lo, hi) = if o.lo.sign() == Ordering::Greater {
+            (
+                (x, if nonneg(x) { &o.hi } else { &o.lo }),
+                (y, if nonneg(y) { &o.lo } else { &o.hi }),
+            )
+        } else {
+            (
+                (y, if nonneg(y) { &o.hi } else { &o.lo }),
+                (x, if nonneg(x) { &o.lo } else { &o.hi }),
+            )
+        };
         Some(DyI {
-            lo: lo.expect("4"),
-            hi: hi.expect("4"),
+            lo: lo.0.div_round(lo.1, prec, RoundingMode::Floor),
+            hi: hi.0.div_round(hi.1, prec, RoundingMode::Ceiling),
         })
     }
 
@@ -403,21 +419,16 @@ fn horner(p: &ZPoly, x: &DyI, prec: u64) -> DyI {
 /// `reconstruct::eval_on` (the same `f64` monotonicity test, the same exact end values).
 fn eval_on(p: &ZPoly, x: &RationalInterval, xd: &DyI, prec: u64) -> Option<DyI> {
     if super::reconstruct::monotone_on(p, x) {
-        let at = |q: &Rational| -> Option<Dy> {
-            let (n, d) = crate::poly::split(q);
-            let deg = p.degree().unwrap_or(0) as u64;
-            let v = p.eval_homogeneous(&n, &d);
-            let dn = Natural::try_from(d).ok()?;
-            if !dn.is_power_of_2() {
-                return None;
+        // the exact values p(lo), p(hi) (exact dyadic Horner: the same rationals as the
+        // homogeneous integer evaluation of `reconstruct::eval_on`)
+        let at = |q: &Dy| -> Dy {
+            let mut acc = Dy::zero();
+            for c in p.coeffs().iter().rev() {
+                acc = acc.mul(q).add(&Dy::int(c.clone()));
             }
-            let s = dn.significant_bits_u64() - 1;
-            Some(Dy {
-                m: v,
-                e: -((s * deg) as i64),
-            })
+            acc
         };
-        return Some(DyI::new(at(&x.lo)?, at(&x.hi)?));
+        return Some(DyI::new(at(&xd.lo), at(&xd.hi)));
     }
     Some(horner(p, xd, prec))
 }
@@ -458,9 +469,7 @@ fn quaternion(alpha: &V3, beta: &V3, gamma: &V3, bits: u64) -> Option<[DyI; 4]> 
     ];
     let mids = [0, 1, 2, 3].map(|i| sq[i].midpoint());
     // `Iterator::max_by` (the last of equal maxima), as in `frame::iquaternion`
-    let best = (0..4)
-        .max_by(|&i, &k| mids[i].cmp(&mids[k]))
-        .expect("4");
+    let best = (0..4).max_by(|&i, &k| mids[i].cmp(&mids[k])).expect("4");
     let two_q = sq[best].sqrt(bits)?;
     let four_q = DyI {
         lo: Dy {
@@ -728,10 +737,7 @@ mod tests {
                 da.div_round(&db, prec).map(|x| x.to_rational()),
                 a.div(&b).map(|x| round_out(&x, prec))
             );
-            assert_eq!(
-                da.sqrt(prec).map(|x| x.to_rational()),
-                a.sqrt(prec)
-            );
+            assert_eq!(da.sqrt(prec).map(|x| x.to_rational()), a.sqrt(prec));
             let c = Integer::from(rng.random_range(-50i64..50));
             assert_eq!(da.scale(&c).to_rational(), a.scale(&Rational::from(c)));
         }

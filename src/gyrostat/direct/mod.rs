@@ -264,7 +264,11 @@ impl DirectProblem {
         self.solve_with(opts, false)
     }
 
-    fn solve_with(&self, opts: &DirectOptions, dyadic: bool) -> Result<DirectSolution, DirectError> {
+    fn solve_with(
+        &self,
+        opts: &DirectOptions,
+        dyadic: bool,
+    ) -> Result<DirectSolution, DirectError> {
         let cases = match special::cases(&self.j, &self.k) {
             Ok(c) => c,
             Err(reason) => {
