@@ -91,7 +91,7 @@ fn fast_equals_exact_near_degenerate_data() {
     ] {
         let p = problem(j(), k.map(q));
         let n = same(&p, &DirectOptions::for_digits(17));
-        assert!(n >= 8 && n % 2 == 0, "{k:?}: {n}");
+        assert!(n >= 8 && n.is_multiple_of(2), "{k:?}: {n}");
         same(&p, &DirectOptions::for_digits(60));
     }
 }
