@@ -469,28 +469,17 @@ pub fn direct_attitudes(
 /// Re-expresses the JSON answer `out` of [`super::direct::report::solution_json`] for `s`
 /// relative to `options.frame`: each equilibrium's `"quaternion"` in the frame and order, with
 /// `"dcm"` and `"euler_deg"` when asked for, and `"conventions"` stated. With the default
-/// options `out` is unchanged.
+/// options `out` is unchanged. (`equilibria` itself serialises
+/// [`super::direct::report::EquilibriaReport`], which does the same in one step.)
 pub fn apply_conventions_direct(
     out: &mut serde_json::Value,
     s: &super::direct::DirectSolution,
     options: &FrameOptions,
     digits: usize,
 ) {
-    out["conventions"] =
-        serde_json::to_value(Conventions::new(options)).expect("conventions serialise");
-    if *options == FrameOptions::default() {
-        return;
-    }
-    let attitudes = direct_attitudes(s, options, digits);
-    if let Some(list) = out["equilibria"].as_array_mut() {
-        for (e, a) in list.iter_mut().zip(attitudes) {
-            e["quaternion"] = serde_json::json!(a.quaternion);
-            if let Some(dcm) = a.dcm {
-                e["dcm"] = serde_json::json!(dcm);
-            }
-            if let Some(angles) = a.euler_deg {
-                e["euler_deg"] = serde_json::json!(angles);
-            }
-        }
+    let report = super::direct::report::EquilibriaReport::new(s, digits, options);
+    out["conventions"] = serde_json::to_value(&report.conventions).expect("conventions serialise");
+    if *options != FrameOptions::default() {
+        out["equilibria"] = serde_json::to_value(&report.equilibria).expect("strings serialise");
     }
 }

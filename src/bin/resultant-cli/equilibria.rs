@@ -9,7 +9,7 @@ use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
     DirectSolution,
 };
-use resultant_toolkit::gyrostat::export::{apply_conventions_direct, direct_attitudes};
+use resultant_toolkit::gyrostat::export::direct_attitudes;
 use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};
 use std::io::{BufRead, Write};
@@ -120,7 +120,10 @@ fn exact3(field: &str, v: &[Number; 3]) -> Result<[Rational; 3], CliError> {
     Ok([out[0].clone(), out[1].clone(), out[2].clone()])
 }
 
-use resultant_toolkit::gyrostat::direct::report::{counts_json, decimal, solution_json, verdict};
+use resultant_toolkit::gyrostat::direct::report::{
+    decimal, verdict, BifurcationsReport, ContinuumReport, DirectCounts, EquilibriaReport,
+    RayIntervalReport,
+};
 
 fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> String {
     let attitudes = direct_attitudes(s, frames, digits);
@@ -128,25 +131,20 @@ fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> St
     if let Some(r) = &s.continuum {
         t.push_str(&format!("continuum of equilibria: {r}\n"));
         // the families, exactly enumerated (none is isolated)
-        let fam = resultant_toolkit::gyrostat::direct::report::continua_json(s, digits);
-        let list = fam.as_array().map(Vec::as_slice).unwrap_or_default();
-        t.push_str(&format!("families: {}\n", list.len()));
-        for (i, f) in list.iter().enumerate() {
-            let v = |key: &str| {
-                f[key].as_array().map(|a| {
-                    a.iter()
-                        .filter_map(|c| c.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                })
-            };
-            let line = if let Some(u) = v("axis_in_orbit_frame") {
+        t.push_str(&format!("families: {}\n", s.continua.len()));
+        for (i, f) in s.continua.iter().enumerate() {
+            let f = ContinuumReport::new(f, digits);
+            let line = if let Some(u) = &f.axis_in_orbit_frame {
                 format!(
-                    "circle: symmetry axis {} along ({u}) in the orbital frame (alpha, beta, gamma)",
-                    f["symmetry_axis"].as_str().unwrap_or("?")
+                    "circle: symmetry axis {} along ({}) in the orbital frame (alpha, beta, gamma)",
+                    f.symmetry_axis.as_deref().unwrap_or("?"),
+                    u.join(", ")
                 )
-            } else if let Some(b) = v("beta") {
-                format!("circle: beta = ({b}) in the body frame, any rotation about it")
+            } else if let Some(b) = &f.beta {
+                format!(
+                    "circle: beta = ({}) in the body frame, any rotation about it",
+                    b.join(", ")
+                )
             } else {
                 "every orientation".to_string()
             };
@@ -154,10 +152,15 @@ fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> St
         }
         return t;
     }
-    let c = counts_json(s);
+    let c = DirectCounts::from(s);
+    let n = |x: Option<usize>| x.map_or("null".to_string(), |x| x.to_string());
     t.push_str(&format!(
         "equilibria: {} (certified)\nlyapunov: {}, gyroscopic: {}, unstable: {}, undecided: {}\n",
-        c["equilibria"], c["lyapunov"], c["gyroscopic"], c["unstable"], c["undecided"]
+        n(c.equilibria),
+        n(c.lyapunov),
+        n(c.gyroscopic),
+        n(c.unstable),
+        n(c.undecided)
     ));
     for (i, e) in s.equilibria.iter().enumerate() {
         let f = |v: &[RationalInterval]| {
@@ -334,11 +337,11 @@ fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
 /// Prints one case's solution in the chosen format and conventions.
 fn print_solution(s: &DirectSolution, a: &EquilibriaArgs) {
     match a.format {
-        EqFormat::Json => {
-            let mut o = solution_json(s, a.digits);
-            apply_conventions_direct(&mut o, s, &a.frames.options(), a.digits);
-            println!("{o}")
-        }
+        EqFormat::Json => println!(
+            "{}",
+            serde_json::to_string(&EquilibriaReport::new(s, a.digits, &a.frames.options()))
+                .expect("the report serialises")
+        ),
         EqFormat::Text => print!("{}", solution_text(s, a.digits, &a.frames.options())),
     }
 }
@@ -409,9 +412,11 @@ fn run_batch(src: &str, digits: usize, frames: &FrameOptions) -> Result<(), CliE
             }
             Ok((j, k)) => match solve_case(j, k, digits) {
                 Ok(s) => {
-                    let mut o = solution_json(&s, digits);
-                    apply_conventions_direct(&mut o, &s, frames, digits);
-                    o
+                    let mut r = EquilibriaReport::new(&s, digits, frames);
+                    r.id = Some(id);
+                    let text = serde_json::to_string(&r).expect("the report serialises");
+                    writeln!(out, "{text}").map_err(|e| CliError::Internal(e.to_string()))?;
+                    continue;
                 }
                 Err(e) => e,
             },
@@ -503,25 +508,30 @@ fn run_bifurcations(
     let kmax_s = format_significant(&r.kappa_max, digits);
     match format {
         EqFormat::Json => {
-            let intervals: Vec<Value> = r
+            let intervals = r
                 .steps
                 .iter()
-                .map(|(lo, hi, n, l)| {
-                    json!({
-                        "kappa_lo": lo.as_ref().map_or(zero.clone(), |v| decimal(v, digits)),
-                        "kappa_hi": hi.as_ref().map_or(kmax_s.clone(), |v| decimal(v, digits)),
-                        "equilibria": n,
-                        "lyapunov": l,
-                    })
+                .map(|(lo, hi, n, l)| RayIntervalReport {
+                    kappa_lo: lo.as_ref().map_or(zero.clone(), |v| decimal(v, digits)),
+                    kappa_hi: hi.as_ref().map_or(kmax_s.clone(), |v| decimal(v, digits)),
+                    equilibria: *n,
+                    lyapunov: *l,
                 })
                 .collect();
-            let o = json!({
-                "ok": true,
-                "direction": r.direction.iter().map(|c| format_significant(c, digits)).collect::<Vec<_>>(),
-                "bifurcations": r.values.iter().map(|v| decimal(v, digits)).collect::<Vec<_>>(),
-                "intervals": intervals,
-            });
-            println!("{o}");
+            let o = BifurcationsReport {
+                ok: true,
+                direction: r
+                    .direction
+                    .iter()
+                    .map(|c| format_significant(c, digits))
+                    .collect(),
+                bifurcations: r.values.iter().map(|v| decimal(v, digits)).collect(),
+                intervals,
+            };
+            println!(
+                "{}",
+                serde_json::to_string(&o).expect("the report serialises")
+            );
         }
         EqFormat::Text => {
             println!(

@@ -30,14 +30,16 @@ use crate::resultant::sylvester_resultant;
 use crate::roots::RealAlgebraic;
 use std::cmp::Ordering;
 
-/// One interval of `kappa` with constant counts.
-#[derive(Debug, Clone)]
+/// One interval of `kappa` with constant counts. Serde (write only): the ends as
+/// [`RealAlgebraic`]s (`null` for `kappa = 0` and `kappa_max`), `sample` exactly.
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct BifurcationInterval {
     /// Lower end as `lambda = kappa^2` (`None`: `kappa = 0`, excluded).
     pub lo: Option<RealAlgebraic>,
     /// Upper end as `lambda = kappa^2` (`None`: `kappa_max`, included).
     pub hi: Option<RealAlgebraic>,
     /// The rational `kappa` where the counts were computed.
+    #[serde(with = "crate::exact::serde_rational")]
     pub sample: Rational,
     /// The exact number of equilibria on the open interval.
     pub equilibria: usize,
@@ -46,14 +48,15 @@ pub struct BifurcationInterval {
     pub lyapunov: Option<usize>,
 }
 
-/// The answer of [`bifurcations`].
-#[derive(Debug, Clone)]
+/// The answer of [`bifurcations`]. Serde (write only): every field, exactly.
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Bifurcations {
     /// The bifurcation values as `lambda = kappa^2`, increasing, each a real algebraic number.
     pub values: Vec<RealAlgebraic>,
     /// The intervals between them, in order, from `kappa = 0` to `kappa_max`.
     pub intervals: Vec<BifurcationInterval>,
     /// The largest `kappa`.
+    #[serde(with = "crate::exact::serde_rational")]
     pub kappa_max: Rational,
 }
 

@@ -21,8 +21,12 @@
 use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::frame::{IVec3, Vec3};
 
-/// One connected family of non-isolated equilibria.
-#[derive(Debug, Clone, PartialEq)]
+/// One connected family of non-isolated equilibria. Serde: externally tagged,
+/// `{"axis_circle": {"axis", "axis_in_orbit_frame"}}`, `{"normal_circle": {"beta"}}`,
+/// `"everything"` (the `"continua"` member of `equilibria --format json` is
+/// [`super::report::ContinuumReport`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ContinuumFamily {
     /// Axisymmetric body, `k` along the axis: the frames whose symmetry axis `e_s` has the
     /// orbital-frame direction `axis_in_orbit_frame = (alpha_s, beta_s, gamma_s)` (enclosures),

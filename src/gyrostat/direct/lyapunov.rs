@@ -56,8 +56,10 @@ pub(crate) fn stiffness(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> M3 {
     [0, 1, 2].map(|i| [0, 1, 2].map(|c| first[i][c].sub(&second[i][c].scale(&three))))
 }
 
-/// The outcome of the Lyapunov test.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The outcome of the Lyapunov test (serde: `"positive_definite"`, `"negative_determinant"`,
+/// `"two_negative"`, `"undecided"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum LyapunovTest {
     /// `C` is proved positive definite (Sylvester's criterion on the enclosures).
     PositiveDefinite,

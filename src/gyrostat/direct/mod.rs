@@ -48,14 +48,17 @@ use crate::gyrostat::input::Number;
 use thiserror::Error;
 
 /// Validated data of the direct problem: `0 < J1 <= J2 <= J3` and any `k`, exact rationals.
-#[derive(Debug, Clone, PartialEq)]
+/// Serde (write only): `{"j": [..], "k": [..]}`, exact strings.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct DirectProblem {
+    #[serde(with = "crate::exact::serde_rational::array3")]
     j: Vec3,
+    #[serde(with = "crate::exact::serde_rational::array3")]
     k: Vec3,
 }
 
 /// A bad input of the direct problem: the field (`"J"` or `"k"`) and the reason.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, PartialEq, Eq, Error, serde::Serialize)]
 #[error("{field}: {reason}")]
 pub struct DirectInputError {
     /// `"J"` or `"k"`.
@@ -64,8 +67,9 @@ pub struct DirectInputError {
     pub reason: String,
 }
 
-/// Why no certified answer was given.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+/// Why no certified answer was given (serde: `{"undecided": {"reason": ..}}`).
+#[derive(Debug, Clone, PartialEq, Eq, Error, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum DirectError {
     /// Every projection tried was rejected, or an enclosure could not be made tight enough.
     #[error("undecided: {reason}")]
@@ -76,7 +80,7 @@ pub enum DirectError {
 }
 
 /// Options of [`DirectProblem::solve`].
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct DirectOptions {
     /// Bits of the enclosures (absolute width about `2^-bits` for well-conditioned cases).
     pub bits: u64,
@@ -103,8 +107,9 @@ impl DirectOptions {
     }
 }
 
-/// Which branch of the method found an equilibrium.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which branch of the method found an equilibrium (serde: `"generic"`, `"eigenvector"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum EquilibriumBranch {
     /// `alpha` is not an eigenvector of `J` (the resultant pipeline).
     Generic,
@@ -113,7 +118,11 @@ pub enum EquilibriumBranch {
 }
 
 /// One relative equilibrium, as rigorous enclosures (every interval contains the true value).
-#[derive(Debug, Clone)]
+///
+/// Serde (write only): every field, each enclosure `{"lo", "hi"}` as exact strings (the
+/// certified decimal contract of `equilibria --format json` is
+/// [`report::EquilibriaReport`]).
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct Equilibrium {
     /// The branch that found it.
     pub branch: EquilibriumBranch,
@@ -133,6 +142,7 @@ pub struct Equilibrium {
     pub quaternion: [RationalInterval; 4],
     /// Maximum absolute residual of the equation and of orthonormality at the midpoints of
     /// the enclosures (exact rational).
+    #[serde(with = "crate::exact::serde_rational")]
     pub residual: Rational,
     /// Enclosure of `beta x (J beta + k) - 3 gamma x J gamma` over the enclosures: contains 0.
     pub equation_enclosure: IVec3,
@@ -143,8 +153,9 @@ pub struct Equilibrium {
     pub stability: crate::gyrostat::stability::Verdict,
 }
 
-/// The answer of [`DirectProblem::solve`].
-#[derive(Debug, Clone)]
+/// The answer of [`DirectProblem::solve`]. Serde (write only): every field, enclosures
+/// exactly (the JSON contract of `equilibria` is [`report::EquilibriaReport`]).
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct DirectSolution {
     /// `Some(reason)` if the equilibria are not isolated (a continuum): no count is given.
     pub continuum: Option<String>,
