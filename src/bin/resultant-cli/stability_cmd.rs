@@ -6,10 +6,11 @@ use crate::gyrostat_cmd::CaseArgs;
 use crate::{usage, CliError, OutputFormat};
 use clap::Args;
 use resultant_toolkit::exact::{parse_number, Rational};
-use resultant_toolkit::gyrostat::stability::{stability_report, StabilityReport, VerdictKind};
+use resultant_toolkit::gyrostat::stability::{
+    stability_report, StabilityCommandReport, StabilityReport, VerdictKind,
+};
 use resultant_toolkit::gyrostat::{Orientation, Problem, SolveOptions};
 use resultant_toolkit::plot::stability::{StabilityPiece, StabilityRow, StabilityStrips};
-use serde_json::json;
 use std::path::PathBuf;
 
 /// Arguments of `stability`.
@@ -91,37 +92,7 @@ pub fn run_stability(args: &StabilityArgs) -> Result<(), CliError> {
     let (list, continuum) = reports(&p, &k_beta, args.digits)?;
     let d = args.digits;
     if args.format == OutputFormat::Json {
-        let orientations: Vec<serde_json::Value> = list
-            .iter()
-            .enumerate()
-            .map(|(i, (o, r))| {
-                let ends: Vec<serde_json::Value> = r
-                    .ranges
-                    .ends()
-                    .iter()
-                    .map(|e| {
-                        json!({
-                            "value": algebraic_string(&e.value, d),
-                            "polynomial": e.polynomial().to_text("k"),
-                            "source": e.source.as_str(),
-                            "verdict_changes": e.verdict_changes,
-                        })
-                    })
-                    .collect();
-                json!({
-                    "index": i + 1,
-                    "branch": o.branch.as_str(),
-                    "realises": o.realises.as_str(),
-                    "stability": r.to_json(d),
-                    "k_beta_ends": ends,
-                })
-            })
-            .collect();
-        let v = json!({
-            "k_beta": resultant_toolkit::exact::format_significant(&k_beta, d),
-            "continuum": continuum,
-            "orientations": orientations,
-        });
+        let v = StabilityCommandReport::new(&k_beta, continuum, &list, d);
         println!(
             "{}",
             serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.to_string()))?

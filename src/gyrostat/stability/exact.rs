@@ -23,8 +23,13 @@ use crate::roots::RealAlgebraic;
 /// Every sign is exact: an element `e(theta*)` is first bounded on the isolating interval (an
 /// interval that excludes 0 decides), else its sign is the Tarski query of `e` against `m` on
 /// the isolating interval ([`RealAlgebraic::sign_of`]), which is exact and detects `e(theta*) = 0`.
-#[derive(Debug, Clone)]
+///
+/// Serde (write only): `J`, `theta` ([`RealAlgebraic`]), the defining polynomial `m` of the
+/// number field (`"field"`), `alpha`, `beta`, `gamma`, `k` as polynomials in `theta` and
+/// `theta`'s enclosure, exactly (the float filters are not written).
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct ExactEquilibrium {
+    #[serde(with = "crate::exact::serde_rational::array3")]
     j: [Rational; 3],
     theta: RealAlgebraic,
     field: FieldModulus,
@@ -34,10 +39,11 @@ pub struct ExactEquilibrium {
     k: [QPoly; 3],
     theta_iv: RationalInterval,
     /// Enclosures of `J`, `beta`, `gamma`, `k` for the filters: `f64` and dyadic rationals.
+    #[serde(skip)]
     filters: Filters,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize)]
 struct FieldModulus(QPoly);
 
 #[derive(Debug, Clone)]
@@ -81,12 +87,14 @@ impl Filters {
     }
 }
 
-/// Where a range end comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Where a range end comes from (serde: [`EndSource::as_str`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum EndSource {
     /// A root of `det C(k_beta)` (an eigenvalue of `C` crosses zero).
+    #[serde(rename = "det C")]
     DetC,
     /// A root of the discriminant of `P(mu)` in `k_beta` (two roots `mu` meet).
+    #[serde(rename = "discriminant")]
     Discriminant,
 }
 
@@ -103,7 +111,8 @@ impl EndSource {
 /// One end of a `k_beta` range: a real algebraic number, a root of the square-free
 /// polynomial over `Q` ([`RangeEnd::polynomial`]) obtained as the norm (resultant with the
 /// defining polynomial `m` of `theta*`) of `det C(k_beta)` or of the discriminant of `P(mu)`.
-#[derive(Debug, Clone)]
+/// Serde (write only): `{"value": <RealAlgebraic>, "source", "verdict_changes"}`.
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct RangeEnd {
     /// The end (isolated exactly; refine or print with its methods).
     pub value: RealAlgebraic,
@@ -123,7 +132,8 @@ impl RangeEnd {
 }
 
 /// An open interval of `k_beta` (`None` = unbounded) on which the verdict is constant.
-#[derive(Debug, Clone)]
+/// Serde (write only): the ends (`null` unbounded), the verdict and the sample, exactly.
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct RangePiece {
     /// Lower end (`None`: `-inf`).
     pub lo: Option<RangeEnd>,
@@ -132,6 +142,7 @@ pub struct RangePiece {
     /// The verdict at every `k_beta` of the open interval.
     pub kind: VerdictKind,
     /// The rational point of the interval at which the verdict was decided exactly.
+    #[serde(with = "crate::exact::serde_rational")]
     pub sample: Rational,
 }
 
@@ -139,7 +150,8 @@ pub struct RangePiece {
 /// their ends. Guarantee: on each piece the verdict is constant and equal to `kind` (every
 /// `k_beta` at which `det C` or the discriminant of `P(mu)` vanishes is among the ends, the
 /// verdict changes only there, and it was decided exactly at the piece's sample point).
-#[derive(Debug, Clone)]
+/// Serde (write only): `{"pieces": [..]}`.
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct KBetaRanges {
     /// The pieces, by increasing `k_beta`.
     pub pieces: Vec<RangePiece>,

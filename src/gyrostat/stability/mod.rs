@@ -37,7 +37,10 @@ mod output;
 
 pub use exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd, RangePiece};
 pub use output::{algebraic_string, stability_json, stability_report, StabilityReport};
-pub use output::{KBetaRangesObject, StabilityObject};
+pub use output::{
+    KBetaRangesObject, OrientationStability, RangeEndReport, StabilityCommandReport,
+    StabilityObject,
+};
 
 use crate::exact::{Rational, RationalInterval};
 use crate::interval::Interval;

@@ -2,7 +2,7 @@
 //! enclosures of the eigenvalues of `C` and of the roots `mu` of `P(mu)`, and the `k_beta`
 //! ranges; and its JSON form.
 
-use super::exact::{ExactEquilibrium, KBetaRanges, RangeEnd};
+use super::exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd};
 use super::formulas::M3;
 use super::{StabilityError, Verdict, VerdictKind, Which};
 use crate::exact::{certified_significant, format_significant, Rational, RationalInterval};
@@ -62,6 +62,34 @@ pub fn stability_report(
         ranges,
         equilibrium: e,
     })
+}
+
+/// Serde (write only) of the raw report: every field exactly, each enclosure `(lo, hi)` as a
+/// [`RationalInterval`] `{"lo", "hi"}` of exact strings, `mu` as `[re, im]` pairs of them (the
+/// certified decimal contract is [`StabilityObject`]).
+impl serde::Serialize for StabilityReport {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        #[derive(serde::Serialize)]
+        struct Raw<'a> {
+            #[serde(with = "crate::exact::serde_rational")]
+            k_beta: &'a Rational,
+            verdict: &'a Verdict,
+            c_eigenvalues: Vec<RationalInterval>,
+            mu: Vec<[RationalInterval; 2]>,
+            ranges: &'a KBetaRanges,
+            equilibrium: &'a ExactEquilibrium,
+        }
+        let iv = |(lo, hi): &(Rational, Rational)| RationalInterval::new(lo.clone(), hi.clone());
+        Raw {
+            k_beta: &self.k_beta,
+            verdict: &self.verdict,
+            c_eigenvalues: self.c_eigenvalues.iter().map(iv).collect(),
+            mu: self.mu.iter().map(|(re, im)| [iv(re), iv(im)]).collect(),
+            ranges: &self.ranges,
+            equilibrium: &self.equilibrium,
+        }
+        .serialize(s)
+    }
 }
 
 /// The `"stability"` object of one orientation (the contract of `solve --stability`):
@@ -449,4 +477,91 @@ fn bisect(
         }
     }
     (lo, hi)
+}
+
+/// One end of a `k_beta` range in `resultant-cli stability --format json`: its value to the
+/// requested digits, the square-free polynomial over `Z` it is a root of, where it comes from
+/// and whether the verdict changes there.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct RangeEndReport {
+    /// The end, certified decimal.
+    pub value: String,
+    /// Its polynomial in `k` (as text, `ZPoly::to_text`).
+    pub polynomial: String,
+    /// `"det C"` or `"discriminant"`.
+    pub source: EndSource,
+    /// [`RangeEnd::verdict_changes`].
+    pub verdict_changes: bool,
+}
+
+impl RangeEndReport {
+    /// The end `e` to `digits` significant digits.
+    pub fn new(e: &RangeEnd, digits: usize) -> Self {
+        RangeEndReport {
+            value: algebraic_string(&e.value, digits),
+            polynomial: e.polynomial().to_text("k"),
+            source: e.source,
+            verdict_changes: e.verdict_changes,
+        }
+    }
+}
+
+/// One orientation of `resultant-cli stability --format json`.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct OrientationStability {
+    /// 1-based position in the list of orientations (the order of `Problem::orientations`).
+    pub index: usize,
+    /// `generic`, `circle`, `group1` .. `group4`.
+    pub branch: String,
+    /// `b`, `mirror` or `both`.
+    pub realises: String,
+    /// The stability object ([`StabilityObject`], the contract of `solve --stability`).
+    pub stability: StabilityObject,
+    /// Every distinct end of the `k_beta` ranges, increasing.
+    pub k_beta_ends: Vec<RangeEndReport>,
+}
+
+/// The answer of `resultant-cli stability --format json`:
+/// `{"k_beta", "continuum", "orientations": [..]}` (no attitude is printed: the verdicts do
+/// not depend on a choice of frame).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub struct StabilityCommandReport {
+    /// The `k_beta` used, to the requested digits.
+    pub k_beta: String,
+    /// `true` if some circle of frames is a continuum (only isolated orientations are listed).
+    pub continuum: bool,
+    /// Every isolated orientation with its report.
+    pub orientations: Vec<OrientationStability>,
+}
+
+impl StabilityCommandReport {
+    /// The report of `list` (each orientation with its [`StabilityReport`]) at `k_beta`, every
+    /// number to `digits` significant digits.
+    pub fn new(
+        k_beta: &Rational,
+        continuum: bool,
+        list: &[(Orientation, StabilityReport)],
+        digits: usize,
+    ) -> Self {
+        StabilityCommandReport {
+            k_beta: format_significant(k_beta, digits),
+            continuum,
+            orientations: list
+                .iter()
+                .enumerate()
+                .map(|(i, (o, r))| OrientationStability {
+                    index: i + 1,
+                    branch: o.branch.as_str().to_string(),
+                    realises: o.realises.as_str().to_string(),
+                    stability: r.to_object(digits),
+                    k_beta_ends: r
+                        .ranges
+                        .ends()
+                        .into_iter()
+                        .map(|e| RangeEndReport::new(e, digits))
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
 }
