@@ -64,6 +64,7 @@
 //! assert_eq!(err.message, "\"J\" must have three components, it has 2");
 //! ```
 
+use super::inertia::{InertiaErrorKind, InertiaTensor, PrincipalAxes};
 use super::input::{InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 use crate::exact::traits::Pow;
 use crate::exact::{f64_exact, parse_number, Natural, Rational};
@@ -223,12 +224,16 @@ pub enum BatchField {
     KBeta,
     /// `"stability"`, whether to analyse stability (`true`, `false` or `null`).
     Stability,
+    /// `"inertia"`, the full inertia tensor `[Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` (instead of `"J"`),
+    /// or its companion `"allow_nonphysical"`.
+    Inertia,
 }
 
 impl BatchField {
-    /// The JSON key: `"J"`, `"a"`, `"b"`, `"k_beta"`, `"stability"`.
+    /// The JSON key: `"J"`, `"a"`, `"b"`, `"k_beta"`, `"stability"`, `"inertia"`.
     pub fn as_str(self) -> &'static str {
         match self {
+            BatchField::Inertia => "inertia",
             BatchField::J => "J",
             BatchField::A => "a",
             BatchField::B => "b",
@@ -316,6 +321,11 @@ pub struct BatchCase {
     pub k_beta: Rational,
     /// `"stability": true` asks for the stability analysis of this line (`solve --batch`).
     pub stability: bool,
+    /// For a line with `"inertia"` (a full tensor, or moments out of order): the rotation from
+    /// the user's body axes to the principal axes `problem` is stated in (`None`: the axes are
+    /// the user's). The answers are rotated back with it
+    /// ([`PrincipalAxes::rotate_solution`]).
+    pub axes: Option<PrincipalAxes>,
 }
 
 fn number_of(v: &Value) -> Result<Number, String> {
@@ -454,9 +464,117 @@ pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
 pub fn parse_batch_line(text: &str, options: InputOptions) -> Result<BatchCase, BatchLineError> {
     let raw = match fast::parse(text) {
         Some(raw) => raw,
-        None => raw_line_of(text)?,
+        None => {
+            let obj = json_object_of(text)?;
+            if obj.get("inertia").is_some_and(|v| !v.is_null()) {
+                return inertia_line(&obj, options);
+            }
+            raw_line_from(&obj)?
+        }
     };
     validate(raw, options)
+}
+
+/// A line with `"inertia": [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` instead of `"J"` (the general
+/// reader only): the tensor's principal axes ([`InertiaTensor::principal`]), the problem in
+/// them ([`PrincipalAxes::problem`]: `a` rotated in, `b` unchanged) and the rotation back
+/// ([`BatchCase::axes`]). `"allow_nonphysical": true` accepts a tensor with
+/// `J3 > J1 + J2`. Errors name the field `inertia` (or `a`, `b`, `k_beta`, `stability`), with
+/// the kinds of the other lines: `parse`, and `nonpositive_moment` for a tensor that is not
+/// positive definite.
+fn inertia_line(obj: &Value, options: InputOptions) -> Result<BatchCase, BatchLineError> {
+    let id = obj.get("id").cloned().unwrap_or(Value::Null);
+    let fail = |kind: InputErrorKind, field: BatchField, message: String| BatchLineError {
+        id: id.clone(),
+        kind,
+        field: Some(field),
+        message,
+    };
+    let parse = |m: String| fail(InputErrorKind::Parse, BatchField::Inertia, m);
+    if obj.get("J").is_some_and(|v| !v.is_null()) {
+        return Err(parse(
+            "give \"J\" (principal moments) or \"inertia\" (the full tensor), not both".into(),
+        ));
+    }
+    let arr = obj["inertia"].as_array().ok_or_else(|| {
+        parse("\"inertia\" must be an array of six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]".into())
+    })?;
+    if arr.len() != 6 {
+        return Err(parse(format!(
+            "\"inertia\" must have six components [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], it has {}",
+            arr.len()
+        )));
+    }
+    let mut c = Vec::with_capacity(6);
+    for (i, v) in arr.iter().enumerate() {
+        c.push(number_of(v).map_err(|m| parse(format!("component {}: {m}", i + 1)))?);
+    }
+    for (half, three) in c.chunks(3).enumerate() {
+        let three: [Number; 3] = std::array::from_fn(|i| three[i].clone());
+        check_number_sizes(&three).map_err(|m| {
+            // renumber "component i" to the tensor's component
+            let m = match m.strip_prefix("component ") {
+                Some(rest) => {
+                    let (n, tail) = rest.split_once(':').unwrap_or(("1", rest));
+                    let n: usize = n.parse().unwrap_or(1);
+                    format!("component {}:{tail}", n + 3 * half)
+                }
+                None => m,
+            };
+            parse(m)
+        })?;
+    }
+    let allow = match obj.get("allow_nonphysical") {
+        None | Some(Value::Null) => false,
+        Some(Value::Bool(b)) => *b,
+        Some(other) => {
+            return Err(parse(format!(
+                "\"allow_nonphysical\" must be true, false or null, got {other}"
+            )))
+        }
+    };
+    let inertia_fail = |e: super::inertia::InertiaError| {
+        let kind = match e.kind {
+            InertiaErrorKind::NotPositiveDefinite => InputErrorKind::NonpositiveMoment,
+            InertiaErrorKind::Parse | InertiaErrorKind::TriangleInequality => InputErrorKind::Parse,
+        };
+        let message = if e.kind == InertiaErrorKind::TriangleInequality {
+            e.message.replace(
+                "(--allow-nonphysical)",
+                "(\"allow_nonphysical\": true on the line)",
+            )
+        } else {
+            e.message
+        };
+        fail(kind, BatchField::Inertia, message)
+    };
+    let tensor = InertiaTensor::from_numbers(c.try_into().expect("6 components"))
+        .map_err(inertia_fail)?;
+    tensor.check_physical(allow).map_err(inertia_fail)?;
+    let axes = tensor.principal().map_err(inertia_fail)?;
+    // the rest of the line as any other line ("J" replaced by the principal moments)
+    let mut rest = obj.clone();
+    rest["J"] = Value::Array(
+        axes.moments()
+            .iter()
+            .map(|m| Value::String(m.to_string()))
+            .collect(),
+    );
+    let raw = raw_line_from(&rest)?;
+    for (field, v) in [(BatchField::A, &raw.a), (BatchField::B, &raw.b)] {
+        check_number_sizes(v).map_err(|m| fail(InputErrorKind::Parse, field, m))?;
+    }
+    let problem = axes
+        .problem(raw.a, raw.b, options)
+        .map_err(|e| fail(e.kind, e.field.into(), e.message))?;
+    check_replacements(&problem, &id)?;
+    Ok(BatchCase {
+        id,
+        problem,
+        k_beta: raw.k_beta,
+        stability: raw.stability,
+        axes: (!axes.is_identity()).then_some(axes),
+    })
 }
 
 /// A batch line's JSON content, before validation: what [`fast::parse`] (the common shape)
@@ -475,16 +593,24 @@ struct RawLine {
 /// The general reader of a batch line: any JSON through [`serde_json::Value`], with every
 /// structural error of the line (the checks of [`parse_batch_line`] up to `"stability"`,
 /// `k_beta`'s value and size included: they come before `"stability"`).
+#[cfg_attr(not(test), allow(dead_code))]
 fn raw_line_of(text: &str) -> Result<RawLine, BatchLineError> {
-    let obj: Value = match serde_json::from_str(text) {
-        Ok(v @ Value::Object(_)) => v,
-        Ok(_) => {
-            return Err(BatchLineError::line(
-                "a batch line must be a JSON object".into(),
-            ))
-        }
-        Err(e) => return Err(BatchLineError::line(format!("malformed JSON: {e}"))),
-    };
+    raw_line_from(&json_object_of(text)?)
+}
+
+/// The line as a JSON object, or the error of a line that is not one.
+fn json_object_of(text: &str) -> Result<Value, BatchLineError> {
+    match serde_json::from_str(text) {
+        Ok(v @ Value::Object(_)) => Ok(v),
+        Ok(_) => Err(BatchLineError::line(
+            "a batch line must be a JSON object".into(),
+        )),
+        Err(e) => Err(BatchLineError::line(format!("malformed JSON: {e}"))),
+    }
+}
+
+/// [`raw_line_of`] of a line already read as a JSON object.
+fn raw_line_from(obj: &Value) -> Result<RawLine, BatchLineError> {
     let id = obj.get("id").cloned().unwrap_or(Value::Null);
     let fail = |field: BatchField, message: String| BatchLineError {
         id: id.clone(),
@@ -548,8 +674,20 @@ fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineE
     }
     let problem = Problem::from_numbers(j, a, b, options)
         .map_err(|e| fail(e.kind, e.field.into(), e.message))?;
-    // `normalize` can replace a vector by one with much longer terms (a tiny component turns
-    // into a rational with a long denominator): the limit holds for the values solved too.
+    check_replacements(&problem, &id)?;
+    Ok(BatchCase {
+        id,
+        problem,
+        k_beta,
+        stability,
+        axes: None,
+    })
+}
+
+/// `normalize` can replace a vector by one with much longer terms (a tiny component turns into
+/// a rational with a long denominator): the size limit holds for the values solved too (a
+/// `not_unit` error naming the vector).
+fn check_replacements(problem: &Problem, id: &Value) -> Result<(), BatchLineError> {
     for (field, v, st) in [
         (BatchField::A, problem.a(), problem.a_status()),
         (BatchField::B, problem.b(), problem.b_status()),
@@ -558,26 +696,22 @@ fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineE
             for (i, q) in v.iter().enumerate() {
                 check_size(q).map_err(|m| {
                     let m = m.replacen("the exact value", "its exact unit replacement", 1);
-                    fail(
-                        InputErrorKind::NotUnit,
-                        field,
-                        format!(
+                    BatchLineError {
+                        id: id.clone(),
+                        kind: InputErrorKind::NotUnit,
+                        field: Some(field),
+                        message: format!(
                             "{field} is not a unit vector and normalizing it gives long terms: \
                              component {}: {m}; write tiny components as 0 or give {field} \
                              with fewer digits",
                             i + 1
                         ),
-                    )
+                    }
                 })?;
             }
         }
     }
-    Ok(BatchCase {
-        id,
-        problem,
-        k_beta,
-        stability,
-    })
+    Ok(())
 }
 
 /// The fast reader of the common shape of a batch line: one pass over the bytes, no

@@ -12,6 +12,7 @@ use resultant_toolkit::gyrostat::direct::{
 use resultant_toolkit::gyrostat::export::direct_attitudes;
 use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};
+use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalAxes};
 use std::io::{BufRead, Write};
 use std::path::PathBuf;
 
@@ -225,25 +226,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
                 "--batch takes the cases from its input: no --J, --k or --bifurcations",
             ));
         }
-        return run_batch(src, a.digits, &a.frames.options());
-    }
-    if a.inertia.is_some() {
-        if a.bifurcations || a.batch.is_some() {
-            return Err(usage(
-                "--inertia takes one case with --k (no --bifurcations)",
-            ));
-        }
-        return run_in_axes(a);
-    }
-    let j =
-        a.j.as_deref()
-            .ok_or_else(|| usage("missing --J J1,J2,J3"))?;
-    if !a.bifurcations {
-        if let Ok(jq) = exact3("J", &split3("J", j)?) {
-            if jq.iter().all(|x| *x > 0u32) && !(jq[0] <= jq[1] && jq[1] <= jq[2]) {
-                return run_in_axes(a);
-            }
-        }
+        return run_batch(src, a.digits, &a.frames.options(), a.allow_nonphysical);
     }
     if a.bifurcations {
         let u = a
@@ -253,7 +236,25 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
         if a.k.is_some() {
             return Err(usage("--bifurcations takes --k-direction, not --k"));
         }
-        return run_bifurcations(j, u, a.kappa_max.as_deref(), a.digits, a.format);
+        let axes = user_axes(a)?;
+        return run_bifurcations(
+            &axes,
+            u,
+            a.kappa_max.as_deref(),
+            a.digits,
+            a.format,
+        );
+    }
+    if a.inertia.is_some() {
+        return run_in_axes(a);
+    }
+    let j =
+        a.j.as_deref()
+            .ok_or_else(|| usage("missing --J J1,J2,J3"))?;
+    if let Ok(jq) = exact3("J", &split3("J", j)?) {
+        if jq.iter().all(|x| *x > 0u32) && !(jq[0] <= jq[1] && jq[1] <= jq[2]) {
+            return run_in_axes(a);
+        }
     }
     if a.k_direction.is_some() || a.kappa_max.is_some() {
         return Err(usage("--k-direction and --kappa-max need --bifurcations"));
@@ -287,10 +288,8 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
     }
 }
 
-/// `equilibria --inertia` (or `--J` unsorted): the principal problem, `k` rotated into it, the
-/// solution rotated back to the user's body axes.
-fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
-    use resultant_toolkit::gyrostat::inertia::InertiaTensor;
+/// The principal axes of `--inertia` or `--J` (any order; the identity for sorted moments).
+fn user_axes(a: &EquilibriaArgs) -> Result<PrincipalAxes, CliError> {
     let tensor = match (&a.inertia, &a.j) {
         (Some(t), _) => {
             let t = InertiaTensor::parse(t).map_err(|e| usage(format!("--{e}")))?;
@@ -298,10 +297,24 @@ fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
                 .map_err(|e| usage(format!("--{e}")))?;
             t
         }
-        (None, Some(j)) => InertiaTensor::diagonal(exact3("J", &split3("J", j)?)?),
+        (None, Some(j)) => {
+            let jq = exact3("J", &split3("J", j)?)?;
+            if jq.iter().any(|x| *x <= 0u32) {
+                // sorted or not, the model's own message names the bad moment
+                DirectProblem::from_rationals(jq.clone(), [0, 0, 0].map(Rational::from))
+                    .map_err(|e| usage(format!("--{}: {}", e.field, e.reason)))?;
+            }
+            InertiaTensor::diagonal(jq)
+        }
         (None, None) => return Err(usage("missing --J J1,J2,J3")),
     };
-    let axes = tensor.principal().map_err(|e| usage(format!("--{e}")))?;
+    tensor.principal().map_err(|e| usage(format!("--{e}")))
+}
+
+/// `equilibria --inertia` (or `--J` unsorted): the principal problem, `k` rotated into it, the
+/// solution rotated back to the user's body axes.
+fn run_in_axes(a: &EquilibriaArgs) -> Result<(), CliError> {
+    let axes = user_axes(a)?;
     if a.k_direction.is_some() || a.kappa_max.is_some() {
         return Err(usage("--k-direction and --kappa-max need --bifurcations"));
     }
@@ -376,7 +389,94 @@ fn json_number3(v: &Value, field: &str) -> Result<[Number; 3], String> {
     }
 }
 
-fn run_batch(src: &str, digits: usize, frames: &FrameOptions) -> Result<(), CliError> {
+/// One `--batch` line with `"inertia": [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]` (six numbers or strings,
+/// or one comma-separated string) instead of `"J"`: solved in the principal axes with `k`
+/// rotated in, the answer rotated back to the line's body axes, with a `"note"`
+/// (`"allow_nonphysical": true` on the line, or `--allow-nonphysical`, accepts
+/// `J3 > J1 + J2`). Failures are the error objects of the other lines, field `"inertia"`.
+fn inertia_batch_case(
+    v: &Value,
+    digits: usize,
+    frames: &FrameOptions,
+    allow_nonphysical: bool,
+) -> Result<EquilibriaReport, Value> {
+    let input = |field: &str, m: String| {
+        json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}})
+    };
+    if v.get("J").is_some_and(|j| !j.is_null()) {
+        return Err(input(
+            "inertia",
+            "give \"J\" (principal moments) or \"inertia\" (the full tensor), not both".into(),
+        ));
+    }
+    let six: Vec<Number> = match &v["inertia"] {
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .map(|(i, it)| match it {
+                Value::String(s) => Ok(Number::Text(s.clone())),
+                Value::Number(n) => Ok(Number::Text(n.to_string())),
+                _ => Err(input(
+                    "inertia",
+                    format!("inertia: component {} must be a number or a string", i + 1),
+                )),
+            })
+            .collect::<Result<_, _>>()?,
+        Value::String(s) => s.split(',').map(|t| Number::Text(t.trim().into())).collect(),
+        _ => {
+            return Err(input(
+                "inertia",
+                "inertia: must be an array of six numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]".into(),
+            ))
+        }
+    };
+    let six: [Number; 6] = six.try_into().map_err(|s: Vec<Number>| {
+        input(
+            "inertia",
+            format!(
+                "inertia: needs six components [Ixx, Iyy, Izz, Ixy, Ixz, Iyz], got {}",
+                s.len()
+            ),
+        )
+    })?;
+    let allow = allow_nonphysical || v.get("allow_nonphysical") == Some(&Value::Bool(true));
+    let bad = |e: resultant_toolkit::gyrostat::inertia::InertiaError| {
+        let m = e.to_string().replace(
+            "(--allow-nonphysical)",
+            "(\"allow_nonphysical\": true on the line, or --allow-nonphysical)",
+        );
+        input("inertia", m)
+    };
+    let tensor = InertiaTensor::from_numbers(six).map_err(bad)?;
+    tensor.check_physical(allow).map_err(bad)?;
+    let axes = tensor.principal().map_err(bad)?;
+    let k = json_number3(v.get("k").unwrap_or(&Value::Null), "k").map_err(|m| input("k", m))?;
+    let k = exact3("k", &k).map_err(|e| {
+        let m = match e {
+            CliError::Usage(m) | CliError::Internal(m) => m,
+        };
+        input("k", m.replacen("--k: ", "k: ", 1))
+    })?;
+    let principal = solve_case(
+        axes.moments().clone().map(Number::Exact),
+        axes.to_principal(&k).map(Number::Exact),
+        digits,
+    )?;
+    let bits = (digits as f64 * std::f64::consts::LOG2_10).ceil() as u64 + 64;
+    let s = axes.rotate_direct_solution(&principal, bits).ok_or_else(|| {
+        json!({"ok": false, "error": {"kind": "undecided", "message": "the rotated quaternion could not be enclosed"}})
+    })?;
+    let mut r = EquilibriaReport::new(&s, digits, frames);
+    r.note = axes.note();
+    Ok(r)
+}
+
+fn run_batch(
+    src: &str,
+    digits: usize,
+    frames: &FrameOptions,
+    allow_nonphysical: bool,
+) -> Result<(), CliError> {
     let reader: Box<dyn BufRead> = if src == "-" {
         Box::new(std::io::BufReader::new(std::io::stdin()))
     } else {
@@ -399,6 +499,24 @@ fn run_batch(src: &str, digits: usize, frames: &FrameOptions) -> Result<(), CliE
             }
         };
         let id = v.get("id").cloned().unwrap_or(Value::Null);
+        if v.get("inertia").is_some_and(|t| !t.is_null()) {
+            let text = match inertia_batch_case(&v, digits, frames, allow_nonphysical) {
+                Ok(mut r) => {
+                    r.id = Some(id);
+                    serde_json::to_string(&r).expect("the report serialises")
+                }
+                Err(mut e) => {
+                    let mut obj = serde_json::Map::new();
+                    obj.insert("id".into(), id);
+                    if let Value::Object(m) = e.take() {
+                        obj.extend(m);
+                    }
+                    Value::Object(obj).to_string()
+                }
+            };
+            writeln!(out, "{text}").map_err(|e| CliError::Internal(e.to_string()))?;
+            continue;
+        }
         let parsed = json_number3(v.get("J").unwrap_or(&Value::Null), "J")
             .map_err(|m| ("J", m))
             .and_then(|j| {
@@ -446,9 +564,18 @@ struct RayResult {
     steps: Vec<RayStep>,
 }
 
-fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<RayResult, CliError> {
-    let jq = exact3("J", &split3("J", j)?)?;
-    let uq = exact3("k-direction", &split3("k-direction", u)?)?;
+/// The bifurcations along `k = kappa u`, `u` in the user's body axes: solved in the principal
+/// axes of `axes` (`u` rotated into them; `kappa`, the counts and the bifurcation values do not
+/// depend on the axes), the direction reported as given.
+fn compute_ray(
+    axes: &PrincipalAxes,
+    u: &str,
+    kmax: Option<&str>,
+    digits: usize,
+) -> Result<RayResult, CliError> {
+    let jq = axes.moments().clone();
+    let user_u = exact3("k-direction", &split3("k-direction", u)?)?;
+    let uq = axes.to_principal(&user_u);
     DirectProblem::from_rationals(jq.clone(), uq.clone())
         .map_err(|e| usage(format!("--{}: {}", e.field, e.reason)))?;
     if uq.iter().all(|c| *c == 0u32) {
@@ -463,7 +590,7 @@ fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<Ra
             q
         }
         None => {
-            let m = uq
+            let m = user_u
                 .iter()
                 .map(|c| if *c < 0u32 { -c.clone() } else { c.clone() })
                 .max()
@@ -489,7 +616,7 @@ fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<Ra
         })
         .collect();
     Ok(RayResult {
-        direction: uq,
+        direction: user_u,
         kappa_max,
         values,
         steps,
@@ -497,13 +624,16 @@ fn compute_ray(j: &str, u: &str, kmax: Option<&str>, digits: usize) -> Result<Ra
 }
 
 fn run_bifurcations(
-    j: &str,
+    axes: &PrincipalAxes,
     u: &str,
     kmax: Option<&str>,
     digits: usize,
     format: EqFormat,
 ) -> Result<(), CliError> {
-    let r = compute_ray(j, u, kmax, digits)?;
+    let r = compute_ray(axes, u, kmax, digits)?;
+    if let Some(note) = axes.note() {
+        eprintln!("note: {note}; the direction u was rotated into the principal axes (kappa, the counts and the bifurcation values do not depend on the axes)");
+    }
     let zero = "0".to_string();
     let kmax_s = format_significant(&r.kappa_max, digits);
     match format {
@@ -566,7 +696,11 @@ pub fn run_plot_bifurcation(a: &PlotBifurcationArgs) -> Result<(), CliError> {
             )))
         }
     }
-    let r = compute_ray(&a.j, &a.k_direction, a.kappa_max.as_deref(), 17)?;
+    let jq = exact3("J", &split3("J", &a.j)?)?;
+    let axes = InertiaTensor::diagonal(jq)
+        .principal()
+        .map_err(|e| usage(format!("--J: {}", e.message)))?;
+    let r = compute_ray(&axes, &a.k_direction, a.kappa_max.as_deref(), 17)?;
     let f = |v: &RationalInterval| resultant_toolkit::exact::rational_to_f64_nearest(&v.midpoint());
     let kmax = resultant_toolkit::exact::rational_to_f64_nearest(&r.kappa_max);
     let steps: Vec<resultant_toolkit::plot::bifurcation::Step> = r

@@ -666,8 +666,9 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
             &mut out,
             args.jobs,
             |case| {
-                let report = solve_case(
+                let report = solve_case_in_axes(
                     &case.problem,
+                    case.axes.as_ref(),
                     &case.k_beta,
                     &settings,
                     Some(case.id.clone()),

@@ -241,6 +241,10 @@ pub struct EquilibriaReport {
     pub continua: Option<Vec<ContinuumReport>>,
     /// The conventions of the attitude numbers.
     pub conventions: Conventions,
+    /// What was sorted or rotated (a batch line with `"inertia"`: the answers are in the
+    /// user's body axes); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
 }
 
 impl EquilibriaReport {
@@ -275,6 +279,7 @@ impl EquilibriaReport {
                     .collect()
             }),
             conventions: Conventions::new(options),
+            note: None,
         }
     }
 }
