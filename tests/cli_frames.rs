@@ -330,3 +330,250 @@ fn batch_modes_and_equilibria_take_the_frame() {
     assert_eq!(p["conventions"]["frame"], "vnc");
     assert!(p["equilibria"][0].get("dcm").is_none());
 }
+
+/// `v` without its batch `"id"` (and the `"note"` of a rotated case), to compare a batch line
+/// with the single-case answer.
+fn without_id(mut v: serde_json::Value) -> serde_json::Value {
+    let m = v.as_object_mut().unwrap();
+    m.shift_remove("id");
+    v
+}
+
+#[test]
+fn batch_lines_apply_every_convention_as_the_single_case_does() {
+    // solve --batch: --frame, --quaternion, --euler give each line what `solve` gives the case
+    let flags = [
+        "--frame",
+        "lvlh-ccsds",
+        "--quaternion",
+        "xyzw",
+        "--euler",
+        "313",
+    ];
+    let single = solve_json(&flags);
+    let mut args = vec!["solve", "--batch", "-", "--digits", "12"];
+    args.extend(flags);
+    let lines = piped(
+        &args,
+        "{\"id\": 7, \"J\": [\"1\", \"2\", \"3\"], \"a\": [\"2/7\", \"3/7\", \"6/7\"], \"b\": [\"1/9\", \"4/9\", \"8/9\"]}\n",
+    );
+    assert_eq!(lines[0]["id"], 7);
+    assert_eq!(without_id(lines[0].clone()), single);
+    assert_eq!(single["conventions"]["quaternion_order"], "xyzw");
+    assert_eq!(single["conventions"]["euler"], "313");
+    let o = &single["orientations"][0];
+    assert!(o["euler_deg"].is_array() && o["dcm"].is_array());
+    // equilibria --batch likewise
+    let eq = [
+        "--J",
+        "1.1,1.5,1.9",
+        "--k=0.3,-0.2,0.25",
+        "--digits",
+        "9",
+        "--format",
+        "json",
+    ];
+    let mut args: Vec<&str> = vec!["equilibria"];
+    args.extend(eq);
+    args.extend(flags);
+    let (code, out, err) = cli(&args);
+    assert_eq!(code, 0, "{err}");
+    let single: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let mut args = vec!["equilibria", "--batch", "-", "--digits", "9"];
+    args.extend(flags);
+    let lines = piped(
+        &args,
+        "{\"id\": \"q\", \"J\": [1.1, 1.5, 1.9], \"k\": [0.3, -0.2, 0.25]}\n",
+    );
+    assert_eq!(lines[0]["id"], "q");
+    assert_eq!(without_id(lines[0].clone()), single);
+    let e = &single["equilibria"][0];
+    assert_eq!(e["euler_deg"].as_array().unwrap().len(), 3);
+    // xyzw: the scalar is last; the DCM's trace is 4 w^2 - 1
+    let w = f(&e["quaternion"][3]);
+    let trace = f(&e["dcm"][0][0]) + f(&e["dcm"][1][1]) + f(&e["dcm"][2][2]);
+    assert!((4.0 * w * w - 1.0 - trace).abs() < 1e-7, "{e}");
+}
+
+#[test]
+fn inertia_on_a_batch_line_is_the_single_case_with_inertia() {
+    // solve --batch: "inertia" instead of "J" gives what `solve --inertia` gives
+    let (code, out, err) = cli(&[
+        "solve",
+        "--inertia",
+        "2,2,3,1/2,0,0",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+        "--digits",
+        "10",
+        "--resultant",
+        "none",
+        "--frame",
+        "rsw",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let single: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(single["note"].as_str().unwrap().contains("principal"));
+    let input = concat!(
+        "{\"id\": 1, \"inertia\": [\"2\", \"2\", \"3\", \"1/2\", \"0\", \"0\"], \"a\": [\"2/7\", \"3/7\", \"6/7\"], \"b\": [\"1/9\", \"4/9\", \"8/9\"]}\n",
+        "{\"id\": 2, \"inertia\": [1, 1, 3, 0, 0, 0], \"a\": [1, 0, 0], \"b\": [0, 0, 1]}\n",
+        "{\"id\": 3, \"inertia\": [1, 1, 3, 0, 0, 0], \"a\": [1, 0, 0], \"b\": [0, 0, 1], \"allow_nonphysical\": true}\n",
+        "{\"id\": 4, \"inertia\": [1, 2, 3, 0, 0], \"a\": [1, 0, 0], \"b\": [0, 0, 1]}\n",
+        "{\"id\": 5, \"J\": [1, 2, 3], \"inertia\": [1, 2, 3, 0, 0, 0], \"a\": [1, 0, 0], \"b\": [0, 0, 1]}\n",
+        "{\"id\": 6, \"inertia\": [1, 2, 3, 5, 0, 0], \"a\": [1, 0, 0], \"b\": [0, 0, 1]}\n",
+    );
+    let lines = piped(
+        &[
+            "solve",
+            "--batch",
+            "-",
+            "--digits",
+            "10",
+            "--resultant",
+            "none",
+            "--frame",
+            "rsw",
+        ],
+        input,
+    );
+    assert_eq!(lines.len(), 6);
+    assert_eq!(without_id(lines[0].clone()), single);
+    let field = |l: &serde_json::Value| {
+        (
+            l["ok"].clone(),
+            l["error"]["kind"].clone(),
+            l["error"]["field"].clone(),
+        )
+    };
+    let refused = (
+        serde_json::json!(false),
+        serde_json::json!("parse"),
+        serde_json::json!("inertia"),
+    );
+    assert_eq!(field(&lines[1]), refused.clone());
+    assert!(lines[1]["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("\"allow_nonphysical\": true"));
+    assert_eq!(lines[2]["ok"], true, "{}", lines[2]);
+    assert_eq!(lines[2]["input"]["J"], serde_json::json!(["1", "1", "3"]));
+    assert_eq!(field(&lines[3]), refused.clone());
+    assert_eq!(field(&lines[4]), refused);
+    // not positive definite (det < 0): the kind of a nonpositive moment
+    assert_eq!(lines[5]["error"]["kind"], "nonpositive_moment");
+    assert_eq!(lines[5]["error"]["field"], "inertia");
+
+    // equilibria --batch: the same against `equilibria --inertia`
+    let (code, out, err) = cli(&[
+        "equilibria",
+        "--inertia",
+        "2,2,3,1/2,0,0",
+        "--k=0.3,-0.2,0.25",
+        "--digits",
+        "9",
+        "--format",
+        "json",
+        "--euler",
+        "321",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let single: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(err.contains("note:"), "{err}");
+    let lines = piped(
+        &["equilibria", "--batch", "-", "--digits", "9", "--euler", "321"],
+        concat!(
+            "{\"id\": 1, \"inertia\": [\"2\", \"2\", \"3\", \"1/2\", \"0\", \"0\"], \"k\": [0.3, -0.2, 0.25]}\n",
+            "{\"id\": 2, \"inertia\": \"3,1,2,0,0,0\", \"k\": [0.25, 0.3, -0.2]}\n",
+            "{\"id\": 3, \"J\": [1, 2, 3], \"inertia\": [1, 2, 3, 0, 0, 0], \"k\": [0, 0, 0]}\n",
+            "{\"id\": 4, \"inertia\": [1, 1, 3, 0, 0, 0], \"k\": [0, 0, 0]}\n",
+        ),
+    );
+    let mut first = without_id(lines[0].clone());
+    assert!(first["note"].as_str().unwrap().contains("principal"));
+    first.as_object_mut().unwrap().shift_remove("note");
+    assert_eq!(first, single);
+    // a permuted diagonal tensor: the sorted case with k permuted, the frames permuted back
+    let (_, sorted, _) = cli(&[
+        "equilibria",
+        "--J",
+        "1,2,3",
+        "--k=0.3,-0.2,0.25",
+        "--digits",
+        "9",
+        "--format",
+        "json",
+    ]);
+    let sorted: serde_json::Value = serde_json::from_str(&sorted).unwrap();
+    assert_eq!(lines[1]["counts"], sorted["counts"]);
+    assert_eq!(lines[2]["error"]["field"], "inertia");
+    assert_eq!(lines[3]["error"]["field"], "inertia");
+    assert!(lines[3]["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("J3 > J1 + J2"));
+}
+
+#[test]
+fn bifurcations_in_the_users_axes_are_those_of_the_principal_problem() {
+    let ray = |args: &[&str]| -> (serde_json::Value, String) {
+        let mut all = vec![
+            "equilibria",
+            "--bifurcations",
+            "--digits",
+            "10",
+            "--format",
+            "json",
+            "--kappa-max",
+            "8",
+        ];
+        all.extend(args);
+        let (code, out, err) = cli(&all);
+        assert_eq!(code, 0, "{err}");
+        (serde_json::from_str(&out).unwrap(), err)
+    };
+    let (plain, _) = ray(&["--J", "1.1,1.5,1.9", "--k-direction", "1,2,0"]);
+    assert!(!plain["bifurcations"].as_array().unwrap().is_empty());
+    // the same body with its axes permuted (x <-> y, z): k-direction permuted alike
+    let (perm, note) = ray(&["--J", "1.5,1.1,1.9", "--k-direction", "2,1,0"]);
+    assert!(note.contains("rotated into the principal axes"), "{note}");
+    assert_eq!(perm["bifurcations"], plain["bifurcations"]);
+    assert_eq!(perm["intervals"], plain["intervals"]);
+    assert_eq!(
+        perm["direction"],
+        serde_json::json!(["2.000000000", "1.000000000", "0"])
+    );
+    // a full tensor: the user's axes turned by R = [[3/5, -4/5, 0], [4/5, 3/5, 0], [0, 0, 1]]
+    // (v_user = R^T v_principal): T = R^T diag(1.1, 1.5, 1.9) R has Ixx = 1.356, Iyy = 1.244,
+    // Ixy = 0.192, and the direction (1, 2, 0) is R^T (1, 2, 0) = (2.2, 0.4, 0) in the user's axes
+    let (tensor, _) = ray(&[
+        "--inertia",
+        "1.356,1.244,1.9,0.192,0,0",
+        "--k-direction=2.2,0.4,0",
+    ]);
+    assert_eq!(tensor["bifurcations"], plain["bifurcations"]);
+    assert_eq!(tensor["intervals"], plain["intervals"]);
+}
+
+#[test]
+fn stability_says_it_prints_no_attitude() {
+    let (code, out, _) = cli(&["stability", "--help"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("no attitude"), "{out}");
+    // and refuses --frame rather than ignoring it
+    let (code, _, err) = cli(&[
+        "stability",
+        "--J",
+        "1,2,3",
+        "--a",
+        "2/7,3/7,6/7",
+        "--b",
+        "1/9,4/9,8/9",
+        "--frame",
+        "lvlh",
+    ]);
+    assert_eq!(code, 2, "{err}");
+}

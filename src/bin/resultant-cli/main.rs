@@ -55,6 +55,11 @@ enum Command {
     /// Certified counts over a grid of directions for b (or a): parallel, streamed CSV/JSON Lines, --resume, --shard I/N; `sweep merge` checks and joins shard files.
     Sweep(sweep::SweepArgs),
     /// Certified stability of every orientation of one case and the k.beta ranges of each verdict.
+    ///
+    /// It prints no attitude (no quaternion, DCM or Euler angles): the verdicts, the eigenvalues
+    /// of C and the k.beta ranges do not depend on a choice of frame, so --frame, --quaternion
+    /// and --euler do not apply here. For the attitudes with their verdicts use
+    /// `solve --stability` (which takes them).
     Stability(stability_cmd::StabilityArgs),
     /// Figures from sweep outputs: `plot atlas IN.csv|IN.jsonl OUT.png|OUT.svg`.
     #[command(subcommand)]
