@@ -292,3 +292,84 @@ mod nalgebra_conversions {
         assert!((mc - mc.transpose()).norm() < 1e-12);
     }
 }
+
+#[test]
+fn direct_and_stability_results_serialise_and_the_reports_are_the_cli_contract() {
+    use resultant_toolkit::gyrostat::direct::report::{
+        solution_json, DirectCounts, EquilibriaReport, EquilibriumReport,
+    };
+    use resultant_toolkit::gyrostat::direct::{
+        bifurcations, DirectOptions, DirectProblem, LyapunovTest,
+    };
+    use resultant_toolkit::gyrostat::stability::{stability_report, StabilityCommandReport};
+    use resultant_toolkit::gyrostat::FrameOptions;
+    let j = [ratio(11, 10), ratio(3, 2), ratio(19, 10)];
+    let k = [ratio(3, 10), ratio(-1, 5), ratio(1, 4)];
+    let p = DirectProblem::from_rationals(j.clone(), k.clone()).unwrap();
+    let s = p.solve(&DirectOptions::for_digits(12)).unwrap();
+    // the raw solution: every equilibrium with its exact enclosures
+    let raw = serde_json::to_value(&s).unwrap();
+    assert_eq!(raw["equilibria"].as_array().unwrap().len(), s.equilibria.len());
+    let e0 = &raw["equilibria"][0];
+    let lo: Rational = e0["alpha"][0]["lo"].as_str().unwrap().parse().unwrap();
+    assert_eq!(lo, s.equilibria[0].alpha[0].lo);
+    assert!(["generic", "eigenvector"].contains(&e0["branch"].as_str().unwrap()));
+    assert_eq!(
+        serde_json::to_value(LyapunovTest::PositiveDefinite).unwrap(),
+        "positive_definite"
+    );
+    // the report is the CLI's JSON (solution_json, the contract of issue 20)
+    let report = EquilibriaReport::new(&s, 12, &FrameOptions::default());
+    let v = serde_json::to_value(&report).unwrap();
+    assert_eq!(v, solution_json(&s, 12));
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(keys, ["ok", "counts", "continuum", "equilibria", "conventions"]);
+    let counts: DirectCounts = round_trip(&report.counts);
+    assert_eq!(counts.equilibria, Some(s.equilibria.len()));
+    assert_eq!(
+        counts.lyapunov.unwrap()
+            + counts.gyroscopic.unwrap()
+            + counts.unstable.unwrap()
+            + counts.undecided.unwrap(),
+        s.equilibria.len()
+    );
+    let e: EquilibriumReport = round_trip(&report.equilibria[0]);
+    assert_eq!(e, report.equilibria[0]);
+    // a continuum: null counts, the families
+    let sym = DirectProblem::from_rationals(
+        [ratio(1, 1), ratio(1, 1), ratio(3, 1)],
+        [ratio(0, 1), ratio(0, 1), ratio(1, 2)],
+    )
+    .unwrap()
+    .solve(&DirectOptions::for_digits(10))
+    .unwrap();
+    let v = serde_json::to_value(EquilibriaReport::new(&sym, 10, &FrameOptions::default())).unwrap();
+    assert_eq!(v["counts"]["equilibria"], serde_json::Value::Null);
+    assert_eq!(v["continua"][0]["symmetry_axis"], "e3");
+    assert!(serde_json::to_value(&sym.continua).unwrap().is_array());
+    // bifurcations along a ray: raw values are real algebraic numbers
+    let b = bifurcations(&j, &[ratio(1, 1), ratio(2, 1), ratio(0, 1)], &ratio(8, 1), &DirectOptions::for_digits(12))
+        .unwrap();
+    let bv = serde_json::to_value(&b).unwrap();
+    assert_eq!(bv["values"].as_array().unwrap().len(), b.values.len());
+    assert_eq!(bv["intervals"].as_array().unwrap().len(), b.intervals.len());
+    assert_eq!(bv["kappa_max"], "8");
+    // stability: the raw report and the command's report
+    let gp = worked();
+    let (list, continuum) = gp.orientations(&SolveOptions::for_digits(20));
+    let with: Vec<_> = list
+        .into_iter()
+        .map(|o| {
+            let r = stability_report(&gp, &o, &ratio(0, 1), 8).unwrap();
+            (o, r)
+        })
+        .collect();
+    let raw = serde_json::to_value(&with[0].1).unwrap();
+    assert_eq!(raw["verdict"]["kind"], with[0].1.verdict.kind.as_str());
+    assert_eq!(raw["c_eigenvalues"].as_array().unwrap().len(), 3);
+    assert!(raw["ranges"]["pieces"].is_array());
+    let cmd = StabilityCommandReport::new(&ratio(0, 1), continuum, &with, 8);
+    let back: StabilityCommandReport = round_trip(&cmd);
+    assert_eq!(back, cmd);
+    assert_eq!(cmd.orientations[0].stability, with[0].1.to_object(8));
+}
