@@ -527,3 +527,137 @@ fn cli_equilibria_with_unsorted_moments_rotates_k_in_and_the_frames_back() {
         assert!(found, "{e}");
     }
 }
+
+/// The midpoint of an enclosure as a double.
+fn mid(x: &resultant_toolkit::exact::RationalInterval) -> f64 {
+    rational_to_f64_nearest(&x.midpoint())
+}
+
+#[test]
+fn direct_problem_with_a_tensor_matches_the_diagonal_case_under_random_rational_rotations() {
+    use resultant_toolkit::gyrostat::direct::{DirectOptions, DirectProblem};
+    let mut rng = ChaCha8Rng::seed_from_u64(2121);
+    let mut checked = 0;
+    for _ in 0..3 {
+        let mut js: Vec<i64> = Vec::new();
+        while js.len() < 3 {
+            let x = rng.random_range(5i64..=15);
+            if !js.contains(&x) {
+                js.push(x);
+            }
+        }
+        js.sort();
+        let j = [q(js[0], 4), q(js[1], 4), q(js[2], 4)];
+        let k = std::array::from_fn(|_| q(rng.random_range(-6i64..=6), 10));
+        let s = std::array::from_fn(|_| q(rng.random_range(-7i64..=7), rng.random_range(1i64..=5)));
+        let r = cayley(s);
+        let d: M = std::array::from_fn(|i| {
+            std::array::from_fn(|c| {
+                if i == c {
+                    j[i].clone()
+                } else {
+                    Rational::from(0u32)
+                }
+            })
+        });
+        let tensor = InertiaTensor::from_matrix(&mul(&mul(&r, &d), &tr(&r)));
+        let k_user = apply(&r, &k);
+        let axes = tensor.principal().expect("positive definite");
+        assert_eq!(axes.kind(), &PrincipalKind::Exact);
+        assert_eq!(axes.moments(), &j);
+        let options = DirectOptions::for_digits(15);
+        let diag = DirectProblem::from_rationals(j.clone(), k.clone())
+            .unwrap()
+            .solve(&options)
+            .unwrap();
+        let principal = DirectProblem::from_rationals(j.clone(), axes.to_principal(&k_user))
+            .unwrap()
+            .solve(&options)
+            .unwrap();
+        let user = axes
+            .rotate_direct_solution(&principal, 100)
+            .expect("the quaternion is enclosed");
+        assert_eq!(user.count(), diag.count(), "counts do not depend on the axes");
+        let mut used = vec![false; diag.equilibria.len()];
+        for e in &user.equilibria {
+            let alpha = e.alpha.each_ref().map(mid);
+            let gamma = e.gamma.each_ref().map(mid);
+            let i = diag
+                .equilibria
+                .iter()
+                .enumerate()
+                .position(|(i, d)| {
+                    !used[i]
+                        && close(alpha, fv(&r, d.alpha.each_ref().map(mid)), 1e-12)
+                        && close(gamma, fv(&r, d.gamma.each_ref().map(mid)), 1e-12)
+                })
+                .expect("R times a diagonal-case equilibrium");
+            used[i] = true;
+            assert_eq!(e.stability.kind, diag.equilibria[i].stability.kind);
+            // the quaternion: C_user = R C_diag, column by column
+            let cu = dcm(e.quaternion.each_ref().map(mid));
+            let cd = dcm(diag.equilibria[i].quaternion.each_ref().map(mid));
+            for c in 0..3 {
+                let col_u = [cu[0][c], cu[1][c], cu[2][c]];
+                let col_d = fv(&r, [cd[0][c], cd[1][c], cd[2][c]]);
+                assert!(close(col_u, col_d, 1e-12), "{col_u:?} vs {col_d:?}");
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 24, "only {checked} equilibria compared");
+}
+
+#[test]
+fn a_batch_line_with_inertia_is_the_principal_problem_and_its_rotation() {
+    use resultant_toolkit::gyrostat::batch_line::{parse_batch_line, BatchField};
+    use resultant_toolkit::gyrostat::InputOptions;
+    let case = parse_batch_line(
+        r#"{"id": 9, "inertia": ["2", "2", "3", "1/2", "0", "0"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"], "k_beta": "1/3"}"#,
+        InputOptions::default(),
+    )
+    .unwrap();
+    let tensor = InertiaTensor::parse("2,2,3,1/2,0,0").unwrap();
+    let axes = tensor.principal().unwrap();
+    let p = axes
+        .problem(
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            InputOptions::default(),
+        )
+        .unwrap();
+    assert_eq!(case.problem, p);
+    assert_eq!(case.axes.as_ref(), Some(&axes));
+    assert_eq!(case.k_beta, q(1, 3));
+    // a line with "J" has no rotation; both keys, or a bad tensor, name the field "inertia"
+    let plain = parse_batch_line(
+        r#"{"J": [1, 2, 3], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+        InputOptions::default(),
+    )
+    .unwrap();
+    assert!(plain.axes.is_none());
+    for bad in [
+        r#"{"J": [1, 2, 3], "inertia": [1, 2, 3, 0, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+        r#"{"inertia": [1, 2, 3, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+        r#"{"inertia": [1, 2, "x", 0, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+        r#"{"inertia": [1, 1, 3, 0, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+        r#"{"inertia": [1, 2, 3, 5, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1]}"#,
+    ] {
+        let e = parse_batch_line(bad, InputOptions::default()).unwrap_err();
+        assert_eq!(e.field, Some(BatchField::Inertia), "{bad}: {e}");
+    }
+    // the triangle inequality can be waived on the line
+    let ok = parse_batch_line(
+        r#"{"inertia": [1, 1, 3, 0, 0, 0], "a": [1, 0, 0], "b": [0, 0, 1], "allow_nonphysical": true}"#,
+        InputOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(ok.problem.moments(), &[q(1, 1), q(1, 1), q(3, 1)]);
+    // a bad "a" on an inertia line is reported for "a"
+    let e = parse_batch_line(
+        r#"{"inertia": [1, 2, 3, 0, 0, 0], "a": [1, 1, 0], "b": [0, 0, 1]}"#,
+        InputOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(e.field, Some(BatchField::A));
+}
