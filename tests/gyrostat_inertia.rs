@@ -577,7 +577,11 @@ fn direct_problem_with_a_tensor_matches_the_diagonal_case_under_random_rational_
         let user = axes
             .rotate_direct_solution(&principal, 100)
             .expect("the quaternion is enclosed");
-        assert_eq!(user.count(), diag.count(), "counts do not depend on the axes");
+        assert_eq!(
+            user.count(),
+            diag.count(),
+            "counts do not depend on the axes"
+        );
         let mut used = vec![false; diag.equilibria.len()];
         for e in &user.equilibria {
             let alpha = e.alpha.each_ref().map(mid);

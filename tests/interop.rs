@@ -309,7 +309,10 @@ fn direct_and_stability_results_serialise_and_the_reports_are_the_cli_contract()
     let s = p.solve(&DirectOptions::for_digits(12)).unwrap();
     // the raw solution: every equilibrium with its exact enclosures
     let raw = serde_json::to_value(&s).unwrap();
-    assert_eq!(raw["equilibria"].as_array().unwrap().len(), s.equilibria.len());
+    assert_eq!(
+        raw["equilibria"].as_array().unwrap().len(),
+        s.equilibria.len()
+    );
     let e0 = &raw["equilibria"][0];
     let lo: Rational = e0["alpha"][0]["lo"].as_str().unwrap().parse().unwrap();
     assert_eq!(lo, s.equilibria[0].alpha[0].lo);
@@ -323,7 +326,10 @@ fn direct_and_stability_results_serialise_and_the_reports_are_the_cli_contract()
     let v = serde_json::to_value(&report).unwrap();
     assert_eq!(v, solution_json(&s, 12));
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    assert_eq!(keys, ["ok", "counts", "continuum", "equilibria", "conventions"]);
+    assert_eq!(
+        keys,
+        ["ok", "counts", "continuum", "equilibria", "conventions"]
+    );
     let counts: DirectCounts = round_trip(&report.counts);
     assert_eq!(counts.equilibria, Some(s.equilibria.len()));
     assert_eq!(
@@ -343,13 +349,19 @@ fn direct_and_stability_results_serialise_and_the_reports_are_the_cli_contract()
     .unwrap()
     .solve(&DirectOptions::for_digits(10))
     .unwrap();
-    let v = serde_json::to_value(EquilibriaReport::new(&sym, 10, &FrameOptions::default())).unwrap();
+    let v =
+        serde_json::to_value(EquilibriaReport::new(&sym, 10, &FrameOptions::default())).unwrap();
     assert_eq!(v["counts"]["equilibria"], serde_json::Value::Null);
     assert_eq!(v["continua"][0]["symmetry_axis"], "e3");
     assert!(serde_json::to_value(&sym.continua).unwrap().is_array());
     // bifurcations along a ray: raw values are real algebraic numbers
-    let b = bifurcations(&j, &[ratio(1, 1), ratio(2, 1), ratio(0, 1)], &ratio(8, 1), &DirectOptions::for_digits(12))
-        .unwrap();
+    let b = bifurcations(
+        &j,
+        &[ratio(1, 1), ratio(2, 1), ratio(0, 1)],
+        &ratio(8, 1),
+        &DirectOptions::for_digits(12),
+    )
+    .unwrap();
     let bv = serde_json::to_value(&b).unwrap();
     assert_eq!(bv["values"].as_array().unwrap().len(), b.values.len());
     assert_eq!(bv["intervals"].as_array().unwrap().len(), b.intervals.len());

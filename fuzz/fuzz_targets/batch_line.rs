@@ -83,8 +83,11 @@ fn check_line(line: &BatchLine, options: InputOptions) {
                     assert_eq!(e.id, Value::Null);
                 }
                 Some(f) => match e.kind {
-                    InputErrorKind::NonpositiveMoment
-                    | InputErrorKind::MomentsNotStrictlyOrdered => assert_eq!(f, BatchField::J),
+                    InputErrorKind::NonpositiveMoment => {
+                        // a tensor that is not positive definite ("inertia" lines)
+                        assert!(matches!(f, BatchField::J | BatchField::Inertia))
+                    }
+                    InputErrorKind::MomentsNotStrictlyOrdered => assert_eq!(f, BatchField::J),
                     InputErrorKind::NotUnit => {
                         assert!(matches!(f, BatchField::A | BatchField::B))
                     }

@@ -20,11 +20,18 @@
 //! is optional (`true` asks `solve --batch` for the stability analysis); other keys are
 //! ignored. The vectors are then validated by [`Problem::from_numbers`].
 //!
+//! Instead of `"J"` a line may give `"inertia": [Ixx, Iyy, Izz, Ixy, Ixz, Iyz]`, the full
+//! inertia tensor in the user's body axes (with `"allow_nonphysical": true` to accept
+//! `J3 > J1 + J2`): the problem is then the principal one ([`PrincipalAxes::problem`], `a`
+//! rotated in) and [`BatchCase::axes`] holds the rotation to turn the answers back. Such a line
+//! is read by the general reader only (the fast reader declines unknown keys).
+//!
 //! # Errors
 //!
 //! Every rejection is a [`BatchLineError`] with a kind (`parse`, `nonpositive_moment`,
 //! `moments_not_strictly_ordered`, `not_unit`), the field it is about (`J`, `a`, `b`,
-//! `k_beta`, or none for a line that is not a JSON object at all) and a non-empty message.
+//! `k_beta`, `stability`, `inertia`, or none for a line that is not a JSON object at all) and a
+//! non-empty message.
 //!
 //! # Limits
 //!
@@ -548,8 +555,8 @@ fn inertia_line(obj: &Value, options: InputOptions) -> Result<BatchCase, BatchLi
         };
         fail(kind, BatchField::Inertia, message)
     };
-    let tensor = InertiaTensor::from_numbers(c.try_into().expect("6 components"))
-        .map_err(inertia_fail)?;
+    let tensor =
+        InertiaTensor::from_numbers(c.try_into().expect("6 components")).map_err(inertia_fail)?;
     tensor.check_physical(allow).map_err(inertia_fail)?;
     let axes = tensor.principal().map_err(inertia_fail)?;
     // the rest of the line as any other line ("J" replaced by the principal moments)
@@ -619,9 +626,9 @@ fn raw_line_from(obj: &Value) -> Result<RawLine, BatchLineError> {
         message,
     };
     let parse_fail = |(field, message): (BatchField, String)| fail(field, message);
-    let j = vector_of(&obj, BatchField::J).map_err(parse_fail)?;
-    let a = vector_of(&obj, BatchField::A).map_err(parse_fail)?;
-    let b = vector_of(&obj, BatchField::B).map_err(parse_fail)?;
+    let j = vector_of(obj, BatchField::J).map_err(parse_fail)?;
+    let a = vector_of(obj, BatchField::A).map_err(parse_fail)?;
+    let b = vector_of(obj, BatchField::B).map_err(parse_fail)?;
     let k_beta = match obj.get("k_beta") {
         None | Some(Value::Null) => None,
         Some(v) => Some(number_of(v).map_err(|m| fail(BatchField::KBeta, m))?),

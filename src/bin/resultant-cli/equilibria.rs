@@ -10,9 +10,9 @@ use resultant_toolkit::gyrostat::direct::{
     DirectSolution,
 };
 use resultant_toolkit::gyrostat::export::direct_attitudes;
+use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalAxes};
 use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};
-use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalAxes};
 use std::io::{BufRead, Write};
 use std::path::PathBuf;
 
@@ -237,13 +237,7 @@ pub fn run(a: &EquilibriaArgs) -> Result<(), CliError> {
             return Err(usage("--bifurcations takes --k-direction, not --k"));
         }
         let axes = user_axes(a)?;
-        return run_bifurcations(
-            &axes,
-            u,
-            a.kappa_max.as_deref(),
-            a.digits,
-            a.format,
-        );
+        return run_bifurcations(&axes, u, a.kappa_max.as_deref(), a.digits, a.format);
     }
     if a.inertia.is_some() {
         return run_in_axes(a);
@@ -400,9 +394,7 @@ fn inertia_batch_case(
     frames: &FrameOptions,
     allow_nonphysical: bool,
 ) -> Result<EquilibriaReport, Value> {
-    let input = |field: &str, m: String| {
-        json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}})
-    };
+    let input = |field: &str, m: String| json!({"ok": false, "error": {"kind": "input", "field": field, "message": m}});
     if v.get("J").is_some_and(|j| !j.is_null()) {
         return Err(input(
             "inertia",
@@ -422,7 +414,10 @@ fn inertia_batch_case(
                 )),
             })
             .collect::<Result<_, _>>()?,
-        Value::String(s) => s.split(',').map(|t| Number::Text(t.trim().into())).collect(),
+        Value::String(s) => s
+            .split(',')
+            .map(|t| Number::Text(t.trim().into()))
+            .collect(),
         _ => {
             return Err(input(
                 "inertia",
