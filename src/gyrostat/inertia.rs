@@ -96,7 +96,7 @@ fn err(kind: InertiaErrorKind, message: String) -> InertiaError {
 /// use resultant_toolkit::gyrostat::inertia::InertiaTensor;
 /// let t = InertiaTensor::from_numbers(["3", "1", "2", "0", "0", "0"].map(Into::into)).unwrap();
 /// let axes = t.principal().unwrap();
-/// assert_eq!(axes.moments().map(|m| m.to_string()), ["1", "2", "3"]);
+/// assert_eq!(axes.moments().each_ref().map(|m| m.to_string()), ["1", "2", "3"]);
 /// assert!(axes.kind().is_exact());
 /// ```
 ///
