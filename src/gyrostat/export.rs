@@ -275,8 +275,11 @@ pub fn apply_conventions(report: &mut SolveReport, solution: &Solution, options:
     let digits = solution.digits;
     let bits = bits_for(digits);
     let frame = options.frame;
+    // The exact enclosures (rational intervals, costly for float-path orientations) are needed
+    // only to rotate the quaternion into another frame or to compute Euler angles.
+    let need_enclosures = frame != OrbitalFrame::Vnc || options.euler.is_some();
     for (o, solved) in report.orientations.iter_mut().zip(&solution.orientations) {
-        let enclosure = solved.enclosures();
+        let enclosure = need_enclosures.then(|| solved.enclosures()).flatten();
         if frame != OrbitalFrame::Vnc {
             o.quaternion = match &enclosure {
                 Some(e) => {
