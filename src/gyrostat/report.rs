@@ -349,6 +349,57 @@ pub fn solve_json(problem: &Problem, digits: usize, k_beta: &Rational) -> Value 
     serde_json::to_value(report).expect("a solve report serialises")
 }
 
+/// One `--interval` count of `count --format json`: the distinct real roots of `R` in it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IntervalCount {
+    /// The interval as the user wrote it (`"[-inf, 0]"`).
+    pub interval: String,
+    /// The certified number of distinct real roots of `R` in it; `None` if `R` vanishes
+    /// identically or the resultant branch does not apply.
+    pub real_roots: Option<usize>,
+}
+
+/// The inputs echoed by `count --format json` (`J`, `a`, `b` as solved, exact strings).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CountInput {
+    /// The principal moments.
+    #[serde(rename = "J")]
+    pub j: [String; 3],
+    /// `a` as solved (after `--normalize`, the replacement).
+    pub a: [String; 3],
+    /// `b` as solved.
+    pub b: [String; 3],
+}
+
+/// `count --format json` for one case (the JSON contract of `docs/cli.md`, "count"): the
+/// certified counts, the roots inside condition (4) and in each `--interval`, the path that
+/// proved them and the inputs.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CountCaseReport {
+    /// Distinct real roots of `R` (`None`: `R` vanishes identically or does not apply).
+    pub real_roots: Option<usize>,
+    /// Orientations realising `b`.
+    pub orientations_b: usize,
+    /// Orientations realising the mirror `b'`.
+    pub orientations_mirror: usize,
+    /// `true` if a continuum of equilibria exists.
+    pub continuum: bool,
+    /// Distinct real roots inside the corrected region of condition (4).
+    pub real_roots_in_condition4: Option<usize>,
+    /// The `--interval` counts, in the order given.
+    pub intervals: Vec<IntervalCount>,
+    /// `"filter"` or `"exact"`.
+    pub path: &'static str,
+    /// Why the float filter declined (`None`: it did not, or it was switched off).
+    pub filter_declined: Option<String>,
+    /// The inputs as solved.
+    pub input: CountInput,
+    /// Notes (`--normalize`'s vector, the principal axes of an `--inertia` tensor), joined by
+    /// `"; "`; left out when there are none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
 /// The counts of `count --batch` (and `count --format json`'s core).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct CountReport {
@@ -460,6 +511,40 @@ pub fn count_report(problem: &Problem, id: Option<Value>) -> CountReport {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    /// `count --format json`'s contract (`docs/cli.md`): the keys in this order, `note` only
+    /// when there is one, undecided counts as `null`.
+    #[test]
+    fn count_case_report_is_the_count_json_contract() {
+        let three = |v: [&str; 3]| v.map(str::to_string);
+        let mut r = CountCaseReport {
+            real_roots: Some(4),
+            orientations_b: 2,
+            orientations_mirror: 2,
+            continuum: false,
+            real_roots_in_condition4: None,
+            intervals: vec![IntervalCount {
+                interval: "[-inf, 0]".into(),
+                real_roots: Some(0),
+            }],
+            path: "filter",
+            filter_declined: None,
+            input: CountInput {
+                j: three(["1", "2", "3"]),
+                a: three(["2/7", "3/7", "6/7"]),
+                b: three(["1/9", "4/9", "8/9"]),
+            },
+            note: None,
+        };
+        assert_eq!(
+            serde_json::to_string(&r).unwrap(),
+            r#"{"real_roots":4,"orientations_b":2,"orientations_mirror":2,"continuum":false,"real_roots_in_condition4":null,"intervals":[{"interval":"[-inf, 0]","real_roots":0}],"path":"filter","filter_declined":null,"input":{"J":["1","2","3"],"a":["2/7","3/7","6/7"],"b":["1/9","4/9","8/9"]}}"#
+        );
+        r.note = Some("a used = (..)".into());
+        assert!(serde_json::to_string(&r)
+            .unwrap()
+            .ends_with(r#""b":["1/9","4/9","8/9"]},"note":"a used = (..)"}"#));
+    }
 
     /// `CountReport::to_json_line` prints the bytes `serde_json` prints, over ids of every
     /// JSON kind (integers at the `i64`/`u64` edges, floats, strings that need escapes,

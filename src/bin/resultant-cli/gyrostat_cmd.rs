@@ -804,24 +804,41 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
     let condition4 = p.real_roots_in_condition4();
     match args.format {
         CaseFormat::Json => {
-            let ivs: Vec<_> = in_intervals
-                .iter()
-                .map(|(label, n)| json!({"interval": label, "real_roots": n}))
-                .collect();
+            use resultant_toolkit::gyrostat::report::{CountCaseReport, CountInput, IntervalCount};
             let zero = Rational::from(0u32);
             let input = resultant_toolkit::gyrostat::InputEcho::of(&p, &zero);
-            let mut out = json!({"real_roots": c.real_roots, "orientations_b": c.orientations_b,
-                   "orientations_mirror": c.orientations_mirror, "continuum": c.continuum,
-                   "real_roots_in_condition4": condition4, "intervals": ivs,
-                   "path": if args.no_filter || declined.is_some() { "exact" } else { "filter" },
-                   "filter_declined": declined.map(|w| w.to_string()),
-                   "input": {"J": input.j, "a": input.a, "b": input.b}});
-            let mut normalized = normalized_lines(&p);
-            normalized.extend(axes_note.clone());
-            if !normalized.is_empty() {
-                out["note"] = json!(normalized.join("; "));
-            }
-            println!("{out}");
+            let mut notes = normalized_lines(&p);
+            notes.extend(axes_note.clone());
+            let out = CountCaseReport {
+                real_roots: c.real_roots,
+                orientations_b: c.orientations_b,
+                orientations_mirror: c.orientations_mirror,
+                continuum: c.continuum,
+                real_roots_in_condition4: condition4,
+                intervals: in_intervals
+                    .iter()
+                    .map(|(label, n)| IntervalCount {
+                        interval: label.clone(),
+                        real_roots: *n,
+                    })
+                    .collect(),
+                path: if args.no_filter || declined.is_some() {
+                    "exact"
+                } else {
+                    "filter"
+                },
+                filter_declined: declined.map(|w| w.to_string()),
+                input: CountInput {
+                    j: input.j,
+                    a: input.a,
+                    b: input.b,
+                },
+                note: (!notes.is_empty()).then(|| notes.join("; ")),
+            };
+            println!(
+                "{}",
+                serde_json::to_string(&out).expect("the count report serialises")
+            );
         }
         CaseFormat::Text => {
             for line in normalized_lines(&p) {
