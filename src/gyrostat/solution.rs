@@ -228,6 +228,19 @@ impl Problem {
     /// Guarantee: `counts` is proved; every string of `printed` with `certified == true` is the
     /// correctly rounded value of the true quantity, the same on either [`SolvePath`].
     ///
+    /// Cost: the float filter answers most instances with float or short rational inputs in
+    /// microseconds (about 75 us per `float53` line of `solve --batch --digits 15` including
+    /// parsing and printing, `docs/performance.md`); the exact path (a declined instance, or
+    /// [`SolvePath::Exact`]) runs the resultant pipeline, whose cost grows with the bit size of
+    /// `J`, `a`, `b` (tens of microseconds to milliseconds for short rationals).
+    ///
+    /// Errors and panics: none. A [`Problem`] is validated when it is built, so every case has
+    /// an answer; a value whose enclosure cannot certify the digits asked for after
+    /// three exact refinements (each doubling the bits) is printed from its midpoint with
+    /// `certified == false`, never passed off as certified.
+    ///
+    /// # Examples
+    ///
     /// ```
     /// use resultant_toolkit::gyrostat::{InputOptions, Problem, ProvedBy, SolvePath, SolveRequest};
     /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
