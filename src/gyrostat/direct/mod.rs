@@ -331,6 +331,11 @@ impl DirectProblem {
             });
         };
         let prec = opts.bits.max(32);
+        let reconstructions: &[GenericReconstruction] = if dyadic {
+            &[dyadic::generic, reconstruct::generic]
+        } else {
+            &[reconstruct::generic]
+        };
         let mut out = Vec::new();
         for pt in &proj.points {
             let mut bits = prec;
@@ -343,23 +348,8 @@ impl DirectProblem {
                 // the dyadic reconstruction (the same enclosures, no gcds), else the rational
                 // one (a non-dyadic input, or a failed enclosure that the rational code then
                 // reports the same way)
-                let fast = if dyadic {
-                    dyadic::generic(
-                        &jd,
-                        &kd,
-                        &proj.t,
-                        &proj.s11,
-                        &proj.s10,
-                        &xi,
-                        pt.multiple,
-                        bits,
-                        &d,
-                    )
-                } else {
-                    None
-                };
-                if let Some(e) = fast.or_else(|| {
-                    reconstruct::generic(
+                if let Some(e) = reconstructions.iter().find_map(|generic| {
+                    generic(
                         &jd,
                         &kd,
                         &proj.t,
@@ -411,3 +401,17 @@ fn lcm(a: &Integer, b: &Integer) -> Integer {
     let g = Integer::from(a.unsigned_abs_ref().gcd(b.unsigned_abs_ref()));
     Integer::from((a * b).unsigned_abs_ref().clone()) / g
 }
+
+/// A reconstruction of the generic branch (`dyadic::generic`, `reconstruct::generic`: the same
+/// arguments, the same answer value for value, or `None`).
+type GenericReconstruction = fn(
+    &[Rational; 3],
+    &[Rational; 3],
+    &[[Integer; 3]; 3],
+    &crate::poly::ZPoly,
+    &crate::poly::ZPoly,
+    &RationalInterval,
+    bool,
+    u64,
+    &Rational,
+) -> Option<[Equilibrium; 2]>;
