@@ -87,7 +87,7 @@ fn main() {
                 for o in list {
                     for iv in float_values(o) {
                         ft += 1;
-                        let ok = certified_significant_f64(iv.lo, iv.hi, d).is_some();
+                        let ok = certified_significant_f64(iv.lo(), iv.hi(), d).is_some();
                         fv += usize::from(ok);
                         all &= ok;
                     }

@@ -27,8 +27,8 @@ fn instances(default: usize) -> usize {
 }
 
 fn meets(i: &Interval, r: &resultant_toolkit::exact::RationalInterval) -> bool {
-    let lo = f64_exact(i.lo).unwrap();
-    let hi = f64_exact(i.hi).unwrap();
+    let lo = f64_exact(i.lo()).unwrap();
+    let hi = f64_exact(i.hi()).unwrap();
     !(hi < r.lo || r.hi < lo)
 }
 

@@ -149,7 +149,7 @@ fn check(p: &Problem, k_beta: &Rational, t: &mut Tally) {
                 } else {
                     all[i] = false;
                 }
-                if let Some(s) = certified_significant_f64(fiv.lo, fiv.hi, d) {
+                if let Some(s) = certified_significant_f64(fiv.lo(), fiv.hi(), d) {
                     assert_eq!(want.as_ref(), Some(&s), "{p:?}: {fiv:?} at {d} digits");
                 }
             }

@@ -61,7 +61,7 @@ fn nu_atan_form_agrees_with_printed_tangent_form() {
         assert!(n.tan().intersects(&t), "I = {i}: {} vs {}", n.tan(), t);
         // nu > I on (0, 90): rho0 > 0, and nu < 90 deg
         let g = geometry(i).unwrap();
-        assert!(g.rho0.is_positive() && g.nu.hi < std::f64::consts::FRAC_PI_2);
+        assert!(g.rho0.is_positive() && g.nu.hi() < std::f64::consts::FRAC_PI_2);
     }
     // hand value: nu(45) = (45 + atan 2)/2 deg
     let n45 = nu(45.0).unwrap().mid().to_degrees();

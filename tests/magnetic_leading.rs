@@ -226,11 +226,11 @@ fn regime_24_is_large_at_the_papers_p_but_not_uniformly() {
     }
     let before = leading_order_regime(System::S24, 60.0, -1.7495).unwrap();
     let after = leading_order_regime(System::S24, 60.0, -1.7493).unwrap();
-    assert!(before.delta1().lo > 0.0 && after.delta1().hi < 0.0);
-    assert!(before.delta4().lo > 0.0 && after.delta4().hi < 0.0);
+    assert!(before.delta1().lo() > 0.0 && after.delta1().hi() < 0.0);
+    assert!(before.delta4().lo() > 0.0 && after.delta4().hi() < 0.0);
     let mid = leading_order_regime(System::S24, 60.0, -1.749345).unwrap();
     for d in [mid.delta1(), mid.delta4()] {
         assert!(d.mag() < 0.031 && d.mig() > 0.029, "{d:?}");
     }
-    assert!(mid.delta1().hi < 0.0 && mid.delta4().lo > 0.0);
+    assert!(mid.delta1().hi() < 0.0 && mid.delta4().lo() > 0.0);
 }

@@ -34,7 +34,7 @@
 //! ```
 //! use resultant_toolkit::interval::Interval;
 //! let third = Interval::point(1.0) / Interval::point(3.0);
-//! assert!(third.lo < third.hi);          // 1/3 is not a double: a proper enclosure
+//! assert!(third.lo() < third.hi());          // 1/3 is not a double: a proper enclosure
 //! assert_eq!(third.sign(), Some(1));     // but its sign is certain
 //! let s = Interval::pi().sin();          // sin(pi) = 0 is enclosed, sign undecided
 //! assert!(s.contains(0.0) && s.sign().is_none());
@@ -93,8 +93,9 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A closed interval `[lo, hi]` of reals with `f64` endpoints, `lo <= hi`.
 ///
-/// The fields are public for cheap construction and inspection; an interval with `lo > hi` or a
-/// NaN endpoint is not valid and must not be built by hand (use [`Interval::new`], which checks).
+/// The endpoints are private to the crate, so every interval a user holds came through a
+/// checked constructor ([`Interval::new`], [`Interval::point`], serde) or an operation that keeps
+/// `lo <= hi` with no NaN endpoint; read them with [`Interval::lo`] and [`Interval::hi`].
 ///
 /// Serde: `{"lo": .., "hi": ..}` as JSON numbers (an infinite end does not survive JSON, which
 /// has no infinity); reading checks `lo <= hi` and rejects NaN. `Display`: `[lo, hi]` in
@@ -103,9 +104,9 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 #[serde(try_from = "IntervalRepr", into = "IntervalRepr")]
 pub struct Interval {
     /// Lower endpoint (may be `-inf`).
-    pub lo: f64,
+    pub(crate) lo: f64,
     /// Upper endpoint (may be `+inf`).
-    pub hi: f64,
+    pub(crate) hi: f64,
 }
 
 /// The serde form of an [`Interval`] (`{"lo", "hi"}`).
@@ -192,6 +193,18 @@ impl Interval {
         hi: f64::INFINITY,
     };
 
+    /// The lower endpoint (may be `-inf`, never NaN).
+    #[inline(always)]
+    pub fn lo(&self) -> f64 {
+        self.lo
+    }
+
+    /// The upper endpoint (may be `+inf`, never NaN).
+    #[inline(always)]
+    pub fn hi(&self) -> f64 {
+        self.hi
+    }
+
     /// The interval `[lo, hi]`; `None` if an endpoint is NaN or `lo > hi`.
     ///
     /// ```
@@ -223,7 +236,7 @@ impl Interval {
     /// ```
     /// use resultant_toolkit::{exact::ratio, interval::Interval};
     /// let t = Interval::from_rational(&ratio(1, 3));
-    /// assert_eq!(t.lo.next_up(), t.hi);
+    /// assert_eq!(t.lo().next_up(), t.hi());
     /// ```
     pub fn from_rational(q: &Rational) -> Interval {
         let (lo, hi) = rational_to_f64_bracket(q);
@@ -381,7 +394,7 @@ impl Interval {
     /// use resultant_toolkit::interval::Interval;
     /// let x = Interval::new(-2.0, 1.0).unwrap();
     /// let y = x.powi(2);
-    /// assert!(y.lo == 0.0 && y.contains(4.0));
+    /// assert!(y.lo() == 0.0 && y.contains(4.0));
     /// ```
     pub fn powi(&self, n: i32) -> Interval {
         if n == 0 {

@@ -208,7 +208,7 @@ pub enum RealRootWidth {
 /// let mut roots = certify_roots_midrad_with(&mid, &rad, RealRootWidth::Disc).unwrap();
 /// let disc = roots.real[1];
 /// tighten_real_roots(&mid, &rad, &mut roots);
-/// assert!(disc.lo <= roots.real[1].lo && roots.real[1].hi <= disc.hi);
+/// assert!(disc.lo() <= roots.real[1].lo() && roots.real[1].hi() <= disc.hi());
 /// assert!(roots.real[1].contains(2f64.sqrt()));
 /// ```
 pub fn certify_roots_midrad_with(
