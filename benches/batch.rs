@@ -10,7 +10,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use resultant_toolkit::gyrostat::batch_line::parse_batch_line;
+use resultant_toolkit::gyrostat::parse_batch_line;
 use resultant_toolkit::gyrostat::{
     count_report, solve_report, InputOptions, ReportOptions, ResultantDetail, SolveRequest,
 };

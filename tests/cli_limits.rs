@@ -9,7 +9,7 @@
 //! cargo test --release --test cli_limits -- --nocapture
 //! ```
 
-use resultant_toolkit::gyrostat::batch_line::{MAX_BATCH_NUMBER_DIGITS, MAX_LINE_BYTES};
+use resultant_toolkit::gyrostat::{MAX_BATCH_NUMBER_DIGITS, MAX_LINE_BYTES};
 use serde_json::Value;
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Child, Command, Stdio};

@@ -17,7 +17,7 @@ use common::random_problem;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use resultant_toolkit::exact::{parse_number, rational_to_f64_nearest};
-use resultant_toolkit::gyrostat::export::bits_for;
+use resultant_toolkit::gyrostat::bits_for;
 use resultant_toolkit::gyrostat::{
     apply_conventions, apply_export, solve_report, EulerSequence, FrameOptions, InputOptions,
     Orbit, OrbitalFrame, Problem, QuaternionOrder, ReportOptions, ResultantDetail, SolveReport,

@@ -614,8 +614,8 @@ fn direct_problem_with_a_tensor_matches_the_diagonal_case_under_random_rational_
 
 #[test]
 fn a_batch_line_with_inertia_is_the_principal_problem_and_its_rotation() {
-    use resultant_toolkit::gyrostat::batch_line::{parse_batch_line, BatchField};
     use resultant_toolkit::gyrostat::InputOptions;
+    use resultant_toolkit::gyrostat::{parse_batch_line, BatchField};
     let case = parse_batch_line(
         r#"{"id": 9, "inertia": ["2", "2", "3", "1/2", "0", "0"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/9"], "k_beta": "1/3"}"#,
         InputOptions::default(),

@@ -64,10 +64,10 @@ mod batch {
     // (500 cases each: these run the exact unit checks on every case)
     use proptest::prelude::*;
     use resultant_toolkit::exact::{parse_number, FLOAT_UNIT_TOLERANCE};
-    use resultant_toolkit::gyrostat::batch_line::{
+    use resultant_toolkit::gyrostat::InputOptions;
+    use resultant_toolkit::gyrostat::{
         parse_batch_line, read_bounded_line, BatchField, BatchLine, MAX_BATCH_NUMBER_DIGITS,
     };
-    use resultant_toolkit::gyrostat::InputOptions;
     use std::io::Cursor;
 
     fn lines(data: &[u8], limit: usize) -> Vec<BatchLine> {
@@ -266,7 +266,7 @@ fn the_mpoly_corpus_replays() {
 
 #[test]
 fn the_batch_line_corpus_replays() {
-    use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, MAX_LINE_BYTES};
+    use resultant_toolkit::gyrostat::{read_bounded_line, MAX_LINE_BYTES};
     for data in corpus("batch_line") {
         let mut r = std::io::Cursor::new(data);
         while let Some(l) = read_bounded_line(&mut r, MAX_LINE_BYTES).unwrap() {
@@ -290,7 +290,7 @@ fn the_batch_line_corpus_replays() {
 /// a slow solve. The limit now holds for the replacement too, as a `not_unit` error.
 #[test]
 fn normalizing_cannot_smuggle_long_numbers_past_the_size_limit() {
-    use resultant_toolkit::gyrostat::batch_line::{parse_batch_line, BatchField};
+    use resultant_toolkit::gyrostat::{parse_batch_line, BatchField};
     let line = format!(
         r#"{{"id": "worked", "J": ["1", "2", "3"], "a": ["2/7", "3/7", "6/7"], "b": ["1/9", "4/9", "8/{}9"]}}"#,
         "5".repeat(71)

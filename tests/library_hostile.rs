@@ -8,13 +8,15 @@
 //! vector is exactly unit). The whole file runs in a few seconds in release.
 
 use proptest::prelude::*;
+use resultant_toolkit::error::AlgebraError;
 use resultant_toolkit::exact::{norm_squared, Rational};
 use resultant_toolkit::gyrostat::{
     GridKind, InputOptions, Number, Problem, SweepConfig, SweepTarget,
 };
 use resultant_toolkit::magnetic::{classify, regime, Criterion, System};
+use resultant_toolkit::poly::Ring;
 use resultant_toolkit::poly::{parse_mpoly, parse_qpoly, parse_zpoly, MPoly, UPoly, ZPoly};
-use resultant_toolkit::resultant::try_resultant;
+use resultant_toolkit::resultant::{bareiss_determinant, try_resultant};
 use resultant_toolkit::roots::{
     count_distinct_real_roots, count_real_roots, descartes_variations, real_roots,
     sturm_habicht_count, Interval, RootOptions,
@@ -183,6 +185,25 @@ fn huge_degrees_are_refused_or_handled() {
     assert!(real_roots(&z, &Interval::real_line(), &RootOptions::default()).is_err());
     let zero = UPoly::<MPoly>::zero();
     assert!(try_resultant(&zero, &f).unwrap().is_zero());
+    // the generic algorithms multiply through the fallible Ring operations: a Bareiss
+    // determinant whose products pass the limit is a typed error, not a panic
+    let m = vec![
+        vec![mono("y", 40000), mono("x", 1)],
+        vec![mono("x", 1), mono("y", 40000)],
+    ];
+    assert!(matches!(
+        bareiss_determinant(m),
+        Err(AlgebraError::LimitExceeded { .. })
+    ));
+    let small = vec![
+        vec![mono("y", 2), mono("x", 1)],
+        vec![mono("x", 1), mono("y", 2)],
+    ];
+    let det = bareiss_determinant(small).unwrap();
+    assert_eq!(det, mono("y", 4).sub(&mono("x", 2)));
+    assert!(mono("y", 40000).try_mul(&mono("y", 40000)).is_err());
+    assert!(mono("y", 40000).try_pow(2).is_err());
+    assert_eq!(mono("y", 2).try_pow(3).unwrap(), mono("y", 6));
 }
 
 proptest! {

@@ -18,7 +18,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyInt, PyString, PyTuple};
 use rayon::prelude::*;
 use resultant_toolkit::exact::{parse_number, rational_to_f64_nearest, Rational};
-use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
+use resultant_toolkit::gyrostat::check_number_sizes;
 use resultant_toolkit::gyrostat::{
     solve_report, Counts, Grid, GridKind, InputError, InputOptions, Number, Problem, ReportOptions,
     ResultantDetail, Shard, SolvePath, SolveRequest, SweepConfig, SweepError, SweepRecord,
@@ -108,7 +108,7 @@ fn vector3(py: Python<'_>, field: &str, obj: &Bound<'_, PyAny>) -> PyResult<[Num
     }
     let v: [Number; 3] = out.try_into().expect("three components");
     // the CLI's size limit: a 10,000-digit input would run for hours
-    check_number_sizes(&v).map_err(|m| input_error(py, field, "parse", m))?;
+    check_number_sizes(&v).map_err(|e| input_error(py, field, "parse", e.to_string()))?;
     Ok(v)
 }
 

@@ -9,6 +9,7 @@ mod convert;
 mod decimal;
 mod decimal_fast;
 mod parse;
+pub(crate) mod qsqrt;
 mod rational_interval;
 pub mod serde_rational;
 mod unit;

@@ -55,7 +55,7 @@
 //! decimal string instead.
 //!
 //! ```
-//! use resultant_toolkit::gyrostat::batch_line::{parse_batch_line, BatchField};
+//! use resultant_toolkit::gyrostat::{parse_batch_line, BatchField};
 //! use resultant_toolkit::gyrostat::InputOptions;
 //!
 //! let case = parse_batch_line(
@@ -131,7 +131,7 @@ impl BatchLine {
 /// [`BatchLine::Text`] (so `\r\n` line ends work).
 ///
 /// ```
-/// use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, BatchLine};
+/// use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine};
 /// let mut input = std::io::Cursor::new(b"ok\r\n0123456789\n\xff\nlast".to_vec());
 /// let mut lines = Vec::new();
 /// while let Some(l) = read_bounded_line(&mut input, 4).unwrap() {
@@ -373,7 +373,7 @@ fn k_beta_of(v: Option<&Number>) -> Result<Rational, String> {
         Some(Number::Float(x)) => f64_exact(*x).ok_or_else(|| "not finite".to_string())?,
         Some(Number::Exact(q)) => q.clone(),
     };
-    check_size(&q)?;
+    check_size(&q).map_err(|e| e.to_string())?;
     Ok(q)
 }
 
@@ -411,18 +411,57 @@ fn double_within_size(x: f64) -> bool {
     }
 }
 
+/// A number over the size limit: which part of its exact value has how many decimal digits
+/// (more than [`MAX_BATCH_NUMBER_DIGITS`]). `Display`: `the exact value has a 150-digit
+/// numerator; inputs accept at most ...`, preceded by `component i: ` when [`component`] is
+/// set.
+///
+/// [`component`]: NumberSizeError::component
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NumberSizeError {
+    /// The component of the vector (1-based), when the number is one.
+    pub component: Option<usize>,
+    /// `"numerator"` or `"denominator"`.
+    pub part: &'static str,
+    /// Its decimal digits (more than [`MAX_BATCH_NUMBER_DIGITS`]).
+    pub digits: usize,
+}
+
+impl NumberSizeError {
+    /// The message without the component prefix.
+    fn detail(&self) -> String {
+        format!(
+            "the exact value has a {}-digit {}; inputs accept at most \
+             {MAX_BATCH_NUMBER_DIGITS} digits in each numerator and denominator (the solving \
+             time grows quickly with the size of the numbers)",
+            self.digits, self.part
+        )
+    }
+}
+
+impl std::fmt::Display for NumberSizeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.component {
+            Some(i) => write!(f, "component {i}: {}", self.detail()),
+            None => f.write_str(&self.detail()),
+        }
+    }
+}
+
+impl std::error::Error for NumberSizeError {}
+
 /// Checks the size of one exact value against [`MAX_BATCH_NUMBER_DIGITS`].
-fn check_size(q: &Rational) -> Result<(), String> {
+fn check_size(q: &Rational) -> Result<(), NumberSizeError> {
     for (part, n) in [
         ("numerator", q.numerator_ref()),
         ("denominator", q.denominator_ref()),
     ] {
-        if let Some(d) = too_many_digits(n) {
-            return Err(format!(
-                "the exact value has a {d}-digit {part}; inputs accept at most \
-                 {MAX_BATCH_NUMBER_DIGITS} digits in each numerator and denominator (the solving \
-                 time grows quickly with the size of the numbers)"
-            ));
+        if let Some(digits) = too_many_digits(n) {
+            return Err(NumberSizeError {
+                component: None,
+                part,
+                digits,
+            });
         }
     }
     Ok(())
@@ -435,13 +474,15 @@ fn check_size(q: &Rational) -> Result<(), String> {
 /// ...`).
 ///
 /// ```
-/// use resultant_toolkit::gyrostat::{batch_line::check_number_sizes, Number};
+/// use resultant_toolkit::gyrostat::{check_number_sizes, Number};
 /// let ok = ["1", "2/3", "0.5"].map(|s| Number::Text(s.into()));
 /// assert!(check_number_sizes(&ok).is_ok());
 /// let big = ["1", &"9".repeat(150), "2"].map(|s| Number::Text(s.to_string()));
-/// assert!(check_number_sizes(&big).unwrap_err().starts_with("component 2: the exact value has a 150-digit numerator"));
+/// let err = check_number_sizes(&big).unwrap_err();
+/// assert_eq!((err.component, err.part, err.digits), (Some(2), "numerator", 150));
+/// assert!(err.to_string().starts_with("component 2: the exact value has a 150-digit numerator"));
 /// ```
-pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
+pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), NumberSizeError> {
     for (i, c) in v.iter().enumerate() {
         let q = match c {
             Number::Text(s) => parse_number(s).ok(),
@@ -450,7 +491,10 @@ pub fn check_number_sizes(v: &[Number; 3]) -> Result<(), String> {
             Number::Exact(q) => Some(q.clone()),
         };
         if let Some(q) = q {
-            check_size(&q).map_err(|m| format!("component {}: {m}", i + 1))?;
+            check_size(&q).map_err(|e| NumberSizeError {
+                component: Some(i + 1),
+                ..e
+            })?;
         }
     }
     Ok(())
@@ -518,17 +562,15 @@ fn inertia_line(obj: &Value, options: InputOptions) -> Result<BatchCase, BatchLi
     }
     for (half, three) in c.chunks(3).enumerate() {
         let three: [Number; 3] = std::array::from_fn(|i| three[i].clone());
-        check_number_sizes(&three).map_err(|m| {
-            // renumber "component i" to the tensor's component
-            let m = match m.strip_prefix("component ") {
-                Some(rest) => {
-                    let (n, tail) = rest.split_once(':').unwrap_or(("1", rest));
-                    let n: usize = n.parse().unwrap_or(1);
-                    format!("component {}:{tail}", n + 3 * half)
+        check_number_sizes(&three).map_err(|e| {
+            // renumber the component to the tensor's
+            parse(
+                NumberSizeError {
+                    component: e.component.map(|n| n + 3 * half),
+                    ..e
                 }
-                None => m,
-            };
-            parse(m)
+                .to_string(),
+            )
         })?;
     }
     let allow = match obj.get("allow_nonphysical") {
@@ -569,7 +611,7 @@ fn inertia_line(obj: &Value, options: InputOptions) -> Result<BatchCase, BatchLi
     );
     let raw = raw_line_from(&rest)?;
     for (field, v) in [(BatchField::A, &raw.a), (BatchField::B, &raw.b)] {
-        check_number_sizes(v).map_err(|m| fail(InputErrorKind::Parse, field, m))?;
+        check_number_sizes(v).map_err(|e| fail(InputErrorKind::Parse, field, e.to_string()))?;
     }
     let problem = axes
         .problem(raw.a, raw.b, options)
@@ -677,7 +719,7 @@ fn validate(raw: RawLine, options: InputOptions) -> Result<BatchCase, BatchLineE
         (BatchField::A, &a),
         (BatchField::B, &b),
     ] {
-        check_number_sizes(v).map_err(|m| fail(InputErrorKind::Parse, field, m))?;
+        check_number_sizes(v).map_err(|e| fail(InputErrorKind::Parse, field, e.to_string()))?;
     }
     let problem = Problem::from_numbers(j, a, b, options)
         .map_err(|e| fail(e.kind, e.field.into(), e.message))?;
@@ -706,8 +748,10 @@ fn check_replacements(problem: &Problem, id: &Value) -> Result<(), BatchLineErro
                 _ => problem.b(),
             };
             for (i, q) in v.iter().enumerate() {
-                check_size(q).map_err(|m| {
-                    let m = m.replacen("the exact value", "its exact unit replacement", 1);
+                check_size(q).map_err(|e| {
+                    let m =
+                        e.to_string()
+                            .replacen("the exact value", "its exact unit replacement", 1);
                     BatchLineError {
                         id: id.clone(),
                         kind: InputErrorKind::NotUnit,

@@ -472,7 +472,7 @@ pub fn dcm_from_axes<T: Clone>(
 /// The negation of a printed decimal: the rounding of `-x` is minus the rounding of `x`
 /// (rounding to nearest, ties to even, is odd-symmetric), so a certified string stays
 /// certified. Zero stays `0`.
-pub fn negate_decimal(s: &str) -> String {
+pub(crate) fn negate_decimal(s: &str) -> String {
     if let Some(rest) = s.strip_prefix('-') {
         return rest.to_string();
     }
@@ -577,7 +577,7 @@ fn atan2(y: Interval, x: Interval) -> Option<Interval> {
 }
 
 /// The enclosure of a rational interval with `f64` ends (rounded outward).
-pub fn to_f64_interval(v: &RationalInterval) -> Interval {
+pub(crate) fn to_f64_interval(v: &RationalInterval) -> Interval {
     Interval {
         lo: rational_to_f64_floor(&v.lo),
         hi: rational_to_f64_ceil(&v.hi),
@@ -623,7 +623,7 @@ pub fn euler_angles_deg(
 
 /// The certified decimal of an `f64` enclosure (as many of `digits` significant digits as it
 /// certifies; see [`crate::gyrostat::direct::report::decimal`]).
-pub fn decimal_of_interval(v: &Interval, digits: usize) -> String {
+pub(crate) fn decimal_of_interval(v: &Interval, digits: usize) -> String {
     match of_interval(v) {
         Some(r) => super::direct::report::decimal(&r, digits),
         None => "undecided".into(),

@@ -17,18 +17,18 @@
 //! assert_eq!((counts.orientations_b, counts.orientations_mirror), (2, 2));
 //! ```
 
-pub mod batch_line;
+mod batch_line;
 mod circle;
 pub mod direct;
-pub mod export;
+mod export;
 mod fast;
 mod fast_precise;
 mod frame;
-pub mod frames;
+mod frames;
 pub mod inertia;
 mod input;
 mod regions;
-pub mod report;
+mod report;
 mod roots_bridge;
 mod solution;
 mod solve;
@@ -37,18 +37,30 @@ mod sweep;
 mod symbolic;
 mod system;
 
-pub use batch_line::{parse_batch_line, BatchCase, BatchLineError};
+pub use batch_line::{
+    check_number_sizes, parse_batch_line, read_bounded_line, BatchCase, BatchField, BatchLine,
+    BatchLineError, NumberSizeError, MAX_BATCH_NUMBER_DIGITS, MAX_LINE_BYTES,
+};
 pub use circle::Circle;
-pub use export::{apply_conventions, apply_export, ExportError, ExportReport, Orbit};
+pub use export::{
+    apply_conventions, apply_conventions_direct, apply_export, bits_for, direct_attitudes,
+    export_csv_header, export_csv_rows, inertial_quaternion, Attitude, ExportError, ExportReport,
+    Orbit, EARTH_RADIUS_KM, MAX_ECCENTRICITY, MU_EARTH_KM3_S2,
+};
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};
 pub use frame::{gyrostatic_moment, max_residual, IVec3, Vec3};
-pub use frames::{Conventions, EulerSequence, FrameOptions, OrbitalFrame, QuaternionOrder};
+pub use frames::{
+    dcm_from_axes, euler_angles_deg, frame_axes_in_body, frame_quaternion, quaternion_product,
+    ConventionError, Conventions, EulerSequence, FrameOptions, OrbitalFrame, OrientationEnclosure,
+    QuaternionOrder,
+};
 pub use input::Symmetry;
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
-    add_stability, count_report, solve_json, solve_report, CountReport, CountsReport, InputEcho,
-    OrientationReport, ReportOptions, ResultantDetail, ResultantReport, SolveReport,
+    add_stability, count_report, solve_json, solve_report, CountCaseReport, CountInput,
+    CountReport, CountsReport, InputEcho, IntervalCount, OrientationReport, ReportOptions,
+    ResultantDetail, ResultantReport, SolveReport,
 };
 pub use solution::{
     PrintedOrientation, ProvedBy, Solution, SolvePath, SolveRequest, SolvedOrientation,

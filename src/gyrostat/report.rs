@@ -130,11 +130,11 @@ pub struct OrientationReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stability: Option<Value>,
     /// The DCM of the body relative to the report's frame (`--frame`): rows are body axes in
-    /// frame coordinates ([`frames::dcm_from_axes`](super::frames::dcm_from_axes)).
+    /// frame coordinates ([`frames::dcm_from_axes`](super::dcm_from_axes)).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dcm: Option<[[String; 3]; 3]>,
     /// Euler angles in degrees relative to the report's frame (`--euler`), in the printed order
-    /// of [`EulerSequence`](super::frames::EulerSequence); `null` for an undecided angle.
+    /// of [`EulerSequence`](super::EulerSequence); `null` for an undecided angle.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub euler_deg: Option<[Option<String>; 3]>,
     /// Initial conditions for a simulator (`solve --export`, [`super::export`]).
@@ -262,13 +262,22 @@ fn notes(p: &Problem, solution: &Solution) -> Option<String> {
     }
     let digits = solution.digits.min(20);
     for r in &solution.spurious_roots {
-        if let RootKind::Spurious(reason) = r.kind {
-            let y = certified_significant(&r.y.lo, &r.y.hi, digits)
-                .unwrap_or_else(|| format_significant(&r.y.midpoint(), digits));
-            notes.push(format!(
-                "R has a real root y = {y} (multiplicity {}) that gives no generic-branch orientation: {reason}",
+        let y = || {
+            certified_significant(&r.y.lo, &r.y.hi, digits)
+                .unwrap_or_else(|| format_significant(&r.y.midpoint(), digits))
+        };
+        match r.kind {
+            RootKind::Spurious(reason) => notes.push(format!(
+                "R has a real root y = {} (multiplicity {}) that gives no generic-branch orientation: {reason}",
+                y(),
                 r.multiplicity
-            ));
+            )),
+            RootKind::Undecided(reason) => notes.push(format!(
+                "R has a real root y = {} (multiplicity {}) whose orientations are missing from the list: {reason}",
+                y(),
+                r.multiplicity
+            )),
+            RootKind::Orientations(_) => {}
         }
     }
     (!notes.is_empty()).then(|| notes.join("; "))

@@ -71,14 +71,6 @@ pub fn try_refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> Result<IsolatedR
     Ok(out)
 }
 
-/// [`try_refine`] for callers that hold the precondition: on the error (which an isolating
-/// interval of a square-free `p` cannot produce) the interval is returned unrefined, so
-/// such a caller must not rely on the width. New code should call [`try_refine`]; the callers
-/// in `solve.rs` are still to be switched (issue 17).
-pub fn refine(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
-    try_refine(p, root, bits).unwrap_or_else(|_| root.clone())
-}
-
 /// Bisection with exact signs, for an interval that is not a dyadic cell.
 fn bisect(p: &ZPoly, root: &IsolatedRoot, bits: u64) -> IsolatedRoot {
     let (mut lo, mut hi) = (root.lo.clone(), root.hi.clone());

@@ -202,8 +202,10 @@ pub struct Solution {
     /// `true` if some circle of frames is a continuum of equilibria (the counts and the list
     /// then hold only the isolated ones).
     pub continuum: bool,
-    /// The real roots of `R` that yield no orientation, with the reason (exact path only: when
-    /// the filter answers there are none).
+    /// The real roots of `R` that yield no orientation, with the reason
+    /// ([`RootKind::Spurious`]), and any whose orientations were not reconstructed
+    /// ([`RootKind::Undecided`]: the list then misses them, and the report's notes say so).
+    /// Exact path only: when the filter answers there are none.
     pub spurious_roots: Vec<RootOfR>,
 }
 
@@ -349,7 +351,7 @@ fn exact_orientations(
         if printed.iter().all(|o| o.certified) || refinements == EXACT_REFINEMENTS {
             let spurious = roots
                 .into_iter()
-                .filter(|r| matches!(r.kind, RootKind::Spurious(_)))
+                .filter(|r| matches!(r.kind, RootKind::Spurious(_) | RootKind::Undecided(_)))
                 .collect();
             let list = list.into_iter().map(SolvedOrientation::Exact).collect();
             return (list, printed, continuum, spurious);

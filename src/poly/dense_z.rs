@@ -6,7 +6,7 @@ use super::modular::{coprime_mod, squarefree_mod};
 use crate::error::AlgebraError;
 use crate::exact::traits::SignificantBits;
 use crate::exact::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
-use crate::exact::{Integer, Natural, Rational};
+use crate::exact::{Integer, Natural, Rational, RationalInterval};
 use std::cmp::Ordering;
 
 /// Dense polynomial with integer coefficients.
@@ -390,6 +390,28 @@ impl QPoly {
     /// The exact value at a rational.
     pub fn eval_rational(&self, x: &Rational) -> Rational {
         self.eval(x)
+    }
+
+    /// An enclosure of `{p(x) : x in X}` by Horner's scheme in exact rational interval
+    /// arithmetic ([`RationalInterval`]): it contains every value (each operation encloses its
+    /// exact range), and it is the point `p(x)` when `X` is the point `x`. Overestimation grows
+    /// with the width of `X` (the dependency effect), so callers refine `X` until a sign is
+    /// decided.
+    ///
+    /// ```
+    /// use resultant_toolkit::exact::{Rational, RationalInterval};
+    /// use resultant_toolkit::poly::QPoly;
+    /// let p = QPoly::new(vec![Rational::from(-2), Rational::from(0u32), Rational::from(1u32)]);
+    /// let x = RationalInterval::new(Rational::from(1u32), Rational::from(2u32));
+    /// let v = p.eval_interval(&x); // x^2 - 2 on [1, 2]
+    /// assert!(v.lo <= Rational::from(-1) && v.hi >= Rational::from(2u32));
+    /// ```
+    pub fn eval_interval(&self, x: &RationalInterval) -> RationalInterval {
+        let mut acc = RationalInterval::point(Rational::from(0u32));
+        for c in self.coeffs().iter().rev() {
+            acc = acc.mul(x).add(&RationalInterval::point(c.clone()));
+        }
+        acc
     }
 }
 

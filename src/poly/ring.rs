@@ -65,6 +65,39 @@ pub trait Ring: Clone + PartialEq + Debug {
     fn limit_degree(&self) -> u64 {
         0
     }
+    /// `self * other`, or [`AlgebraError::LimitExceeded`] when the product could pass
+    /// [`Ring::DEGREE_LIMIT`] (the sum of the two [`Ring::limit_degree`]s bounds the product's:
+    /// a sum of products of terms has at most that degree). The fallible form of
+    /// [`Ring::mul_ref`], which panics there; the generic algorithms (Bareiss, the
+    /// subresultant chain) multiply through it, so a hostile input gives a typed error.
+    fn try_mul(&self, other: &Self) -> Result<Self, AlgebraError> {
+        if let Some(limit) = Self::DEGREE_LIMIT {
+            let d = self.limit_degree().saturating_add(other.limit_degree());
+            if d > limit {
+                return Err(AlgebraError::LimitExceeded {
+                    what: "total degree of a product",
+                    value: usize::try_from(d).unwrap_or(usize::MAX),
+                    limit: usize::try_from(limit).unwrap_or(usize::MAX),
+                });
+            }
+        }
+        Ok(self.mul_ref(other))
+    }
+    /// `self^e`, or [`AlgebraError::LimitExceeded`] when `e` times [`Ring::limit_degree`]
+    /// passes [`Ring::DEGREE_LIMIT`]: the fallible form of [`Ring::pow`].
+    fn try_pow(&self, e: u64) -> Result<Self, AlgebraError> {
+        if let Some(limit) = Self::DEGREE_LIMIT {
+            let d = self.limit_degree().saturating_mul(e);
+            if d > limit {
+                return Err(AlgebraError::LimitExceeded {
+                    what: "total degree of a power",
+                    value: usize::try_from(d).unwrap_or(usize::MAX),
+                    limit: usize::try_from(limit).unwrap_or(usize::MAX),
+                });
+            }
+        }
+        Ok(self.pow(e))
+    }
     /// `self^e` by repeated squaring.
     fn pow(&self, mut e: u64) -> Self {
         let mut base = self.clone();

@@ -50,8 +50,8 @@ pub fn bareiss_determinant<R: Ring>(mut m: Vec<Vec<R>>) -> Result<R, AlgebraErro
         for row in bottom.iter_mut() {
             for j in k + 1..n {
                 let t = row[j]
-                    .mul_ref(&pivot_row[k])
-                    .sub_ref(&row[k].mul_ref(&pivot_row[j]));
+                    .try_mul(&pivot_row[k])?
+                    .sub_ref(&row[k].try_mul(&pivot_row[j])?);
                 row[j] = t.div_exact(&prev)?;
             }
             row[k] = R::zero();

@@ -53,9 +53,9 @@ impl<R: Ring> SubresultantChain<R> {
         let mut subres = vec![UPoly::zero(); len];
         let lcq = q_poly.leading_coeff();
         if p > q {
-            subres[q] = q_poly.scale(&lcq.pow((p - q - 1) as u64));
+            subres[q] = q_poly.scale(&lcq.try_pow((p - q - 1) as u64)?);
         }
-        let mut s = lcq.pow((p - q) as u64);
+        let mut s = lcq.try_pow((p - q) as u64)?;
         let mut a = q_poly.clone();
         let mut b = p_poly.pseudo_rem(&q_poly.neg())?;
         while let Some(e) = b.degree() {
@@ -117,9 +117,9 @@ fn lazard<R: Ring>(x: &R, y: &R, n: u64) -> Result<R, AlgebraError> {
     let mut rest = n - a;
     while a > 1 {
         a /= 2;
-        c = c.mul_ref(&c).div_exact(y)?;
+        c = c.try_mul(&c)?.div_exact(y)?;
         if rest >= a {
-            c = c.mul_ref(x).div_exact(y)?;
+            c = c.try_mul(x)?.div_exact(y)?;
             rest -= a;
         }
     }
@@ -255,10 +255,10 @@ pub fn try_resultant<R: Ring>(f: &UPoly<R>, g: &UPoly<R>) -> Result<R, AlgebraEr
     };
     super::degree_guard(f, n, g, m)?;
     if m == 0 {
-        return Ok(f.leading_coeff().pow(n as u64));
+        return f.leading_coeff().try_pow(n as u64);
     }
     if n == 0 {
-        return Ok(g.leading_coeff().pow(m as u64));
+        return g.leading_coeff().try_pow(m as u64);
     }
     if m < n {
         let r = try_resultant(g, f)?;

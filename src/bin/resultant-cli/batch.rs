@@ -9,7 +9,7 @@
 //! [`MAX_LINE_BYTES`]).
 
 use crate::CliError;
-use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
+use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
 use resultant_toolkit::gyrostat::{BatchCase, InputOptions};
 use std::collections::BTreeMap;
 use std::io::{BufReader, Read, Write};

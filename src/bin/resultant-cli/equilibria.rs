@@ -9,7 +9,7 @@ use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
     DirectSolution,
 };
-use resultant_toolkit::gyrostat::export::direct_attitudes;
+use resultant_toolkit::gyrostat::direct_attitudes;
 use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalAxes};
 use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};

@@ -6,8 +6,7 @@
 use crate::{usage, CliError, OutputFormat};
 use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{parse_number, Rational};
-use resultant_toolkit::gyrostat::batch_line::check_number_sizes;
-use resultant_toolkit::gyrostat::export::{bits_for, export_csv_header, export_csv_rows};
+use resultant_toolkit::gyrostat::check_number_sizes;
 use resultant_toolkit::gyrostat::{
     add_stability, apply_conventions, apply_export, count_report,
     inertia::{InertiaTensor, PrincipalAxes},
@@ -15,6 +14,7 @@ use resultant_toolkit::gyrostat::{
     InputOptions, Moments, Number, Orbit, OrbitalFrame, Problem, QuaternionOrder, ReportOptions,
     ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem, UnitStatus,
 };
+use resultant_toolkit::gyrostat::{bits_for, export_csv_header, export_csv_rows};
 use resultant_toolkit::poly::MPoly;
 use resultant_toolkit::roots::{Bound, Interval as RootInterval};
 use serde_json::{json, Value};
@@ -172,17 +172,17 @@ impl CaseArgs {
 
 fn parse_frame(s: &str) -> Result<OrbitalFrame, String> {
     s.parse()
-        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+        .map_err(|e: resultant_toolkit::gyrostat::ConventionError| e.to_string())
 }
 
 fn parse_order(s: &str) -> Result<QuaternionOrder, String> {
     s.parse()
-        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+        .map_err(|e: resultant_toolkit::gyrostat::ConventionError| e.to_string())
 }
 
 fn parse_euler(s: &str) -> Result<EulerSequence, String> {
     s.parse()
-        .map_err(|e: resultant_toolkit::gyrostat::frames::ConventionError| e.to_string())
+        .map_err(|e: resultant_toolkit::gyrostat::ConventionError| e.to_string())
 }
 
 /// The attitude conventions of the output (`docs/conventions.md`), shared by `solve`,
@@ -804,7 +804,7 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
     let condition4 = p.real_roots_in_condition4();
     match args.format {
         CaseFormat::Json => {
-            use resultant_toolkit::gyrostat::report::{CountCaseReport, CountInput, IntervalCount};
+            use resultant_toolkit::gyrostat::{CountCaseReport, CountInput, IntervalCount};
             let zero = Rational::from(0u32);
             let input = resultant_toolkit::gyrostat::InputEcho::of(&p, &zero);
             let mut notes = normalized_lines(&p);

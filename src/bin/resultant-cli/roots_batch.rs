@@ -10,7 +10,7 @@
 use crate::polytools::{parse_bound, pick_var, roots_json, VarError};
 use crate::CliError;
 use rayon::prelude::*;
-use resultant_toolkit::gyrostat::batch_line::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
+use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
 use resultant_toolkit::poly::parse_mpoly;
 use resultant_toolkit::roots::{real_roots, Bound, Interval, RootError, RootOptions};
 use serde_json::{json, Value};

@@ -257,9 +257,45 @@ impl DirectProblem {
         (shifted.map(|q| toi(&q)), self.k.clone().map(|q| toi(&q)))
     }
 
-    /// Every equilibrium, certified: the count is exact and every enclosure contains its
-    /// equilibrium. A continuum is reported as such (no count). Errors: [`DirectError`] with
-    /// the reason when no projection passed every check within `max_projections`.
+    /// Every relative equilibrium of the gyrostat with moments `J` and gyrostatic moment `k`
+    /// on the circular orbit, certified, with its stability verdict.
+    ///
+    /// What it computes (`docs/direct.md`): the orbit normal `beta` of each equilibrium from the
+    /// two equations `E4`, `E5` on the unit sphere, by resultants after a random rational
+    /// change of coordinates, the secular points (`J beta + k` parallel to `beta`) removed
+    /// exactly; then `gamma`, `alpha`, the DCM and the quaternion. The special classes (`k = 0`:
+    /// the 24 axis-aligned equilibria; `k` along an axis or in a principal plane; symmetric
+    /// bodies, where continua appear) are recognised exactly first.
+    ///
+    /// Guarantee: [`DirectSolution::count`] is the exact number of equilibria (8 to 24 for a
+    /// generic `k`), every enclosure contains its equilibrium, and each verdict is proved
+    /// ([`crate::gyrostat::stability`]); a continuum is reported as such, with its families
+    /// and no count.
+    ///
+    /// Cost: about 1 ms for small rational data on one core (`cargo bench --bench direct`;
+    /// `docs/performance.md`), growing with the bit size of `J` and `k` and with
+    /// `opts.bits`.
+    ///
+    /// Errors: [`DirectError::Undecided`] with the reason when no projection passed every
+    /// exact check within `opts.max_projections` (a projection that does not separate the
+    /// solutions is rejected, never used). Panics: none for a validated [`DirectProblem`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::direct::{DirectOptions, DirectProblem};
+    /// use resultant_toolkit::gyrostat::Number;
+    /// let n = |s: &str| Number::Text(s.into());
+    /// // k = 0: the 24 axis-aligned equilibria of the rigid body
+    /// let rigid = DirectProblem::new([n("1"), n("2"), n("3")], [n("0"), n("0"), n("0")]).unwrap();
+    /// assert_eq!(rigid.solve(&DirectOptions::default()).unwrap().count(), Some(24));
+    /// // a generic small k: between 8 and 24, each with a proved verdict
+    /// let p = DirectProblem::new([n("1"), n("2"), n("3")], [n("1/10"), n("1/5"), n("3/10")]).unwrap();
+    /// let s = p.solve(&DirectOptions::default()).unwrap();
+    /// let count = s.count().unwrap();
+    /// assert!((8..=24).contains(&count));
+    /// assert_eq!(s.equilibria.len(), count);
+    /// ```
     pub fn solve(&self, opts: &DirectOptions) -> Result<DirectSolution, DirectError> {
         self.solve_with(opts, true)
     }

@@ -18,9 +18,9 @@ use super::{
     ContinuumFamily, DirectError, DirectOptions, DirectProblem, DirectSolution, Equilibrium,
 };
 use crate::exact::{certified_significant, format_significant, RationalInterval};
-use crate::gyrostat::frames::{Conventions, FrameOptions};
 use crate::gyrostat::stability::VerdictKind;
 use crate::gyrostat::Number;
+use crate::gyrostat::{Conventions, FrameOptions};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
 
@@ -249,7 +249,7 @@ pub struct EquilibriaReport {
 
 impl EquilibriaReport {
     /// The answer for `s` to `digits` significant digits with the attitudes relative to
-    /// `options` ([`crate::gyrostat::export::direct_attitudes`]); with the default options the
+    /// `options` ([`crate::gyrostat::direct_attitudes`]); with the default options the
     /// quaternion is the paper's (VNC, scalar first) and no DCM or Euler angles are given.
     pub fn new(s: &DirectSolution, digits: usize, options: &FrameOptions) -> Self {
         let mut equilibria: Vec<EquilibriumReport> = s
@@ -258,7 +258,7 @@ impl EquilibriaReport {
             .map(|e| EquilibriumReport::new(e, digits))
             .collect();
         if *options != FrameOptions::default() {
-            let attitudes = crate::gyrostat::export::direct_attitudes(s, options, digits);
+            let attitudes = crate::gyrostat::direct_attitudes(s, options, digits);
             for (e, a) in equilibria.iter_mut().zip(attitudes) {
                 e.quaternion = a.quaternion.to_vec();
                 e.dcm = a.dcm;

@@ -10,9 +10,10 @@ use crate::poly::ring::Ring;
 /// # Panics
 ///
 /// `mul_ref` (and hence `pow`) panics if a total degree of the product would exceed
-/// [`MAX_EXPONENT`] = 65535; use [`MPoly::checked_mul`] / [`MPoly::pow`] where degrees are not
-/// bounded in advance; the resultant algorithms check [`Ring::DEGREE_LIMIT`] against their
-/// inputs first and return a typed error instead. `div_exact` returns
+/// [`MAX_EXPONENT`] = 65535; their fallible forms [`Ring::try_mul`] / [`Ring::try_pow`] (or
+/// [`MPoly::checked_mul`] / [`MPoly::pow`]) return a typed error instead, and the generic
+/// algorithms (Bareiss, the subresultant chain) multiply through them; the resultant
+/// algorithms also check [`Ring::DEGREE_LIMIT`] against their inputs first. `div_exact` returns
 /// [`AlgebraError::InexactDivision`] when the precondition (exact divisibility) fails;
 /// `checked_div_exact` returns `None`.
 impl Ring for MPoly {
