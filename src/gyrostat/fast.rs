@@ -45,7 +45,8 @@ use super::system::exact_counts::cell_interval;
 use crate::exact::Rational;
 use crate::interval::{
     certify_roots_midrad_from, certify_roots_midrad_with, quartic_roots, tighten_real_roots,
-    with_avx2, InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked, TrackedLanes,
+    with_avx2, FloatRing, InclusionFailure, Interval, RealRootWidth, RootInclusion, Tracked,
+    TrackedLanes,
 };
 use crate::roots::isolate_if_squarefree;
 
@@ -189,52 +190,8 @@ fn exact(x: f64) -> Tracked {
 
 const ZERO: Tracked = Tracked::ZERO;
 
-/// The arithmetic the polynomial products and the circle quartic need, on [`Tracked`] values
-/// (the certified quantities) and on plain doubles (the starting points of `R`'s roots). A
-/// program written once over it computes, on tracked values, exactly the doubles it computes
-/// on plain ones (the tracked value is the plain `f64` result, its bound rides along).
-trait Arith:
-    Copy
-    + std::ops::Add<Output = Self>
-    + std::ops::Sub<Output = Self>
-    + std::ops::Mul<Output = Self>
-    + std::ops::Neg<Output = Self>
-{
-    /// An exact constant.
-    fn constant(x: f64) -> Self;
-    /// `2 x` (exact).
-    fn twice(self) -> Self;
-    /// `1 / x`, or `None` when `x` may vanish (tracked: no certified sign; plain: `x = 0`).
-    fn inverse(self) -> Option<Self>;
-}
-
-impl Arith for Tracked {
-    fn constant(x: f64) -> Self {
-        Tracked::exact(x)
-    }
-    fn twice(self) -> Self {
-        self.double()
-    }
-    fn inverse(self) -> Option<Self> {
-        self.recip()
-    }
-}
-
-impl Arith for f64 {
-    fn constant(x: f64) -> Self {
-        x
-    }
-    fn twice(self) -> Self {
-        2.0 * self
-    }
-    fn inverse(self) -> Option<Self> {
-        let q = 1.0 / self;
-        (self != 0.0 && q.is_finite()).then_some(q)
-    }
-}
-
 /// The product of two polynomials (lowest degree first), `C = A + B - 1` coefficients.
-fn pmul<T: Arith, const A: usize, const B: usize, const C: usize>(
+fn pmul<T: FloatRing, const A: usize, const B: usize, const C: usize>(
     x: &[T; A],
     y: &[T; B],
 ) -> [T; C] {
@@ -380,7 +337,11 @@ fn special_branch(p: &Problem, f: &FloatImage) -> bool {
 /// The circle quartic `g(t) = N_alpha(t) . J . N_gamma(t)` for the pointing `b` (see
 /// [`Circle`](super::Circle)), and the numerator `N_gamma(t)` (three components, each three
 /// coefficients in `t`); `None` when `|a + b|^2` may vanish (`b = -a`).
-fn circle_quartic<T: Arith>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<([T; 5], [[T; 3]; 3])> {
+fn circle_quartic<T: FloatRing>(
+    a: &[T; 3],
+    j: &[T; 3],
+    b: &[T; 3],
+) -> Option<([T; 5], [[T; 3]; 3])> {
     let u = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
     let inv = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).inverse()?;
     // columns alpha0 (k = 0) and gamma0 (k = 2) of the half-turn 2 u u^T / |u|^2 - I
@@ -416,7 +377,7 @@ type Circles<T> = [([T; 5], [[T; 3]; 3]); 2];
 
 /// [`circle_quartic`] for `b` and for the mirror `b' = (a_alpha, -a_beta, a_gamma)`; `None`
 /// when either `|a + b|^2` may vanish.
-fn circle_pair<T: Arith>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<Circles<T>> {
+fn circle_pair<T: FloatRing>(a: &[T; 3], j: &[T; 3], b: &[T; 3]) -> Option<Circles<T>> {
     Some([
         circle_quartic(a, j, b)?,
         circle_quartic(a, j, &[b[0], -b[1], b[2]])?,

@@ -85,6 +85,7 @@ pub use inclusion::{
 };
 pub use poly::IntervalPoly;
 pub use quartic::quartic_roots;
+pub(crate) use tracked::FloatRing;
 pub use tracked::{Tracked, TrackedLanes};
 
 use crate::exact::{f64_exact, rational_to_f64_bracket, Rational};

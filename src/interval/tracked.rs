@@ -523,6 +523,51 @@ impl std::fmt::Display for Tracked {
     }
 }
 
+/// The ring operations of a straight-line program over doubles, on [`Tracked`] values (the
+/// certified quantities) and on plain `f64` (the uncertified starting points): a program
+/// written once over it (the float filter's polynomial products and circle quartic,
+/// `gyrostat::fast`) computes, on tracked values, exactly the doubles it computes on plain
+/// ones (the tracked value is the plain `f64` result, its bound rides along).
+pub(crate) trait FloatRing:
+    Copy
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Neg<Output = Self>
+{
+    /// An exact constant.
+    fn constant(x: f64) -> Self;
+    /// `2 x` (exact).
+    fn twice(self) -> Self;
+    /// `1 / x`, or `None` when `x` may vanish (tracked: no certified sign; plain: `x = 0`).
+    fn inverse(self) -> Option<Self>;
+}
+
+impl FloatRing for Tracked {
+    fn constant(x: f64) -> Self {
+        Tracked::exact(x)
+    }
+    fn twice(self) -> Self {
+        self.double()
+    }
+    fn inverse(self) -> Option<Self> {
+        self.recip()
+    }
+}
+
+impl FloatRing for f64 {
+    fn constant(x: f64) -> Self {
+        x
+    }
+    fn twice(self) -> Self {
+        2.0 * self
+    }
+    fn inverse(self) -> Option<Self> {
+        let q = 1.0 / self;
+        (self != 0.0 && q.is_finite()).then_some(q)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
