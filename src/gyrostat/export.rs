@@ -34,10 +34,9 @@ use super::frames::{
     dcm_from_axes, decimal_of_interval, euler_angles_deg, frame_quaternion, negate_decimal,
     Conventions, FrameOptions, OrbitalFrame, QuaternionOrder,
 };
-use super::report::SolveReport;
+use super::report::{ExportReport, SolveReport};
 use super::solution::Solution;
 use crate::exact::{parse_number, rational_to_f64_nearest, Rational, RationalInterval};
-use serde::Serialize;
 
 /// The Earth's gravitational parameter, km^3/s^2 (as a decimal, taken exactly).
 pub const MU_EARTH_KM3_S2: &str = "398600.4418";
@@ -243,26 +242,6 @@ impl Orbit {
             _ => Err(bad("r", "--v needs --r (the inertial position, km)")),
         }
     }
-}
-
-/// One orientation's initial conditions (`"export"`), every number a certified decimal.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
-pub struct ExportReport {
-    /// The frame of `quaternion` (the report's `--frame`).
-    pub frame: &'static str,
-    /// The attitude relative to `frame`, in the report's quaternion order.
-    pub quaternion: [String; 4],
-    /// The body's inertial angular velocity `omega beta`, body frame, rad/s.
-    pub omega_body_rad_s: [String; 3],
-    /// The rotor's angular momentum `omega k`, body frame, N m s (for `J` in kg m^2).
-    #[serde(rename = "rotor_momentum_Nms")]
-    pub rotor_momentum_nms: [String; 3],
-    /// The orbit rate `omega`, rad/s.
-    pub orbit_rate_rad_s: String,
-    /// The attitude relative to the inertial frame of `--r`, `--v` (same order and meaning as
-    /// `quaternion`), at the instant of that state.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub quaternion_inertial: Option<[String; 4]>,
 }
 
 const UNDECIDED: &str = "undecided";

@@ -44,8 +44,8 @@ pub use batch_line::{
 pub use circle::Circle;
 pub use export::{
     apply_conventions, apply_conventions_direct, apply_export, bits_for, direct_attitudes,
-    export_csv_header, export_csv_rows, inertial_quaternion, Attitude, ExportError, ExportReport,
-    Orbit, EARTH_RADIUS_KM, MAX_ECCENTRICITY, MU_EARTH_KM3_S2,
+    export_csv_header, export_csv_rows, inertial_quaternion, Attitude, ExportError, Orbit,
+    EARTH_RADIUS_KM, MAX_ECCENTRICITY, MU_EARTH_KM3_S2,
 };
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};
@@ -59,8 +59,8 @@ pub use input::Symmetry;
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
     add_stability, count_report, solve_json, solve_report, CountCaseReport, CountInput,
-    CountReport, CountsReport, InputEcho, IntervalCount, OrientationReport, ReportOptions,
-    ResultantDetail, ResultantReport, SolveReport,
+    CountReport, CountsReport, ExportReport, InputEcho, IntervalCount, OrientationReport,
+    ReportOptions, ResultantDetail, ResultantReport, SolveReport,
 };
 pub use solution::{
     PrintedOrientation, ProvedBy, Solution, SolvePath, SolveRequest, SolvedOrientation,

@@ -139,7 +139,7 @@ pub struct OrientationReport {
     pub euler_deg: Option<[Option<String>; 3]>,
     /// Initial conditions for a simulator (`solve --export`, [`super::export`]).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub export: Option<super::export::ExportReport>,
+    pub export: Option<ExportReport>,
 }
 
 impl From<&PrintedOrientation> for OrientationReport {
@@ -514,6 +514,26 @@ pub fn count_report(problem: &Problem, id: Option<Value>) -> CountReport {
             ProvedBy::Filter.as_str()
         },
     }
+}
+
+/// One orientation's initial conditions (`"export"`), every number a certified decimal.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct ExportReport {
+    /// The frame of `quaternion` (the report's `--frame`).
+    pub frame: &'static str,
+    /// The attitude relative to `frame`, in the report's quaternion order.
+    pub quaternion: [String; 4],
+    /// The body's inertial angular velocity `omega beta`, body frame, rad/s.
+    pub omega_body_rad_s: [String; 3],
+    /// The rotor's angular momentum `omega k`, body frame, N m s (for `J` in kg m^2).
+    #[serde(rename = "rotor_momentum_Nms")]
+    pub rotor_momentum_nms: [String; 3],
+    /// The orbit rate `omega`, rad/s.
+    pub orbit_rate_rad_s: String,
+    /// The attitude relative to the inertial frame of `--r`, `--v` (same order and meaning as
+    /// `quaternion`), at the instant of that state.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quaternion_inertial: Option<[String; 4]>,
 }
 
 #[cfg(test)]

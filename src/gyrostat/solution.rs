@@ -224,6 +224,40 @@ fn display_option<S: serde::Serializer, T: std::fmt::Display>(
 const EXACT_REFINEMENTS: usize = 3;
 
 impl Problem {
+    /// Certified counts (see [`Counts`]): the float filter
+    /// ([`filtered_counts`](super::filtered_counts)) first, the exact path
+    /// ([`Problem::counts_exact`]) whenever the filter declines. Both are proofs and give the
+    /// same answer; the filter only changes the speed.
+    ///
+    /// Cost: a few microseconds when the filter answers (`cargo bench --bench filter`; about
+    /// 5 us per line of `count --batch` on `float53` inputs, parsing included); the exact path
+    /// (resultant, square-free part, exact root isolation, signs at the roots) is tens to
+    /// hundreds of microseconds for short rationals. Errors and panics: none for a validated
+    /// [`Problem`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::{InputOptions, Problem};
+    /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
+    ///     ["1/9", "4/9", "8/9"].map(Into::into), InputOptions::default()).unwrap();
+    /// let c = p.counts();
+    /// assert_eq!((c.real_roots, c.orientations_b, c.orientations_mirror), (Some(4), 2, 2));
+    /// assert_eq!(c, p.counts_exact());
+    /// ```
+    pub fn counts(&self) -> Counts {
+        self.counts_traced().0
+    }
+
+    /// [`Problem::counts`], together with the reason the float filter declined (`None` when
+    /// the filter answered, `Some(reason)` when the exact path did).
+    pub fn counts_traced(&self) -> (Counts, Option<FilterFailure>) {
+        match super::filtered_counts(self) {
+            Ok(c) => (c, None),
+            Err(why) => (self.counts_exact(), Some(why)),
+        }
+    }
+
     /// Every equilibrium of this case, certified, from one pass (see the
     /// [module documentation](super::solution) for which path answers).
     ///

@@ -1,5 +1,6 @@
-//! The certified counts: the float filter first, the exact path (resultant, circle method,
-//! special groups) whenever it declines.
+//! The exact path's certified counts (resultant, circle method, special groups): what
+//! [`Problem::counts`](super::super::Problem::counts) falls back to when the float filter
+//! declines.
 
 use super::super::circle::Circle;
 use super::super::input::{Problem, Symmetry};
@@ -8,40 +9,6 @@ use super::{Counts, Realises, SolveOptions};
 use crate::exact::Rational;
 
 impl Problem {
-    /// Certified counts (see [`Counts`]): the float filter
-    /// ([`filtered_counts`](super::super::filtered_counts)) first, the exact path
-    /// ([`Problem::counts_exact`]) whenever the filter declines. Both are proofs and give the
-    /// same answer; the filter only changes the speed.
-    ///
-    /// Cost: a few microseconds when the filter answers (`cargo bench --bench filter`; about
-    /// 5 us per line of `count --batch` on `float53` inputs, parsing included); the exact path
-    /// (resultant, square-free part, exact root isolation, signs at the roots) is tens to
-    /// hundreds of microseconds for short rationals. Errors and panics: none for a validated
-    /// [`Problem`].
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use resultant_toolkit::gyrostat::{InputOptions, Problem};
-    /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into), ["2/7", "3/7", "6/7"].map(Into::into),
-    ///     ["1/9", "4/9", "8/9"].map(Into::into), InputOptions::default()).unwrap();
-    /// let c = p.counts();
-    /// assert_eq!((c.real_roots, c.orientations_b, c.orientations_mirror), (Some(4), 2, 2));
-    /// assert_eq!(c, p.counts_exact());
-    /// ```
-    pub fn counts(&self) -> Counts {
-        self.counts_traced().0
-    }
-
-    /// [`Problem::counts`], together with the reason the float filter declined (`None` when
-    /// the filter answered, `Some(reason)` when the exact path did).
-    pub fn counts_traced(&self) -> (Counts, Option<super::super::FilterFailure>) {
-        match super::super::filtered_counts(self) {
-            Ok(c) => (c, None),
-            Err(why) => (self.counts_exact(), Some(why)),
-        }
-    }
-
     /// Certified counts by exact arithmetic only (the filter off). For exactly unit inputs the
     /// orientation counts come from the circle method for `b` and for the mirror (complete in
     /// every branch); otherwise from the resultant pipeline with the sign of `a.beta` decided

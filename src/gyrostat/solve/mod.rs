@@ -2,7 +2,8 @@
 //! the circle method (complete for exactly unit inputs; the cross-check), one file per stage:
 //!
 //! - `types`: the result types ([`Orientation`], [`Counts`], [`RootOfR`], ...);
-//! - `counts`: [`Problem::counts`] (the float filter first) and [`Problem::counts_exact`];
+//! - `counts`: [`Problem::counts_exact`] (the filter-first [`Problem::counts`] is in
+//!   `gyrostat::solution`, above both paths);
 //! - `resultant_pipeline`: group 5, the real roots of `R` and their reconstruction;
 //! - `special`: groups 1-4, solved exactly in `Q(sqrt d)`;
 //! - `circle_branch`: the circle method (exactly unit inputs);
