@@ -81,25 +81,58 @@ pub fn format_significant(q: &Rational, digits: usize) -> String {
 /// `digits` significant digits, `d1.d2... * 10^e`) and its sign: fixed notation for
 /// `-5 <= e < digits`, else scientific.
 pub(crate) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
-    let sign = if negative { "-" } else { "" };
+    // built by pushes into one allocation (no formatting machinery: this runs for every
+    // printed number of the batch modes)
+    let mut out = String::with_capacity(m.len() + 8 + if e < 0 { (-e) as usize } else { 0 });
+    if negative {
+        out.push('-');
+    }
     if e >= -5 && e < digits as i64 {
         if e >= 0 {
             let (int, frac) = m.split_at(e as usize + 1);
-            if frac.is_empty() {
-                format!("{sign}{int}")
-            } else {
-                format!("{sign}{int}.{frac}")
+            out.push_str(int);
+            if !frac.is_empty() {
+                out.push('.');
+                out.push_str(frac);
             }
         } else {
-            format!("{sign}0.{}{m}", "0".repeat((-e - 1) as usize))
+            out.push_str("0.");
+            for _ in 0..(-e - 1) {
+                out.push('0');
+            }
+            out.push_str(m);
         }
     } else {
         let (d1, rest) = m.split_at(1);
-        if rest.is_empty() {
-            format!("{sign}{d1}e{e}")
-        } else {
-            format!("{sign}{d1}.{rest}e{e}")
+        out.push_str(d1);
+        if !rest.is_empty() {
+            out.push('.');
+            out.push_str(rest);
         }
+        out.push('e');
+        push_exponent(&mut out, e);
+    }
+    out
+}
+
+/// Appends the decimal form of the exponent `e` (`-` and the digits, as `{e}` prints it).
+fn push_exponent(out: &mut String, e: i64) {
+    if e < 0 {
+        out.push('-');
+    }
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    let mut v = e.unsigned_abs();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            break;
+        }
+    }
+    for &b in &buf[i..] {
+        out.push(b as char);
     }
 }
 

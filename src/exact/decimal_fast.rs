@@ -210,10 +210,9 @@ fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
     None
 }
 
-/// The decimal digits of `m` (at most 39), without `u128` formatting (one `u128` division,
-/// then `u64` arithmetic).
-fn digits_of(m: u128) -> String {
-    let mut buf = [0u8; 40];
+/// The decimal digits of `m` (at most 39) into the end of `buf`, without `u128` formatting
+/// (one `u128` division, then `u64` arithmetic); returns where they start.
+fn digits_of(m: u128, buf: &mut [u8; 40]) -> usize {
     let mut i = buf.len();
     let (mut high, mut low) = (
         (m / 10_000_000_000_000_000_000) as u64,
@@ -240,14 +239,20 @@ fn digits_of(m: u128) -> String {
             high /= 10;
         }
     }
-    String::from_utf8_lossy(&buf[i..]).into_owned()
+    i
 }
 
 /// The string of a proved rounding (the layout of [`format_significant`]).
 fn to_string(r: Rounded, d: usize) -> String {
     match r {
         Rounded::Zero => "0".to_string(),
-        Rounded::Digits { negative, m, e } => layout(negative, &digits_of(m), e, d),
+        Rounded::Digits { negative, m, e } => {
+            let mut buf = [0u8; 40];
+            let start = digits_of(m, &mut buf);
+            // ASCII digits only
+            let digits = std::str::from_utf8(&buf[start..]).unwrap_or("0");
+            layout(negative, digits, e, d)
+        }
     }
 }
 

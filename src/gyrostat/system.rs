@@ -14,7 +14,9 @@
 
 use super::input::Problem;
 use crate::exact::traits::ExactFrom;
-use crate::exact::traits::{AddMulAssign, Lcm, SubMulAssign};
+use crate::exact::traits::{
+    AddMulAssign, IsPowerOf2, Lcm, SignificantBits, SubMulAssign, UnsignedAbs,
+};
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
 use crate::resultant::first_subresultant_quadratics;
@@ -100,7 +102,15 @@ impl ReducedSystem {
         let (z1, l1) = clear(&self.f1);
         let (z2, l2) = clear(&self.f2);
         let r = closed_form_z(&z1, &z2).0;
-        let sc = Rational::from((&l1 * &l1) * (&l2 * &l2));
+        let sc = (&l1 * &l1) * (&l2 * &l2);
+        // float inputs have power-of-two denominators: then dividing by L_1^2 L_2^2 is a
+        // shift, reduced by the trailing zeros of the numerator (no gcd)
+        let sc_abs: Natural = (&sc).unsigned_abs();
+        if sc_abs.is_power_of_2() {
+            let k = sc_abs.significant_bits() - 1;
+            return r.map(|c| Rational::from(c.clone()) >> k);
+        }
+        let sc = Rational::from(sc);
         r.map(|c| Rational::from(c.clone()) / &sc)
     }
 
@@ -324,6 +334,22 @@ mod tests {
             )
             .unwrap(),
         );
+        // every denominator a power of two (J21 = J32 = 1, binary doubles): the resultant's
+        // division by L_1^2 L_2^2 is the shift
+        cases.push(
+            Problem::from_numbers(
+                [f(1.0), f(2.0), f(3.0)],
+                [f(a[0] / n * 0.8), f(a[1] / n * 0.8), f(0.6)],
+                [f(c0), f(c1), f(c2)],
+                InputOptions::default(),
+            )
+            .unwrap(),
+        );
+        let dyadic = ReducedSystem::new(&cases[2]).resultant();
+        assert!(dyadic
+            .coeffs()
+            .iter()
+            .all(|c| c.denominator_ref().is_power_of_2()));
         for p in &cases {
             let sys = IntegerSystem::new(p);
             let red = ReducedSystem::new(p);
