@@ -9,7 +9,7 @@ use super::circle::Circle;
 use super::frames::Conventions;
 use super::input::{Problem, UnitStatus};
 use super::solution::{PrintedOrientation, ProvedBy, Solution, SolveRequest};
-use super::solve::{Counts, RootKind};
+use super::solve::{Counts, Realises, RootKind};
 use crate::exact::{certified_significant, format_significant, Rational};
 use serde::Serialize;
 use serde_json::Value;
@@ -259,6 +259,28 @@ fn notes(p: &Problem, solution: &Solution) -> Option<String> {
     }
     if solution.continuum {
         notes.push("a continuum of equilibria exists on the circle of frames with C b = a".into());
+    }
+    // the list against the proved counts: a mismatch is stated, never left for the reader
+    let listed_b = solution
+        .printed
+        .iter()
+        .filter(|o| o.realises != Realises::Mirror)
+        .count();
+    let listed_m = solution
+        .printed
+        .iter()
+        .filter(|o| o.realises != Realises::B)
+        .count();
+    let (nb, nm) = (
+        solution.counts.orientations_b,
+        solution.counts.orientations_mirror,
+    );
+    if (listed_b, listed_m) != (nb, nm) {
+        notes.push(format!(
+            "the list holds {listed_b} orientations for b and {listed_m} for the mirror, the \
+             certified counts are {nb} and {nm}: the counts are the proof, and the list misses \
+             or merges orientations it could not separate"
+        ));
     }
     let digits = solution.digits.min(20);
     for r in &solution.spurious_roots {
@@ -540,6 +562,32 @@ pub struct ExportReport {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    /// A list that does not match the proved counts is stated in the notes (here one
+    /// orientation is removed by hand: the pipeline itself never produced such a list on the
+    /// 6,000 `benches/peers` instances).
+    #[test]
+    fn a_list_shorter_than_the_counts_is_noted() {
+        let p = Problem::from_numbers(
+            ["1", "2", "3"].map(Into::into),
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            crate::gyrostat::InputOptions::default(),
+        )
+        .unwrap();
+        let zero = Rational::from(0u32);
+        let mut solution = p.solve(&SolveRequest::digits(6));
+        let full = solve_report(&p, &solution, &zero, &ReportOptions::default());
+        assert!(full
+            .note
+            .as_deref()
+            .is_none_or(|n| !n.contains("certified counts")));
+        solution.printed.pop();
+        solution.orientations.pop();
+        let short = solve_report(&p, &solution, &zero, &ReportOptions::default());
+        let note = short.note.unwrap();
+        assert!(note.contains("the certified counts are 2 and 2"), "{note}");
+    }
 
     /// `count --format json`'s contract (`docs/cli.md`): the keys in this order, `note` only
     /// when there is one, undecided counts as `null`.
