@@ -340,6 +340,135 @@ pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
     }
 }
 
+/// `2^n` as a double, for `-1022 <= n <= 1023` (exact).
+#[inline(always)]
+fn pow2(n: i64) -> f64 {
+    debug_assert!((-1022..=1023).contains(&n));
+    f64::from_bits(((1023 + n) as u64) << 52)
+}
+
+/// A double-double enclosure of the exact rational `q`, in integer arithmetic only (no gcd,
+/// no rational operation): `|q| 2^e = N + f` with `N` an integer and `0 <= f < 1` (`N` the
+/// numerator and `f = 0` when the denominator is `2^e`; else `N = floor(num 2^e / den)` with
+/// `e` chosen so that `N` has about 107 bits), then `N = T 2^r + rest` with `T < 2^106`,
+/// `0 <= rest < 2^r`. So `|q| - T 2^(r-e)` lies in `[0, (2^r + 1) 2^-e) ⊂ [0, 2^(r+1-e)]`,
+/// and the ball of centre `T 2^(r-e)` (two doubles: `T` split at bit 53, each part scaled by
+/// an exact power of two, normalised by an exact two-sum) and radius `2^(r+1-e)` (0 when
+/// nothing was cut off) contains `q`. `None` when a scaling would leave the normal range
+/// (magnitudes beyond about `2^(+-850)`: the caller uses the exact formatter).
+fn enclose_rational(q: &Rational) -> Option<Dd> {
+    use crate::exact::traits::SignificantBits;
+    use malachite::base::num::arithmetic::traits::IsPowerOf2;
+    use malachite::Natural;
+    if *q == 0u32 {
+        return Some(Dd::ZERO);
+    }
+    let negative = *q < 0u32;
+    let (num, den) = (q.numerator_ref(), q.denominator_ref());
+    let db = den.significant_bits() as i64;
+    let owned: Natural;
+    let (big, e, inexact): (&Natural, i64, bool) = if den.is_power_of_2() {
+        (num, db - 1, false)
+    } else {
+        let nb = num.significant_bits() as i64;
+        let e = 107 + db - nb;
+        owned = if e >= 0 {
+            (num << (e as u64)) / den
+        } else {
+            num / (den << ((-e) as u64))
+        };
+        (&owned, e, true)
+    };
+    let b = big.significant_bits() as i64;
+    let r = (b - 106).max(0);
+    if !(-900..=850).contains(&(r - e)) {
+        return None;
+    }
+    let limbs_of = |n: &Natural| -> u128 {
+        let l = n.as_limbs_asc();
+        l.first().map_or(0, |&x| x as u128) | l.get(1).map_or(0, |&x| (x as u128) << 64)
+    };
+    let t: u128 = if r > 0 {
+        limbs_of(&(big >> (r as u64)))
+    } else {
+        limbs_of(big)
+    };
+    let a = (t >> 53) as f64; // < 2^53: exact
+    let c = (t & ((1u128 << 53) - 1)) as f64; // < 2^53: exact
+    let (hi, lo) = crate::interval::dd_two_sum(a * pow2(53 + r - e), c * pow2(r - e));
+    let rad = if r > 0 || inexact {
+        pow2(r + 1 - e)
+    } else {
+        0.0
+    };
+    let x = Dd::with_radius(hi, lo, rad);
+    Some(if negative { -x } else { x })
+}
+
+/// `q` rounded to `digits` significant digits: exactly [`format_significant`]`(q, digits)`,
+/// computed from a double-double enclosure of `q` ([`enclose_rational`], radius about
+/// `2^-105 |q|`) by [`round_enclosure`], which proves that every point of the enclosure has
+/// this rounding; the exact formatter decides when it cannot (within about `1e-30` relative
+/// of a tie, more than 30 digits, huge or tiny magnitudes).
+///
+/// ```
+/// use resultant_toolkit::exact::{format_significant, format_significant_fast, ratio};
+/// for (n, d, k) in [(1, 3, 5), (-2, 3, 3), (1234567, 1, 3), (5, 2, 1), (1, 8, 2)] {
+///     assert_eq!(format_significant_fast(&ratio(n, d), k), format_significant(&ratio(n, d), k));
+/// }
+/// assert_eq!(format_significant_fast(&ratio(1, 8), 2), "0.12"); // a tie: to even
+/// ```
+pub fn format_significant_fast(q: &Rational, digits: usize) -> String {
+    let d = digits.max(1);
+    if d <= MAX_FAST_DIGITS {
+        if let Some(r) = enclose_rational(q).and_then(|x| round_enclosure(x, d)) {
+            return to_string(r, d);
+        }
+    }
+    format_significant(q, d)
+}
+
+/// The certified rounding of the rational interval between `lo` and `hi` to `digits`
+/// significant digits: exactly [`certified_significant`]`(lo, hi, digits)` (`Some(s)` when
+/// both ends round to `s`, so that every point between does). First the hull of the two
+/// double-double enclosures of the ends (the segment between their centres widened by the
+/// larger radius) is rounded at once; else each end is rounded by [`format_significant_fast`]
+/// (its proof or the exact formatter) and the strings compared.
+///
+/// ```
+/// use resultant_toolkit::exact::{certified_significant, certified_significant_fast, ratio};
+/// let (a, b) = (ratio(3332, 10000), ratio(3334, 10000));
+/// assert_eq!(certified_significant_fast(&a, &b, 3), Some("0.333".into()));
+/// assert_eq!(certified_significant_fast(&a, &b, 4), certified_significant(&a, &b, 4));
+/// ```
+pub fn certified_significant_fast(lo: &Rational, hi: &Rational, digits: usize) -> Option<String> {
+    let d = digits.max(1);
+    if d > MAX_FAST_DIGITS {
+        return certified_significant(lo, hi, d);
+    }
+    let (a, b) = (enclose_rational(lo), enclose_rational(hi));
+    // the hull holds both ends in either order, so its rounding is theirs
+    if let (Some(a), Some(b)) = (a, b) {
+        let c = Dd::between(a, b);
+        if let (Some(rc), Some(ra), Some(rb)) = (c.radius(), a.radius(), b.radius()) {
+            // rounded up: fl(s) >= s (1 - u), times (1 + 4 eps) > s, plus the smallest
+            // double against underflow
+            let rad = (rc + ra.max(rb)) * (1.0 + 4.0 * f64::EPSILON) + f64::from_bits(1);
+            if let Some(r) = round_enclosure(Dd::with_radius(c.hi(), c.lo(), rad), d) {
+                return Some(to_string(r, d));
+            }
+        }
+    }
+    let end = |x: Option<Dd>, q: &Rational| -> String {
+        match x.and_then(|x| round_enclosure(x, d)) {
+            Some(r) => to_string(r, d),
+            None => format_significant(q, d),
+        }
+    };
+    let (s, t) = (end(a, lo), end(b, hi));
+    (s == t).then_some(s)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -475,5 +604,106 @@ mod tests {
                 format_significant(&exact, d)
             );
         }
+    }
+
+    /// Rationals of every kind: dyadic (short and long mantissas), non-dyadic with small and
+    /// huge denominators, decimal ties, near powers of ten, tiny and huge magnitudes.
+    fn hostile_rational(rng: &mut ChaCha8Rng) -> Rational {
+        use crate::exact::Integer;
+        use malachite::base::num::arithmetic::traits::Pow;
+        let big = |rng: &mut ChaCha8Rng, limbs: usize| -> Integer {
+            let mut n = Integer::from(0u32);
+            for _ in 0..limbs {
+                n = (n << 64u64) + Integer::from(rng.random::<u64>());
+            }
+            n + Integer::from(1u32)
+        };
+        let s = if rng.random_bool(0.5) { -1 } else { 1 };
+        let q = match rng.random_range(0..7) {
+            0 => {
+                let l = rng.random_range(1..4);
+                Rational::from(big(rng, l)) >> rng.random_range(0u64..300)
+            }
+            1 => ratio(
+                rng.random_range(1..1_000_000),
+                rng.random_range(1..1_000_000),
+            ),
+            2 => {
+                let (a, b) = (rng.random_range(1..4), rng.random_range(1..4));
+                Rational::from_integers(big(rng, a), big(rng, b))
+            }
+            3 => {
+                ratio(rng.random_range(1..100_000), 1)
+                    / Rational::from(10u32).pow(rng.random_range(0u64..12))
+                    / Rational::from(2u32)
+            }
+            4 => {
+                let p = Rational::from(10u32).pow(rng.random_range(0u64..20));
+                p.clone() - p / Rational::from(10u32).pow(rng.random_range(15u64..40))
+            }
+            5 => Rational::from(big(rng, 1)) >> rng.random_range(800u64..1200),
+            _ => Rational::from(big(rng, 1)) << rng.random_range(0u64..1100),
+        };
+        if s < 0 {
+            -q
+        } else {
+            q
+        }
+    }
+
+    #[test]
+    fn rational_fast_paths_are_the_exact_formatters() {
+        use malachite::base::num::arithmetic::traits::Pow;
+        let mut rng = ChaCha8Rng::seed_from_u64(74);
+        let mut some = 0;
+        for i in 0..20_000 {
+            let q = hostile_rational(&mut rng);
+            let d = rng.random_range(1..=34);
+            assert_eq!(
+                format_significant_fast(&q, d),
+                format_significant(&q, d),
+                "{q} at {d}"
+            );
+            // an interval around q: a point, relative widths 1e-40 .. 1e-3, or ending at a tie
+            let w = match i % 4 {
+                0 => Rational::from(0u32),
+                1 => {
+                    q.clone() * ratio(1, 10) / Rational::from(10u32).pow(rng.random_range(0u64..40))
+                }
+                2 => ratio(1, 1) >> rng.random_range(0u64..200),
+                _ => q.clone() / Rational::from(10u32).pow(rng.random_range(5u64..25)),
+            };
+            let w = if w < 0u32 { -w } else { w };
+            let (lo, hi) = (&q - &w, &q + &w);
+            let got = certified_significant_fast(&lo, &hi, d);
+            assert_eq!(
+                got,
+                certified_significant(&lo, &hi, d),
+                "[{lo}, {hi}] at {d}"
+            );
+            some += usize::from(got.is_some());
+        }
+        assert!(some > 3_000, "{some}");
+        // ties and carries exactly
+        for (n, den, d, s) in [
+            (1, 8, 2, "0.12"),
+            (3, 8, 2, "0.38"),
+            (5, 2, 1, "2"),
+            (-5, 2, 1, "-2"),
+            (9995, 1000, 3, "10.0"),
+            (19_999_999, 2_000_000, 3, "10.0"),
+            (1, 100_000, 2, "0.000010"),
+            (0, 1, 4, "0"),
+        ] {
+            assert_eq!(format_significant_fast(&ratio(n, den), d), s);
+        }
+        assert_eq!(
+            certified_significant_fast(&ratio(1, 8), &ratio(12501, 100000), 2),
+            None
+        );
+        assert_eq!(
+            certified_significant_fast(&ratio(1249, 10000), &ratio(1, 8), 2),
+            Some("0.12".into())
+        );
     }
 }

@@ -20,7 +20,8 @@ pub use convert::{
 pub(crate) use decimal::layout;
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
-    certified_significant_dd, certified_significant_f64, format_significant_f64,
+    certified_significant_dd, certified_significant_f64, certified_significant_fast,
+    format_significant_f64, format_significant_fast,
 };
 pub use malachite::{Integer, Natural, Rational};
 

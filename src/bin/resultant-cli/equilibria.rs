@@ -4,7 +4,9 @@
 
 use crate::{usage, CliError};
 use clap::{Args, ValueEnum};
-use resultant_toolkit::exact::{format_significant, parse_number, Rational, RationalInterval};
+use resultant_toolkit::exact::{
+    format_significant, format_significant_fast, parse_number, Rational, RationalInterval,
+};
 use resultant_toolkit::gyrostat::direct::{
     bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
     DirectSolution,
@@ -200,7 +202,7 @@ fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> St
         }
         t.push_str(&format!(
             "  residual   = {}\n",
-            format_significant(&e.residual, 3)
+            format_significant_fast(&e.residual, 3)
         ));
         t.push_str(&format!("  stability  = {v} ({r})\n"));
     }

@@ -13,7 +13,7 @@
 //! `(J, k) -> (c J, c k)`, so they are built from the integer data `D (J - J1 I)`, `D k`.
 
 use crate::exact::{Integer, Rational};
-use crate::poly::{Ring, UPoly, ZPoly};
+use crate::poly::{coprime_mod_test, Ring, UPoly, ZPoly};
 use crate::resultant::{resultant_quadratics, SubresultantChain};
 use crate::roots::{count_distinct_real_roots, RealAlgebraic};
 
@@ -244,9 +244,13 @@ pub(crate) fn project(
     };
     let squarefree = roots.is_empty() || q.is_squarefree();
     let dq = q.derivative();
+    // `s11 != 0` at every root of `Q` at once when `gcd(Q, s11) = 1` over `Q`, proved modulo
+    // `2^61 - 1` (`poly::modular`'s lemma: the prime does not divide `lc(Q)` and the reductions
+    // are coprime); else root by root
+    let coprime = !roots.is_empty() && coprime_mod_test(&q, &s11);
     let mut points = Vec::with_capacity(roots.len());
     for x in roots {
-        if !s11_nonzero(&x, &s11) {
+        if !coprime && !s11_nonzero(&x, &s11) {
             return Err(Rejection::SharedFibre);
         }
         let multiple = !squarefree && x.sign_of(&dq) == 0;

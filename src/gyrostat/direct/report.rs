@@ -17,7 +17,7 @@
 use super::{
     ContinuumFamily, DirectError, DirectOptions, DirectProblem, DirectSolution, Equilibrium,
 };
-use crate::exact::{certified_significant, format_significant, RationalInterval};
+use crate::exact::{certified_significant_fast, format_significant_fast, RationalInterval};
 use crate::gyrostat::frames::{Conventions, FrameOptions};
 use crate::gyrostat::stability::VerdictKind;
 use crate::gyrostat::Number;
@@ -27,10 +27,12 @@ use serde_json::{json, Value};
 /// A certified decimal string of an enclosure; an enclosure of a value too close to 0 to show
 /// `digits` digits prints as `0` with its bound: `"0 (|x| <= 1.2e-40)"`.
 pub fn decimal(v: &RationalInterval, digits: usize) -> String {
+    // the fast formatters return exactly the exact ones' strings (double-double enclosures
+    // of the ends, with the exact formatter deciding near a tie)
     if v.lo == v.hi {
-        return format_significant(&v.lo, digits);
+        return format_significant_fast(&v.lo, digits);
     }
-    if let Some(s) = certified_significant(&v.lo, &v.hi, digits) {
+    if let Some(s) = certified_significant_fast(&v.lo, &v.hi, digits) {
         return s;
     }
     if v.contains_zero() {
@@ -39,18 +41,18 @@ pub fn decimal(v: &RationalInterval, digits: usize) -> String {
         } else {
             v.hi.clone()
         };
-        return format!("0 (|x| <= {})", format_significant(&m, 2));
+        return format!("0 (|x| <= {})", format_significant_fast(&m, 2));
     }
     // not certified to `digits` digits: as many as are
     for d in (1..digits).rev() {
-        if let Some(s) = certified_significant(&v.lo, &v.hi, d) {
+        if let Some(s) = certified_significant_fast(&v.lo, &v.hi, d) {
             return s;
         }
     }
     format!(
         "[{}, {}]",
-        format_significant(&v.lo, 3),
-        format_significant(&v.hi, 3)
+        format_significant_fast(&v.lo, 3),
+        format_significant_fast(&v.hi, 3)
     )
 }
 
@@ -158,7 +160,7 @@ impl EquilibriumReport {
             beta: strings(&e.beta, digits),
             gamma: strings(&e.gamma, digits),
             quaternion: strings(&e.quaternion, digits),
-            residual: format_significant(&e.residual, 3),
+            residual: format_significant_fast(&e.residual, 3),
             stability: VerdictReport {
                 verdict: e.stability.kind,
                 reason: e.stability.reason.clone(),
