@@ -80,28 +80,55 @@ impl Dy {
         }
     }
 
-    /// Both mantissas at the smaller exponent.
-    fn aligned(&self, o: &Dy) -> (Integer, Integer, i64) {
-        match self.e.cmp(&o.e) {
-            Ordering::Equal => (self.m.clone(), o.m.clone(), self.e),
-            Ordering::Greater => (&self.m << ((self.e - o.e) as u64), o.m.clone(), o.e),
-            Ordering::Less => (self.m.clone(), &o.m << ((o.e - self.e) as u64), self.e),
+    // `add`, `sub`, `cmp` shift only the mantissa with the larger exponent (borrowing the
+    // other): the values of aligning both, one allocation instead of two or three
+    fn add(&self, o: &Dy) -> Dy {
+        self.add_parts(&o.m, o.e)
+    }
+
+    /// `self + m 2^e`.
+    fn add_parts(&self, m: &Integer, e: i64) -> Dy {
+        if *m == 0u32 {
+            return self.clone();
+        }
+        if self.m == 0u32 {
+            return Dy { m: m.clone(), e };
+        }
+        match self.e.cmp(&e) {
+            Ordering::Equal => Dy { m: &self.m + m, e },
+            Ordering::Greater => Dy {
+                m: (&self.m << ((self.e - e) as u64)) + m,
+                e,
+            },
+            Ordering::Less => Dy {
+                m: &self.m + (m << ((e - self.e) as u64)),
+                e: self.e,
+            },
         }
     }
 
-    fn add(&self, o: &Dy) -> Dy {
+    /// `self - o` (the value of `self + (-o)`).
+    fn sub(&self, o: &Dy) -> Dy {
         if o.m == 0u32 {
             return self.clone();
         }
         if self.m == 0u32 {
-            return o.clone();
+            return o.neg();
         }
-        let (a, b, e) = self.aligned(o);
-        Dy { m: a + b, e }
-    }
-
-    fn sub(&self, o: &Dy) -> Dy {
-        self.add(&o.neg())
+        match self.e.cmp(&o.e) {
+            Ordering::Equal => Dy {
+                m: &self.m - &o.m,
+                e: o.e,
+            },
+            Ordering::Greater => Dy {
+                m: (&self.m << ((self.e - o.e) as u64)) - &o.m,
+                e: o.e,
+            },
+            Ordering::Less => Dy {
+                m: &self.m - (&o.m << ((o.e - self.e) as u64)),
+                e: self.e,
+            },
+        }
     }
 
     fn mul(&self, o: &Dy) -> Dy {
@@ -116,11 +143,11 @@ impl Dy {
         if sa != sb {
             return sa.cmp(&sb);
         }
-        if self.e == o.e {
-            return self.m.cmp(&o.m);
+        match self.e.cmp(&o.e) {
+            Ordering::Equal => self.m.cmp(&o.m),
+            Ordering::Greater => (&self.m << ((self.e - o.e) as u64)).cmp(&o.m),
+            Ordering::Less => self.m.cmp(&(&o.m << ((o.e - self.e) as u64))),
         }
-        let (a, b, _) = self.aligned(o);
-        a.cmp(&b)
     }
 
     fn half(&self) -> Dy {
@@ -302,8 +329,19 @@ impl DyI {
 
     /// Product with an integer.
     fn scale(&self, c: &Integer) -> DyI {
-        let c = Dy::int(c.clone());
-        DyI::new(self.lo.mul(&c), self.hi.mul(&c))
+        let times = |d: &Dy| Dy {
+            m: &d.m * c,
+            e: d.e,
+        };
+        DyI::new(times(&self.lo), times(&self.hi))
+    }
+
+    /// `self + c` for an integer `c` (the value of `add(&DyI::int(c))`).
+    fn add_int(&self, c: &Integer) -> DyI {
+        DyI {
+            lo: self.lo.add_parts(c, 0),
+            hi: self.hi.add_parts(c, 0),
+        }
     }
 
     /// `frame::round_out`: the ends rounded outward to the grid `2^-prec`.
@@ -411,7 +449,7 @@ fn to_rational3(v: &V3) -> [RationalInterval; 3] {
 fn horner(p: &ZPoly, x: &DyI, prec: u64) -> DyI {
     let mut acc = DyI::point(Dy::zero());
     for c in p.coeffs().iter().rev() {
-        acc = acc.mul(x).add(&DyI::int(c)).round_out(prec);
+        acc = acc.mul(x).add_int(c).round_out(prec);
     }
     acc
 }
@@ -424,7 +462,7 @@ fn eval_on(p: &ZPoly, x: &RationalInterval, xd: &DyI, prec: u64) -> Option<DyI> 
         let at = |q: &Dy| -> Dy {
             let mut acc = Dy::zero();
             for c in p.coeffs().iter().rev() {
-                acc = acc.mul(q).add(&Dy::int(c.clone()));
+                acc = acc.mul(q).add_parts(c, 0);
             }
             acc
         };
