@@ -672,8 +672,13 @@ fn finish(
         to_rational3(&beta),
         to_rational3(&gamma),
     );
-    let lyapunov = super::lyapunov::test(j, k, &beta, &gamma);
-    let stability = super::reconstruct::verdict(j, k, &beta, &gamma);
+    // the `f64` enclosures of beta and gamma once, for both filters
+    let (bf, gf) = (
+        super::lyapunov::enclose3(&beta),
+        super::lyapunov::enclose3(&gamma),
+    );
+    let lyapunov = super::lyapunov::test_enclosed(j, k, &beta, &gamma, &bf, &gf);
+    let stability = super::reconstruct::verdict_enclosed(j, k, &beta, &gamma, &bf, &gf);
     let dcm = [0, 1, 2].map(|i| [alpha[i].clone(), beta[i].clone(), gamma[i].clone()]);
     Some(Equilibrium {
         lyapunov,

@@ -75,22 +75,45 @@ pub enum LyapunovTest {
 /// Sylvester's criterion on the enclosure of `C`: first in `f64` interval arithmetic with
 /// outward rounding (rigorous, fast), then, if that is undecided, on exact rational intervals.
 pub(crate) fn test(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
-    let fast = test_f64(j, k, beta, gamma);
-    if fast != LyapunovTest::Undecided {
-        return fast;
-    }
-    test_exact(j, k, beta, gamma)
+    test_enclosed(j, k, beta, gamma, &enclose3(beta), &enclose3(gamma))
 }
 
-fn test_f64(j: &Vec3, k: &Vec3, beta: &IVec3, gamma: &IVec3) -> LyapunovTest {
+/// Outward `f64` enclosures of rational intervals (the whole line when an end overflows).
+pub(crate) fn enclose3(v: &IVec3) -> [crate::interval::Interval; 3] {
     use crate::interval::Interval as F;
     let enc = |v: &RationalInterval| -> F {
         let lo = F::from_rational(&v.lo).lo;
         let hi = F::from_rational(&v.hi).hi;
         F::new(lo, hi).unwrap_or(F::ENTIRE)
     };
-    let b: [F; 3] = [0, 1, 2].map(|i| enc(&beta[i]));
-    let g: [F; 3] = [0, 1, 2].map(|i| enc(&gamma[i]));
+    [0, 1, 2].map(|i| enc(&v[i]))
+}
+
+/// [`test`] with `b = enclose3(beta)`, `g = enclose3(gamma)` computed by the caller (once for
+/// this test and the stability classifier's filter).
+pub(crate) fn test_enclosed(
+    j: &Vec3,
+    k: &Vec3,
+    beta: &IVec3,
+    gamma: &IVec3,
+    b: &[crate::interval::Interval; 3],
+    g: &[crate::interval::Interval; 3],
+) -> LyapunovTest {
+    let fast = test_f64(j, k, b, g);
+    if fast != LyapunovTest::Undecided {
+        return fast;
+    }
+    test_exact(j, k, beta, gamma)
+}
+
+fn test_f64(
+    j: &Vec3,
+    k: &Vec3,
+    b: &[crate::interval::Interval; 3],
+    g: &[crate::interval::Interval; 3],
+) -> LyapunovTest {
+    use crate::interval::Interval as F;
+    let (b, g) = (*b, *g);
     let jf: [F; 3] = [0, 1, 2].map(|i| F::from_rational(&j[i]));
     let kf: [F; 3] = [0, 1, 2].map(|i| F::from_rational(&k[i]));
     let z = F::point(0.0);

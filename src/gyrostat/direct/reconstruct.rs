@@ -47,10 +47,22 @@ pub(crate) fn monotone_on(p: &ZPoly, x: &RationalInterval) -> bool {
     let Some(xf) = F::new(lo, hi) else {
         return false;
     };
+    // each coefficient's bracket straight from the integer: the value `F::from_rational` gives
+    // its rational (the double itself when exact, else the floor and the next double up)
+    let bracket = |c: &Integer| -> F {
+        use crate::exact::traits::{RoundingFrom, RoundingMode};
+        match f64::rounding_from(c, RoundingMode::Floor) {
+            (lo, std::cmp::Ordering::Equal) => F { lo, hi: lo },
+            (lo, _) => F {
+                lo,
+                hi: lo.next_up(),
+            },
+        }
+    };
     let dp = p.derivative();
     let mut acc = F::point(0.0);
     for c in dp.coeffs().iter().rev() {
-        acc = acc * xf + F::from_rational(&Rational::from(c.clone()));
+        acc = acc * xf + bracket(c);
     }
     acc.is_positive() || acc.is_negative()
 }
@@ -136,17 +148,24 @@ pub(crate) fn verdict(
     beta: &IVec3,
     gamma: &IVec3,
 ) -> crate::gyrostat::stability::Verdict {
+    use super::lyapunov::enclose3;
+    verdict_enclosed(j, k, beta, gamma, &enclose3(beta), &enclose3(gamma))
+}
+
+/// [`verdict`] with `bf = enclose3(beta)`, `gf = enclose3(gamma)` computed by the caller.
+pub(crate) fn verdict_enclosed(
+    j: &Vec3,
+    k: &Vec3,
+    beta: &IVec3,
+    gamma: &IVec3,
+    bf: &[crate::interval::Interval; 3],
+    gf: &[crate::interval::Interval; 3],
+) -> crate::gyrostat::stability::Verdict {
     use crate::gyrostat::stability::{classify_enclosure, classify_float};
     use crate::interval::Interval as F;
-    let enc = |v: &RationalInterval| -> F {
-        F::new(F::from_rational(&v.lo).lo, F::from_rational(&v.hi).hi).unwrap_or(F::ENTIRE)
-    };
     let jf = [0, 1, 2].map(|i| F::from_rational(&j[i]));
     let kf = [0, 1, 2].map(|i| F::from_rational(&k[i]));
-    let bf = [0, 1, 2].map(|i| enc(&beta[i]));
-    let gf = [0, 1, 2].map(|i| enc(&gamma[i]));
-    classify_float(&jf, &bf, &gf, &kf)
-        .unwrap_or_else(|| classify_enclosure(j, beta, gamma, &ivec(k)))
+    classify_float(&jf, bf, gf, &kf).unwrap_or_else(|| classify_enclosure(j, beta, gamma, &ivec(k)))
 }
 
 /// Completes an equilibrium from enclosures of `alpha`, `beta`, `gamma`; `(j, k)` are the data
