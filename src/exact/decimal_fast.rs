@@ -16,7 +16,7 @@
 //! value is not within about `1e-30` relative of a rounding boundary.
 
 use super::decimal::layout;
-use super::{certified_significant, f64_exact, format_significant, Rational};
+use super::{certified_significant, f64_exact, format_significant, Rational, RationalInterval};
 use crate::interval::Dd;
 
 /// The most digits the fast path handles (a double-double carries about 32).
@@ -472,6 +472,49 @@ pub fn certified_significant_fast(lo: &Rational, hi: &Rational, digits: usize) -
     };
     let (s, t) = (end(a, lo), end(b, hi));
     (s == t).then_some(s)
+}
+
+/// A certified decimal string of the enclosure `v`: its common rounding to `digits`
+/// significant digits ([`certified_significant_fast`]); when `v` contains 0 and does not
+/// decide them, `0` with its bound (`"0 (|x| <= 1.2e-40)"`); else the most digits the
+/// enclosure certifies, down to 1, and failing that the interval itself (`"[lo, hi]"` at 3
+/// digits). Every string holds for every point of `v`.
+///
+/// ```
+/// use resultant_toolkit::exact::{decimal_of_enclosure, Rational, RationalInterval};
+/// let third = RationalInterval::point(Rational::from(1u32) / Rational::from(3u32));
+/// assert_eq!(decimal_of_enclosure(&third, 4), "0.3333");
+/// let tiny = RationalInterval::new(Rational::from(-1) / Rational::from(1000u32), Rational::from(1u32) / Rational::from(1000u32));
+/// assert_eq!(decimal_of_enclosure(&tiny, 6), "0 (|x| <= 0.0010)");
+/// ```
+pub fn decimal_of_enclosure(v: &RationalInterval, digits: usize) -> String {
+    // the fast formatters return exactly the exact ones' strings (double-double enclosures
+    // of the ends, with the exact formatter deciding near a tie)
+    if v.lo == v.hi {
+        return format_significant_fast(&v.lo, digits);
+    }
+    if let Some(s) = certified_significant_fast(&v.lo, &v.hi, digits) {
+        return s;
+    }
+    if v.contains_zero() {
+        let m = if -v.lo.clone() > v.hi {
+            -v.lo.clone()
+        } else {
+            v.hi.clone()
+        };
+        return format!("0 (|x| <= {})", format_significant_fast(&m, 2));
+    }
+    // not certified to `digits` digits: as many as are
+    for d in (1..digits).rev() {
+        if let Some(s) = certified_significant_fast(&v.lo, &v.hi, d) {
+            return s;
+        }
+    }
+    format!(
+        "[{}, {}]",
+        format_significant_fast(&v.lo, 3),
+        format_significant_fast(&v.hi, 3)
+    )
 }
 
 #[cfg(test)]

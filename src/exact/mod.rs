@@ -22,7 +22,7 @@ pub(crate) use decimal::layout;
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, certified_significant_fast,
-    format_significant_f64, format_significant_fast,
+    decimal_of_enclosure, format_significant_f64, format_significant_fast,
 };
 pub use malachite::{Integer, Natural, Rational};
 

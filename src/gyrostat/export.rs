@@ -26,9 +26,8 @@
 //! square root on the grid `2^-bits`), products with the solution's enclosures of `beta` and
 //! `k` are exact rational interval arithmetic, and the inertial quaternion is Shepperd's
 //! method on the enclosure of `C_BN = C_B,vnc C_vnc,N`. A value its enclosure cannot certify to
-//! the requested digits is printed with fewer ([`super::direct::report::decimal`]).
+//! the requested digits is printed with fewer ([`crate::exact::decimal_of_enclosure`]).
 
-use super::direct::report::decimal;
 use super::frame::{icross, idot, iquaternion, round_out3, IVec3};
 use super::frames::{
     dcm_from_axes, decimal_of_interval, euler_angles_deg, frame_quaternion, negate_decimal,
@@ -36,6 +35,7 @@ use super::frames::{
 };
 use super::report::{ExportReport, SolveReport};
 use super::solution::Solution;
+use crate::exact::decimal_of_enclosure as decimal;
 use crate::exact::{parse_number, rational_to_f64_nearest, Rational, RationalInterval};
 
 /// The Earth's gravitational parameter, km^3/s^2 (as a decimal, taken exactly).
@@ -408,60 +408,4 @@ pub fn export_csv_rows(report: &SolveReport) -> Vec<String> {
             Some(cells.join(","))
         })
         .collect()
-}
-
-/// The attitude of one equilibrium of the direct problem relative to a named frame, as
-/// certified decimals ([`apply_conventions`]'s counterpart for `equilibria`).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Attitude {
-    /// The quaternion relative to the frame, in the options' order.
-    pub quaternion: [String; 4],
-    /// The DCM (rows: body axes in frame coordinates), when asked for.
-    pub dcm: Option<[[String; 3]; 3]>,
-    /// Euler angles in degrees, when asked for (`None` for an undecided angle).
-    pub euler_deg: Option<[Option<String>; 3]>,
-}
-
-/// The attitude of every equilibrium of `s` relative to `options.frame`, from its enclosures.
-pub fn direct_attitudes(
-    s: &super::direct::DirectSolution,
-    options: &FrameOptions,
-    digits: usize,
-) -> Vec<Attitude> {
-    let bits = bits_for(digits);
-    s.equilibria
-        .iter()
-        .map(|e| {
-            let q = frame_quaternion(options.frame, &e.quaternion, bits);
-            let c = dcm_from_axes(options.frame, [&e.alpha, &e.beta, &e.gamma], |x| x.neg());
-            Attitude {
-                quaternion: options.order.arrange(q.map(|x| decimal(&x, digits))),
-                dcm: options
-                    .dcm
-                    .then(|| c.clone().map(|row| row.map(|x| decimal(&x, digits)))),
-                euler_deg: options.euler.map(|sequence| {
-                    euler_angles_deg(&c, sequence)
-                        .map(|a| a.map(|a| decimal_of_interval(&a, digits.min(15))))
-                }),
-            }
-        })
-        .collect()
-}
-
-/// Re-expresses the JSON answer `out` of [`super::direct::report::solution_json`] for `s`
-/// relative to `options.frame`: each equilibrium's `"quaternion"` in the frame and order, with
-/// `"dcm"` and `"euler_deg"` when asked for, and `"conventions"` stated. With the default
-/// options `out` is unchanged. (`equilibria` itself serialises
-/// [`super::direct::report::EquilibriaReport`], which does the same in one step.)
-pub fn apply_conventions_direct(
-    out: &mut serde_json::Value,
-    s: &super::direct::DirectSolution,
-    options: &FrameOptions,
-    digits: usize,
-) {
-    let report = super::direct::report::EquilibriaReport::new(s, digits, options);
-    out["conventions"] = serde_json::to_value(&report.conventions).expect("conventions serialise");
-    if *options != FrameOptions::default() {
-        out["equilibria"] = serde_json::to_value(&report.equilibria).expect("strings serialise");
-    }
 }

@@ -625,7 +625,7 @@ pub fn euler_angles_deg(
 /// certifies; see [`crate::gyrostat::direct::report::decimal`]).
 pub(crate) fn decimal_of_interval(v: &Interval, digits: usize) -> String {
     match of_interval(v) {
-        Some(r) => super::direct::report::decimal(&r, digits),
+        Some(r) => crate::exact::decimal_of_enclosure(&r, digits),
         None => "undecided".into(),
     }
 }

@@ -43,9 +43,8 @@ pub use batch_line::{
 };
 pub use circle::Circle;
 pub use export::{
-    apply_conventions, apply_conventions_direct, apply_export, bits_for, direct_attitudes,
-    export_csv_header, export_csv_rows, inertial_quaternion, Attitude, ExportError, Orbit,
-    EARTH_RADIUS_KM, MAX_ECCENTRICITY, MU_EARTH_KM3_S2,
+    apply_conventions, apply_export, bits_for, export_csv_header, export_csv_rows,
+    inertial_quaternion, ExportError, Orbit, EARTH_RADIUS_KM, MAX_ECCENTRICITY, MU_EARTH_KM3_S2,
 };
 pub use fast::{filtered_counts, filtered_orientations, FilterFailure, FloatOrientation};
 pub use fast_precise::{precise_orientations, precise_orientations_from, PreciseOrientation};

@@ -7,11 +7,10 @@ use clap::{Args, ValueEnum};
 use resultant_toolkit::exact::{
     format_significant, format_significant_fast, parse_number, Rational, RationalInterval,
 };
+use resultant_toolkit::gyrostat::direct::direct_attitudes;
 use resultant_toolkit::gyrostat::direct::{
-    bifurcation::kappa_enclosure, bifurcations, DirectError, DirectOptions, DirectProblem,
-    DirectSolution,
+    bifurcations, kappa_enclosure, DirectError, DirectOptions, DirectProblem, DirectSolution,
 };
-use resultant_toolkit::gyrostat::direct_attitudes;
 use resultant_toolkit::gyrostat::inertia::{InertiaTensor, PrincipalAxes};
 use resultant_toolkit::gyrostat::{FrameOptions, Number};
 use serde_json::{json, Value};
@@ -125,9 +124,9 @@ fn exact3(field: &str, v: &[Number; 3]) -> Result<[Rational; 3], CliError> {
     Ok([out[0].clone(), out[1].clone(), out[2].clone()])
 }
 
+use resultant_toolkit::exact::decimal_of_enclosure as decimal;
 use resultant_toolkit::gyrostat::direct::report::{
-    decimal, verdict, BifurcationsReport, ContinuumReport, DirectCounts, EquilibriaReport,
-    RayIntervalReport,
+    verdict, BifurcationsReport, ContinuumReport, DirectCounts, EquilibriaReport, RayIntervalReport,
 };
 
 fn solution_text(s: &DirectSolution, digits: usize, frames: &FrameOptions) -> String {

@@ -30,7 +30,8 @@
 //! assert_eq!(p0.solve(&DirectOptions::default()).unwrap().count(), Some(24));
 //! ```
 
-pub mod bifurcation;
+mod attitude;
+mod bifurcation;
 mod continua;
 mod dyadic;
 mod eliminant;
@@ -39,7 +40,8 @@ mod reconstruct;
 pub mod report;
 mod special;
 
-pub use bifurcation::{bifurcations, BifurcationInterval, Bifurcations};
+pub use attitude::{apply_conventions_direct, direct_attitudes, Attitude};
+pub use bifurcation::{bifurcations, kappa_enclosure, BifurcationInterval, Bifurcations};
 pub use continua::ContinuumFamily;
 pub use lyapunov::LyapunovTest;
 

@@ -17,44 +17,12 @@
 use super::{
     ContinuumFamily, DirectError, DirectOptions, DirectProblem, DirectSolution, Equilibrium,
 };
-use crate::exact::{certified_significant_fast, format_significant_fast, RationalInterval};
+use crate::exact::{decimal_of_enclosure as decimal, format_significant_fast, RationalInterval};
 use crate::gyrostat::stability::VerdictKind;
 use crate::gyrostat::Number;
 use crate::gyrostat::{Conventions, FrameOptions};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
-
-/// A certified decimal string of an enclosure; an enclosure of a value too close to 0 to show
-/// `digits` digits prints as `0` with its bound: `"0 (|x| <= 1.2e-40)"`.
-pub fn decimal(v: &RationalInterval, digits: usize) -> String {
-    // the fast formatters return exactly the exact ones' strings (double-double enclosures
-    // of the ends, with the exact formatter deciding near a tie)
-    if v.lo == v.hi {
-        return format_significant_fast(&v.lo, digits);
-    }
-    if let Some(s) = certified_significant_fast(&v.lo, &v.hi, digits) {
-        return s;
-    }
-    if v.contains_zero() {
-        let m = if -v.lo.clone() > v.hi {
-            -v.lo.clone()
-        } else {
-            v.hi.clone()
-        };
-        return format!("0 (|x| <= {})", format_significant_fast(&m, 2));
-    }
-    // not certified to `digits` digits: as many as are
-    for d in (1..digits).rev() {
-        if let Some(s) = certified_significant_fast(&v.lo, &v.hi, d) {
-            return s;
-        }
-    }
-    format!(
-        "[{}, {}]",
-        format_significant_fast(&v.lo, 3),
-        format_significant_fast(&v.hi, 3)
-    )
-}
 
 /// The stability verdict of an equilibrium and its reason.
 pub fn verdict(e: &Equilibrium) -> (&'static str, String) {
@@ -251,7 +219,7 @@ pub struct EquilibriaReport {
 
 impl EquilibriaReport {
     /// The answer for `s` to `digits` significant digits with the attitudes relative to
-    /// `options` ([`crate::gyrostat::direct_attitudes`]); with the default options the
+    /// `options` ([`super::direct_attitudes`]); with the default options the
     /// quaternion is the paper's (VNC, scalar first) and no DCM or Euler angles are given.
     pub fn new(s: &DirectSolution, digits: usize, options: &FrameOptions) -> Self {
         let mut equilibria: Vec<EquilibriumReport> = s
@@ -260,7 +228,7 @@ impl EquilibriaReport {
             .map(|e| EquilibriumReport::new(e, digits))
             .collect();
         if *options != FrameOptions::default() {
-            let attitudes = crate::gyrostat::direct_attitudes(s, options, digits);
+            let attitudes = super::direct_attitudes(s, options, digits);
             for (e, a) in equilibria.iter_mut().zip(attitudes) {
                 e.quaternion = a.quaternion.to_vec();
                 e.dcm = a.dcm;
