@@ -71,6 +71,10 @@ pub struct FilterStats {
     pub float_roots: usize,
     /// Windows handed to exact Descartes/VCA (clusters, undecided discs).
     pub exact_windows: usize,
+    /// Windows of at most two roots decided by exact signs at their ends and at a critical
+    /// point of `s` (no Descartes/VCA), see `docs/roots.md`.
+    #[serde(default)]
+    pub split_windows: usize,
     /// `true` if the whole polynomial went to exact VCA (the filter could not start).
     pub exact_fallback: bool,
     /// The exponent `g > 1` of the substitution `x^g -> z`, or 1.
@@ -196,7 +200,15 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
         first?.0
     } else {
         match dd_discs(a).and_then(real_items) {
-            Some(r) if first.as_ref().is_none_or(|f| r.1 <= f.1) => r.0,
+            // the more precise proof unless it proves fewer roots alone (several small
+            // windows are cheaper than one that the f64 proof merged over many roots)
+            Some(r)
+                if first
+                    .as_ref()
+                    .is_none_or(|f| r.1 <= f.1 || singles(&r.0) >= singles(&f.0)) =>
+            {
+                r.0
+            }
             _ => first?.0,
         }
     };
@@ -207,8 +219,16 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
                 stats.float_roots += 1;
                 out.push(Bracket::Rat { lo, hi });
             }
-            Item::Window(lo, hi) => {
+            Item::Window(lo, hi, k) => {
+                if k <= 2 {
+                    if let Some(b) = super::cluster::split_small_window(s, lo, hi, k) {
+                        stats.split_windows += 1;
+                        out.extend(b);
+                        continue;
+                    }
+                }
                 stats.exact_windows += 1;
+                debug(&format!("window [{lo:e}, {hi:e}], {k} roots"));
                 let w = isolate_window(s, lo, hi);
                 if w.is_none() && std::env::var("ROOTS_DEBUG").is_ok() {
                     eprintln!("window [{lo}, {hi}] failed");
@@ -220,14 +240,24 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
     Some(out)
 }
 
+/// The number of roots proved alone (not in a window).
+fn singles(items: &[Item]) -> usize {
+    items
+        .iter()
+        .filter(|i| matches!(i, Item::Single(..)))
+        .count()
+}
+
 /// The double-double proof is tried up to this degree (its exact evaluations cost `O(n^2)`).
 const DD_MAX_DEGREE: usize = 160;
 
 /// A real item of the filter: one proved real root in the closed rational interval, or a
-/// window (`f64` ends) to isolate exactly.
+/// window (`f64` ends) to isolate exactly, with the number `K` of roots (real or not) of the
+/// disc components it covers: every real root of `s` in the window is one of them, so the
+/// window holds at most `K` real roots.
 enum Item {
     Single(Rational, Rational),
-    Window(f64, f64),
+    Window(f64, f64, usize),
 }
 
 /// The real items from proved discs (module documentation, step 3), sorted and merged, and the
@@ -284,8 +314,8 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
         let r = find(&mut parent, i);
         size[r] += 1;
     }
-    // (f64 lo, f64 hi, window?, index of the single disc)
-    let mut items: Vec<(f64, f64, bool, usize)> = Vec::new();
+    // (f64 lo, f64 hi, window?, index of the single disc, roots of the components in it)
+    let mut items: Vec<(f64, f64, bool, usize, usize)> = Vec::new();
     let mut hull: std::collections::HashMap<usize, (f64, f64)> = Default::default();
     for i in 0..n {
         let d = &discs[i];
@@ -295,23 +325,24 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
         }
         let r = find(&mut parent, i);
         if size[r] == 1 && d.real {
-            items.push((left[i], right[i], false, i));
+            items.push((left[i], right[i], false, i, 1));
         } else {
             let e = hull.entry(r).or_insert((left[i], right[i]));
             e.0 = e.0.min(left[i]);
             e.1 = e.1.max(right[i]);
         }
     }
-    for (_, (lo, hi)) in hull {
-        items.push((lo, hi, true, usize::MAX));
+    for (r, (lo, hi)) in hull {
+        items.push((lo, hi, true, usize::MAX, size[r]));
     }
     items.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut merged: Vec<(f64, f64, bool, usize)> = Vec::with_capacity(items.len());
+    let mut merged: Vec<(f64, f64, bool, usize, usize)> = Vec::with_capacity(items.len());
     for it in items {
         match merged.last_mut() {
             Some(last) if it.0 <= last.1 => {
                 last.1 = last.1.max(it.1);
                 last.2 = true;
+                last.4 += it.4;
             }
             _ => merged.push(it),
         }
@@ -319,9 +350,9 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
     let windows = merged.iter().filter(|m| m.2).count();
     let out = merged
         .into_iter()
-        .map(|(lo, hi, window, i)| {
+        .map(|(lo, hi, window, i, k)| {
             if window {
-                Item::Window(lo, hi)
+                Item::Window(lo, hi, k)
             } else {
                 // the exact real extent of the disc
                 let d = &discs[i];
@@ -417,7 +448,20 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
     let mut pts = Vec::with_capacity(n);
     for i in 0..n {
         let mag = zr[i].hi().abs().max(zi[i].hi().abs());
-        let real = zi[i].hi().abs() <= 1e-24 * mag;
+        // a centre on the real axis: the imaginary part is below the double-double level, or
+        // it is small and no other approximation is near (a real root whose iteration stalled
+        // at the evaluation noise; a conjugate pair keeps its two approximations close). Only
+        // a choice of centres: the proof below is the same for any distinct centres.
+        let im = zi[i].hi().abs();
+        let real = im <= 1e-24 * mag
+            || (im <= 1e-7 * mag
+                && (0..n).all(|j| {
+                    j == i || {
+                        let dr = zr[i].hi() - zr[j].hi();
+                        let di = zi[i].hi() - zi[j].hi();
+                        dr * dr + di * di > (64.0 * im) * (64.0 * im)
+                    }
+                }));
         let e = if mag == 0.0 {
             0
         } else {
@@ -671,13 +715,24 @@ fn isolate_substituted(
     let zs = isolate_filtered(&q, &mut inner, refine_bits);
     stats.float_roots = inner.float_roots;
     stats.exact_windows = inner.exact_windows;
+    stats.split_windows = inner.split_windows;
     stats.exact_fallback = inner.exact_fallback;
     let even = g.is_multiple_of(2);
     let mut pos: Vec<(Rational, Rational)> = Vec::new();
     let mut neg: Vec<(Rational, Rational)> = Vec::new();
     let (mut exact_pos, mut exact_neg): (Vec<Rational>, Vec<Rational>) = (Vec::new(), Vec::new());
     let ends: Vec<(Rational, Rational)> = zs.iter().map(|b| b.ends()).collect();
+    // the fast path (module `substitute`): cells of x certified through q and interval powers
+    let dq = refine_bits.map(|_| DdPoly::new(q.coeffs()));
+    let mut cells: Vec<Bracket> = Vec::new();
     for (idx, z) in zs.iter().enumerate() {
+        if let (Some(bits), Some(dq)) = (refine_bits, &dq) {
+            if let Some(c) = super::substitute::substituted_cells(&q, dq, z, g, bits) {
+                cells.extend(c);
+                continue;
+            }
+            debug("substitution: fast path declined a root");
+        }
         let Some(mut cell) = to_cell(&q, z) else {
             debug("substitution: no cell for a root of q");
             return None;
@@ -783,6 +838,7 @@ fn isolate_substituted(
         brackets.push(Bracket::Exact(x));
     }
     brackets.extend(exact_neg.into_iter().map(Bracket::Exact));
+    brackets.extend(cells);
     brackets.sort_by_key(|b| b.ends().0);
     Some(brackets)
 }
@@ -1053,6 +1109,16 @@ impl DdPoly {
             i = ni;
         }
         (r, i)
+    }
+
+    /// `p'(x)` in double-double Horner (approximate).
+    pub(crate) fn deriv_dd(&self, x: Dd) -> Dd {
+        let n = self.c.len() - 1;
+        let mut r = Dd::approx(0.0, 0.0);
+        for k in (1..=n).rev() {
+            r = r.approx_mul(x).approx_add(self.c[k].approx_scale(k as f64));
+        }
+        r
     }
 
     /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if

@@ -24,6 +24,7 @@
 
 mod algebraic;
 mod auto;
+mod cluster;
 mod descartes;
 mod dyadic;
 mod filter;
@@ -35,6 +36,7 @@ mod refine;
 mod report;
 mod root_interval;
 mod squarefree;
+mod substitute;
 mod sturm;
 mod tarski;
 
