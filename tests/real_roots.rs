@@ -5,7 +5,8 @@
 //! Agreement means: the same count, the same correctly rounded decimals and multiplicities, and
 //! isolating intervals of the same roots (pairwise overlapping, in the same order); every
 //! interval of `Auto` is checked to hold exactly one root by an independent Sturm count.
-//! `REAL_ROOTS_CASES=N` raises the number of random cases (default 48, about 10 s).
+//! `REAL_ROOTS_CASES=N` raises the number of random cases (default 48, about 10 s; the same for
+//! the polynomials in `x^g`).
 
 use proptest::prelude::*;
 use resultant_toolkit::exact::{ratio, Integer, Rational};
@@ -132,6 +133,7 @@ fn hand_checked_values_and_intervals() {
     let p = parse_qpoly(&t50, "x").unwrap();
     let r = run(&p, &Interval::real_line(), Method::Auto, 20);
     assert_eq!(r.roots[49].decimal, "0.99950656036573155700");
+    assert_eq!((r.stats.substitution, r.stats.exact_windows), (2, 0));
     // x^500 - 2 x^250 + (1 - 10^-30): x^250 = 1 +- 10^-15, so x = +-(1 +- 10^-15)^(1/250)
     let s = bench_polys()
         .into_iter()
@@ -143,6 +145,28 @@ fn hand_checked_values_and_intervals() {
     assert_eq!(r.stats.substitution, 250);
     assert_eq!(r.roots[3].decimal, "1.0000000000000000040");
     assert_eq!(r.roots[2].decimal, "0.99999999999999999600");
+    // the paths the filter takes on the bench (docs/roots.md): T_50 without any exact window,
+    // Mignotte's pair split by its critical point, W_20 by its integer roots
+    let m = parse_qpoly("x^31 - 2*(100*x - 1)^2", "x").unwrap();
+    let r = run(&m, &Interval::real_line(), Method::Auto, 20);
+    assert_eq!((r.count, r.stats.split_windows, r.stats.exact_windows), (3, 1, 0));
+    // the two roots 0.01 +- 7e-34 have the same 20 digits but disjoint intervals
+    assert_eq!(r.roots[0].decimal, r.roots[1].decimal);
+    assert!(r.roots[0].hi <= r.roots[1].lo);
+    let w20 = bench_polys()
+        .into_iter()
+        .find(|x| x.0 == "wilkinson_20")
+        .unwrap()
+        .1;
+    let r = run(
+        &parse_qpoly(&w20, "x").unwrap(),
+        &Interval::real_line(),
+        Method::Auto,
+        20,
+    );
+    for (i, x) in r.roots.iter().enumerate() {
+        assert_eq!((&x.lo, &x.hi), (&Rational::from(i as i64 + 1), &x.lo));
+    }
     // Wilkinson: exact integer roots
     let w = parse_qpoly("(x-1)*(x-2)*(x-3)*(x-4)*(x-5)*(x-6)*(x-7)*(x-8)", "x").unwrap();
     let r = run(&w, &Interval::real_line(), Method::Auto, 5);
@@ -291,4 +315,55 @@ fn roots_batch_lines_in_order_with_errors_naming_the_field() {
     let (code, out2) = cli_batch(&["roots", "--batch", "-", "--jobs", "2"], &input);
     assert_eq!(code, 0);
     assert_eq!(out, out2);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    /// Polynomials `r(x^g)` (the substitution path, `src/roots/substitute.rs`): `r` a product of
+    /// linear factors with dyadic roots (some repeated, some negative, some `g`-th powers of
+    /// rationals), a cluster `c, c + 10^-k, ...`, and quadratics; `g` from 2 to 7, so that the
+    /// roots of `r` map to `+-|zeta|^(1/g)` (even `g`) or `sign(zeta) |zeta|^(1/g)` (odd `g`).
+    #[test]
+    fn auto_equals_the_exact_methods_in_x_to_the_g(
+        roots in proptest::collection::vec((-30i64..30, 0u32..3, 1usize..3), 1..4),
+        cluster in proptest::option::of((1i64..9, 8u32..40, 2usize..3)),
+        quads in proptest::collection::vec((-9i64..9, -9i64..9), 0..2),
+        g in 2usize..8,
+        lo in proptest::option::of(-6i64..6),
+        width in 0i64..12,
+        digits in 3usize..40,
+    ) {
+        let mut r = ZPoly::from_i64s(&[1]);
+        for (num, e, m) in &roots {
+            r = r.mul(&lin(*num, *e).pow(*m as u32));
+        }
+        if let Some((c, k, n)) = cluster {
+            let mut scale = Integer::from(1);
+            for _ in 0..k {
+                scale *= Integer::from(10);
+            }
+            for j in 0..n as i64 {
+                let f = ZPoly::new(vec![-(Integer::from(c) * &scale + Integer::from(j)), scale.clone()]);
+                r = r.mul(&f);
+            }
+        }
+        for (b, c) in &quads {
+            r = r.mul(&ZPoly::from_i64s(&[*c, *b, 1]));
+        }
+        // p(x) = r(x^g)
+        let mut coeffs = vec![Integer::from(0); (r.coeffs().len() - 1) * g + 1];
+        for (i, c) in r.coeffs().iter().enumerate() {
+            coeffs[i * g] = c.clone();
+        }
+        let p = ZPoly::new(coeffs);
+        prop_assume!(p.degree().unwrap_or(0) <= 120);
+        let q = p.to_qpoly();
+        let iv = match lo {
+            None => Interval::real_line(),
+            Some(l) => Interval::closed(ratio(l, 4), ratio(l + width, 4)).unwrap(),
+        };
+        let sturm = p.degree().unwrap_or(0) <= 24;
+        check_all(&q, &iv, digits, sturm);
+    }
 }

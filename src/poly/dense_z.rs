@@ -324,13 +324,19 @@ impl QPoly {
     pub fn to_zpoly_with_denominator(&self) -> (ZPoly, Integer) {
         let mut l = Natural::from(1u32);
         for c in self.coeffs() {
-            l = l.lcm(c.denominator_ref());
+            // zero and integer coefficients do not change the lcm (sparse inputs)
+            if *c.denominator_ref() != 1u32 {
+                l = l.lcm(c.denominator_ref());
+            }
         }
         let li = Integer::from(l);
         let p = ZPoly::new(
             self.coeffs()
                 .iter()
                 .map(|c| {
+                    if *c == 0u32 {
+                        return Integer::from(0);
+                    }
                     let (n, d) = split(c);
                     n * (&li / d)
                 })

@@ -204,7 +204,7 @@ pub fn real_roots<P: RootsInput + ?Sized>(
             stats,
         });
     }
-    let parts = if squarefree_mod_test(&z) {
+    let parts = if squarefree_test(&z) {
         vec![z.clone()]
     } else {
         z.squarefree_decomposition()
@@ -259,7 +259,9 @@ pub fn real_roots<P: RootsInput + ?Sized>(
         });
     }
     let bits = (digits as f64 * std::f64::consts::LOG2_10).ceil() as i64 + 12;
-    let dd = (options.method == Method::Auto).then(|| DdPoly::new(s.coeffs()));
+    let dd = (options.method == Method::Auto
+        && inside.iter().any(|b| matches!(b, Bracket::Rat { .. })))
+    .then(|| DdPoly::new(s.coeffs()));
     let mut roots = Vec::with_capacity(count);
     for b in inside {
         let cell = match (&b, &dd) {
@@ -338,6 +340,30 @@ pub fn real_roots<P: RootsInput + ?Sized>(
         roots,
         stats,
     })
+}
+
+/// The modular square-free test of `z`, on `q` when `z(x) = q(x^g)`, `g > 1`, `z(0) != 0`: the
+/// roots of `z` are the `g`-th roots of those of `q`, none zero, and `x -> x^g` has a nonzero
+/// derivative away from 0, so a root of `q` of multiplicity `m` gives `g` roots of `z` of
+/// multiplicity `m`: `z` is square-free iff `q` is. `true` only when proved.
+fn squarefree_test(z: &ZPoly) -> bool {
+    let a = z.coeffs();
+    if a.len() > 3 && a[0] != 0 {
+        let mut g = 0usize;
+        for (i, c) in a.iter().enumerate() {
+            if *c != 0 {
+                let (mut x, mut y) = (g, i);
+                while y != 0 {
+                    (x, y) = (y, x % y);
+                }
+                g = x;
+            }
+        }
+        if g > 1 {
+            return squarefree_mod_test(&ZPoly::new(a.iter().step_by(g).cloned().collect()));
+        }
+    }
+    squarefree_mod_test(z)
 }
 
 fn internal(what: &'static str) -> RootError {

@@ -16,15 +16,29 @@
 //!   precision; it only proposes, the exact sign of `s(c)` proves. When no such point is found
 //!   (a conjugate pair, or not resolved by 2000 bits) the window goes to Descartes/VCA.
 
-use super::filter::{Bracket, DdPoly};
-use super::substitute::newton_exact;
-use crate::exact::traits::ExactFrom;
-use crate::exact::Rational;
+use super::dyadic::{dyadic_to_rational, eval_dyadic};
+use super::filter::{snap_cell, Bracket, DdPoly, Signer};
+use super::root_interval::RootInterval;
+use super::substitute::{newton_exact, pow2};
+use crate::exact::traits::{ExactFrom, RoundingFrom, RoundingMode, SignificantBits};
+use crate::exact::{Integer, Rational};
 use crate::poly::ZPoly;
 
 /// The roots of `s` in the window `[lo, hi]` covering `k <= 2` roots, as above; `None`: not
 /// decided here.
-pub(super) fn split_small_window(s: &ZPoly, lo: f64, hi: f64, k: usize) -> Option<Vec<Bracket>> {
+///
+/// With `refine_bits`, each of two roots split by a critical point `c` is also refined
+/// ([`cell_by_newton`]): Newton's method with exact values of `s` and `s'`, started from the
+/// quadratic model `c +- sqrt(-2 s(c) / s''(c))`, and the cell of the caller's level around the
+/// result accepted by exact signs at its ends inside the proved half (else the half is returned
+/// and the caller refines).
+pub(super) fn split_small_window(
+    s: &ZPoly,
+    lo: f64,
+    hi: f64,
+    k: usize,
+    refine_bits: Option<u64>,
+) -> Option<Vec<Bracket>> {
     if !(lo.is_finite() && hi.is_finite() && lo < hi) || k == 0 || k > 2 {
         return None;
     }
@@ -54,23 +68,136 @@ pub(super) fn split_small_window(s: &ZPoly, lo: f64, hi: f64, k: usize) -> Optio
     let mut c = start.mid_rational()?;
     let mut rel = 100i64;
     while rel <= 2000 {
-        c = newton_exact(&d, &dd, c, ex, rel, 4)?;
+        c = newton_exact(&d, &dd, c, ex, rel, 4, false)?.0;
         if !(ql < c && c < qh) {
             return None;
         }
         match s.sign_at(&c) {
             0 => return None,
             sc if sc != sl => {
-                return Some(vec![
+                let mut out = vec![
                     Bracket::Rat {
                         lo: ql,
                         hi: c.clone(),
                     },
-                    Bracket::Rat { lo: c, hi: qh },
-                ]);
+                    Bracket::Rat {
+                        lo: c.clone(),
+                        hi: qh,
+                    },
+                ];
+                if let Some(bits) = refine_bits {
+                    let t = quadratic_offset(s, &c);
+                    for (i, b) in out.iter_mut().enumerate() {
+                        let (bl, bh) = b.ends();
+                        let start = match &t {
+                            Some(t) if i == 0 => &c - t,
+                            Some(t) => &c + t,
+                            None => (&bl + &bh) / Rational::from(2),
+                        };
+                        if let Some(cell) = cell_by_newton(s, &d, &bl, &bh, start, bits) {
+                            *b = Bracket::Cell(cell);
+                        }
+                    }
+                }
+                return Some(out);
             }
             _ => rel *= 2,
         }
     }
     None
+}
+
+/// `x` as `(c, k)` with `x = c / 2^k` when it is dyadic.
+fn dyadic_parts(x: &Rational) -> Option<(Integer, i64)> {
+    use crate::exact::traits::IsPowerOf2;
+    let d = x.denominator_ref();
+    if !d.is_power_of_2() {
+        return None;
+    }
+    let k = d.significant_bits() as i64 - 1;
+    let n = Integer::from(x.numerator_ref().clone());
+    Some((if *x < 0 { -n } else { n }, k))
+}
+
+/// `p(x)` for a dyadic `x` as `(m, e)` with `p(x) ~ m 2^e` (`m` an `f64` from the top 60 bits of
+/// the exact value; `m = 0` iff `p(x) = 0`).
+fn value(p: &ZPoly, x: &Rational) -> Option<(f64, i64)> {
+    let (c, k) = dyadic_parts(x)?;
+    let v = eval_dyadic(p.coeffs(), &c, k);
+    let n = p.degree()? as i64;
+    let b = v.unsigned_abs_ref().significant_bits() as i64;
+    let sh = (b - 60).max(0);
+    let m = f64::rounding_from(&(&v >> (sh as u64)), RoundingMode::Nearest).0;
+    Some((m, sh - k.max(0) * n))
+}
+
+/// `sqrt(-2 s(c) / s''(c))`, the half-distance of the two roots of the quadratic model of `s`
+/// at the critical point `c` (an approximation).
+fn quadratic_offset(s: &ZPoly, c: &Rational) -> Option<Rational> {
+    let (m1, e1) = value(s, c)?;
+    let (m2, e2) = value(&s.derivative().derivative(), c)?;
+    if m2 == 0.0 {
+        return None;
+    }
+    let mut r = -2.0 * m1 / m2;
+    let mut e = e1 - e2;
+    if e.rem_euclid(2) == 1 {
+        r *= 2.0;
+        e -= 1;
+    }
+    if !(r.is_finite() && r > 0.0) {
+        return None;
+    }
+    Some(Rational::exact_from(r.sqrt()) * pow2(e / 2))
+}
+
+/// A cell of level `max(bits - floor(log2 |x|), w + 4)` (`2^-w` about the distance of the
+/// start from the nearer end of `[lo, hi]`)
+/// around the root of `s` isolated by the closed `[lo, hi]`, from Newton's method with exact
+/// values of `s` and `s' = d` at dyadics (at most 16 steps); accepted by [`snap_cell`] (exact
+/// signs at its ends, inside `[lo, hi]`). `None`: not found.
+fn cell_by_newton(
+    s: &ZPoly,
+    d: &ZPoly,
+    lo: &Rational,
+    hi: &Rational,
+    start: Rational,
+    bits: u64,
+) -> Option<RootInterval> {
+    let xf = f64::rounding_from(&start, RoundingMode::Nearest).0;
+    if !xf.is_finite() {
+        return None;
+    }
+    let e = if xf == 0.0 { 0 } else { xf.abs().log2().floor() as i64 };
+    // fine enough for a cell around the root to fit in [lo, hi]: from the start's distance to
+    // the nearer end (the root is about as far from the critical point as the start)
+    let dl = &start - lo;
+    let dh = hi - &start;
+    if dl <= 0 || dh <= 0 {
+        return None;
+    }
+    let w = if dl < dh { dl } else { dh };
+    let wl = w.denominator_ref().significant_bits() as i64 - w.numerator_ref().significant_bits() as i64;
+    let k = (bits as i64 - e).max(wl + 4);
+    let j = k + 8;
+    let mut x = start;
+    for _ in 0..16 {
+        let c = Integer::rounding_from(&(&x * pow2(j)), RoundingMode::Nearest).0;
+        x = dyadic_to_rational(&c, j);
+        let (m1, e1) = value(s, &x)?;
+        if m1 == 0.0 {
+            break;
+        }
+        let (m2, e2) = value(d, &x)?;
+        let r = m1 / m2;
+        if !(r.is_finite() && r != 0.0) {
+            return None;
+        }
+        let ec = e1 - e2;
+        x -= Rational::exact_from(r) * pow2(ec);
+        if (r.abs().log2().floor() as i64) + ec < -(k + 4) {
+            break;
+        }
+    }
+    snap_cell(&Signer::new(s), lo, hi, &x, k)
 }

@@ -129,7 +129,7 @@ pub(crate) fn isolate_filtered(
         stats.exact_fallback = true;
         return isolate_exact(s);
     }
-    match isolate_discs(s, stats) {
+    match isolate_discs(s, stats, refine_bits) {
         Some(b) => b,
         None => {
             *stats = FilterStats {
@@ -191,7 +191,11 @@ fn f64_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
 }
 
 /// The filter proper; `None` when it cannot start or a window cannot be set up.
-fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
+fn isolate_discs(
+    s: &ZPoly,
+    stats: &mut FilterStats,
+    refine_bits: Option<u64>,
+) -> Option<Vec<Bracket>> {
     let a = s.coeffs();
     let n = a.len() - 1;
     let first = f64_discs(a).and_then(real_items);
@@ -199,7 +203,13 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
     let items = if good(&first) || n > DD_MAX_DEGREE {
         first?.0
     } else {
-        match dd_discs(a).and_then(real_items) {
+        let start = crate::interval::approximate_roots(&float_boxes(a).0);
+        let dd = match dd_discs(a, &start) {
+            Some(DdOutcome::IntegerRoots(b)) => return Some(b),
+            Some(DdOutcome::Discs(d)) => Some(d),
+            None => None,
+        };
+        match dd.and_then(real_items) {
             // the more precise proof unless it proves fewer roots alone (several small
             // windows are cheaper than one that the f64 proof merged over many roots)
             Some(r)
@@ -221,7 +231,7 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
             }
             Item::Window(lo, hi, k) => {
                 if k <= 2 {
-                    if let Some(b) = super::cluster::split_small_window(s, lo, hi, k) {
+                    if let Some(b) = super::cluster::split_small_window(s, lo, hi, k, refine_bits) {
                         stats.split_windows += 1;
                         out.extend(b);
                         continue;
@@ -238,6 +248,44 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
         }
     }
     Some(out)
+}
+
+/// All roots of the square-free `s` of degree `n` when they are `n` distinct integers: each
+/// approximation with a small imaginary part is rounded to the nearest integer `r`
+/// (`|r| <= 2^32`) and kept if `s(r) = 0` exactly. `n` distinct integer roots of a polynomial of
+/// degree `n` are all its roots, so the answer is proved by the zero signs alone (Wilkinson-type
+/// polynomials, where the float proofs are expensive). `None` otherwise.
+fn all_integer_roots(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
+    let n = s.degree()?;
+    if approx.len() != n {
+        return None;
+    }
+    let mut roots: Vec<Integer> = Vec::with_capacity(n);
+    for &(re, im) in approx {
+        let r = re.round();
+        if !(r.abs() <= 4294967296.0 && im.abs() <= 1e-3 * (1.0 + r.abs()))
+            || (re - r).abs() > 0.25
+        {
+            return None;
+        }
+        roots.push(Integer::from(r as i64));
+    }
+    roots.sort();
+    roots.dedup();
+    if roots.len() != n {
+        return None;
+    }
+    for r in &roots {
+        if super::dyadic::sign_dyadic(s.coeffs(), r, 0) != 0 {
+            return None;
+        }
+    }
+    Some(
+        roots
+            .into_iter()
+            .map(|r| Bracket::Exact(Rational::from(r)))
+            .collect(),
+    )
 }
 
 /// The number of roots proved alone (not in a window).
@@ -372,10 +420,16 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
 /// distances `|z_i - z_j|` from exact rational differences rounded down. So the discs
 /// `D(z_i, n |p(z_i)| / (|a_n| prod |z_i - z_j|))` are the Weierstrass-Gerschgorin discs of the
 /// exact polynomial, with no coefficient rounding at all.
-fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
+/// What [`dd_discs`] found.
+enum DdOutcome {
+    /// The proved discs.
+    Discs(Vec<QDisc>),
+    /// All roots, `n` distinct integers proved by zero signs ([`all_integer_roots`]).
+    IntegerRoots(Vec<Bracket>),
+}
+
+fn dd_discs(a: &[Integer], start: &[(f64, f64)]) -> Option<DdOutcome> {
     let n = a.len() - 1;
-    let (mid, _) = float_boxes(a);
-    let start = crate::interval::approximate_roots(&mid);
     if start.len() != n {
         return None;
     }
@@ -391,7 +445,7 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
                 continue;
             }
             let (pr, pi) = dd.eval_complex(zr[i], zi[i]);
-            let (dr, di) = dd.deriv_complex(zr[i].hi(), zi[i].hi());
+            let (dr, di) = dd.deriv_complex_dd(zr[i], zi[i]);
             if !(pr.hi().is_finite() && pi.hi().is_finite() && dr.is_finite() && di.is_finite()) {
                 return None;
             }
@@ -436,6 +490,11 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         if all {
             break;
         }
+    }
+    // all roots integers (Wilkinson-type): proved by n zero signs, no discs needed
+    let approx: Vec<(f64, f64)> = (0..n).map(|i| (zr[i].hi(), zi[i].hi())).collect();
+    if let Some(b) = all_integer_roots(&ZPoly::new(a.to_vec()), &approx) {
+        return Some(DdOutcome::IntegerRoots(b));
     }
     // dyadic points of about 80 bits
     struct Pt {
@@ -556,7 +615,7 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
             slack,
         });
     }
-    Some(out)
+    Some(DdOutcome::Discs(out))
 }
 
 /// `2^(k n) p((cr + i ci) / 2^k)` for `k >= 0` (exact Gaussian-integer Horner), or
@@ -656,6 +715,15 @@ fn divide_root(s: &ZPoly, x: &Rational) -> Option<ZPoly> {
     Some(quo.to_primitive_zpoly())
 }
 
+/// `|x|`.
+fn abs_q(x: &Rational) -> Rational {
+    if *x < 0 {
+        -x.clone()
+    } else {
+        x.clone()
+    }
+}
+
 /// `2^j` as a rational.
 fn pow2(j: i64) -> Rational {
     if j >= 0 {
@@ -727,7 +795,19 @@ fn isolate_substituted(
     let mut cells: Vec<Bracket> = Vec::new();
     for (idx, z) in zs.iter().enumerate() {
         if let (Some(bits), Some(dq)) = (refine_bits, &dq) {
-            if let Some(c) = super::substitute::substituted_cells(&q, dq, z, g, bits) {
+            // no other real root of q between the neighbouring brackets
+            let half = Rational::from(1) / Rational::from(2);
+            let (zlo, zhi) = &ends[idx];
+            let lo_eff = match idx.checked_sub(1) {
+                Some(p) => (&ends[p].1 + zlo) * &half,
+                None => zlo - (abs_q(zlo) + Rational::from(1)),
+            };
+            let hi_eff = match ends.get(idx + 1) {
+                Some(nx) => (&nx.0 + zhi) * &half,
+                None => zhi + (abs_q(zhi) + Rational::from(1)),
+            };
+            let wide = (lo_eff, hi_eff);
+            if let Some(c) = super::substitute::substituted_cells(&q, dq, z, &wide, g, bits) {
                 cells.extend(c);
                 continue;
             }
@@ -839,12 +919,12 @@ fn isolate_substituted(
     }
     brackets.extend(exact_neg.into_iter().map(Bracket::Exact));
     brackets.extend(cells);
-    brackets.sort_by_key(|b| b.ends().0);
+    brackets.sort_by_cached_key(|b| b.ends().0);
     Some(brackets)
 }
 
 /// A diagnostic line on stderr when `ROOTS_DEBUG` is set (development aid).
-fn debug(what: &str) {
+pub(super) fn debug(what: &str) {
     if std::env::var_os("ROOTS_DEBUG").is_some() {
         eprintln!("roots filter: {what}");
     }
@@ -1099,16 +1179,18 @@ impl DdPoly {
         (r, i)
     }
 
-    /// `p'(x + i y)` in `f64` complex Horner.
-    fn deriv_complex(&self, x: f64, y: f64) -> (f64, f64) {
-        let (mut r, mut i) = (0.0, 0.0);
-        for k in (0..self.c1.len()).rev() {
-            let nr = r * x - i * y + self.c1[k];
-            let ni = r * y + i * x;
-            r = nr;
+    /// `p'(x + i y)` in double-double complex Horner (the leading doubles returned).
+    fn deriv_complex_dd(&self, x: Dd, y: Dd) -> (f64, f64) {
+        let n = self.c.len() - 1;
+        let (mut r, mut i) = (Dd::approx(0.0, 0.0), Dd::approx(0.0, 0.0));
+        let my = Dd::approx(-y.hi(), -y.lo());
+        for k in (1..=n).rev() {
+            let nr = r.approx_mul(x).approx_add(i.approx_mul(my));
+            let ni = r.approx_mul(y).approx_add(i.approx_mul(x));
+            r = nr.approx_add(self.c[k].approx_scale(k as f64));
             i = ni;
         }
-        (r, i)
+        (r.hi(), i.hi())
     }
 
     /// `p'(x)` in double-double Horner (approximate).

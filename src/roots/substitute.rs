@@ -34,22 +34,25 @@ use crate::poly::ZPoly;
 
 /// The cells of the roots of `s(x) = q(x^g)` that come from the root of `q` isolated by the
 /// bracket `z` (not an exact root), at the level `bits - floor(log2 |x|)` (relative width at
-/// most `2^-bits`); empty for a negative root of `q` and even `g`. `None`: not decided here
-/// (the caller's exact path takes over).
+/// most `2^-bits`); empty for a negative root of `q` and even `g`. `wide` is a closed interval
+/// holding `z` and no other real root of `q` (between the neighbouring brackets), used as
+/// `[zlo, zhi]` of the module documentation. `None`: not decided here (the caller's exact path
+/// takes over).
 pub(super) fn substituted_cells(
     q: &ZPoly,
     dq: &DdPoly,
     z: &Bracket,
+    wide: &(Rational, Rational),
     g: usize,
     bits: u64,
 ) -> Option<Vec<Bracket>> {
     if matches!(z, Bracket::Exact(_)) || bits > 400 {
         return None;
     }
-    let (zlo, zhi) = z.ends();
+    let (zlo, zhi) = wide.clone();
     let lg = usize::BITS as i64 - g.leading_zeros() as i64; // ceil-ish log2 g
     let rel = bits as i64 + 14 - lg + 1;
-    let (a, b) = z_interval(q, dq, z, &zlo, &zhi, rel)?;
+    let (a, b) = z_interval(q, dq, z, &zlo, &zhi, rel, g)?;
     let even = g.is_multiple_of(2);
     if b <= 0 {
         if even {
@@ -79,11 +82,13 @@ fn z_interval(
     zlo: &Rational,
     zhi: &Rational,
     rel: i64,
+    g: usize,
 ) -> Option<(Rational, Rational)> {
     let centre = super::filter::bracket_centre(z);
     if rel <= 400 {
-        if let Some(r) = newton_interval(q, dq, centre, zlo, zhi, rel) {
-            return Some(r);
+        match newton_interval(q, dq, centre, zlo, zhi, rel, g) {
+            Ok(r) => return Some(r),
+            Err(why) => super::filter::debug(why),
         }
     }
     // exact: a cell of q inside the bracket, refined by QIR
@@ -110,33 +115,53 @@ fn newton_interval(
     zlo: &Rational,
     zhi: &Rational,
     rel: i64,
-) -> Option<(Rational, Rational)> {
-    let zn = dq.newton(centre, 8)?;
+    g: usize,
+) -> Result<(Rational, Rational), &'static str> {
+    let zn = dq.newton(centre, 8).ok_or("dd newton")?;
     let zf = zn.hi();
     if !(zf.is_finite() && zf != 0.0) {
-        return None;
+        return Err("dd newton not finite");
     }
     let ez = zf.abs().log2().floor() as i64;
-    let zr = newton_exact(q, dq, zn.mid_rational()?, ez, rel, 3)?;
+    let z0 = zn.mid_rational().ok_or("dd midpoint")?;
+    let (zr, hit) = newton_exact(q, dq, z0, ez, rel, 3, true).ok_or("exact newton")?;
+    if hit {
+        // zeta = zr exactly: any a < zr < b in the bracket will do
+        if rational_gth_root(&zr, g) {
+            return Err("rational root of s");
+        }
+        let az = if zr < 0 { -zr.clone() } else { zr.clone() };
+        let d = az * pow2(-rel);
+        let (a, b) = (&zr - &d, &zr + &d);
+        if !(zlo <= &a && &b <= zhi) {
+            return Err("bracket too narrow around an exact root of q");
+        }
+        return Ok((a, b));
+    }
     let j = rel - ez;
     let c0 = Integer::rounding_from(&(&zr * pow2(j)), RoundingMode::Floor).0;
     let (ca, cb) = (&c0 - Integer::from(1), &c0 + Integer::from(2));
     let (a, b) = (dyadic_to_rational(&ca, j), dyadic_to_rational(&cb, j));
     if !(zlo <= &a && &b <= zhi) {
-        return None;
+        return Err("newton left the bracket");
     }
     let (sa, sb) = (
         sign_dyadic(q.coeffs(), &ca, j),
         sign_dyadic(q.coeffs(), &cb, j),
     );
-    (sa * sb < 0).then_some((a, b))
+    if sa * sb < 0 {
+        Ok((a, b))
+    } else {
+        Err("newton: no sign change")
+    }
 }
 
 /// Newton steps on `p` from `z` (magnitude about `2^ez`) with the exact value `p(z)` at a
 /// dyadic on the grid `2^(ez - rel - 8)` and the double-double derivative `dp'` (`dp` is
 /// `DdPoly::new(p)`), until the correction is below `2^(ez - rel - 4)` or after `steps`
-/// steps. Only an approximation: callers prove with exact signs. `None` if `p(z) = 0` at a
-/// grid point or something is not finite.
+/// steps. Only an approximation: callers prove with exact signs; the flag is `true` when
+/// `p(z) = 0` exactly at the returned dyadic `z` (a proved rational root). `None` if something is
+/// not finite.
 pub(super) fn newton_exact(
     p: &ZPoly,
     dp: &DdPoly,
@@ -144,7 +169,8 @@ pub(super) fn newton_exact(
     ez: i64,
     rel: i64,
     steps: usize,
-) -> Option<Rational> {
+    fast_exit: bool,
+) -> Option<(Rational, bool)> {
     let n = p.degree()? as i64;
     // `DdPoly::new` scales coefficients longer than 900 bits by `2^-dd_shift`
     let top = p
@@ -161,7 +187,7 @@ pub(super) fn newton_exact(
         zr = dyadic_to_rational(&c, j);
         let v = super::dyadic::eval_dyadic(p.coeffs(), &c, j);
         if v == 0 {
-            return None;
+            return Some((zr, true));
         }
         // p(z) = v 2^(-j n) ~ m 2^(sh - j n)
         let b = v.unsigned_abs_ref().significant_bits() as i64;
@@ -175,12 +201,24 @@ pub(super) fn newton_exact(
             return None;
         }
         zr -= Rational::exact_from(r) * pow2(e);
+        // the correction is below the grid; or it is so small that, with a derivative good to
+        // about 2^-45 relative, the new error is below the grid (an economy only: the callers'
+        // exact signs decide)
         let lc = r.abs().log2().floor() as i64 + e;
-        if lc < ez - rel - 4 {
+        if lc < ez - rel - 4 || (fast_exit && lc < ez - rel + 40) {
             break;
         }
     }
-    Some(zr)
+    Some((zr, false))
+}
+
+/// Whether `|zeta|^(1/g)` is rational (numerator and denominator in lowest terms perfect
+/// `g`-th powers); then the exact path reports the root itself.
+fn rational_gth_root(zeta: &Rational, g: usize) -> bool {
+    use crate::exact::traits::{FloorRoot, Pow};
+    let (n, d) = (zeta.numerator_ref(), zeta.denominator_ref());
+    let (rn, rd) = (n.floor_root(g as u64), d.floor_root(g as u64));
+    (&rn).pow(g as u64) == *n && (&rd).pow(g as u64) == *d
 }
 
 /// The cell of `x = zeta^(1/g)` for the root `zeta > 0` in `(a, b)`, `0 <= a`, holding the only
