@@ -306,7 +306,7 @@ pub fn real_roots<P: RootsInput + ?Sized>(
                     let mid = (&lo + &hi) / Rational::from(2);
                     snap_cell(&signer, &lo, &hi, &mid, level(x0))
                 } else {
-                    dd.newton(x0, 8).and_then(|x| {
+                    dd.newton_stall(x0, 32).and_then(|x| {
                         snap_cell(&signer, &lo, &hi, &x.mid_rational()?, level(x.hi()))
                     })
                 };

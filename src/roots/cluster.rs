@@ -8,13 +8,17 @@
 //!
 //! * `K = 1`: a sign change means exactly one real root, isolated by `[lo, hi]`; no sign change
 //!   means none.
-//! * `K = 2`: a sign change means exactly one real root. Without one, there are zero or two;
+//! * `K = 2`, or `K = 3` without a sign change: a sign change means exactly one real root
+//!   (`K = 2`). Without one, there are zero or two (`K = 3`: even, at most three);
 //!   a point `c` in `(lo, hi)` with `s(c)` of the opposite sign proves two, one in `(lo, c)` and
 //!   one in `(c, hi)`, each then isolated by its closed half. The point is a critical point of
 //!   `s` (between two real roots `s'` vanishes), approximated by Newton's method on `s'` with
 //!   exact values of `s'` at dyadics ([`super::substitute::newton_exact`]) at increasing
 //!   precision; it only proposes, the exact sign of `s(c)` proves. When no such point is found
 //!   (a conjugate pair, or not resolved by 2000 bits) the window goes to Descartes/VCA.
+//! * `K = 3` with a sign change: one or three real roots; two points `c1 < c2` with alternating
+//!   exact signs prove three ([`split_three`]: the two critical points around the inflection
+//!   point).
 
 use super::dyadic::{dyadic_to_rational, eval_dyadic};
 use super::filter::{snap_cell, Bracket, DdPoly, Signer};
@@ -24,7 +28,7 @@ use crate::exact::traits::{ExactFrom, RoundingFrom, RoundingMode, SignificantBit
 use crate::exact::{Integer, Rational};
 use crate::poly::ZPoly;
 
-/// The roots of `s` in the window `[lo, hi]` covering `k <= 2` roots, as above; `None`: not
+/// The roots of `s` in the window `[lo, hi]` covering `k <= 3` roots, as above; `None`: not
 /// decided here.
 ///
 /// With `refine_bits`, each of two roots split by a critical point `c` is also refined
@@ -39,7 +43,7 @@ pub(super) fn split_small_window(
     k: usize,
     refine_bits: Option<u64>,
 ) -> Option<Vec<Bracket>> {
-    if !(lo.is_finite() && hi.is_finite() && lo < hi) || k == 0 || k > 2 {
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) || k == 0 || k > 3 {
         return None;
     }
     let (ql, qh) = (Rational::exact_from(lo), Rational::exact_from(hi));
@@ -48,8 +52,12 @@ pub(super) fn split_small_window(
         return None;
     }
     if sl != sh {
+        if k == 3 {
+            return split_three(s, &ql, &qh, sl, 0.5 * (lo + hi), refine_bits);
+        }
         return Some(vec![Bracket::Rat { lo: ql, hi: qh }]);
     }
+    // equal signs: an even number of real roots, at most k (two for k = 3)
     if k == 1 {
         return Some(Vec::new());
     }
@@ -179,25 +187,119 @@ fn cell_by_newton(
     let w = if dl < dh { dl } else { dh };
     let wl = w.denominator_ref().significant_bits() as i64 - w.numerator_ref().significant_bits() as i64;
     let k = (bits as i64 - e).max(wl + 4);
-    let j = k + 8;
+    let x = newton_point(s, d, start, k + 8, k + 4, 16)?;
+    snap_cell(&Signer::new(s), lo, hi, &x, k)
+}
+
+/// Newton's method on `p` with exact values of `p` and `dp = p'` at dyadics of the grid `2^-j`,
+/// from `start`, until the correction is below `2^-stop` (or `p` vanishes at a grid point), at
+/// most `steps` steps. An approximation only (the callers prove with exact signs).
+fn newton_point(
+    p: &ZPoly,
+    dp: &ZPoly,
+    start: Rational,
+    j: i64,
+    stop: i64,
+    steps: usize,
+) -> Option<Rational> {
     let mut x = start;
-    for _ in 0..16 {
+    for _ in 0..steps {
         let c = Integer::rounding_from(&(&x * pow2(j)), RoundingMode::Nearest).0;
         x = dyadic_to_rational(&c, j);
-        let (m1, e1) = value(s, &x)?;
+        let (m1, e1) = value(p, &x)?;
         if m1 == 0.0 {
             break;
         }
-        let (m2, e2) = value(d, &x)?;
+        let (m2, e2) = value(dp, &x)?;
         let r = m1 / m2;
         if !(r.is_finite() && r != 0.0) {
             return None;
         }
         let ec = e1 - e2;
         x -= Rational::exact_from(r) * pow2(ec);
-        if (r.abs().log2().floor() as i64) + ec < -(k + 4) {
+        if (r.abs().log2().floor() as i64) + ec < -stop {
             break;
         }
     }
-    snap_cell(&Signer::new(s), lo, hi, &x, k)
+    Some(x)
+}
+
+/// Three roots in a window with opposite end signs `sl`, `-sl` (so one or three real roots
+/// there, at most three): two points `c1 < c2` with `s(c1) = -sl`, `s(c2) = sl` prove three,
+/// isolated by `[lo, c1]`, `[c1, c2]`, `[c2, hi]`. The points are the critical points of `s`
+/// around its inflection point `m` (a root of the second derivative, by Newton with exact
+/// values), from the quadratic model of `s'` at `m` and Newton on `s'` with exact values; at
+/// 100, 200, ..., 1600 bits. `None`: not found (the window goes to VCA).
+fn split_three(
+    s: &ZPoly,
+    ql: &Rational,
+    qh: &Rational,
+    sl: i32,
+    centre: f64,
+    refine_bits: Option<u64>,
+) -> Option<Vec<Bracket>> {
+    let d1 = s.derivative();
+    let d2 = d1.derivative();
+    let d3 = d2.derivative();
+    let dd2 = DdPoly::new(d2.coeffs());
+    let start = dd2.newton_stall(centre, 64)?;
+    let mf = start.hi();
+    if !mf.is_finite() {
+        return None;
+    }
+    let em = if mf == 0.0 {
+        0
+    } else {
+        mf.abs().log2().floor() as i64
+    };
+    let mut m = start.mid_rational()?;
+    if !(*ql < m && m < *qh) {
+        return None;
+    }
+    let mut rel = 100i64;
+    while rel <= 1600 {
+        let (j, stop) = (rel + 8 - em, rel + 4 - em);
+        m = newton_point(&d2, &d3, m, j, stop, 8)?;
+        // the model s' ~ s'(m) + s'''(m) (x - m)^2 / 2 at the inflection point
+        // (undefined while m is not yet precise: then the next precision)
+        let Some(t) = quadratic_offset(&d1, &m) else {
+            rel *= 2;
+            continue;
+        };
+        let c1 = newton_point(&d1, &d2, &m - &t, j, stop, 8)?;
+        let c2 = newton_point(&d1, &d2, &m + &t, j, stop, 8)?;
+        if *ql < c1 && c1 < c2 && c2 < *qh && s.sign_at(&c1) == -sl && s.sign_at(&c2) == sl {
+            let mut out = vec![
+                Bracket::Rat {
+                    lo: ql.clone(),
+                    hi: c1.clone(),
+                },
+                Bracket::Rat {
+                    lo: c1.clone(),
+                    hi: c2.clone(),
+                },
+                Bracket::Rat {
+                    lo: c2.clone(),
+                    hi: qh.clone(),
+                },
+            ];
+            if let Some(bits) = refine_bits {
+                let starts = [
+                    quadratic_offset(s, &c1).map(|t| &c1 - t),
+                    Some(m.clone()),
+                    quadratic_offset(s, &c2).map(|t| &c2 + t),
+                ];
+                for (b, st) in out.iter_mut().zip(starts) {
+                    let (bl, bh) = b.ends();
+                    let st = st.unwrap_or_else(|| (&bl + &bh) / Rational::from(2));
+                    if let Some(cell) = cell_by_newton(s, &d1, &bl, &bh, st, bits) {
+                        *b = Bracket::Cell(cell);
+                    }
+                }
+            }
+            return Some(out);
+        }
+        rel *= 2;
+    }
+    None
 }

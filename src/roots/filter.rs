@@ -71,8 +71,8 @@ pub struct FilterStats {
     pub float_roots: usize,
     /// Windows handed to exact Descartes/VCA (clusters, undecided discs).
     pub exact_windows: usize,
-    /// Windows of at most two roots decided by exact signs at their ends and at a critical
-    /// point of `s` (no Descartes/VCA), see `docs/roots.md`.
+    /// Windows of at most three roots decided by exact signs at their ends and at critical
+    /// points of `s` (no Descartes/VCA), see `docs/roots.md`.
     #[serde(default)]
     pub split_windows: usize,
     /// `true` if the whole polynomial went to exact VCA (the filter could not start).
@@ -230,7 +230,7 @@ fn isolate_discs(
                 out.push(Bracket::Rat { lo, hi });
             }
             Item::Window(lo, hi, k) => {
-                if k <= 2 {
+                if k <= 3 {
                     if let Some(b) = super::cluster::split_small_window(s, lo, hi, k, refine_bits) {
                         stats.split_windows += 1;
                         out.extend(b);
@@ -286,6 +286,22 @@ fn all_integer_roots(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
             .map(|r| Bracket::Exact(Rational::from(r)))
             .collect(),
     )
+}
+
+/// Whether every approximation is within `10^-6` of an integer (`|r| <= 2^32`, imaginary part
+/// below `10^-6`) and the integers are distinct: the cheap test before [`all_integer_roots`].
+fn near_integers(zr: &[Dd], zi: &[Dd]) -> bool {
+    let mut r: Vec<i64> = Vec::with_capacity(zr.len());
+    for (x, y) in zr.iter().zip(zi) {
+        let (x, y) = (x.hi(), y.hi());
+        let k = x.round();
+        if !(k.abs() <= 4294967296.0 && (x - k).abs() <= 1e-6 && y.abs() <= 1e-6) {
+            return false;
+        }
+        r.push(k as i64);
+    }
+    r.sort_unstable();
+    r.windows(2).all(|w| w[0] != w[1])
 }
 
 /// The number of roots proved alone (not in a window).
@@ -489,6 +505,13 @@ fn dd_discs(a: &[Integer], start: &[(f64, f64)]) -> Option<DdOutcome> {
         }
         if all {
             break;
+        }
+        // all roots near distinct integers (Wilkinson-type): try them exactly now
+        if near_integers(&zr, &zi) {
+            let approx: Vec<(f64, f64)> = (0..n).map(|i| (zr[i].hi(), zi[i].hi())).collect();
+            if let Some(b) = all_integer_roots(&ZPoly::new(a.to_vec()), &approx) {
+                return Some(DdOutcome::IntegerRoots(b));
+            }
         }
     }
     // all roots integers (Wilkinson-type): proved by n zero signs, no discs needed
@@ -1201,6 +1224,38 @@ impl DdPoly {
             r = r.approx_mul(x).approx_add(self.c[k].approx_scale(k as f64));
         }
         r
+    }
+
+    /// Newton from `x0` with `p` and `p'` in double-double, up to `max` steps, stopping at
+    /// convergence (`|corr| <= 10^-30 |x|`) or when the correction stalls at the evaluation
+    /// noise (below `10^-8 |x|` and above `3/4` of the previous one: halving is the linear
+    /// convergence towards a close pair, not a stall); `None` if something is not finite.
+    /// An approximation only.
+    pub(crate) fn newton_stall(&self, x0: f64, max: usize) -> Option<Dd> {
+        let mut x = Dd::approx(x0, 0.0);
+        let n = self.c.len() - 1;
+        let mut last = f64::INFINITY;
+        for _ in 0..max {
+            let mut p = self.c[n];
+            for k in (0..n).rev() {
+                p = p.approx_mul(x).approx_add(self.c[k]);
+            }
+            let dp = self.deriv_dd(x).hi();
+            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
+                return None;
+            }
+            let corr = p.hi() / dp;
+            if !corr.is_finite() {
+                return None;
+            }
+            x = x.approx_add(Dd::approx(-corr, 0.0));
+            let c = corr.abs();
+            if c <= 1e-30 * x.hi().abs() || (c <= 1e-8 * x.hi().abs() && c > 0.75 * last) {
+                break;
+            }
+            last = c;
+        }
+        Some(x)
     }
 
     /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if

@@ -117,7 +117,7 @@ fn newton_interval(
     rel: i64,
     g: usize,
 ) -> Result<(Rational, Rational), &'static str> {
-    let zn = dq.newton(centre, 8).ok_or("dd newton")?;
+    let zn = dq.newton_stall(centre, 64).ok_or("dd newton")?;
     let zf = zn.hi();
     if !(zf.is_finite() && zf != 0.0) {
         return Err("dd newton not finite");
