@@ -149,7 +149,10 @@ fn hand_checked_values_and_intervals() {
     // Mignotte's pair split by its critical point, W_20 by its integer roots
     let m = parse_qpoly("x^31 - 2*(100*x - 1)^2", "x").unwrap();
     let r = run(&m, &Interval::real_line(), Method::Auto, 20);
-    assert_eq!((r.count, r.stats.split_windows, r.stats.exact_windows), (3, 1, 0));
+    assert_eq!(
+        (r.count, r.stats.split_windows, r.stats.exact_windows),
+        (3, 1, 0)
+    );
     // the two roots 0.01 +- 7e-34 have the same 20 digits but disjoint intervals
     assert_eq!(r.roots[0].decimal, r.roots[1].decimal);
     assert!(r.roots[0].hi <= r.roots[1].lo);

@@ -176,7 +176,11 @@ fn cell_by_newton(
     if !xf.is_finite() {
         return None;
     }
-    let e = if xf == 0.0 { 0 } else { xf.abs().log2().floor() as i64 };
+    let e = if xf == 0.0 {
+        0
+    } else {
+        xf.abs().log2().floor() as i64
+    };
     // fine enough for a cell around the root to fit in [lo, hi]: from the start's distance to
     // the nearer end (the root is about as far from the critical point as the start)
     let dl = &start - lo;
@@ -185,7 +189,8 @@ fn cell_by_newton(
         return None;
     }
     let w = if dl < dh { dl } else { dh };
-    let wl = w.denominator_ref().significant_bits() as i64 - w.numerator_ref().significant_bits() as i64;
+    let wl =
+        w.denominator_ref().significant_bits() as i64 - w.numerator_ref().significant_bits() as i64;
     let k = (bits as i64 - e).max(wl + 4);
     let x = newton_point(s, d, start, k + 8, k + 4, 16)?;
     snap_cell(&Signer::new(s), lo, hi, &x, k)

@@ -263,8 +263,7 @@ fn all_integer_roots(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
     let mut roots: Vec<Integer> = Vec::with_capacity(n);
     for &(re, im) in approx {
         let r = re.round();
-        if !(r.abs() <= 4294967296.0 && im.abs() <= 1e-3 * (1.0 + r.abs()))
-            || (re - r).abs() > 0.25
+        if !(r.abs() <= 4294967296.0 && im.abs() <= 1e-3 * (1.0 + r.abs())) || (re - r).abs() > 0.25
         {
             return None;
         }

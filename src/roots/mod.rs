@@ -36,8 +36,8 @@ mod refine;
 mod report;
 mod root_interval;
 mod squarefree;
-mod substitute;
 mod sturm;
+mod substitute;
 mod tarski;
 
 pub use algebraic::RealAlgebraic;

@@ -370,7 +370,12 @@ mod tests {
 
     #[test]
     fn pow_bounds_enclose_the_exact_power() {
-        for (n, g, prec) in [(3u64, 250u64, 40u64), (12345, 7, 20), (2, 64, 8), (999, 3, 200)] {
+        for (n, g, prec) in [
+            (3u64, 250u64, 40u64),
+            (12345, 7, 20),
+            (2, 64, 8),
+            (999, 3, 200),
+        ] {
             let nn = Natural::from(n);
             let exact = (&nn).pow(g);
             let (ml, el) = pow_bound(&nn, g, prec, false);
