@@ -138,22 +138,32 @@ fn newton_interval(
         }
         return Ok((a, b));
     }
-    let j = rel - ez;
-    let c0 = Integer::rounding_from(&(&zr * pow2(j)), RoundingMode::Floor).0;
-    let (ca, cb) = (&c0 - Integer::from(1), &c0 + Integer::from(2));
-    let (a, b) = (dyadic_to_rational(&ca, j), dyadic_to_rational(&cb, j));
-    if !(zlo <= &a && &b <= zhi) {
-        return Err("newton left the bracket");
+    let mut zr = zr;
+    for retry in [true, false] {
+        let j = rel - ez;
+        let c0 = Integer::rounding_from(&(&zr * pow2(j)), RoundingMode::Floor).0;
+        let (ca, cb) = (&c0 - Integer::from(1), &c0 + Integer::from(2));
+        let (a, b) = (dyadic_to_rational(&ca, j), dyadic_to_rational(&cb, j));
+        if !(zlo <= &a && &b <= zhi) {
+            return Err("newton left the bracket");
+        }
+        let (sa, sb) = (
+            sign_dyadic(q.coeffs(), &ca, j),
+            sign_dyadic(q.coeffs(), &cb, j),
+        );
+        if sa * sb < 0 {
+            return Ok((a, b));
+        }
+        if !retry {
+            break;
+        }
+        // the early exit misjudged (close roots of q: a large quadratic term): more exact steps
+        match newton_exact(q, dq, zr.clone(), ez, rel, 4, false) {
+            Some((z, false)) => zr = z,
+            _ => break,
+        }
     }
-    let (sa, sb) = (
-        sign_dyadic(q.coeffs(), &ca, j),
-        sign_dyadic(q.coeffs(), &cb, j),
-    );
-    if sa * sb < 0 {
-        Ok((a, b))
-    } else {
-        Err("newton: no sign change")
-    }
+    Err("newton: no sign change")
 }
 
 /// Newton steps on `p` from `z` (magnitude about `2^ez`) with the exact value `p(z)` at a
