@@ -59,7 +59,7 @@ print("|---|---|---|---|---|---|---|---|")
 for o in ours:
     pid = o["id"]
     path = "x^%d -> z, " % o["substitution"] if o["substitution"] > 1 else ""
-    path += "exact VCA" if o["exact_fallback"] else f"{o['float_roots']} float-proved, {o['exact_windows']} exact windows"
+    path += "exact VCA" if o["exact_fallback"] else f"{o['float_roots']} float-proved, {o.get('split_windows', 0)} split windows, {o['exact_windows']} exact windows"
     agree = "auto=exact" if o["agree"] else "AUTO != EXACT"
     if pid in pari:
         t, n, roots = pari[pid]
