@@ -71,6 +71,10 @@ pub struct FilterStats {
     pub float_roots: usize,
     /// Windows handed to exact Descartes/VCA (clusters, undecided discs).
     pub exact_windows: usize,
+    /// Windows of at most three roots decided by exact signs at their ends and at critical
+    /// points of `s` (no Descartes/VCA), see `docs/roots.md`.
+    #[serde(default)]
+    pub split_windows: usize,
     /// `true` if the whole polynomial went to exact VCA (the filter could not start).
     pub exact_fallback: bool,
     /// The exponent `g > 1` of the substitution `x^g -> z`, or 1.
@@ -125,7 +129,7 @@ pub(crate) fn isolate_filtered(
         stats.exact_fallback = true;
         return isolate_exact(s);
     }
-    match isolate_discs(s, stats) {
+    match isolate_discs(s, stats, refine_bits) {
         Some(b) => b,
         None => {
             *stats = FilterStats {
@@ -187,7 +191,11 @@ fn f64_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
 }
 
 /// The filter proper; `None` when it cannot start or a window cannot be set up.
-fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
+fn isolate_discs(
+    s: &ZPoly,
+    stats: &mut FilterStats,
+    refine_bits: Option<u64>,
+) -> Option<Vec<Bracket>> {
     let a = s.coeffs();
     let n = a.len() - 1;
     let first = f64_discs(a).and_then(real_items);
@@ -195,8 +203,22 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
     let items = if good(&first) || n > DD_MAX_DEGREE {
         first?.0
     } else {
-        match dd_discs(a).and_then(real_items) {
-            Some(r) if first.as_ref().is_none_or(|f| r.1 <= f.1) => r.0,
+        let start = crate::interval::approximate_roots(&float_boxes(a).0);
+        let dd = match dd_discs(a, &start) {
+            Some(DdOutcome::IntegerRoots(b)) => return Some(b),
+            Some(DdOutcome::Discs(d)) => Some(d),
+            None => None,
+        };
+        match dd.and_then(real_items) {
+            // the more precise proof unless it proves fewer roots alone (several small
+            // windows are cheaper than one that the f64 proof merged over many roots)
+            Some(r)
+                if first
+                    .as_ref()
+                    .is_none_or(|f| r.1 <= f.1 || singles(&r.0) >= singles(&f.0)) =>
+            {
+                r.0
+            }
             _ => first?.0,
         }
     };
@@ -207,8 +229,16 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
                 stats.float_roots += 1;
                 out.push(Bracket::Rat { lo, hi });
             }
-            Item::Window(lo, hi) => {
+            Item::Window(lo, hi, k) => {
+                if k <= 3 {
+                    if let Some(b) = super::cluster::split_small_window(s, lo, hi, k, refine_bits) {
+                        stats.split_windows += 1;
+                        out.extend(b);
+                        continue;
+                    }
+                }
                 stats.exact_windows += 1;
+                debug(&format!("window [{lo:e}, {hi:e}], {k} roots"));
                 let w = isolate_window(s, lo, hi);
                 if w.is_none() && std::env::var("ROOTS_DEBUG").is_ok() {
                     eprintln!("window [{lo}, {hi}] failed");
@@ -220,14 +250,77 @@ fn isolate_discs(s: &ZPoly, stats: &mut FilterStats) -> Option<Vec<Bracket>> {
     Some(out)
 }
 
+/// All roots of the square-free `s` of degree `n` when they are `n` distinct integers: each
+/// approximation with a small imaginary part is rounded to the nearest integer `r`
+/// (`|r| <= 2^32`) and kept if `s(r) = 0` exactly. `n` distinct integer roots of a polynomial of
+/// degree `n` are all its roots, so the answer is proved by the zero signs alone (Wilkinson-type
+/// polynomials, where the float proofs are expensive). `None` otherwise.
+fn all_integer_roots(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
+    let n = s.degree()?;
+    if approx.len() != n {
+        return None;
+    }
+    let mut roots: Vec<Integer> = Vec::with_capacity(n);
+    for &(re, im) in approx {
+        let r = re.round();
+        if !(r.abs() <= 4294967296.0 && im.abs() <= 1e-3 * (1.0 + r.abs())) || (re - r).abs() > 0.25
+        {
+            return None;
+        }
+        roots.push(Integer::from(r as i64));
+    }
+    roots.sort();
+    roots.dedup();
+    if roots.len() != n {
+        return None;
+    }
+    for r in &roots {
+        if super::dyadic::sign_dyadic(s.coeffs(), r, 0) != 0 {
+            return None;
+        }
+    }
+    Some(
+        roots
+            .into_iter()
+            .map(|r| Bracket::Exact(Rational::from(r)))
+            .collect(),
+    )
+}
+
+/// Whether every approximation is within `10^-6` of an integer (`|r| <= 2^32`, imaginary part
+/// below `10^-6`) and the integers are distinct: the cheap test before [`all_integer_roots`].
+fn near_integers(zr: &[Dd], zi: &[Dd]) -> bool {
+    let mut r: Vec<i64> = Vec::with_capacity(zr.len());
+    for (x, y) in zr.iter().zip(zi) {
+        let (x, y) = (x.hi(), y.hi());
+        let k = x.round();
+        if !(k.abs() <= 4294967296.0 && (x - k).abs() <= 1e-6 && y.abs() <= 1e-6) {
+            return false;
+        }
+        r.push(k as i64);
+    }
+    r.sort_unstable();
+    r.windows(2).all(|w| w[0] != w[1])
+}
+
+/// The number of roots proved alone (not in a window).
+fn singles(items: &[Item]) -> usize {
+    items
+        .iter()
+        .filter(|i| matches!(i, Item::Single(..)))
+        .count()
+}
+
 /// The double-double proof is tried up to this degree (its exact evaluations cost `O(n^2)`).
 const DD_MAX_DEGREE: usize = 160;
 
 /// A real item of the filter: one proved real root in the closed rational interval, or a
-/// window (`f64` ends) to isolate exactly.
+/// window (`f64` ends) to isolate exactly, with the number `K` of roots (real or not) of the
+/// disc components it covers: every real root of `s` in the window is one of them, so the
+/// window holds at most `K` real roots.
 enum Item {
     Single(Rational, Rational),
-    Window(f64, f64),
+    Window(f64, f64, usize),
 }
 
 /// The real items from proved discs (module documentation, step 3), sorted and merged, and the
@@ -284,8 +377,8 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
         let r = find(&mut parent, i);
         size[r] += 1;
     }
-    // (f64 lo, f64 hi, window?, index of the single disc)
-    let mut items: Vec<(f64, f64, bool, usize)> = Vec::new();
+    // (f64 lo, f64 hi, window?, index of the single disc, roots of the components in it)
+    let mut items: Vec<(f64, f64, bool, usize, usize)> = Vec::new();
     let mut hull: std::collections::HashMap<usize, (f64, f64)> = Default::default();
     for i in 0..n {
         let d = &discs[i];
@@ -295,23 +388,24 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
         }
         let r = find(&mut parent, i);
         if size[r] == 1 && d.real {
-            items.push((left[i], right[i], false, i));
+            items.push((left[i], right[i], false, i, 1));
         } else {
             let e = hull.entry(r).or_insert((left[i], right[i]));
             e.0 = e.0.min(left[i]);
             e.1 = e.1.max(right[i]);
         }
     }
-    for (_, (lo, hi)) in hull {
-        items.push((lo, hi, true, usize::MAX));
+    for (r, (lo, hi)) in hull {
+        items.push((lo, hi, true, usize::MAX, size[r]));
     }
     items.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let mut merged: Vec<(f64, f64, bool, usize)> = Vec::with_capacity(items.len());
+    let mut merged: Vec<(f64, f64, bool, usize, usize)> = Vec::with_capacity(items.len());
     for it in items {
         match merged.last_mut() {
             Some(last) if it.0 <= last.1 => {
                 last.1 = last.1.max(it.1);
                 last.2 = true;
+                last.4 += it.4;
             }
             _ => merged.push(it),
         }
@@ -319,9 +413,9 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
     let windows = merged.iter().filter(|m| m.2).count();
     let out = merged
         .into_iter()
-        .map(|(lo, hi, window, i)| {
+        .map(|(lo, hi, window, i, k)| {
             if window {
-                Item::Window(lo, hi)
+                Item::Window(lo, hi, k)
             } else {
                 // the exact real extent of the disc
                 let d = &discs[i];
@@ -341,10 +435,16 @@ fn real_items(discs: Vec<QDisc>) -> Option<(Vec<Item>, usize)> {
 /// distances `|z_i - z_j|` from exact rational differences rounded down. So the discs
 /// `D(z_i, n |p(z_i)| / (|a_n| prod |z_i - z_j|))` are the Weierstrass-Gerschgorin discs of the
 /// exact polynomial, with no coefficient rounding at all.
-fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
+/// What [`dd_discs`] found.
+enum DdOutcome {
+    /// The proved discs.
+    Discs(Vec<QDisc>),
+    /// All roots, `n` distinct integers proved by zero signs ([`all_integer_roots`]).
+    IntegerRoots(Vec<Bracket>),
+}
+
+fn dd_discs(a: &[Integer], start: &[(f64, f64)]) -> Option<DdOutcome> {
     let n = a.len() - 1;
-    let (mid, _) = float_boxes(a);
-    let start = crate::interval::approximate_roots(&mid);
     if start.len() != n {
         return None;
     }
@@ -360,7 +460,7 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
                 continue;
             }
             let (pr, pi) = dd.eval_complex(zr[i], zi[i]);
-            let (dr, di) = dd.deriv_complex(zr[i].hi(), zi[i].hi());
+            let (dr, di) = dd.deriv_complex_dd(zr[i], zi[i]);
             if !(pr.hi().is_finite() && pi.hi().is_finite() && dr.is_finite() && di.is_finite()) {
                 return None;
             }
@@ -405,6 +505,18 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
         if all {
             break;
         }
+        // all roots near distinct integers (Wilkinson-type): try them exactly now
+        if near_integers(&zr, &zi) {
+            let approx: Vec<(f64, f64)> = (0..n).map(|i| (zr[i].hi(), zi[i].hi())).collect();
+            if let Some(b) = all_integer_roots(&ZPoly::new(a.to_vec()), &approx) {
+                return Some(DdOutcome::IntegerRoots(b));
+            }
+        }
+    }
+    // all roots integers (Wilkinson-type): proved by n zero signs, no discs needed
+    let approx: Vec<(f64, f64)> = (0..n).map(|i| (zr[i].hi(), zi[i].hi())).collect();
+    if let Some(b) = all_integer_roots(&ZPoly::new(a.to_vec()), &approx) {
+        return Some(DdOutcome::IntegerRoots(b));
     }
     // dyadic points of about 80 bits
     struct Pt {
@@ -417,7 +529,20 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
     let mut pts = Vec::with_capacity(n);
     for i in 0..n {
         let mag = zr[i].hi().abs().max(zi[i].hi().abs());
-        let real = zi[i].hi().abs() <= 1e-24 * mag;
+        // a centre on the real axis: the imaginary part is below the double-double level, or
+        // it is small and no other approximation is near (a real root whose iteration stalled
+        // at the evaluation noise; a conjugate pair keeps its two approximations close). Only
+        // a choice of centres: the proof below is the same for any distinct centres.
+        let im = zi[i].hi().abs();
+        let real = im <= 1e-24 * mag
+            || (im <= 1e-7 * mag
+                && (0..n).all(|j| {
+                    j == i || {
+                        let dr = zr[i].hi() - zr[j].hi();
+                        let di = zi[i].hi() - zi[j].hi();
+                        dr * dr + di * di > (64.0 * im) * (64.0 * im)
+                    }
+                }));
         let e = if mag == 0.0 {
             0
         } else {
@@ -512,7 +637,7 @@ fn dd_discs(a: &[Integer]) -> Option<Vec<QDisc>> {
             slack,
         });
     }
-    Some(out)
+    Some(DdOutcome::Discs(out))
 }
 
 /// `2^(k n) p((cr + i ci) / 2^k)` for `k >= 0` (exact Gaussian-integer Horner), or
@@ -612,6 +737,15 @@ fn divide_root(s: &ZPoly, x: &Rational) -> Option<ZPoly> {
     Some(quo.to_primitive_zpoly())
 }
 
+/// `|x|`.
+fn abs_q(x: &Rational) -> Rational {
+    if *x < 0 {
+        -x.clone()
+    } else {
+        x.clone()
+    }
+}
+
 /// `2^j` as a rational.
 fn pow2(j: i64) -> Rational {
     if j >= 0 {
@@ -671,13 +805,36 @@ fn isolate_substituted(
     let zs = isolate_filtered(&q, &mut inner, refine_bits);
     stats.float_roots = inner.float_roots;
     stats.exact_windows = inner.exact_windows;
+    stats.split_windows = inner.split_windows;
     stats.exact_fallback = inner.exact_fallback;
     let even = g.is_multiple_of(2);
     let mut pos: Vec<(Rational, Rational)> = Vec::new();
     let mut neg: Vec<(Rational, Rational)> = Vec::new();
     let (mut exact_pos, mut exact_neg): (Vec<Rational>, Vec<Rational>) = (Vec::new(), Vec::new());
     let ends: Vec<(Rational, Rational)> = zs.iter().map(|b| b.ends()).collect();
+    // the fast path (module `substitute`): cells of x certified through q and interval powers
+    let dq = refine_bits.map(|_| DdPoly::new(q.coeffs()));
+    let mut cells: Vec<Bracket> = Vec::new();
     for (idx, z) in zs.iter().enumerate() {
+        if let (Some(bits), Some(dq)) = (refine_bits, &dq) {
+            // no other real root of q between the neighbouring brackets
+            let half = Rational::from(1) / Rational::from(2);
+            let (zlo, zhi) = &ends[idx];
+            let lo_eff = match idx.checked_sub(1) {
+                Some(p) => (&ends[p].1 + zlo) * &half,
+                None => zlo - (abs_q(zlo) + Rational::from(1)),
+            };
+            let hi_eff = match ends.get(idx + 1) {
+                Some(nx) => (&nx.0 + zhi) * &half,
+                None => zhi + (abs_q(zhi) + Rational::from(1)),
+            };
+            let wide = (lo_eff, hi_eff);
+            if let Some(c) = super::substitute::substituted_cells(&q, dq, z, &wide, g, bits) {
+                cells.extend(c);
+                continue;
+            }
+            debug("substitution: fast path declined a root");
+        }
         let Some(mut cell) = to_cell(&q, z) else {
             debug("substitution: no cell for a root of q");
             return None;
@@ -783,12 +940,13 @@ fn isolate_substituted(
         brackets.push(Bracket::Exact(x));
     }
     brackets.extend(exact_neg.into_iter().map(Bracket::Exact));
-    brackets.sort_by_key(|b| b.ends().0);
+    brackets.extend(cells);
+    brackets.sort_by_cached_key(|b| b.ends().0);
     Some(brackets)
 }
 
 /// A diagnostic line on stderr when `ROOTS_DEBUG` is set (development aid).
-fn debug(what: &str) {
+pub(super) fn debug(what: &str) {
     if std::env::var_os("ROOTS_DEBUG").is_some() {
         eprintln!("roots filter: {what}");
     }
@@ -1043,16 +1201,60 @@ impl DdPoly {
         (r, i)
     }
 
-    /// `p'(x + i y)` in `f64` complex Horner.
-    fn deriv_complex(&self, x: f64, y: f64) -> (f64, f64) {
-        let (mut r, mut i) = (0.0, 0.0);
-        for k in (0..self.c1.len()).rev() {
-            let nr = r * x - i * y + self.c1[k];
-            let ni = r * y + i * x;
-            r = nr;
+    /// `p'(x + i y)` in double-double complex Horner (the leading doubles returned).
+    fn deriv_complex_dd(&self, x: Dd, y: Dd) -> (f64, f64) {
+        let n = self.c.len() - 1;
+        let (mut r, mut i) = (Dd::approx(0.0, 0.0), Dd::approx(0.0, 0.0));
+        let my = Dd::approx(-y.hi(), -y.lo());
+        for k in (1..=n).rev() {
+            let nr = r.approx_mul(x).approx_add(i.approx_mul(my));
+            let ni = r.approx_mul(y).approx_add(i.approx_mul(x));
+            r = nr.approx_add(self.c[k].approx_scale(k as f64));
             i = ni;
         }
-        (r, i)
+        (r.hi(), i.hi())
+    }
+
+    /// `p'(x)` in double-double Horner (approximate).
+    pub(crate) fn deriv_dd(&self, x: Dd) -> Dd {
+        let n = self.c.len() - 1;
+        let mut r = Dd::approx(0.0, 0.0);
+        for k in (1..=n).rev() {
+            r = r.approx_mul(x).approx_add(self.c[k].approx_scale(k as f64));
+        }
+        r
+    }
+
+    /// Newton from `x0` with `p` and `p'` in double-double, up to `max` steps, stopping at
+    /// convergence (`|corr| <= 10^-30 |x|`) or when the correction stalls at the evaluation
+    /// noise (below `10^-8 |x|` and above `3/4` of the previous one: halving is the linear
+    /// convergence towards a close pair, not a stall); `None` if something is not finite.
+    /// An approximation only.
+    pub(crate) fn newton_stall(&self, x0: f64, max: usize) -> Option<Dd> {
+        let mut x = Dd::approx(x0, 0.0);
+        let n = self.c.len() - 1;
+        let mut last = f64::INFINITY;
+        for _ in 0..max {
+            let mut p = self.c[n];
+            for k in (0..n).rev() {
+                p = p.approx_mul(x).approx_add(self.c[k]);
+            }
+            let dp = self.deriv_dd(x).hi();
+            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
+                return None;
+            }
+            let corr = p.hi() / dp;
+            if !corr.is_finite() {
+                return None;
+            }
+            x = x.approx_add(Dd::approx(-corr, 0.0));
+            let c = corr.abs();
+            if c <= 1e-30 * x.hi().abs() || (c <= 1e-8 * x.hi().abs() && c > 0.75 * last) {
+                break;
+            }
+            last = c;
+        }
+        Some(x)
     }
 
     /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if

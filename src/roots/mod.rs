@@ -24,6 +24,7 @@
 
 mod algebraic;
 mod auto;
+mod cluster;
 mod descartes;
 mod dyadic;
 mod filter;
@@ -36,6 +37,7 @@ mod report;
 mod root_interval;
 mod squarefree;
 mod sturm;
+mod substitute;
 mod tarski;
 
 pub use algebraic::RealAlgebraic;
