@@ -20,10 +20,11 @@
 //!   exact signs prove three ([`split_three`]: the two critical points around the inflection
 //!   point).
 
-use super::dyadic::{dyadic_to_rational, eval_dyadic};
-use super::filter::{snap_cell, Bracket, DdPoly, Signer};
+use super::cells::{snap_cell, Bracket, Signer};
+use super::dd_poly::DdPoly;
+use super::dyadic::{dyadic_to_rational, eval_dyadic, pow2};
 use super::root_interval::RootInterval;
-use super::substitute::{newton_exact, pow2};
+use super::substitute::newton_exact;
 use crate::exact::traits::{ExactFrom, RoundingFrom, RoundingMode, SignificantBits};
 use crate::exact::{Integer, Rational};
 use crate::poly::ZPoly;

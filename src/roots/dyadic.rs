@@ -91,6 +91,15 @@ pub(crate) fn common_twos(a: &[Integer]) -> Option<u64> {
         .min()
 }
 
+/// `2^j` as a rational.
+pub(crate) fn pow2(j: i64) -> Rational {
+    if j >= 0 {
+        Rational::from(Integer::from(1) << (j as u64))
+    } else {
+        Rational::from(1) >> ((-j) as u64)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -20,49 +20,22 @@
 //! accepts the grid cell of the requested level around it only if the exact signs at its two
 //! ends differ and it lies inside the proved isolating interval.
 
+use super::cells::{exponent_gcd, log2_approx, pow_rational, to_cell, Bracket};
+use super::dd_poly::DdPoly;
+use super::debug;
 use super::descartes::{vca_isolate_checked, vca_window};
-use super::dyadic::{dyadic_to_rational, sign_dyadic};
+use super::dyadic::{dyadic_to_rational, pow2, sign_dyadic};
 use super::isolate::separate_root_ends_checked;
 use super::midrad::MidRad;
 use super::root_interval::RootInterval;
 use crate::exact::traits::RoundingMode;
 use crate::exact::traits::SignificantBits;
-use crate::exact::traits::{CeilingRoot, FloorRoot, IsPowerOf2};
+use crate::exact::traits::{CeilingRoot, FloorRoot};
 use crate::exact::traits::{ExactFrom, RoundingFrom};
 use crate::exact::{Integer, Natural, Rational};
 use crate::interval::{inclusion_discs, pred as down, succ as up, Dd};
 use crate::poly::ZPoly;
 use std::cmp::Ordering;
-
-/// One isolated real root of the square-free `s`.
-#[derive(Clone, Debug)]
-pub(crate) enum Bracket {
-    /// A dyadic cell whose ends have opposite nonzero exact signs, or an exact root.
-    Cell(RootInterval),
-    /// The only root of `s` in the closed `[lo, hi]` (rational ends): the real extent of a
-    /// proved inclusion disc, or from the substitution `x^g -> z` (then the end signs are
-    /// opposite and nonzero).
-    Rat { lo: Rational, hi: Rational },
-    /// The rational root itself (proved by a zero sign).
-    Exact(Rational),
-}
-
-impl Bracket {
-    /// The ends as rationals.
-    pub(crate) fn ends(&self) -> (Rational, Rational) {
-        match self {
-            Bracket::Cell(c) => (c.lo(), c.hi()),
-            Bracket::Rat { lo, hi } => (lo.clone(), hi.clone()),
-            Bracket::Exact(x) => (x.clone(), x.clone()),
-        }
-    }
-
-    /// A rough `f64` position (the midpoint).
-    fn centre(&self) -> f64 {
-        let (lo, hi) = self.ends();
-        f64::rounding_from(&((lo + hi) / Rational::from(2)), RoundingMode::Nearest).0
-    }
-}
 
 /// Which way the filter went (reported in [`super::RealRoots`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -87,22 +60,6 @@ pub(crate) fn isolate_exact(s: &ZPoly) -> Vec<Bracket> {
         .into_iter()
         .map(Bracket::Cell)
         .collect()
-}
-
-/// The largest `g` dividing every exponent with a nonzero coefficient (`1` if none; `0` for
-/// a constant).
-fn exponent_gcd(a: &[Integer]) -> usize {
-    let mut g = 0usize;
-    for (i, c) in a.iter().enumerate() {
-        if *c != 0 {
-            let (mut x, mut y) = (g, i);
-            while y != 0 {
-                (x, y) = (y, x % y);
-            }
-            g = x;
-        }
-    }
-    g
 }
 
 /// All real roots of the square-free primitive `s` (positive degree), isolated and increasing,
@@ -746,15 +703,6 @@ fn abs_q(x: &Rational) -> Rational {
     }
 }
 
-/// `2^j` as a rational.
-fn pow2(j: i64) -> Rational {
-    if j >= 0 {
-        Rational::from(Integer::from(1) << (j as u64))
-    } else {
-        Rational::from(1) >> ((-j) as u64)
-    }
-}
-
 /// Whether the root of `s` isolated by `cell` (ends with opposite nonzero signs, or exact) is
 /// in the closed `[lo, hi]`, by exact signs at `lo` and `hi` when the cell straddles them.
 fn in_closed(s: &ZPoly, cell: &RootInterval, lo: &Rational, hi: &Rational) -> bool {
@@ -945,13 +893,6 @@ fn isolate_substituted(
     Some(brackets)
 }
 
-/// A diagnostic line on stderr when `ROOTS_DEBUG` is set (development aid).
-pub(super) fn debug(what: &str) {
-    if std::env::var_os("ROOTS_DEBUG").is_some() {
-        eprintln!("roots filter: {what}");
-    }
-}
-
 /// `[l, u]` isolating `zeta^(1/g)` for the root `zeta` of `q` in the cell `(za, zb)`,
 /// `0 <= za < zb` (of `-zeta` for `negative`), see [`isolate_substituted`].
 fn root_bracket(
@@ -999,344 +940,4 @@ fn root_at(t: &Rational, g: usize, m: i64, up: bool) -> Rational {
         n.floor_root(g as u64)
     };
     Rational::from(r) * pow2(-m)
-}
-
-/// `t^g` exactly.
-fn pow_rational(t: &Rational, g: usize) -> Rational {
-    use crate::exact::traits::Pow;
-    t.pow(g as u64)
-}
-
-/// `floor(log2 |t|)` roughly (within one), `0` for zero.
-fn log2_approx(t: &Rational) -> i64 {
-    if *t == 0 {
-        return 0;
-    }
-    let (n, d) = (t.numerator_ref(), t.denominator_ref());
-    n.significant_bits() as i64 - d.significant_bits() as i64
-}
-
-/// Exact signs of a square-free `s` at dyadic points; for `s(x) = q(x^g)` through `q` at
-/// `x^g` (one power and a short evaluation instead of `deg s` big multiplications).
-pub(crate) struct Signer<'a> {
-    s: &'a ZPoly,
-    sparse: Option<(ZPoly, usize)>,
-}
-
-impl<'a> Signer<'a> {
-    /// The signer of `s`, through the substitution when every exponent shares a factor.
-    pub(crate) fn new(s: &'a ZPoly) -> Signer<'a> {
-        let a = s.coeffs();
-        let g = exponent_gcd(a);
-        let sparse =
-            (g > 1 && a.len() > 2).then(|| (ZPoly::new(a.iter().step_by(g).cloned().collect()), g));
-        Signer { s, sparse }
-    }
-
-    /// The sign of `s(c / 2^k)`.
-    pub(crate) fn sign(&self, c: &Integer, k: i64) -> i32 {
-        match &self.sparse {
-            None => sign_dyadic(self.s.coeffs(), c, k),
-            Some((q, g)) => {
-                use crate::exact::traits::Pow;
-                sign_dyadic(q.coeffs(), &c.pow(*g as u64), k * *g as i64)
-            }
-        }
-    }
-
-    /// The sign of `s(x)` at a rational.
-    pub(crate) fn sign_rat(&self, x: &Rational) -> i32 {
-        match &self.sparse {
-            None => self.s.sign_at(x),
-            Some((q, g)) => q.sign_at(&pow_rational(x, *g)),
-        }
-    }
-}
-
-/// A dyadic cell for a bracket (already one, or found by exact signs inside it).
-pub(crate) fn to_cell(s: &ZPoly, b: &Bracket) -> Option<RootInterval> {
-    match b {
-        Bracket::Cell(c) => Some(c.clone()),
-        Bracket::Exact(_) => None,
-        _ => {
-            let (lo, hi) = b.ends();
-            cell_inside(&Signer::new(s), &lo, &hi)
-        }
-    }
-}
-
-/// An aligned dyadic cell (or an exact root) inside the closed `[lo, hi]`, which holds exactly
-/// one root of the square-free `s`: grid points of a level with at least four points in the
-/// interval are tested by exact signs from the left; the first sign change (or the upper end)
-/// narrows the interval, until a sign change between two grid points is found.
-pub(crate) fn cell_inside(s: &Signer, lo: &Rational, hi: &Rational) -> Option<RootInterval> {
-    let (mut lo, mut hi) = (lo.clone(), hi.clone());
-    let s_lo = s.sign_rat(&lo);
-    if s_lo == 0 {
-        return Some(exact_cell(&lo));
-    }
-    if s.sign_rat(&hi) == 0 {
-        return Some(exact_cell(&hi));
-    }
-    for _ in 0..200 {
-        let w = &hi - &lo;
-        let k = 2 - log2_approx(&w) + 1;
-        let g1 = Integer::rounding_from(&(&lo * pow2(k)), RoundingMode::Floor).0 + Integer::from(1);
-        let gl =
-            Integer::rounding_from(&(&hi * pow2(k)), RoundingMode::Ceiling).0 - Integer::from(1);
-        let mut g = g1;
-        let mut prev: Option<Integer> = None;
-        let mut moved = false;
-        while g <= gl {
-            let sg = s.sign(&g, k);
-            if sg == 0 {
-                return Some(RootInterval::exact(g, k));
-            }
-            if sg != s_lo {
-                match prev {
-                    Some(p) => return Some(RootInterval::cell(p, k)),
-                    None => {
-                        hi = dyadic_to_rational(&g, k);
-                        moved = true;
-                    }
-                }
-                break;
-            }
-            prev = Some(g.clone());
-            g += Integer::from(1);
-        }
-        if !moved {
-            if let Some(p) = prev {
-                lo = dyadic_to_rational(&p, k);
-            }
-        }
-    }
-    None
-}
-
-/// The exact root `x` as a [`RootInterval`] when dyadic; otherwise `None` is never returned:
-/// a non-dyadic rational root is isolated by the cell `(floor(x 2^k), +1) / 2^k` at a level
-/// where it is the only root (the caller refines).
-fn exact_cell(x: &Rational) -> RootInterval {
-    let d = x.denominator_ref();
-    if d.is_power_of_2() {
-        let k = d.significant_bits() as i64 - 1;
-        let n = Integer::from(x.numerator_ref().clone());
-        RootInterval::exact(if *x < 0 { -n } else { n }, k)
-    } else {
-        // a rational root is never the end of a dyadic cell; callers only meet dyadic ends
-        let f = Integer::rounding_from(x, RoundingMode::Floor).0;
-        RootInterval::cell(f, 0)
-    }
-}
-
-/// A polynomial prepared for double-double Newton steps: coefficients `a_k 2^-sh` as
-/// double-doubles.
-pub(crate) struct DdPoly {
-    c: Vec<Dd>,
-    c1: Vec<f64>,
-}
-
-impl DdPoly {
-    pub(crate) fn new(a: &[Integer]) -> DdPoly {
-        let bits = a
-            .iter()
-            .map(|c| c.unsigned_abs_ref().significant_bits() as i64)
-            .max()
-            .unwrap_or(0);
-        let sh = (bits - 900).max(0) as u64;
-        let c: Vec<Dd> = a
-            .iter()
-            .map(|x| {
-                let t: Integer = x >> sh;
-                let hi = f64::rounding_from(&t, RoundingMode::Nearest).0;
-                let rest = if hi.is_finite() {
-                    t - Integer::rounding_from(hi, RoundingMode::Exact).0
-                } else {
-                    Integer::from(0)
-                };
-                Dd::approx(hi, f64::rounding_from(&rest, RoundingMode::Nearest).0)
-            })
-            .collect();
-        let c1 = c
-            .iter()
-            .enumerate()
-            .skip(1)
-            .map(|(k, x)| k as f64 * x.hi())
-            .collect();
-        DdPoly { c, c1 }
-    }
-
-    /// The coefficients scaled by `2^-bits` of the largest (so that it is about 1), for the
-    /// Aberth polish.
-    pub(crate) fn new_scaled(a: &[Integer]) -> DdPoly {
-        let bits = a
-            .iter()
-            .map(|c| c.unsigned_abs_ref().significant_bits() as i64)
-            .max()
-            .unwrap_or(0);
-        let mut d = DdPoly::new(a);
-        let sh = (bits - 900).max(0);
-        let f = super::midrad::ldexp(1.0, sh - bits);
-        for c in d.c.iter_mut() {
-            *c = c.approx_scale(f);
-        }
-        for c in d.c1.iter_mut() {
-            *c *= f;
-        }
-        d
-    }
-
-    /// `p(x + i y)` in double-double complex Horner.
-    fn eval_complex(&self, x: Dd, y: Dd) -> (Dd, Dd) {
-        let n = self.c.len() - 1;
-        let (mut r, mut i) = (self.c[n], Dd::approx(0.0, 0.0));
-        let my = Dd::approx(-y.hi(), -y.lo());
-        for k in (0..n).rev() {
-            let nr = r.approx_mul(x).approx_add(i.approx_mul(my));
-            let ni = r.approx_mul(y).approx_add(i.approx_mul(x));
-            r = nr.approx_add(self.c[k]);
-            i = ni;
-        }
-        (r, i)
-    }
-
-    /// `p'(x + i y)` in double-double complex Horner (the leading doubles returned).
-    fn deriv_complex_dd(&self, x: Dd, y: Dd) -> (f64, f64) {
-        let n = self.c.len() - 1;
-        let (mut r, mut i) = (Dd::approx(0.0, 0.0), Dd::approx(0.0, 0.0));
-        let my = Dd::approx(-y.hi(), -y.lo());
-        for k in (1..=n).rev() {
-            let nr = r.approx_mul(x).approx_add(i.approx_mul(my));
-            let ni = r.approx_mul(y).approx_add(i.approx_mul(x));
-            r = nr.approx_add(self.c[k].approx_scale(k as f64));
-            i = ni;
-        }
-        (r.hi(), i.hi())
-    }
-
-    /// `p'(x)` in double-double Horner (approximate).
-    pub(crate) fn deriv_dd(&self, x: Dd) -> Dd {
-        let n = self.c.len() - 1;
-        let mut r = Dd::approx(0.0, 0.0);
-        for k in (1..=n).rev() {
-            r = r.approx_mul(x).approx_add(self.c[k].approx_scale(k as f64));
-        }
-        r
-    }
-
-    /// Newton from `x0` with `p` and `p'` in double-double, up to `max` steps, stopping at
-    /// convergence (`|corr| <= 10^-30 |x|`) or when the correction stalls at the evaluation
-    /// noise (below `10^-8 |x|` and above `3/4` of the previous one: halving is the linear
-    /// convergence towards a close pair, not a stall); `None` if something is not finite.
-    /// An approximation only.
-    pub(crate) fn newton_stall(&self, x0: f64, max: usize) -> Option<Dd> {
-        let mut x = Dd::approx(x0, 0.0);
-        let n = self.c.len() - 1;
-        let mut last = f64::INFINITY;
-        for _ in 0..max {
-            let mut p = self.c[n];
-            for k in (0..n).rev() {
-                p = p.approx_mul(x).approx_add(self.c[k]);
-            }
-            let dp = self.deriv_dd(x).hi();
-            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
-                return None;
-            }
-            let corr = p.hi() / dp;
-            if !corr.is_finite() {
-                return None;
-            }
-            x = x.approx_add(Dd::approx(-corr, 0.0));
-            let c = corr.abs();
-            if c <= 1e-30 * x.hi().abs() || (c <= 1e-8 * x.hi().abs() && c > 0.75 * last) {
-                break;
-            }
-            last = c;
-        }
-        Some(x)
-    }
-
-    /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if
-    /// something is not finite.
-    pub(crate) fn newton(&self, x0: f64, steps: usize) -> Option<Dd> {
-        let mut x = Dd::approx(x0, 0.0);
-        for _ in 0..steps {
-            let n = self.c.len() - 1;
-            let mut p = self.c[n];
-            for k in (0..n).rev() {
-                p = p.approx_mul(x).approx_add(self.c[k]);
-            }
-            let mut dp = 0.0;
-            for k in (0..self.c1.len()).rev() {
-                dp = dp * x.hi() + self.c1[k];
-            }
-            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
-                return None;
-            }
-            let corr = p.hi() / dp;
-            if !corr.is_finite() {
-                return None;
-            }
-            x = x.approx_add(Dd::approx(-corr, 0.0));
-            if corr.abs() <= 1e-33 * x.hi().abs() {
-                break;
-            }
-        }
-        Some(x)
-    }
-}
-
-/// A cell of level `k` (width `2^-k`) holding the root of the square-free `s` isolated by the
-/// closed `[lo, hi]`, guided by the approximation `x`: the grid cell around `x` and up to two
-/// neighbours towards the root are tried; a cell is accepted only if it lies in `[lo, hi]` and
-/// the exact signs of `s` at its ends are opposite and nonzero (then it holds a root, which is
-/// the root since `[lo, hi]` holds only one); a grid point where `s` vanishes is the root.
-/// `None`: not found (the caller refines exactly).
-pub(crate) fn snap_cell(
-    s: &Signer,
-    lo: &Rational,
-    hi: &Rational,
-    x: &Rational,
-    k: i64,
-) -> Option<RootInterval> {
-    let mut c = Integer::rounding_from(&(x * pow2(k)), RoundingMode::Floor).0;
-    let one = Integer::from(1);
-    let mut s_c = s.sign(&c, k);
-    for _ in 0..3 {
-        let d = &c + &one;
-        if dyadic_to_rational(&c, k) < *lo || dyadic_to_rational(&d, k) > *hi {
-            return None;
-        }
-        if s_c == 0 {
-            return Some(RootInterval::exact(c, k));
-        }
-        let s_d = s.sign(&d, k);
-        if s_d == 0 {
-            return Some(RootInterval::exact(d, k));
-        }
-        if s_c != s_d {
-            return Some(RootInterval::cell(c, k));
-        }
-        // same signs: the root is on the side where the sign differs from the lower end's;
-        // the sign at lo is not known for float brackets, so compare with the slope guess
-        let s_lo = s.sign_rat(lo);
-        if s_lo == 0 {
-            return None;
-        }
-        if s_c == s_lo {
-            // root above d
-            c = d;
-            s_c = s_d;
-        } else {
-            c -= &one;
-            s_c = s.sign(&c, k);
-        }
-    }
-    None
-}
-
-/// A rough starting point for Newton: the bracket's centre.
-pub(crate) fn bracket_centre(b: &Bracket) -> f64 {
-    b.centre()
 }

@@ -24,7 +24,9 @@
 
 mod algebraic;
 mod auto;
+mod cells;
 mod cluster;
+mod dd_poly;
 mod descartes;
 mod dyadic;
 mod filter;
@@ -101,4 +103,12 @@ pub enum RootError {
         /// Why it is rejected.
         reason: &'static str,
     },
+}
+
+/// A diagnostic line on stderr when `ROOTS_DEBUG` is set (a development aid of the float
+/// filter and its substitution path).
+fn debug(what: &str) {
+    if std::env::var_os("ROOTS_DEBUG").is_some() {
+        eprintln!("roots filter: {what}");
+    }
 }

@@ -24,8 +24,9 @@
 //! (`s` is even); for odd `g` and `zeta < 0` the same argument on `-zeta` and `q(-z)` gives the
 //! cell of `-|zeta|^(1/g)`.
 
-use super::dyadic::{dyadic_to_rational, sign_dyadic};
-use super::filter::{Bracket, DdPoly};
+use super::cells::Bracket;
+use super::dd_poly::DdPoly;
+use super::dyadic::{dyadic_to_rational, pow2, sign_dyadic};
 use super::root_interval::RootInterval;
 use crate::exact::traits::{ExactFrom, RoundingFrom, RoundingMode, SignificantBits};
 use crate::exact::{Integer, Natural, Rational};
@@ -84,15 +85,15 @@ fn z_interval(
     rel: i64,
     g: usize,
 ) -> Option<(Rational, Rational)> {
-    let centre = super::filter::bracket_centre(z);
+    let centre = super::cells::bracket_centre(z);
     if rel <= 400 {
         match newton_interval(q, dq, centre, zlo, zhi, rel, g) {
             Ok(r) => return Some(r),
-            Err(why) => super::filter::debug(why),
+            Err(why) => super::debug(why),
         }
     }
     // exact: a cell of q inside the bracket, refined by QIR
-    let mut cell = super::filter::to_cell(q, z)?;
+    let mut cell = super::cells::to_cell(q, z)?;
     if cell.width_log2_neg().is_some_and(|k| k < 4) {
         cell.refine(q, 4).ok()?;
     }
@@ -361,15 +362,6 @@ pub(super) fn pow_bound(n: &Natural, g: u64, prec: u64, up: bool) -> (Natural, i
             return (rm, re);
         }
         (bm, be) = trunc(&bm * &bm, 2 * be);
-    }
-}
-
-/// `2^j` as a rational.
-pub(super) fn pow2(j: i64) -> Rational {
-    if j >= 0 {
-        Rational::from(Integer::from(1) << (j as u64))
-    } else {
-        Rational::from(1) >> ((-j) as u64)
     }
 }
 
