@@ -576,15 +576,38 @@ impl ExactEquilibrium {
     /// ordinary point); otherwise it stays an end (a possible tangency: the boundary value
     /// itself is then `undecided`, or unproved).
     pub fn k_beta_ranges(&self) -> KBetaRanges {
-        let ch = self.characteristic();
-        let ar = self.ar();
-        let pa = PolyOver { f: &ar };
-        let p: [Vec<QPoly>; 4] = ch.clone().map(|c| c.to_vec());
-        let disc = cubic_discriminant(&pa, &p);
-        let det = p[0].clone();
+        // the exact det C and discriminant over the field, only if needed (the norms by
+        // modular arithmetic did not apply, or a candidate end needs stage 3 of
+        // `ordinary_point`)
+        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> =
+            std::cell::OnceCell::new();
+        let polys = || {
+            exact_polys.get_or_init(|| {
+                let ch = self.characteristic();
+                let ar = self.ar();
+                let pa = PolyOver { f: &ar };
+                let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
+                let disc = cubic_discriminant(&pa, &p);
+                (p[0].clone(), disc)
+            })
+        };
+        let fast = super::modnorm::norms(&super::modnorm::NormInput {
+            m: &self.field.0,
+            j: &self.j,
+            beta: &self.beta,
+            gamma: &self.gamma,
+            k: &self.k,
+        });
+        let (zdet, zdisc) = match fast {
+            Some(z) => z,
+            None => {
+                let (det, disc) = polys();
+                (self.norm(det), self.norm(disc))
+            }
+        };
+        let det_float = self.det_float();
         let mut cands: Vec<RangeEnd> = Vec::new();
-        for (f, source) in [(&det, EndSource::DetC), (&disc, EndSource::Discriminant)] {
-            let z = self.norm(f);
+        for (z, source) in [(zdet, EndSource::DetC), (zdisc, EndSource::Discriminant)] {
             if z.is_zero() {
                 continue;
             }
@@ -632,7 +655,8 @@ impl ExactEquilibrium {
         };
         for (i, mut c) in cands.into_iter().enumerate() {
             let (left, right) = (kinds[i], kinds[i + 1]);
-            let merge = left == right && self.ordinary_point(&c.value, &det, &disc, left, &ch);
+            let merge = left == right
+                && self.ordinary_point(&c.value, c.source, &det_float, &polys, left);
             if merge {
                 continue;
             }
@@ -650,18 +674,50 @@ impl ExactEquilibrium {
         KBetaRanges { pieces }
     }
 
+    /// `f64` enclosures of the coefficients of `det C(theta*, k_beta) = a + b k_beta + c
+    /// k_beta^2`, from the filters' enclosures of the equilibrium (at `k_beta = 0, 1, -1`).
+    fn det_float(&self) -> [Interval; 3] {
+        let f = &self.filters;
+        let at = |kb: f64| {
+            let kb = Interval::point(kb);
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            super::formulas::quantities(&super::formulas::FloatIv, &f.j, &f.beta, &f.gamma, &k)
+                .p[0]
+        };
+        let (f0, f1, fm) = (at(0.0), at(1.0), at(-1.0));
+        let half = Interval::point(0.5);
+        [f0, (f1 - fm) * half, (f1 + fm) * half - f0]
+    }
+
     /// `true` if the verdict at the algebraic `r` is proved equal to that of its neighbours
     /// (`kind` on both sides): `det C(r) != 0` and (for a non-Lyapunov side) `D(r) != 0`.
-    fn ordinary_point(
+    ///
+    /// A root `r` of the norm of `det C` that is proved a root of `det C(theta*, .)` itself
+    /// (a sign change of its enclosure `det_float` across the isolating interval of `r`, which
+    /// holds no other root of the norm) is never ordinary: every enclosure of `det C` there
+    /// contains 0, so each test below would fail; it is answered at once.
+    fn ordinary_point<'p>(
         &self,
         r: &RealAlgebraic,
-        det: &[QPoly],
-        disc: &[QPoly],
+        source: EndSource,
+        det_float: &[Interval; 3],
+        polys: &dyn Fn() -> &'p (Vec<QPoly>, Vec<QPoly>),
         kind: VerdictKind,
-        _ch: &[[QPoly; 3]; 4],
     ) -> bool {
         if let Some(q) = r.to_rational() {
             return self.classify(&q).kind == kind;
+        }
+        if source == EndSource::DetC {
+            let (lo, hi) = r.interval();
+            let ev = |x: &Rational| {
+                let x = Interval::from_rational(x);
+                (det_float[0] + det_float[1] * x + det_float[2] * x * x).sign()
+            };
+            if let (Some(a), Some(b)) = (ev(&lo), ev(&hi)) {
+                if i32::from(a) * i32::from(b) < 0 {
+                    return false;
+                }
+            }
         }
         // the verdict proved on a whole enclosure of r (k_beta an interval): the f64 filter
         // first, then rational enclosures
@@ -685,6 +741,7 @@ impl ExactEquilibrium {
             }
         }
         let need_disc = kind != VerdictKind::Lyapunov;
+        let (det, disc) = polys();
         let mut r = r.clone();
         let mut t = self.theta.clone();
         for bits in [64i64, 128, 256] {

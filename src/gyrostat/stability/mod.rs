@@ -33,6 +33,7 @@
 
 mod exact;
 pub(crate) mod formulas;
+mod modnorm;
 mod output;
 
 pub use exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd, RangePiece};
