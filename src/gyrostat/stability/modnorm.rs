@@ -1,37 +1,31 @@
-//! The norms `N(det C)` and `N(D)` of the `k_beta` ranges by word-size modular arithmetic:
-//! evaluation at integer `k_beta`, interpolation and Chinese remaindering, with a proved
-//! bound on the coefficients (`docs/stability.md`, "The norms by modular arithmetic").
+//! The norms `N(det C)` and `N(D)` of the `k_beta` ranges: the coefficients of `P(mu)` and
+//! the discriminant exactly over `Z[phi]`, then the norm by word-size modular arithmetic
+//! (evaluation at integer `k_beta`, interpolation, Chinese remaindering) with a proved bound
+//! on its coefficients (`docs/stability.md`, "The norms").
 //!
-//! **What is computed.** Let `m` be the monic defining polynomial (over `Q`, degree `n`) of
-//! `theta*`, and `beta, gamma, k0` the equilibrium in `Q(theta)`. Put `a` = the lcm of the
-//! denominators of `m` (then `M(phi) = a^n m(phi / a)` is monic over `Z`), `d` = the lcm of the
-//! denominators of the coefficients of `beta, gamma, k0`, `s = d a^(n-1)` (then `s beta(phi/a)`,
-//! `s gamma(phi/a)`, `s k0(phi/a)` lie in `Z[phi]`) and `j_d` = the lcm of the denominators of
-//! `J`. The matrix `j_d J L^2 + s j_d G L + s^2 j_d C` (`L = s lambda`) has entries in
-//! `Z[phi, k_beta]`, so `p^_i = j_d^3 s^(6 - 2i) p_i` and the discriminant
-//! `D^ = j_d^12 s^12 D` of the cubic `p^` are integral, and
+//! **Integral form.** Let `m` be the monic defining polynomial (over `Q`, degree `n`) of
+//! `theta*` and `a` the lcm of its denominators: `phi = a theta` is a root of the monic
+//! `M(phi) = a^n m(phi / a)` over `Z`. With `s` the lcm of the denominators of `beta`,
+//! `gamma`, `k0` written in powers of `phi`, and `j_d` that of `J`, put `B = s beta`,
+//! `Gamma = s gamma`, `K0 = s k0` (in `Z[phi]`), `hat J = j_d J`. The matrix
+//! `hat J L^2 + (s j_d G) L + s^2 j_d C` (`L = s lambda`) has entries in `Z[phi, k_beta]`
+//! (the moment enters as `j_d (K0 + k_beta B)`), so the coefficients
+//! `p^_i = j_d^3 s^(6 - 2i) p_i` of its determinant in `L^2` and the discriminant
+//! `D^ = j_d^12 s^12 D` of the cubic `p^` lie in `Z[phi][k_beta]`: they are computed exactly
+//! there (integer arithmetic modulo the monic `M`, no rational gcds), from `C` and
+//! `g = (G32, G13, G21)` by the symmetric identity `det(A + [g]) = det A + g^T A g`
+//! (`formulas::float_signs`), after checking exactly that `C` is symmetric and `G` skew (else
+//! `None`: the caller uses the exact field arithmetic). Each is divided by the gcd of all its
+//! integer coefficients (`F`), a positive constant.
 //!
-//! ```text
-//! N^(f)(k_beta) = Res_phi(M, f^) = c^n Res_theta(m, f) = c^n prod_j f(theta_j, k_beta)
-//! ```
-//!
-//! is in `Z[k_beta]` (`c = j_d^3 s^6` for `det C = p0`, `c = j_d^12 s^12` for `D`). Its
-//! reduction modulo a prime `p` not dividing `a d j_d` is `c^n` times the determinant of the
-//! multiplication by `f mod p` on `F_p[theta]/(m mod p)`, evaluated at `k_beta = 0, 1, .., deg`
-//! and interpolated. The coefficients of `N^` are bounded by those of `c^n (f^+)^n`, where the
-//! majorant `f^+` (a polynomial in `k_beta` with nonnegative coefficients, held as base-2
-//! logarithms rounded up) bounds `|f(theta_j, .)|` coefficientwise for every conjugate: the same
-//! formulas evaluated with `|x + y| <= |x| + |y|`, `|xy| <= |x| |y|` on the bounds
-//! `sum_l |beta_l| R^l` of the inputs, `R` Fujiwara's bound on the roots of `m`. Enough primes
-//! are taken for their product to exceed four times the bound, so the symmetric residues are
-//! the coefficients exactly. The constant `c^n` does not change the square-free primitive part,
-//! which is what the ranges use.
-//!
-//! The coefficients of `P(mu)` are computed from `C` and `g = (G32, G13, G21)` by the
-//! symmetric identity `det(A + [g]) = det A + g^T A g` (`formulas::float_signs`), valid at an
-//! equilibrium (`C` symmetric, `G` skew, the precondition of [`super::ExactEquilibrium`]); it
-//! is checked modulo every prime used, and [`norms`] returns `None` (the caller then uses the
-//! exact field arithmetic) when it fails, when `deg m > MAX_N` or when a prime is unusable.
+//! **Norm.** `Res_phi(M, F) = prod_j F(phi_j, k_beta)` is in `Z[k_beta]`, a nonzero constant
+//! times `Res_theta(m, f)` (same square-free primitive part, which is what the ranges use).
+//! Modulo a prime `p` it is the determinant of the multiplication by `F mod p` on
+//! `F_p[phi]/(M mod p)` (fraction-free elimination), taken at `k_beta = 0, 1, .., n deg F`
+//! and interpolated. Its coefficients are bounded by those of `(F^+)^n`,
+//! `F^+_i = sum_l |F_il| R^l` with `R` Fujiwara's bound on the roots of `M` (base-2 logarithms
+//! rounded up); primes in `(2^59, 2^60)` are taken until their product exceeds four times the
+//! bound, so the symmetric residues (Garner's mixed radix) are the coefficients exactly.
 
 use super::formulas::{cubic_discriminant, gyroscopic, matmul, skew, stiffness, Arith, M3};
 use crate::exact::traits::{Lcm, SignificantBits};
@@ -120,6 +114,7 @@ impl Mont {
         self.redc(x as u128)
     }
 
+    #[cfg(test)]
     fn from_i64(&self, x: i64) -> u64 {
         let v = self.to_mont(x.unsigned_abs());
         if x < 0 {
@@ -273,12 +268,6 @@ impl Fp {
         Fp { mt, n, tpow }
     }
 
-    fn constant(&self, c: u64) -> Fe {
-        let mut v = [0u64; MAX_N];
-        v[0] = c;
-        v
-    }
-
     #[inline]
     fn scalar(&self, a: &Fe, c: u64) -> Fe {
         let mut v = [0u64; MAX_N];
@@ -289,28 +278,12 @@ impl Fp {
     }
 
     #[inline]
-    fn fmul(&self, a: &Fe, b: &Fe) -> Fe {
-        let n = self.n;
-        let mt = &self.mt;
-        let mut prod = [0u64; 2 * MAX_N];
-        for i in 0..(2 * n - 1) {
-            let lo = i.saturating_sub(n - 1);
-            let hi = i.min(n - 1);
-            let mut acc: u128 = 0;
-            for l in lo..=hi {
-                acc += a[l] as u128 * b[i - l] as u128;
-            }
-            prod[i] = mt.redc(acc);
+    fn add(&self, a: &Fe, b: &Fe) -> Fe {
+        let mut v = [0u64; MAX_N];
+        for i in 0..self.n {
+            v[i] = self.mt.add(a[i], b[i]);
         }
-        let mut out = [0u64; MAX_N];
-        for j in 0..n {
-            let mut acc: u128 = prod[j] as u128 * mt.r1 as u128;
-            for i in n..(2 * n - 1) {
-                acc += prod[i] as u128 * self.tpow[i - n][j] as u128;
-            }
-            out[j] = mt.redc(acc);
-        }
-        out
+        v
     }
 
     /// `Res(m, f) = det` of the multiplication by `f` (fraction-free elimination): returned as
@@ -361,39 +334,6 @@ impl Fp {
             num = mt.mul(num, pv);
         }
         (num, den)
-    }
-}
-
-impl Arith for Fp {
-    type T = Fe;
-    fn rat(&self, q: &Rational) -> Fe {
-        let num = self.mt.to_mont(self.mt.natural(q.numerator_ref()));
-        let den = self.mt.to_mont(self.mt.natural(q.denominator_ref()));
-        let v = self.mt.mul(num, self.mt.inv(den));
-        self.constant(if *q < 0u32 { self.mt.sub(0, v) } else { v })
-    }
-    fn add(&self, a: &Fe, b: &Fe) -> Fe {
-        let mut v = [0u64; MAX_N];
-        for i in 0..self.n {
-            v[i] = self.mt.add(a[i], b[i]);
-        }
-        v
-    }
-    fn sub(&self, a: &Fe, b: &Fe) -> Fe {
-        let mut v = [0u64; MAX_N];
-        for i in 0..self.n {
-            v[i] = self.mt.sub(a[i], b[i]);
-        }
-        v
-    }
-    fn mul(&self, a: &Fe, b: &Fe) -> Fe {
-        self.fmul(a, b)
-    }
-    fn zero(&self) -> Fe {
-        [0u64; MAX_N]
-    }
-    fn scale_i(&self, a: &Fe, c: i64) -> Fe {
-        self.scalar(a, self.mt.from_i64(c))
     }
 }
 
@@ -536,7 +476,7 @@ fn sym_coefficients<A: Arith>(ar: &A, j: &[A::T; 3], c: &M3<A::T>, g: &[A::T; 3]
     [det, p1, p2, p3]
 }
 
-/// The rational data of an equilibrium, put over common denominators once.
+/// The rational data of an equilibrium.
 pub(crate) struct NormInput<'a> {
     pub m: &'a QPoly,
     pub j: &'a [Rational; 3],
@@ -563,243 +503,316 @@ fn numerators(v: &[Rational], den: &Natural) -> Vec<Integer> {
         .collect()
 }
 
-/// The two norms `(N^(det C), N^(D))` over `Z` (see the module documentation), or `None` when
-/// this method does not apply (then use the exact field arithmetic).
+/// `Z[phi]/(M)`, `M` monic over `Z` of degree `n` (coefficients `M_0 .. M_(n-1)`), elements as
+/// `n` integer coefficients.
+struct ZField<'a> {
+    m: &'a [Integer],
+    n: usize,
+}
+
+impl Arith for ZField<'_> {
+    type T = Vec<Integer>;
+    fn rat(&self, q: &Rational) -> Vec<Integer> {
+        // only integers occur (every constant of the formulas is a small integer)
+        let mut v = vec![Integer::from(0); self.n];
+        v[0] = crate::poly::split(q).0;
+        v
+    }
+    fn add(&self, a: &Vec<Integer>, b: &Vec<Integer>) -> Vec<Integer> {
+        a.iter().zip(b).map(|(x, y)| x + y).collect()
+    }
+    fn sub(&self, a: &Vec<Integer>, b: &Vec<Integer>) -> Vec<Integer> {
+        a.iter().zip(b).map(|(x, y)| x - y).collect()
+    }
+    fn mul(&self, a: &Vec<Integer>, b: &Vec<Integer>) -> Vec<Integer> {
+        let n = self.n;
+        let mut prod = vec![Integer::from(0); 2 * n - 1];
+        for (i, x) in a.iter().enumerate() {
+            if *x == 0 {
+                continue;
+            }
+            for (j, y) in b.iter().enumerate() {
+                if *y != 0 {
+                    prod[i + j] += x * y;
+                }
+            }
+        }
+        for i in (n..2 * n - 1).rev() {
+            let c = std::mem::replace(&mut prod[i], Integer::from(0));
+            if c == 0 {
+                continue;
+            }
+            for (j, mj) in self.m.iter().enumerate() {
+                if *mj != 0 {
+                    prod[i - n + j] -= &c * mj;
+                }
+            }
+        }
+        prod.truncate(n);
+        prod
+    }
+    fn zero(&self) -> Vec<Integer> {
+        vec![Integer::from(0); self.n]
+    }
+    fn scale_i(&self, a: &Vec<Integer>, c: i64) -> Vec<Integer> {
+        let c = Integer::from(c);
+        a.iter().map(|x| x * &c).collect()
+    }
+}
+
+/// Polynomials in `k_beta` over an arithmetic `A`.
+struct KPoly<'a, A: Arith> {
+    f: &'a A,
+}
+
+impl<A: Arith> Arith for KPoly<'_, A> {
+    type T = Vec<A::T>;
+    fn rat(&self, q: &Rational) -> Vec<A::T> {
+        vec![self.f.rat(q)]
+    }
+    fn add(&self, a: &Vec<A::T>, b: &Vec<A::T>) -> Vec<A::T> {
+        let n = a.len().max(b.len());
+        (0..n)
+            .map(|i| match (a.get(i), b.get(i)) {
+                (Some(x), Some(y)) => self.f.add(x, y),
+                (Some(x), None) => x.clone(),
+                (None, Some(y)) => y.clone(),
+                (None, None) => self.f.zero(),
+            })
+            .collect()
+    }
+    fn sub(&self, a: &Vec<A::T>, b: &Vec<A::T>) -> Vec<A::T> {
+        let n = a.len().max(b.len());
+        (0..n)
+            .map(|i| match (a.get(i), b.get(i)) {
+                (Some(x), Some(y)) => self.f.sub(x, y),
+                (Some(x), None) => x.clone(),
+                (None, Some(y)) => self.f.sub(&self.f.zero(), y),
+                (None, None) => self.f.zero(),
+            })
+            .collect()
+    }
+    fn mul(&self, a: &Vec<A::T>, b: &Vec<A::T>) -> Vec<A::T> {
+        if a.is_empty() || b.is_empty() {
+            return Vec::new();
+        }
+        let mut out = vec![self.f.zero(); a.len() + b.len() - 1];
+        for (i, x) in a.iter().enumerate() {
+            for (j, y) in b.iter().enumerate() {
+                out[i + j] = self.f.add(&out[i + j], &self.f.mul(x, y));
+            }
+        }
+        out
+    }
+    fn zero(&self) -> Vec<A::T> {
+        Vec::new()
+    }
+    fn scale_i(&self, a: &Vec<A::T>, c: i64) -> Vec<A::T> {
+        a.iter().map(|x| self.f.scale_i(x, c)).collect()
+    }
+}
+
+/// The two norms `(N(det C), N(D))` over `Z`, each up to a nonzero constant factor (see the
+/// module documentation), or `None` when this method does not apply (then use the exact field
+/// arithmetic).
 pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
     let n = inp.m.degree()?;
     if n == 0 || n > MAX_N {
         return None;
     }
+    // phi = a theta is a root of the monic integer M(phi) = a^n m(phi / a)
     let mc: Vec<Rational> = (0..n).map(|i| inp.m.coeff(i)).collect();
     let a = lcm_dens(mc.iter());
+    let mut apow = vec![Natural::from(1u32)];
+    for l in 1..=n {
+        let next = &apow[l - 1] * &a;
+        apow.push(next);
+    }
+    let mz: Vec<Integer> = (0..n)
+        .map(|l| {
+            let q = &mc[l] * Rational::from(apow[n - l].clone());
+            crate::poly::split(&q).0
+        })
+        .collect();
+    // beta, gamma, k0 in the basis of phi over one common denominator s
+    let in_phi = |p: &QPoly| -> Vec<Rational> {
+        (0..n)
+            .map(|l| p.coeff(l) / Rational::from(apow[l].clone()))
+            .collect()
+    };
     let vecs: Vec<Vec<Rational>> = inp
         .beta
         .iter()
         .chain(inp.gamma.iter())
         .chain(inp.k.iter())
-        .map(|p| (0..n).map(|i| p.coeff(i)).collect())
+        .map(in_phi)
         .collect();
-    let d = lcm_dens(vecs.iter().flatten());
+    let s = lcm_dens(vecs.iter().flatten());
+    let vz: Vec<Vec<Integer>> = vecs.iter().map(|v| numerators(v, &s)).collect();
     let jd = lcm_dens(inp.j.iter());
-    let m_num = numerators(&mc, &a);
-    let v_num: Vec<Vec<Integer>> = vecs.iter().map(|v| numerators(v, &d)).collect();
-    let j_num = numerators(inp.j, &jd);
-    // s = d a^(n-1); c_det = jd^3 s^6, c_disc = jd^12 s^12
-    let mut s = d.clone();
-    for _ in 1..n {
-        s *= &a;
-    }
-    let s3 = &s * &s * &s;
-    let jd3 = &jd * &jd * &jd;
-    let c_det = Integer::from(&jd3 * &s3 * &s3);
-    let c_disc = {
-        let x = &jd3 * &s3;
-        Integer::from(&x * &x * &x * &x)
+    let jz = numerators(inp.j, &jd);
+    let jdi = Integer::from(jd);
+    let zf = ZField { m: &mz, n };
+    let cst = |x: &Integer| -> Vec<Integer> {
+        let mut v = zf.zero();
+        v[0] = x.clone();
+        v
     };
+    // hat J = jd J, B = s beta, Gamma = s gamma, and jd s k = jd (K0 + k_beta B): the matrix
+    // hat J L^2 + (s jd G) L + s^2 jd C is integral (module documentation)
+    let j: [Vec<Integer>; 3] = std::array::from_fn(|i| cst(&jz[i]));
+    let b: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[i].clone());
+    let g: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[3 + i].clone());
+    let k0: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[6 + i].iter().map(|x| x * &jdi).collect());
+    let c0 = stiffness(&zf, &j, &b, &g, &k0);
+    let g0 = gyroscopic(&zf, &j, &b, &k0);
+    let zero = zf.zero();
+    for (r, t) in [(0, 1), (0, 2), (1, 2)] {
+        if c0[r][t] != c0[t][r] || zf.add(&g0[r][t], &g0[t][r]) != zero {
+            return None;
+        }
+    }
+    if (0..3).any(|r| g0[r][r] != zero) {
+        return None;
+    }
+    // C(k_beta) = C0 - k_beta jd [B]^2, g(k_beta) = g0 - k_beta jd B
+    let sb = skew(&zf, &b);
+    let ss = matmul(&zf, &sb, &sb);
+    let g0v = [g0[2][1].clone(), g0[0][2].clone(), g0[1][0].clone()];
+    let at = |kb: i64| -> [Vec<Integer>; 4] {
+        let f = Integer::from(kb) * &jdi;
+        let sc = |x: &Vec<Integer>| -> Vec<Integer> { x.iter().map(|y| y * &f).collect() };
+        let c: M3<Vec<Integer>> =
+            std::array::from_fn(|r| std::array::from_fn(|t| zf.sub(&c0[r][t], &sc(&ss[r][t]))));
+        let gv: [Vec<Integer>; 3] = std::array::from_fn(|i| zf.sub(&g0v[i], &sc(&b[i])));
+        sym_coefficients(&zf, &j, &c, &gv)
+    };
+    let (f0, f1, fm) = (at(0), at(1), at(-1));
+    let two = Integer::from(2);
+    let half = |x: Vec<Integer>| -> Vec<Integer> { x.into_iter().map(|y| y / &two).collect() };
+    // p^_i(k_beta) = f0 + b k_beta + c k_beta^2 (degree <= 2: docs/stability.md)
+    let p: [Vec<Vec<Integer>>; 4] = std::array::from_fn(|i| {
+        let bb = half(zf.sub(&f1[i], &fm[i]));
+        let cc = zf.sub(&half(zf.add(&f1[i], &fm[i])), &f0[i]);
+        vec![f0[i].clone(), bb, cc]
+    });
+    let kp = KPoly { f: &zf };
+    let disc = cubic_discriminant(&kp, &p);
+    let det = modular_norm(&mz, &primitive(p[0].clone()));
+    let dn = modular_norm(&mz, &primitive(disc));
+    if std::env::var_os("MODNORM_DEBUG").is_some() {
+        let mb = |z: &ZPoly| {
+            z.coeffs()
+                .iter()
+                .map(|c| c.unsigned_abs_ref().significant_bits())
+                .max()
+                .unwrap_or(0)
+        };
+        eprintln!(
+            "modnorm n={n} a={} s={} det={} (prim {}) disc={} (prim {})",
+            a.significant_bits(),
+            s.significant_bits(),
+            mb(&det),
+            mb(&det.primitive_part()),
+            mb(&dn),
+            mb(&dn.primitive_part())
+        );
+    }
+    Some((det, dn))
+}
 
-    // ---- the bounds
+/// `f` divided by the gcd of all its integer coefficients (`f` unchanged if zero).
+fn primitive(mut f: Vec<Vec<Integer>>) -> Vec<Vec<Integer>> {
+    let mut g = Natural::from(0u32);
+    for c in f.iter().flatten() {
+        g = crate::exact::traits::Gcd::gcd(g, c.unsigned_abs_ref());
+        if g == 1u32 {
+            return f;
+        }
+    }
+    if g == 0u32 {
+        return f;
+    }
+    let g = Integer::from(g);
+    for c in f.iter_mut().flatten() {
+        *c = &*c / &g;
+    }
+    f
+}
+
+/// `Res_phi(M, F(phi, k))` in `Z[k]` for `M` monic over `Z` (coefficients below the leading 1)
+/// and `F` given by its coefficients in `k` (each `n` integers in the basis of `phi`): by
+/// evaluation at `k = 0 .. n deg_k F`, interpolation and Chinese remaindering modulo enough
+/// primes for a proved bound: `|coefficients| <= ` those of `(F^+)^n`, `F^+_i = sum_l |F_il|
+/// R^l`, `R` Fujiwara's bound on the roots of `M`.
+fn modular_norm(mz: &[Integer], f: &[Vec<Integer>]) -> ZPoly {
+    let n = mz.len();
+    if f.iter().flatten().all(|c| *c == 0) {
+        return ZPoly::zero();
+    }
+    let deg = n * (f.len() - 1);
     let log_r = {
         let mut r = 0.0f64;
-        for (i, c) in mc.iter().enumerate() {
-            let l = log2_abs(c);
-            if l != f64::NEG_INFINITY {
-                r = r.max(l / (n - i) as f64 + EPS);
+        for (l, c) in mz.iter().enumerate() {
+            let x = log2_upper(c.unsigned_abs_ref());
+            if x != f64::NEG_INFINITY {
+                r = r.max(x / (n - l) as f64 + EPS);
             }
         }
         r + 1.0 + EPS
     };
-    let value_bound = |v: &[Rational]| -> f64 {
-        let mut acc = f64::NEG_INFINITY;
-        for (l, c) in v.iter().enumerate() {
-            let x = log2_abs(c);
-            if x != f64::NEG_INFINITY {
-                acc = lsum(acc, x + l as f64 * log_r + EPS);
+    let fp: Vec<f64> = f
+        .iter()
+        .map(|coef| {
+            let mut acc = f64::NEG_INFINITY;
+            for (l, c) in coef.iter().enumerate() {
+                let x = log2_upper(c.unsigned_abs_ref());
+                if x != f64::NEG_INFINITY {
+                    acc = lsum(acc, x + l as f64 * log_r + EPS);
+                }
             }
-        }
-        acc
-    };
+            acc
+        })
+        .collect();
     let mj = Majorant;
-    let lj: [Vec<f64>; 3] = std::array::from_fn(|i| vec![log2_abs(&inp.j[i])]);
-    let lb: [Vec<f64>; 3] = std::array::from_fn(|i| vec![value_bound(&vecs[i])]);
-    let lg: [Vec<f64>; 3] = std::array::from_fn(|i| vec![value_bound(&vecs[3 + i])]);
-    let lk: [Vec<f64>; 3] = std::array::from_fn(|i| vec![value_bound(&vecs[6 + i]), lb[i][0]]);
-    let cm = stiffness(&mj, &lj, &lb, &lg, &lk);
-    let gm = gyroscopic(&mj, &lj, &lb, &lk);
-    let gvec = [gm[2][1].clone(), gm[0][2].clone(), gm[1][0].clone()];
-    let pm = sym_coefficients(&mj, &lj, &cm, &gvec);
-    let dm = cubic_discriminant(&mj, &pm);
-    let power = |f: &Vec<f64>| -> f64 {
-        let mut acc = vec![0.0f64];
-        for _ in 0..n {
-            acc = mj.mul(&acc, f);
-        }
-        acc.into_iter().fold(f64::NEG_INFINITY, f64::max)
-    };
-    let bits = |c: &Integer, f: &Vec<f64>| -> f64 {
-        let pb = power(f);
-        if pb == f64::NEG_INFINITY {
-            return 0.0;
-        }
-        n as f64 * log2_upper(c.unsigned_abs_ref()) + pb + 2.0
-    };
-    let bits_det = bits(&c_det, &pm[0]);
-    let bits_disc = bits(&c_disc, &dm);
-    if !(bits_det.is_finite() && bits_disc.is_finite()) {
-        return None;
+    let mut pw = vec![0.0f64];
+    for _ in 0..n {
+        pw = mj.mul(&pw, &fp);
     }
-    let count_det = (bits_det / PRIME_BITS_LOWER).ceil() as usize + 1;
-    let count_disc = (bits_disc / PRIME_BITS_LOWER).ceil() as usize + 1;
-    let count = count_det.max(count_disc);
-
-    // ---- the residues
+    let bits = pw.into_iter().fold(f64::NEG_INFINITY, f64::max) + 2.0;
+    let count = (bits.max(1.0) / PRIME_BITS_LOWER).ceil() as usize + 1;
     let mut table = PRIMES.lock().unwrap_or_else(|e| e.into_inner());
-    // a few spare primes in case some divide a denominator
-    table.ensure(count + 4);
-    let deg_det = 2 * n;
-    let deg_disc = 8 * n;
-    let mut used: Vec<usize> = Vec::new();
-    let mut res_det: Vec<Vec<u64>> = Vec::new();
-    let mut res_disc: Vec<Vec<u64>> = Vec::new();
-    let mut idx = 0;
-    while used.len() < count {
-        if idx >= table.primes.len() {
-            table.ensure(idx + 4);
-        }
+    table.ensure(count);
+    let mut res: Vec<Vec<u64>> = Vec::with_capacity(count);
+    for idx in 0..count {
         let mt = table.primes[idx];
-        let ok = [&a, &d, &jd].iter().all(|x| mt.natural(x) != 0);
-        if ok {
-            let want_det = used.len() < count_det;
-            let want_disc = used.len() < count_disc;
-            let (rd, rq) = residues(
-                mt, n, &m_num, &a, &v_num, &d, &j_num, &jd, want_det, want_disc, deg_det,
-                deg_disc,
-            )?;
-            let cd = mt.pow(mt.integer(&c_det), n as u64);
-            let cq = mt.pow(mt.integer(&c_disc), n as u64);
-            res_det.push(rd.iter().map(|x| mt.from_mont(mt.mul(*x, cd))).collect());
-            res_disc.push(rq.iter().map(|x| mt.from_mont(mt.mul(*x, cq))).collect());
-            used.push(idx);
-        }
-        idx += 1;
-    }
-    let det = crt(&table, &used[..count_det], &res_det[..count_det], deg_det);
-    let disc = crt(&table, &used[..count_disc], &res_disc[..count_disc], deg_disc);
-    Some((det, disc))
-}
-
-/// The residues (Montgomery form) of `Res(m, det C)(0 .. deg_det)` and `Res(m, D)(0 ..
-/// deg_disc)` interpolated into coefficients, modulo one prime; `None` if `C` is not
-/// symmetric or `G` not skew modulo the prime.
-#[allow(clippy::too_many_arguments)]
-fn residues(
-    mt: Mont,
-    n: usize,
-    m_num: &[Integer],
-    a: &Natural,
-    v_num: &[Vec<Integer>],
-    d: &Natural,
-    j_num: &[Integer],
-    jd: &Natural,
-    want_det: bool,
-    want_disc: bool,
-    deg_det: usize,
-    deg_disc: usize,
-) -> Option<(Vec<u64>, Vec<u64>)> {
-    let inv_of = |x: &Natural| mt.inv(mt.to_mont(mt.natural(x)));
-    let (ia, id, ij) = (inv_of(a), inv_of(d), inv_of(jd));
-    let m: Vec<u64> = m_num.iter().map(|c| mt.mul(mt.integer(c), ia)).collect();
-    let fp = Fp::new(mt, &m);
-    let elem = |v: &[Integer]| -> Fe {
-        let mut e = [0u64; MAX_N];
-        for (i, c) in v.iter().enumerate() {
-            e[i] = mt.mul(mt.integer(c), id);
-        }
-        e
-    };
-    let beta: [Fe; 3] = std::array::from_fn(|i| elem(&v_num[i]));
-    let gamma: [Fe; 3] = std::array::from_fn(|i| elem(&v_num[3 + i]));
-    let k0: [Fe; 3] = std::array::from_fn(|i| elem(&v_num[6 + i]));
-    let j: [Fe; 3] = std::array::from_fn(|i| fp.constant(mt.mul(mt.integer(&j_num[i]), ij)));
-    let c0 = stiffness(&fp, &j, &beta, &gamma, &k0);
-    let g0 = gyroscopic(&fp, &j, &beta, &k0);
-    let same = |x: &Fe, y: &Fe| x[..n] == y[..n];
-    let neg = |x: &Fe| fp.sub(&fp.zero(), x);
-    let zero = fp.zero();
-    for (r, s) in [(0, 1), (0, 2), (1, 2)] {
-        if !same(&c0[r][s], &c0[s][r]) || !same(&g0[r][s], &neg(&g0[s][r])) {
-            return None;
-        }
-    }
-    if (0..3).any(|r| !same(&g0[r][r], &zero)) {
-        return None;
-    }
-    let sb = skew(&fp, &beta);
-    let ss = matmul(&fp, &sb, &sb);
-    // C(kb) = C0 - kb [beta]^2 (the k_beta beta part of [k][beta]), g(kb) = g0 - kb beta
-    let g0v = [g0[2][1], g0[0][2], g0[1][0]];
-    let at = |kb: i64| -> [Fe; 4] {
-        let kbm = mt.from_i64(kb);
-        let c: M3<Fe> = std::array::from_fn(|r| {
-            std::array::from_fn(|s| fp.sub(&c0[r][s], &fp.scalar(&ss[r][s], kbm)))
-        });
-        let g: [Fe; 3] = std::array::from_fn(|i| fp.sub(&g0v[i], &fp.scalar(&beta[i], kbm)));
-        sym_coefficients(&fp, &j, &c, &g)
-    };
-    let (f0, f1, fm) = (at(0), at(1), at(-1));
-    let half = mt.inv(mt.to_mont(2));
-    // p_i(kb) = qa_i + qb_i kb + qc_i kb^2
-    let qa: [Fe; 4] = f0;
-    let qb: [Fe; 4] = std::array::from_fn(|i| fp.scalar(&fp.sub(&f1[i], &fm[i]), half));
-    let qc: [Fe; 4] =
-        std::array::from_fn(|i| fp.sub(&fp.scalar(&fp.add(&f1[i], &fm[i]), half), &f0[i]));
-    let p_at = |i: usize, x: u64, x2: u64| -> Fe {
-        fp.add(&fp.add(&qa[i], &fp.scalar(&qb[i], x)), &fp.scalar(&qc[i], x2))
-    };
-    let p3 = qa[3][0]; // J1 J2 J3, a constant
-    let det_vals = |deg: usize| -> Vec<(u64, u64)> {
-        (0..=deg)
+        let m: Vec<u64> = mz.iter().map(|c| mt.integer(c)).collect();
+        let fld = Fp::new(mt, &m);
+        let fr: Vec<Fe> = f
+            .iter()
+            .map(|coef| {
+                let mut e = [0u64; MAX_N];
+                for (l, c) in coef.iter().enumerate() {
+                    e[l] = mt.integer(c);
+                }
+                e
+            })
+            .collect();
+        let vals: Vec<(u64, u64)> = (0..=deg)
             .map(|x| {
                 let xm = mt.to_mont(x as u64);
-                fp.resultant(&p_at(0, xm, mt.mul(xm, xm)))
+                let mut acc = fr[fr.len() - 1];
+                for c in fr[..fr.len() - 1].iter().rev() {
+                    acc = fld.add(&fld.scalar(&acc, xm), c);
+                }
+                fld.resultant(&acc)
             })
-            .collect()
-    };
-    let disc_vals = |deg: usize| -> Vec<(u64, u64)> {
-        (0..=deg)
-            .map(|x| {
-                let xm = mt.to_mont(x as u64);
-                let x2 = mt.mul(xm, xm);
-                let (d0, c1, b2) = (p_at(0, xm, x2), p_at(1, xm, x2), p_at(2, xm, x2));
-                // 18 a b c d - 4 b^3 d + b^2 c^2 - 4 a c^3 - 27 a^2 d^2 (a = p3, b = p2, c = p1,
-                // d = p0) = a (18 bcd - 4 c^3 - 27 a d^2) + b^2 (c^2 - 4 b d)
-                let bb = fp.fmul(&b2, &b2);
-                let cc = fp.fmul(&c1, &c1);
-                let ccc = fp.fmul(&cc, &c1);
-                let bc = fp.fmul(&b2, &c1);
-                let bcd = fp.fmul(&bc, &d0);
-                let dd = fp.fmul(&d0, &d0);
-                let bd = fp.fmul(&b2, &d0);
-                let inner = fp.sub(
-                    &fp.sub(&fp.scalar(&bcd, mt.from_i64(18)), &fp.scalar(&ccc, mt.from_i64(4))),
-                    &fp.scalar(&dd, mt.mul(p3, mt.from_i64(27))),
-                );
-                let tail = fp.fmul(&bb, &fp.sub(&cc, &fp.scalar(&bd, mt.from_i64(4))));
-                let dv = fp.add(&fp.scalar(&inner, p3), &tail);
-                fp.resultant(&dv)
-            })
-            .collect()
-    };
-    let rd = if want_det {
-        interpolate(&mt, &batch_divide(&mt, det_vals(deg_det)))
-    } else {
-        Vec::new()
-    };
-    let rq = if want_disc {
-        interpolate(&mt, &batch_divide(&mt, disc_vals(deg_disc)))
-    } else {
-        Vec::new()
-    };
-    Some((rd, rq))
+            .collect();
+        let coeffs = interpolate(&mt, &batch_divide(&mt, vals));
+        res.push(coeffs.into_iter().map(|x| mt.from_mont(x)).collect());
+    }
+    let used: Vec<usize> = (0..count).collect();
+    crt(&table, &used, &res, deg)
 }
 
 /// `num / den` for every pair, with one inversion (Montgomery's trick).
