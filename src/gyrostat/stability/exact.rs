@@ -622,8 +622,45 @@ impl ExactEquilibrium {
                 });
             }
         }
-        cands.sort_by(|a, b| a.value.compare(&b.value));
-        cands.dedup_by(|b, a| a.value.compare(&b.value) == std::cmp::Ordering::Equal);
+        // Distinct roots of one square-free polynomial, or roots of two coprime ones, are
+        // never equal: they are ordered by refining their isolating intervals in place until
+        // they are disjoint. Otherwise (a common factor) the exact comparison and dedup.
+        let polys_of: Vec<&ZPoly> = {
+            let mut v: Vec<&ZPoly> = Vec::new();
+            for c in &cands {
+                if c.value.to_rational().is_none() && !v.contains(&c.value.polynomial()) {
+                    v.push(c.value.polynomial());
+                }
+            }
+            v
+        };
+        let distinct = cands.iter().all(|c| c.value.to_rational().is_none())
+            && (polys_of.len() <= 1
+                || (polys_of.len() == 2
+                    && crate::poly::modular::coprime_mod(
+                        polys_of[0].coeffs(),
+                        polys_of[1].coeffs(),
+                    )));
+        if distinct {
+            // insertion sort (a few dozen candidates at most)
+            for i in 1..cands.len() {
+                let mut j = i;
+                while j > 0 {
+                    let (left, right) = cands.split_at_mut(j);
+                    if order_distinct(&mut left[j - 1].value, &mut right[0].value)
+                        == std::cmp::Ordering::Greater
+                    {
+                        cands.swap(j - 1, j);
+                        j -= 1;
+                    } else {
+                        break;
+                    }
+                }
+            }
+        } else {
+            cands.sort_by(|a, b| a.value.compare(&b.value));
+            cands.dedup_by(|b, a| a.value.compare(&b.value) == std::cmp::Ordering::Equal);
+        }
         // samples between consecutive candidates
         let mut samples = Vec::with_capacity(cands.len() + 1);
         if cands.is_empty() {
@@ -783,6 +820,26 @@ fn moment_rational(
     let ka = -jd(al, be);
     let kg = Rational::from(-4) * jd(ga, be);
     std::array::from_fn(|i| &ka * &al[i] + &kg * &ga[i])
+}
+
+/// The order of two irrational real algebraic numbers known to be distinct, refining both
+/// isolating intervals (in place) until they are disjoint. The ends of an isolating interval
+/// of an irrational number are not roots, so intervals that only touch are ordered.
+fn order_distinct(a: &mut RealAlgebraic, b: &mut RealAlgebraic) -> std::cmp::Ordering {
+    let mut bits = 8i64;
+    loop {
+        let (al, ah) = a.interval();
+        let (bl, bh) = b.interval();
+        if ah <= bl {
+            return std::cmp::Ordering::Less;
+        }
+        if bh <= al {
+            return std::cmp::Ordering::Greater;
+        }
+        bits *= 2;
+        a.refine(bits);
+        b.refine(bits);
+    }
 }
 
 /// A rational strictly between `cands[i]` and `cands[i + 1]` (distinct), refining them.

@@ -697,7 +697,32 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
         vec![f0[i].clone(), bb, cc]
     });
     let kp = KPoly { f: &zf };
-    let disc = cubic_discriminant(&kp, &p);
+    // the discriminant 18 abcd - 4 b^3 d + b^2 c^2 - 4 a c^3 - 27 a^2 d^2 of the cubic
+    // (a, b, c, d) = (p3, p2, p1, p0), with the constant integer a = hat J1 hat J2 hat J3:
+    // a (18 bcd - 4 c^3 - 27 a d^2) + b^2 (c^2 - 4 bd), eight products in Z[phi][k_beta]
+    let disc = match p[3].first().map(|x| &x[0]) {
+        Some(a3) if p[3].len() == 1 || p[3][1..].iter().flatten().all(|x| *x == 0) => {
+            let (b2, c1, d0) = (&p[2], &p[1], &p[0]);
+            let sc = |x: &Vec<Vec<Integer>>, c: &Integer| -> Vec<Vec<Integer>> {
+                x.iter()
+                    .map(|e| e.iter().map(|y| y * c).collect())
+                    .collect()
+            };
+            let bb = kp.mul(b2, b2);
+            let cc = kp.mul(c1, c1);
+            let ccc = kp.mul(&cc, c1);
+            let bcd = kp.mul(&kp.mul(b2, c1), d0);
+            let dd = kp.mul(d0, d0);
+            let bd = kp.mul(b2, d0);
+            let inner = kp.sub(
+                &kp.sub(&kp.scale_i(&bcd, 18), &kp.scale_i(&ccc, 4)),
+                &sc(&kp.scale_i(&dd, 27), a3),
+            );
+            let tail = kp.mul(&bb, &kp.sub(&cc, &kp.scale_i(&bd, 4)));
+            kp.add(&sc(&inner, a3), &tail)
+        }
+        _ => cubic_discriminant(&kp, &p),
+    };
     let det = modular_norm(&mz, &primitive(p[0].clone()));
     let dn = modular_norm(&mz, &primitive(disc));
     if std::env::var_os("MODNORM_DEBUG").is_some() {
