@@ -310,6 +310,25 @@ impl Fp {
                 col = v;
             }
         }
+        if n == 4 {
+            // Laplace expansion along the first two rows: no division
+            let m2 = |r0: usize, r1: usize, c0: usize, c1: usize| {
+                mt.sub(mt.mul(a[r0][c0], a[r1][c1]), mt.mul(a[r0][c1], a[r1][c0]))
+            };
+            let plus = [
+                mt.mul(m2(0, 1, 0, 1), m2(2, 3, 2, 3)),
+                mt.mul(m2(0, 1, 0, 3), m2(2, 3, 1, 2)),
+                mt.mul(m2(0, 1, 1, 2), m2(2, 3, 0, 3)),
+                mt.mul(m2(0, 1, 2, 3), m2(2, 3, 0, 1)),
+            ];
+            let minus = [
+                mt.mul(m2(0, 1, 0, 2), m2(2, 3, 1, 3)),
+                mt.mul(m2(0, 1, 1, 3), m2(2, 3, 0, 2)),
+            ];
+            let p = plus.iter().fold(0, |acc, x| mt.add(acc, *x));
+            let q = minus.iter().fold(0, |acc, x| mt.add(acc, *x));
+            return (mt.sub(p, q), mt.r1);
+        }
         let mut den = mt.r1;
         let mut num = mt.r1;
         for c in 0..n {
@@ -612,6 +631,48 @@ impl<A: Arith> Arith for KPoly<'_, A> {
     }
 }
 
+/// The product in `Z[phi]/(M)[k_beta]` with one reduction modulo `M` per coefficient in
+/// `k_beta` (the same result as `KPoly { f: zf }.mul`).
+fn zk_mul(zf: &ZField, a: &[Vec<Integer>], b: &[Vec<Integer>]) -> Vec<Vec<Integer>> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let n = zf.n;
+    let mut raw = vec![vec![Integer::from(0); 2 * n - 1]; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            let out = &mut raw[i + j];
+            for (l, u) in x.iter().enumerate() {
+                if *u == 0 {
+                    continue;
+                }
+                for (t, v) in y.iter().enumerate() {
+                    if *v != 0 {
+                        out[l + t] += u * v;
+                    }
+                }
+            }
+        }
+    }
+    raw.into_iter()
+        .map(|mut prod| {
+            for i in (n..2 * n - 1).rev() {
+                let c = std::mem::replace(&mut prod[i], Integer::from(0));
+                if c == 0 {
+                    continue;
+                }
+                for (j, mj) in zf.m.iter().enumerate() {
+                    if *mj != 0 {
+                        prod[i - n + j] -= &c * mj;
+                    }
+                }
+            }
+            prod.truncate(n);
+            prod
+        })
+        .collect()
+}
+
 /// The two norms `(N(det C), N(D))` over `Z`, each up to a nonzero constant factor (see the
 /// module documentation), or `None` when this method does not apply (then use the exact field
 /// arithmetic).
@@ -708,17 +769,17 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
                     .map(|e| e.iter().map(|y| y * c).collect())
                     .collect()
             };
-            let bb = kp.mul(b2, b2);
-            let cc = kp.mul(c1, c1);
-            let ccc = kp.mul(&cc, c1);
-            let bcd = kp.mul(&kp.mul(b2, c1), d0);
-            let dd = kp.mul(d0, d0);
-            let bd = kp.mul(b2, d0);
+            let bb = zk_mul(&zf, b2, b2);
+            let cc = zk_mul(&zf, c1, c1);
+            let ccc = zk_mul(&zf, &cc, c1);
+            let bcd = zk_mul(&zf, &zk_mul(&zf, b2, c1), d0);
+            let dd = zk_mul(&zf, d0, d0);
+            let bd = zk_mul(&zf, b2, d0);
             let inner = kp.sub(
                 &kp.sub(&kp.scale_i(&bcd, 18), &kp.scale_i(&ccc, 4)),
                 &sc(&kp.scale_i(&dd, 27), a3),
             );
-            let tail = kp.mul(&bb, &kp.sub(&cc, &kp.scale_i(&bd, 4)));
+            let tail = zk_mul(&zf, &bb, &kp.sub(&cc, &kp.scale_i(&bd, 4)));
             kp.add(&sc(&inner, a3), &tail)
         }
         _ => cubic_discriminant(&kp, &p),
