@@ -579,8 +579,7 @@ impl ExactEquilibrium {
         // the exact det C and discriminant over the field, only if needed (the norms by
         // modular arithmetic did not apply, or a candidate end needs stage 3 of
         // `ordinary_point`)
-        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> =
-            std::cell::OnceCell::new();
+        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> = std::cell::OnceCell::new();
         let polys = || {
             exact_polys.get_or_init(|| {
                 let ch = self.characteristic();
@@ -692,8 +691,8 @@ impl ExactEquilibrium {
         };
         for (i, mut c) in cands.into_iter().enumerate() {
             let (left, right) = (kinds[i], kinds[i + 1]);
-            let merge = left == right
-                && self.ordinary_point(&c.value, c.source, &det_float, &polys, left);
+            let merge =
+                left == right && self.ordinary_point(&c.value, c.source, &det_float, &polys, left);
             if merge {
                 continue;
             }
@@ -718,8 +717,7 @@ impl ExactEquilibrium {
         let at = |kb: f64| {
             let kb = Interval::point(kb);
             let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
-            super::formulas::quantities(&super::formulas::FloatIv, &f.j, &f.beta, &f.gamma, &k)
-                .p[0]
+            super::formulas::quantities(&super::formulas::FloatIv, &f.j, &f.beta, &f.gamma, &k).p[0]
         };
         let (f0, f1, fm) = (at(0.0), at(1.0), at(-1.0));
         let half = Interval::point(0.5);

@@ -466,10 +466,7 @@ fn sym_coefficients<A: Arith>(ar: &A, j: &[A::T; 3], c: &M3<A::T>, g: &[A::T; 3]
     let m13 = ar.sub(&m(c11, c33), &m(c13, c13));
     let m12 = ar.sub(&m(c11, c22), &m(c12, c12));
     let det = ar.add(
-        &ar.sub(
-            &m(c11, &m23),
-            &m(c12, &ar.sub(&m(c12, c33), &m(c23, c13))),
-        ),
+        &ar.sub(&m(c11, &m23), &m(c12, &ar.sub(&m(c12, c33), &m(c23, c13)))),
         &m(c13, &ar.sub(&m(c12, c23), &m(c22, c13))),
     );
     let (g00, g11, g22) = (m(&g[0], &g[0]), m(&g[1], &g[1]), m(&g[2], &g[2]));
@@ -724,7 +721,8 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
     let j: [Vec<Integer>; 3] = std::array::from_fn(|i| cst(&jz[i]));
     let b: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[i].clone());
     let g: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[3 + i].clone());
-    let k0: [Vec<Integer>; 3] = std::array::from_fn(|i| vz[6 + i].iter().map(|x| x * &jdi).collect());
+    let k0: [Vec<Integer>; 3] =
+        std::array::from_fn(|i| vz[6 + i].iter().map(|x| x * &jdi).collect());
     let c0 = stiffness(&zf, &j, &b, &g, &k0);
     let g0 = gyroscopic(&zf, &j, &b, &k0);
     let zero = zf.zero();
@@ -786,24 +784,6 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
     };
     let det = modular_norm(&mz, &primitive(p[0].clone()));
     let dn = modular_norm(&mz, &primitive(disc));
-    if std::env::var_os("MODNORM_DEBUG").is_some() {
-        let mb = |z: &ZPoly| {
-            z.coeffs()
-                .iter()
-                .map(|c| c.unsigned_abs_ref().significant_bits())
-                .max()
-                .unwrap_or(0)
-        };
-        eprintln!(
-            "modnorm n={n} a={} s={} det={} (prim {}) disc={} (prim {})",
-            a.significant_bits(),
-            s.significant_bits(),
-            mb(&det),
-            mb(&det.primitive_part()),
-            mb(&dn),
-            mb(&dn.primitive_part())
-        );
-    }
     Some((det, dn))
 }
 
@@ -1022,6 +1002,40 @@ fn table_inv_prefix(table: &PrimeTable, used: &[usize], k: usize) -> u64 {
 mod tests {
     use super::*;
 
+    /// `Res_phi(M, F)` by evaluation/interpolation/CRT against the subresultant chain over
+    /// `Z[k]` (the norm of the second pass), for a quartic (the Laplace determinant) and a
+    /// cubic (fraction-free elimination).
+    #[test]
+    fn modular_norm_matches_the_subresultant_resultant() {
+        use crate::poly::UPoly;
+        let z = |v: &[i64]| -> Vec<Integer> { v.iter().map(|&x| Integer::from(x)).collect() };
+        let cases: [(Vec<Integer>, Vec<Vec<Integer>>); 2] = [
+            (
+                z(&[7, -3, 0, 5]),
+                vec![
+                    z(&[1, 2, -1, 3]),
+                    z(&[0, -4, 2, 1]),
+                    z(&[5, 0, 0, -2]),
+                    z(&[123456789, -987654321, 5, 1 << 40]),
+                ],
+            ),
+            (z(&[2, 0, -1]), vec![z(&[3, -1, 4]), z(&[-2, 7, 0])]),
+        ];
+        for (mz, f) in cases {
+            let n = mz.len();
+            let got = modular_norm(&mz, &f);
+            let rows: Vec<ZPoly> = (0..n)
+                .map(|l| ZPoly::new(f.iter().map(|c| c[l].clone()).collect()))
+                .collect();
+            let big_f: UPoly<ZPoly> = UPoly::new(rows);
+            let mut mc = mz.clone();
+            mc.push(Integer::from(1));
+            let m: UPoly<ZPoly> = UPoly::new(mc.into_iter().map(ZPoly::constant).collect());
+            let want = crate::resultant::resultant(&m, &big_f);
+            assert_eq!(got, want);
+        }
+    }
+
     #[test]
     fn montgomery_and_primes() {
         assert!(is_prime((1u64 << 61) - 1));
@@ -1036,7 +1050,9 @@ mod tests {
         let ix = mt.inv(mt.to_mont(x));
         assert_eq!(mt.from_mont(mt.mul(ix, mt.to_mont(x))), 1);
         // interpolation of 3 - 2x + 5x^2 from its values at 0, 1, 2, 3
-        let vals: Vec<u64> = (0..4i64).map(|x| mt.from_i64(3 - 2 * x + 5 * x * x)).collect();
+        let vals: Vec<u64> = (0..4i64)
+            .map(|x| mt.from_i64(3 - 2 * x + 5 * x * x))
+            .collect();
         let c: Vec<i64> = interpolate(&mt, &vals)
             .iter()
             .map(|v| {
