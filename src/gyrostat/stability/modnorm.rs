@@ -27,6 +27,9 @@
 //! rounded up); primes in `(2^59, 2^60)` are taken until their product exceeds four times the
 //! bound, so the symmetric residues (Garner's mixed radix) are the coefficients exactly.
 
+// numeric kernels over small fixed arrays: explicit indices are clearer than iterators
+#![allow(clippy::needless_range_loop)]
+
 use super::formulas::{cubic_discriminant, gyroscopic, matmul, skew, stiffness, Arith, M3};
 use crate::exact::traits::{Lcm, SignificantBits};
 use crate::exact::{Integer, Natural, Rational};
@@ -106,17 +109,17 @@ impl Mont {
         }
     }
 
-    fn to_mont(&self, x: u64) -> u64 {
+    fn enter(&self, x: u64) -> u64 {
         self.mul(x % self.p, self.r2)
     }
 
-    fn from_mont(&self, x: u64) -> u64 {
+    fn leave(&self, x: u64) -> u64 {
         self.redc(x as u128)
     }
 
     #[cfg(test)]
-    fn from_i64(&self, x: i64) -> u64 {
-        let v = self.to_mont(x.unsigned_abs());
+    fn of_i64(&self, x: i64) -> u64 {
+        let v = self.enter(x.unsigned_abs());
         if x < 0 {
             self.sub(0, v)
         } else {
@@ -153,7 +156,7 @@ impl Mont {
 
     /// `x mod p` in Montgomery form.
     fn integer(&self, x: &Integer) -> u64 {
-        let v = self.to_mont(self.natural(x.unsigned_abs_ref()));
+        let v = self.enter(self.natural(x.unsigned_abs_ref()));
         if *x < 0 {
             self.sub(0, v)
         } else {
@@ -167,7 +170,7 @@ fn is_prime(n: u64) -> bool {
         return false;
     }
     for q in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
-        if n % q == 0 {
+        if n.is_multiple_of(q) {
             return n == q;
         }
     }
@@ -175,14 +178,14 @@ fn is_prime(n: u64) -> bool {
     let mt = Mont::new(n);
     let mut dd = n - 1;
     let mut r = 0;
-    while dd % 2 == 0 {
+    while dd.is_multiple_of(2) {
         dd /= 2;
         r += 1;
     }
     let one = mt.r1;
     let minus_one = mt.sub(0, one);
     'bases: for q in [2u64, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37] {
-        let mut x = mt.pow(mt.to_mont(q), dd);
+        let mut x = mt.pow(mt.enter(q), dd);
         if x == one || x == minus_one {
             continue;
         }
@@ -220,7 +223,7 @@ impl PrimeTable {
                 next -= 2;
             }
             let mt = Mont::new(next);
-            let row: Vec<u64> = self.primes.iter().map(|q| mt.to_mont(q.p)).collect();
+            let row: Vec<u64> = self.primes.iter().map(|q| mt.enter(q.p)).collect();
             let mut prod = mt.r1;
             for &x in &row {
                 prod = mt.mul(prod, x);
@@ -866,7 +869,7 @@ fn modular_norm(mz: &[Integer], f: &[Vec<Integer>]) -> ZPoly {
             .collect();
         let vals: Vec<(u64, u64)> = (0..=deg)
             .map(|x| {
-                let xm = mt.to_mont(x as u64);
+                let xm = mt.enter(x as u64);
                 let mut acc = fr[fr.len() - 1];
                 for c in fr[..fr.len() - 1].iter().rev() {
                     acc = fld.add(&fld.scalar(&acc, xm), c);
@@ -875,7 +878,7 @@ fn modular_norm(mz: &[Integer], f: &[Vec<Integer>]) -> ZPoly {
             })
             .collect();
         let coeffs = interpolate(&mt, &batch_divide(&mt, vals));
-        res.push(coeffs.into_iter().map(|x| mt.from_mont(x)).collect());
+        res.push(coeffs.into_iter().map(|x| mt.leave(x)).collect());
     }
     let used: Vec<usize> = (0..count).collect();
     crt(&table, &used, &res, deg)
@@ -906,13 +909,13 @@ fn interpolate(mt: &Mont, vals: &[u64]) -> Vec<u64> {
     // inverses of 1 .. d
     let mut fact = vec![mt.r1; d + 1];
     for i in 1..=d {
-        fact[i] = mt.mul(fact[i - 1], mt.to_mont(i as u64));
+        fact[i] = mt.mul(fact[i - 1], mt.enter(i as u64));
     }
     let mut inv_fact = mt.inv(fact[d]);
     let mut inv = vec![0u64; d + 1];
     for i in (1..=d).rev() {
         inv[i] = mt.mul(inv_fact, fact[i - 1]);
-        inv_fact = mt.mul(inv_fact, mt.to_mont(i as u64));
+        inv_fact = mt.mul(inv_fact, mt.enter(i as u64));
     }
     let mut c = vals.to_vec();
     for k in 1..=d {
@@ -923,16 +926,14 @@ fn interpolate(mt: &Mont, vals: &[u64]) -> Vec<u64> {
     // sum c_k prod_{j<k} (x - j), by Horner from the top
     let mut p = vec![0u64; d + 1];
     p[0] = c[d];
-    let mut len = 1;
     for k in (0..d).rev() {
-        let km = mt.to_mont(k as u64);
-        // p = p (x - k) + c_k
-        for i in (1..=len).rev() {
+        let km = mt.enter(k as u64);
+        // p = p (x - k) + c_k (p has degree d - k - 1 before)
+        for i in (1..=(d - k)).rev() {
             p[i] = mt.sub(p[i - 1], mt.mul(p[i], km));
         }
         p[0] = mt.sub(0, mt.mul(p[0], km));
         p[0] = mt.add(p[0], c[k]);
-        len += 1;
     }
     p
 }
@@ -1045,18 +1046,18 @@ mod tests {
         let mt = t.primes[0];
         assert!(mt.p < 1 << 60 && mt.p > 1 << 59);
         let (x, y) = (123456789u64, 987654321u64);
-        let z = mt.from_mont(mt.mul(mt.to_mont(x), mt.to_mont(y)));
+        let z = mt.leave(mt.mul(mt.enter(x), mt.enter(y)));
         assert_eq!(z as u128, (x as u128 * y as u128) % mt.p as u128);
-        let ix = mt.inv(mt.to_mont(x));
-        assert_eq!(mt.from_mont(mt.mul(ix, mt.to_mont(x))), 1);
+        let ix = mt.inv(mt.enter(x));
+        assert_eq!(mt.leave(mt.mul(ix, mt.enter(x))), 1);
         // interpolation of 3 - 2x + 5x^2 from its values at 0, 1, 2, 3
         let vals: Vec<u64> = (0..4i64)
-            .map(|x| mt.from_i64(3 - 2 * x + 5 * x * x))
+            .map(|x| mt.of_i64(3 - 2 * x + 5 * x * x))
             .collect();
         let c: Vec<i64> = interpolate(&mt, &vals)
             .iter()
             .map(|v| {
-                let w = mt.from_mont(*v);
+                let w = mt.leave(*v);
                 if w > mt.p / 2 {
                     w as i64 - mt.p as i64
                 } else {
