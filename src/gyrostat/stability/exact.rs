@@ -520,7 +520,8 @@ impl ExactEquilibrium {
     /// `f(theta*, s)`. `f` and `m` are scaled to integer polynomials in `(theta, s)` and the
     /// resultant in `theta` is taken by the subresultant chain over `Z[s]` (fraction-free: no
     /// rational arithmetic, no gcds of coefficients); a constant factor does not change the
-    /// primitive part.
+    /// primitive part. The fallback of `modnorm::norms` (which gives the same square-free
+    /// primitive parts).
     fn norm(&self, f: &[QPoly]) -> ZPoly {
         let m = &self.field.0;
         let n = m.degree().unwrap_or(0);
@@ -570,6 +571,8 @@ impl ExactEquilibrium {
     /// ([`ExactEquilibrium::characteristic`]), the verdict can change only where `p_0 = det C`
     /// or the discriminant `D(k_beta)` of `P(mu)` vanishes (elsewhere the eigenvalue signs of
     /// `C` and the root configuration of `P(mu)` are locally constant). Their norms over `Q`
+    /// (computed by integer and word-size modular arithmetic, `modnorm`, or by the field
+    /// arithmetic and the subresultants of `norm` where that does not apply)
     /// are square-freed and their real roots isolated exactly; between consecutive roots the
     /// verdict is decided exactly at a rational sample. A root where both sides agree is
     /// dropped (merged) only if `det C` and `D` are proved nonzero there (then it is an

@@ -850,8 +850,17 @@ fn modular_norm(mz: &[Integer], f: &[Vec<Integer>]) -> ZPoly {
     }
     let bits = pw.into_iter().fold(f64::NEG_INFINITY, f64::max) + 2.0;
     let count = (bits.max(1.0) / PRIME_BITS_LOWER).ceil() as usize + 1;
-    let mut table = PRIMES.lock().unwrap_or_else(|e| e.into_inner());
-    table.ensure(count);
+    // a private copy of the first `count` primes and their Garner tables: the lock is not
+    // held during the computation (parallel sweeps)
+    let table = {
+        let mut shared = PRIMES.lock().unwrap_or_else(|e| e.into_inner());
+        shared.ensure(count);
+        PrimeTable {
+            primes: shared.primes[..count].to_vec(),
+            inv_prefix: shared.inv_prefix[..count].to_vec(),
+            pm: shared.pm[..count].to_vec(),
+        }
+    };
     let mut res: Vec<Vec<u64>> = Vec::with_capacity(count);
     for idx in 0..count {
         let mt = table.primes[idx];

@@ -45,9 +45,10 @@ pub struct StabilityReport {
 /// there (an `"undecided"` verdict names the vanishing quantity, never a guess), and every
 /// enclosure is rigorous, about `2^-bits` wide or better with `bits` chosen from `digits`.
 ///
-/// **Complexity.** Dominated by the exact norms in `Q(t*)` (resultants of polynomials of
-/// degree at most 4 in `t` with the problem's rationals as coefficients) and by isolating the
-/// range ends; polynomial in the bit sizes of the inputs, milliseconds for the paper's cases.
+/// **Complexity.** Dominated by the norms of `det C` and of the discriminant of `P(mu)` over
+/// `Q(t*)` (the coefficients exactly in integer arithmetic over the quartic order, the norms
+/// modulo word primes, docs/stability.md) and by isolating the range ends; polynomial in the
+/// bit sizes of the inputs, milliseconds for the paper's cases.
 ///
 /// # Errors
 ///
