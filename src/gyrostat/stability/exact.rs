@@ -760,12 +760,21 @@ impl ExactEquilibrium {
         // the verdict proved on a whole enclosure of r (k_beta an interval): the f64 filter
         // first, then rational enclosures
         let f = &self.filters;
+        // first on the isolating interval as it is (no refinement): interval arithmetic is
+        // inclusion-monotone, so a verdict proved there is the one the 64-bit enclosure
+        // would prove, and a failure there falls through to the 64-bit enclosure
         let mut rr = r.clone();
+        let float_verdict = |rr: &RealAlgebraic| {
+            let (lo, hi) = rr.interval();
+            let kb = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            super::classify_float(&f.j, &f.beta, &f.gamma, &k)
+        };
+        if let Some(v) = float_verdict(&rr) {
+            return v.kind == kind;
+        }
         rr.refine(64);
-        let (lo, hi) = rr.interval();
-        let kb = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
-        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
-        if let Some(v) = super::classify_float(&f.j, &f.beta, &f.gamma, &k) {
+        if let Some(v) = float_verdict(&rr) {
             return v.kind == kind;
         }
         for bits in [64i64, 160] {
