@@ -26,12 +26,3 @@ pub use types::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveO
 fn ipoint(q: &crate::exact::Rational) -> crate::exact::RationalInterval {
     crate::exact::RationalInterval::point(q.clone())
 }
-
-/// `p(X)` enclosed ([`QPoly::eval_interval`](crate::poly::QPoly::eval_interval)); kept under
-/// this name for `stability::exact` until its callers switch to the method.
-pub(crate) fn ieval(
-    p: &crate::poly::QPoly,
-    x: &crate::exact::RationalInterval,
-) -> crate::exact::RationalInterval {
-    p.eval_interval(x)
-}

@@ -10,7 +10,7 @@ use crate::exact::{Rational, RationalInterval};
 use crate::gyrostat::circle::Circle;
 use crate::gyrostat::frame::round_out;
 use crate::gyrostat::input::Problem;
-use crate::gyrostat::solve::{ieval, Orientation, Realises};
+use crate::gyrostat::solve::{Orientation, Realises};
 use crate::interval::Interval;
 use crate::poly::{QPoly, ZPoly};
 use crate::roots::RealAlgebraic;
@@ -69,7 +69,7 @@ impl Filters {
         let mut t = theta.clone();
         t.refine(BITS as i64);
         let ti = theta_interval(&t);
-        let enc = |v: &[QPoly; 3]| v.clone().map(|x| round_out(&ieval(&x, &ti), BITS));
+        let enc = |v: &[QPoly; 3]| v.clone().map(|x| round_out(&x.eval_interval(&ti), BITS));
         let (rbeta, rgamma, rk) = (enc(beta), enc(gamma), enc(k));
         let fl = |v: &[RationalInterval; 3]| {
             v.clone()
@@ -328,7 +328,7 @@ impl ExactEquilibrium {
                 let f = circle
                     .numerators_ref()
                     .clone()
-                    .map(|n| n.map(|p| ieval(&p, &ti).div(&den).expect("1 + t^2 > 0")));
+                    .map(|n| n.map(|p| p.eval_interval(&ti).div(&den).expect("1 + t^2 > 0")));
                 frame_meets(&f)
             });
             match cands.len() {
@@ -387,7 +387,7 @@ impl ExactEquilibrium {
         if e.is_zero() {
             return 0;
         }
-        if let Some(s) = ieval(&e, &self.theta_iv).sign() {
+        if let Some(s) = e.eval_interval(&self.theta_iv).sign() {
             if s != 0 {
                 return s;
             }
@@ -400,7 +400,7 @@ impl ExactEquilibrium {
     pub(crate) fn enclose(&self, e: &QPoly, bits: u64) -> RationalInterval {
         let mut t = self.theta.clone();
         t.refine(bits as i64);
-        ieval(e, &theta_interval(&t))
+        e.eval_interval(&theta_interval(&t))
     }
 
     fn k_at(&self, k_beta: &Rational) -> [QPoly; 3] {
@@ -472,7 +472,7 @@ impl ExactEquilibrium {
         let mut t = self.theta.clone();
         t.refine(bits as i64);
         let ti = theta_interval(&t);
-        let e = |x: &QPoly| ieval(x, &ti);
+        let e = |x: &QPoly| x.eval_interval(&ti);
         (
             q.c.clone().map(|r| r.map(|x| e(&x))),
             q.g.clone().map(|r| r.map(|x| e(&x))),
@@ -485,7 +485,7 @@ impl ExactEquilibrium {
         let mut t = self.theta.clone();
         t.refine(bits as i64);
         let ti = theta_interval(&t);
-        let e = |v: &[QPoly; 3]| v.clone().map(|x| ieval(&x, &ti));
+        let e = |v: &[QPoly; 3]| v.clone().map(|x| x.eval_interval(&ti));
         [
             e(&self.alpha),
             e(&self.beta),
@@ -520,7 +520,8 @@ impl ExactEquilibrium {
     /// `f(theta*, s)`. `f` and `m` are scaled to integer polynomials in `(theta, s)` and the
     /// resultant in `theta` is taken by the subresultant chain over `Z[s]` (fraction-free: no
     /// rational arithmetic, no gcds of coefficients); a constant factor does not change the
-    /// primitive part.
+    /// primitive part. The fallback of `modnorm::norms` (which gives the same square-free
+    /// primitive parts).
     fn norm(&self, f: &[QPoly]) -> ZPoly {
         let m = &self.field.0;
         let n = m.degree().unwrap_or(0);
@@ -570,21 +571,45 @@ impl ExactEquilibrium {
     /// ([`ExactEquilibrium::characteristic`]), the verdict can change only where `p_0 = det C`
     /// or the discriminant `D(k_beta)` of `P(mu)` vanishes (elsewhere the eigenvalue signs of
     /// `C` and the root configuration of `P(mu)` are locally constant). Their norms over `Q`
+    /// (computed by integer and word-size modular arithmetic, `modnorm`, or by the field
+    /// arithmetic and the subresultants of `norm` where that does not apply)
     /// are square-freed and their real roots isolated exactly; between consecutive roots the
     /// verdict is decided exactly at a rational sample. A root where both sides agree is
     /// dropped (merged) only if `det C` and `D` are proved nonzero there (then it is an
     /// ordinary point); otherwise it stays an end (a possible tangency: the boundary value
     /// itself is then `undecided`, or unproved).
     pub fn k_beta_ranges(&self) -> KBetaRanges {
-        let ch = self.characteristic();
-        let ar = self.ar();
-        let pa = PolyOver { f: &ar };
-        let p: [Vec<QPoly>; 4] = ch.clone().map(|c| c.to_vec());
-        let disc = cubic_discriminant(&pa, &p);
-        let det = p[0].clone();
+        // the exact det C and discriminant over the field, only if needed (the norms by
+        // modular arithmetic did not apply, or a candidate end needs stage 3 of
+        // `ordinary_point`)
+        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> = std::cell::OnceCell::new();
+        let polys = || {
+            exact_polys.get_or_init(|| {
+                let ch = self.characteristic();
+                let ar = self.ar();
+                let pa = PolyOver { f: &ar };
+                let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
+                let disc = cubic_discriminant(&pa, &p);
+                (p[0].clone(), disc)
+            })
+        };
+        let fast = super::modnorm::norms(&super::modnorm::NormInput {
+            m: &self.field.0,
+            j: &self.j,
+            beta: &self.beta,
+            gamma: &self.gamma,
+            k: &self.k,
+        });
+        let (zdet, zdisc) = match fast {
+            Some(z) => z,
+            None => {
+                let (det, disc) = polys();
+                (self.norm(det), self.norm(disc))
+            }
+        };
+        let det_float = self.det_float();
         let mut cands: Vec<RangeEnd> = Vec::new();
-        for (f, source) in [(&det, EndSource::DetC), (&disc, EndSource::Discriminant)] {
-            let z = self.norm(f);
+        for (z, source) in [(zdet, EndSource::DetC), (zdisc, EndSource::Discriminant)] {
             if z.is_zero() {
                 continue;
             }
@@ -599,8 +624,45 @@ impl ExactEquilibrium {
                 });
             }
         }
-        cands.sort_by(|a, b| a.value.compare(&b.value));
-        cands.dedup_by(|b, a| a.value.compare(&b.value) == std::cmp::Ordering::Equal);
+        // Distinct roots of one square-free polynomial, or roots of two coprime ones, are
+        // never equal: they are ordered by refining their isolating intervals in place until
+        // they are disjoint. Otherwise (a common factor) the exact comparison and dedup.
+        let polys_of: Vec<&ZPoly> = {
+            let mut v: Vec<&ZPoly> = Vec::new();
+            for c in &cands {
+                if c.value.to_rational().is_none() && !v.contains(&c.value.polynomial()) {
+                    v.push(c.value.polynomial());
+                }
+            }
+            v
+        };
+        let distinct = cands.iter().all(|c| c.value.to_rational().is_none())
+            && (polys_of.len() <= 1
+                || (polys_of.len() == 2
+                    && crate::poly::modular::coprime_mod(
+                        polys_of[0].coeffs(),
+                        polys_of[1].coeffs(),
+                    )));
+        if distinct {
+            // insertion sort (a few dozen candidates at most)
+            for i in 1..cands.len() {
+                let mut j = i;
+                while j > 0 {
+                    let (left, right) = cands.split_at_mut(j);
+                    if order_distinct(&mut left[j - 1].value, &mut right[0].value)
+                        == std::cmp::Ordering::Greater
+                    {
+                        cands.swap(j - 1, j);
+                        j -= 1;
+                    } else {
+                        break;
+                    }
+                }
+            }
+        } else {
+            cands.sort_by(|a, b| a.value.compare(&b.value));
+            cands.dedup_by(|b, a| a.value.compare(&b.value) == std::cmp::Ordering::Equal);
+        }
         // samples between consecutive candidates
         let mut samples = Vec::with_capacity(cands.len() + 1);
         if cands.is_empty() {
@@ -632,7 +694,8 @@ impl ExactEquilibrium {
         };
         for (i, mut c) in cands.into_iter().enumerate() {
             let (left, right) = (kinds[i], kinds[i + 1]);
-            let merge = left == right && self.ordinary_point(&c.value, &det, &disc, left, &ch);
+            let merge =
+                left == right && self.ordinary_point(&c.value, c.source, &det_float, &polys, left);
             if merge {
                 continue;
             }
@@ -650,28 +713,68 @@ impl ExactEquilibrium {
         KBetaRanges { pieces }
     }
 
+    /// `f64` enclosures of the coefficients of `det C(theta*, k_beta) = a + b k_beta + c
+    /// k_beta^2`, from the filters' enclosures of the equilibrium (at `k_beta = 0, 1, -1`).
+    fn det_float(&self) -> [Interval; 3] {
+        let f = &self.filters;
+        let at = |kb: f64| {
+            let kb = Interval::point(kb);
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            super::formulas::quantities(&super::formulas::FloatIv, &f.j, &f.beta, &f.gamma, &k).p[0]
+        };
+        let (f0, f1, fm) = (at(0.0), at(1.0), at(-1.0));
+        let half = Interval::point(0.5);
+        [f0, (f1 - fm) * half, (f1 + fm) * half - f0]
+    }
+
     /// `true` if the verdict at the algebraic `r` is proved equal to that of its neighbours
     /// (`kind` on both sides): `det C(r) != 0` and (for a non-Lyapunov side) `D(r) != 0`.
-    fn ordinary_point(
+    ///
+    /// A root `r` of the norm of `det C` that is proved a root of `det C(theta*, .)` itself
+    /// (a sign change of its enclosure `det_float` across the isolating interval of `r`, which
+    /// holds no other root of the norm) is never ordinary: every enclosure of `det C` there
+    /// contains 0, so each test below would fail; it is answered at once.
+    fn ordinary_point<'p>(
         &self,
         r: &RealAlgebraic,
-        det: &[QPoly],
-        disc: &[QPoly],
+        source: EndSource,
+        det_float: &[Interval; 3],
+        polys: &dyn Fn() -> &'p (Vec<QPoly>, Vec<QPoly>),
         kind: VerdictKind,
-        _ch: &[[QPoly; 3]; 4],
     ) -> bool {
         if let Some(q) = r.to_rational() {
             return self.classify(&q).kind == kind;
         }
+        if source == EndSource::DetC {
+            let (lo, hi) = r.interval();
+            let ev = |x: &Rational| {
+                let x = Interval::from_rational(x);
+                (det_float[0] + det_float[1] * x + det_float[2] * x * x).sign()
+            };
+            if let (Some(a), Some(b)) = (ev(&lo), ev(&hi)) {
+                if i32::from(a) * i32::from(b) < 0 {
+                    return false;
+                }
+            }
+        }
         // the verdict proved on a whole enclosure of r (k_beta an interval): the f64 filter
         // first, then rational enclosures
         let f = &self.filters;
+        // first on the isolating interval as it is (no refinement): interval arithmetic is
+        // inclusion-monotone, so a verdict proved there is the one the 64-bit enclosure
+        // would prove, and a failure there falls through to the 64-bit enclosure
         let mut rr = r.clone();
+        let float_verdict = |rr: &RealAlgebraic| {
+            let (lo, hi) = rr.interval();
+            let kb = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            super::classify_float(&f.j, &f.beta, &f.gamma, &k)
+        };
+        if let Some(v) = float_verdict(&rr) {
+            return v.kind == kind;
+        }
         rr.refine(64);
-        let (lo, hi) = rr.interval();
-        let kb = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
-        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
-        if let Some(v) = super::classify_float(&f.j, &f.beta, &f.gamma, &k) {
+        if let Some(v) = float_verdict(&rr) {
             return v.kind == kind;
         }
         for bits in [64i64, 160] {
@@ -685,6 +788,7 @@ impl ExactEquilibrium {
             }
         }
         let need_disc = kind != VerdictKind::Lyapunov;
+        let (det, disc) = polys();
         let mut r = r.clone();
         let mut t = self.theta.clone();
         for bits in [64i64, 128, 256] {
@@ -695,7 +799,7 @@ impl ExactEquilibrium {
             let nonzero = |f: &[QPoly]| {
                 let mut acc = RationalInterval::point(Rational::from(0));
                 for c in f.iter().rev() {
-                    acc = acc.mul(&ri).add(&ieval(c, &ti));
+                    acc = acc.mul(&ri).add(&c.eval_interval(&ti));
                 }
                 acc.sign().is_some_and(|s| s != 0)
             };
@@ -726,6 +830,26 @@ fn moment_rational(
     let ka = -jd(al, be);
     let kg = Rational::from(-4) * jd(ga, be);
     std::array::from_fn(|i| &ka * &al[i] + &kg * &ga[i])
+}
+
+/// The order of two irrational real algebraic numbers known to be distinct, refining both
+/// isolating intervals (in place) until they are disjoint. The ends of an isolating interval
+/// of an irrational number are not roots, so intervals that only touch are ordered.
+fn order_distinct(a: &mut RealAlgebraic, b: &mut RealAlgebraic) -> std::cmp::Ordering {
+    let mut bits = 8i64;
+    loop {
+        let (al, ah) = a.interval();
+        let (bl, bh) = b.interval();
+        if ah <= bl {
+            return std::cmp::Ordering::Less;
+        }
+        if bh <= al {
+            return std::cmp::Ordering::Greater;
+        }
+        bits *= 2;
+        a.refine(bits);
+        b.refine(bits);
+    }
 }
 
 /// A rational strictly between `cands[i]` and `cands[i + 1]` (distinct), refining them.
