@@ -191,6 +191,36 @@ fn lin(num: i64, e: u32) -> ZPoly {
     ZPoly::new(vec![Integer::from(-num), Integer::from(1i64 << e)])
 }
 
+/// The product of `(2^e x - n)^m` for `(n, e, m)` in `roots` (see [`lin`]), of the
+/// cluster `c, c + 10^-k, c + 2 10^-k, ...` (`n` roots) and of the quadratics `x^2 + b x + c`.
+fn product_of(
+    roots: &[(i64, u32, usize)],
+    cluster: Option<(i64, u32, usize)>,
+    quads: &[(i64, i64)],
+) -> ZPoly {
+    let mut p = ZPoly::from_i64s(&[1]);
+    for (num, e, m) in roots {
+        p = p.mul(&lin(*num, *e).pow(*m as u32));
+    }
+    if let Some((c, k, n)) = cluster {
+        let mut scale = Integer::from(1);
+        for _ in 0..k {
+            scale *= Integer::from(10);
+        }
+        for j in 0..n as i64 {
+            let f = ZPoly::new(vec![
+                -(Integer::from(c) * &scale + Integer::from(j)),
+                scale.clone(),
+            ]);
+            p = p.mul(&f);
+        }
+    }
+    for (b, c) in quads {
+        p = p.mul(&ZPoly::from_i64s(&[*c, *b, 1]));
+    }
+    p
+}
+
 fn cases() -> u32 {
     std::env::var("REAL_ROOTS_CASES")
         .ok()
@@ -212,24 +242,7 @@ proptest! {
         width in 0i64..30,
         digits in 3usize..30,
     ) {
-        let mut p = ZPoly::from_i64s(&[1]);
-        for (num, e, m) in &roots {
-            p = p.mul(&lin(*num, *e).pow(*m as u32));
-        }
-        if let Some((c, k, n)) = cluster {
-            // n roots c, c + 10^-k, c + 2 10^-k, ...
-            let mut scale = Integer::from(1);
-            for _ in 0..k {
-                scale *= Integer::from(10);
-            }
-            for j in 0..n as i64 {
-                let f = ZPoly::new(vec![-(Integer::from(c) * &scale + Integer::from(j)), scale.clone()]);
-                p = p.mul(&f);
-            }
-        }
-        for (b, c) in &quads {
-            p = p.mul(&ZPoly::from_i64s(&[*c, *b, 1]));
-        }
+        let p = product_of(&roots, cluster, &quads);
         let q = p.to_qpoly();
         let iv = match lo {
             None => Interval::real_line(),
@@ -337,23 +350,7 @@ proptest! {
         width in 0i64..12,
         digits in 3usize..40,
     ) {
-        let mut r = ZPoly::from_i64s(&[1]);
-        for (num, e, m) in &roots {
-            r = r.mul(&lin(*num, *e).pow(*m as u32));
-        }
-        if let Some((c, k, n)) = cluster {
-            let mut scale = Integer::from(1);
-            for _ in 0..k {
-                scale *= Integer::from(10);
-            }
-            for j in 0..n as i64 {
-                let f = ZPoly::new(vec![-(Integer::from(c) * &scale + Integer::from(j)), scale.clone()]);
-                r = r.mul(&f);
-            }
-        }
-        for (b, c) in &quads {
-            r = r.mul(&ZPoly::from_i64s(&[*c, *b, 1]));
-        }
+        let r = product_of(&roots, cluster, &quads);
         // p(x) = r(x^g)
         let mut coeffs = vec![Integer::from(0); (r.coeffs().len() - 1) * g + 1];
         for (i, c) in r.coeffs().iter().enumerate() {

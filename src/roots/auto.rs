@@ -1,6 +1,6 @@
 //! [`real_roots`]: the one entry point for "the real roots of `p` in `I`".
 
-use super::cells::{bracket_centre, snap_cell, to_cell, Bracket, Signer};
+use super::cells::{bracket_centre, exponent_gcd, snap_cell, to_cell, Bracket, Signer};
 use super::dd_poly::DdPoly;
 use super::filter::{isolate_exact, isolate_filtered, FilterStats};
 use super::interval::{Bound, Interval};
@@ -349,16 +349,7 @@ pub fn real_roots<P: RootsInput + ?Sized>(
 fn squarefree_test(z: &ZPoly) -> bool {
     let a = z.coeffs();
     if a.len() > 3 && a[0] != 0 {
-        let mut g = 0usize;
-        for (i, c) in a.iter().enumerate() {
-            if *c != 0 {
-                let (mut x, mut y) = (g, i);
-                while y != 0 {
-                    (x, y) = (y, x % y);
-                }
-                g = x;
-            }
-        }
+        let g = exponent_gcd(a);
         if g > 1 {
             return squarefree_mod_test(&ZPoly::new(a.iter().step_by(g).cloned().collect()));
         }

@@ -13,6 +13,17 @@ pub(crate) struct DdPoly {
 }
 
 impl DdPoly {
+    /// `p(x)` by Horner's scheme in (unchecked) double-double arithmetic: an approximation for
+    /// the Newton steps, never a bound.
+    fn eval_approx(&self, x: Dd) -> Dd {
+        let n = self.c.len() - 1;
+        let mut p = self.c[n];
+        for k in (0..n).rev() {
+            p = p.approx_mul(x).approx_add(self.c[k]);
+        }
+        p
+    }
+
     pub(crate) fn new(a: &[Integer]) -> DdPoly {
         let bits = a
             .iter()
@@ -107,21 +118,10 @@ impl DdPoly {
     /// An approximation only.
     pub(crate) fn newton_stall(&self, x0: f64, max: usize) -> Option<Dd> {
         let mut x = Dd::approx(x0, 0.0);
-        let n = self.c.len() - 1;
         let mut last = f64::INFINITY;
         for _ in 0..max {
-            let mut p = self.c[n];
-            for k in (0..n).rev() {
-                p = p.approx_mul(x).approx_add(self.c[k]);
-            }
-            let dp = self.deriv_dd(x).hi();
-            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
-                return None;
-            }
-            let corr = p.hi() / dp;
-            if !corr.is_finite() {
-                return None;
-            }
+            let p = self.eval_approx(x);
+            let corr = newton_correction(p, self.deriv_dd(x).hi())?;
             x = x.approx_add(Dd::approx(-corr, 0.0));
             let c = corr.abs();
             if c <= 1e-30 * x.hi().abs() || (c <= 1e-8 * x.hi().abs() && c > 0.75 * last) {
@@ -137,22 +137,12 @@ impl DdPoly {
     pub(crate) fn newton(&self, x0: f64, steps: usize) -> Option<Dd> {
         let mut x = Dd::approx(x0, 0.0);
         for _ in 0..steps {
-            let n = self.c.len() - 1;
-            let mut p = self.c[n];
-            for k in (0..n).rev() {
-                p = p.approx_mul(x).approx_add(self.c[k]);
-            }
+            let p = self.eval_approx(x);
             let mut dp = 0.0;
             for k in (0..self.c1.len()).rev() {
                 dp = dp * x.hi() + self.c1[k];
             }
-            if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
-                return None;
-            }
-            let corr = p.hi() / dp;
-            if !corr.is_finite() {
-                return None;
-            }
+            let corr = newton_correction(p, dp)?;
             x = x.approx_add(Dd::approx(-corr, 0.0));
             if corr.abs() <= 1e-33 * x.hi().abs() {
                 break;
@@ -160,4 +150,14 @@ impl DdPoly {
         }
         Some(x)
     }
+}
+
+/// The Newton correction `p / p'` from a double-double value and an `f64` derivative; `None`
+/// when something is not finite or `p' = 0`.
+fn newton_correction(p: Dd, dp: f64) -> Option<f64> {
+    if !(p.hi().is_finite() && dp.is_finite()) || dp == 0.0 {
+        return None;
+    }
+    let corr = p.hi() / dp;
+    corr.is_finite().then_some(corr)
 }

@@ -17,35 +17,13 @@ impl Problem {
         if self.symmetry() != Symmetry::Triaxial {
             // equal moments: no R (`real_roots: None`); the input is exactly unit (validated)
             // and the circle method is complete (docs/theory.md, "Symmetric bodies")
-            let (nb, cont_b) = circle_count(self);
-            let (nm, cont_m) = if self.b()[1] == 0u32 {
-                (nb, cont_b)
-            } else {
-                circle_count(&self.mirror())
-            };
-            return Counts {
-                real_roots: None,
-                orientations_b: nb,
-                orientations_mirror: nm,
-                continuum: cont_b || cont_m,
-            };
+            return self.circle_counts(None);
         }
         // R over Z and its isolated real roots (`system::exact_counts`)
         let exact = super::super::system::exact_counts::ExactCounts::new(self);
         let real_roots = exact.real_roots();
         if self.is_exactly_unit() {
-            let (nb, cont_b) = circle_count(self);
-            let (nm, cont_m) = if self.b()[1] == 0u32 {
-                (nb, cont_b)
-            } else {
-                circle_count(&self.mirror())
-            };
-            return Counts {
-                real_roots,
-                orientations_b: nb,
-                orientations_mirror: nm,
-                continuum: cont_b || cont_m,
-            };
+            return self.circle_counts(real_roots);
         }
         // not exactly unit: the sign of a.beta at every root of R decides the pointing; the
         // shortcut decides it without reconstructing orientations, else the full pipeline;
@@ -92,4 +70,23 @@ fn circle_count(problem: &Problem) -> (usize, bool) {
         0
     };
     (finite + usize::from(circle.infinity_is_root()), false)
+}
+
+impl Problem {
+    /// The counts of the circle method, complete for exactly unit inputs: the orientations for
+    /// `b` and for the mirror (the same circle when `a_beta = 0`), with `real_roots` as given.
+    fn circle_counts(&self, real_roots: Option<usize>) -> Counts {
+        let (nb, cont_b) = circle_count(self);
+        let (nm, cont_m) = if self.b()[1] == 0u32 {
+            (nb, cont_b)
+        } else {
+            circle_count(&self.mirror())
+        };
+        Counts {
+            real_roots,
+            orientations_b: nb,
+            orientations_mirror: nm,
+            continuum: cont_b || cont_m,
+        }
+    }
 }
