@@ -7,11 +7,9 @@ mod equilibria;
 mod gyrostat_cmd;
 mod magnetic;
 mod polytools;
-mod roots_batch;
 mod rotation;
 mod stability_cmd;
 mod sweep;
-mod sweep_merge;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;

@@ -11,6 +11,8 @@ use resultant_toolkit::roots::{
 };
 use serde_json::json;
 
+mod roots_batch;
+
 /// Text or JSON.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 pub enum TextJson {
@@ -301,7 +303,7 @@ pub fn run_roots(a: &RootsArgs) -> Result<(), CliError> {
             method: a.method.method(),
             count_only: a.count_only,
         };
-        return crate::roots_batch::run(path, &opts, a.jobs as usize);
+        return roots_batch::run(path, &opts, a.jobs as usize);
     }
     let text = a.poly.as_deref().unwrap_or_default();
     let m = parse("poly", text)?;

@@ -21,6 +21,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
+mod sweep_merge;
+
 /// Which vector moves.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, ValueEnum)]
 pub enum TargetArg {
@@ -417,7 +419,7 @@ fn evaluate(
 /// Runs `sweep` (or `sweep merge`).
 pub fn run_sweep(args: &SweepArgs) -> Result<(), CliError> {
     if let Some(SweepCommand::Merge(m)) = &args.command {
-        return crate::sweep_merge::run_merge(args, m);
+        return sweep_merge::run_merge(args, m);
     }
     let cfg = args.config()?;
     let stability = args.stability()?;
@@ -564,7 +566,7 @@ pub enum SweepCommand {
     /// Check that shard files hold every grid point exactly once with certified counts, and
     /// merge them (by increasing id) into one file; give the sweep's own flags before `merge`
     /// to check the rows against the grid.
-    Merge(crate::sweep_merge::MergeArgs),
+    Merge(sweep_merge::MergeArgs),
 }
 
 /// `plot` subcommands.

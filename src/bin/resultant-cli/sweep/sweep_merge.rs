@@ -10,7 +10,7 @@
 //! Any problem is a usage error (exit 2) naming the ids: missing, duplicated (with the files),
 //! outside the grid, without certified counts, or not of this grid.
 
-use crate::sweep::{check_row, check_stability, read_rows, row_line, RowFormat, SweepArgs};
+use super::{check_row, check_stability, read_rows, row_line, RowFormat, SweepArgs};
 use crate::{usage, CliError};
 use clap::Args;
 use resultant_toolkit::gyrostat::{csv_header, Shard, SweepRecord};

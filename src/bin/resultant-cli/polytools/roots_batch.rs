@@ -7,7 +7,7 @@
 //! command line's `--digits`). Output: `{"id": ..., <the fields of roots --format json>}`, or
 //! `{"id": ..., "line": N, "ok": false, "error": {"kind", "field", "message"}}` naming the field.
 
-use crate::polytools::{parse_bound, pick_var, roots_json, VarError};
+use super::{parse_bound, pick_var, roots_json, VarError};
 use crate::CliError;
 use rayon::prelude::*;
 use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
