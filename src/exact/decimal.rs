@@ -109,31 +109,11 @@ pub(crate) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
             out.push('.');
             out.push_str(rest);
         }
-        out.push('e');
-        push_exponent(&mut out, e);
+        // the exponent through `Display` (scientific notation only: off the common path)
+        use std::fmt::Write;
+        let _ = write!(out, "e{e}");
     }
     out
-}
-
-/// Appends the decimal form of the exponent `e` (`-` and the digits, as `{e}` prints it).
-fn push_exponent(out: &mut String, e: i64) {
-    if e < 0 {
-        out.push('-');
-    }
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    let mut v = e.unsigned_abs();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            break;
-        }
-    }
-    for &b in &buf[i..] {
-        out.push(b as char);
-    }
 }
 
 /// The common rounding of every number in `[lo, hi]` to `digits` significant digits, if both

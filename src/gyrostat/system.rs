@@ -14,9 +14,7 @@
 
 use super::input::Problem;
 use crate::exact::traits::ExactFrom;
-use crate::exact::traits::{
-    AddMulAssign, IsPowerOf2, Lcm, SignificantBits, SubMulAssign, UnsignedAbs,
-};
+use crate::exact::traits::{AddMulAssign, Lcm, SubMulAssign};
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
 use crate::resultant::first_subresultant_quadratics;
@@ -102,15 +100,7 @@ impl ReducedSystem {
         let (z1, l1) = clear(&self.f1);
         let (z2, l2) = clear(&self.f2);
         let r = closed_form_z(&z1, &z2).0;
-        let sc = (&l1 * &l1) * (&l2 * &l2);
-        // float inputs have power-of-two denominators: then dividing by L_1^2 L_2^2 is a
-        // shift, reduced by the trailing zeros of the numerator (no gcd)
-        let sc_abs: Natural = (&sc).unsigned_abs();
-        if sc_abs.is_power_of_2() {
-            let k = sc_abs.significant_bits() - 1;
-            return r.map(|c| Rational::from(c.clone()) >> k);
-        }
-        let sc = Rational::from(sc);
+        let sc = Rational::from((&l1 * &l1) * (&l2 * &l2));
         r.map(|c| Rational::from(c.clone()) / &sc)
     }
 
@@ -307,6 +297,7 @@ impl IntegerSystem {
 mod tests {
     use super::*;
     use crate::exact::ratio;
+    use crate::exact::traits::IsPowerOf2;
     use crate::gyrostat::InputOptions;
     use crate::resultant::resultant_quadratics;
 
@@ -334,8 +325,7 @@ mod tests {
             )
             .unwrap(),
         );
-        // every denominator a power of two (J21 = J32 = 1, binary doubles): the resultant's
-        // division by L_1^2 L_2^2 is the shift
+        // every denominator a power of two (J21 = J32 = 1, binary doubles)
         cases.push(
             Problem::from_numbers(
                 [f(1.0), f(2.0), f(3.0)],

@@ -1,6 +1,6 @@
 //! [`real_roots`]: the one entry point for "the real roots of `p` in `I`".
 
-use super::cells::{bracket_centre, exponent_gcd, snap_cell, to_cell, Bracket, Signer};
+use super::cells::{exponent_gcd, snap_cell, to_cell, Bracket, Signer};
 use super::dd_poly::DdPoly;
 use super::filter::{isolate_exact, isolate_filtered, FilterStats};
 use super::interval::{Bound, Interval};
@@ -278,7 +278,7 @@ pub fn real_roots<P: RootsInput + ?Sized>(
             (Bracket::Cell(c), _) => c.clone(),
             (_, Some(dd)) => {
                 let (lo, hi) = b.ends();
-                let x0 = bracket_centre(&b);
+                let x0 = b.centre();
                 // the level: `bits` below the root's magnitude, and fine enough for a cell to
                 // fit inside the bracket
                 let level = |x: f64| -> i64 {

@@ -32,7 +32,7 @@ impl Bracket {
         }
     }
 
-    /// A rough `f64` position (the midpoint).
+    /// A rough `f64` position (the midpoint): a starting point for Newton.
     pub(crate) fn centre(&self) -> f64 {
         let (lo, hi) = self.ends();
         f64::rounding_from(&((lo + hi) / Rational::from(2)), RoundingMode::Nearest).0
@@ -231,9 +231,4 @@ pub(crate) fn snap_cell(
         }
     }
     None
-}
-
-/// A rough starting point for Newton: the bracket's centre.
-pub(crate) fn bracket_centre(b: &Bracket) -> f64 {
-    b.centre()
 }

@@ -85,7 +85,7 @@ fn z_interval(
     rel: i64,
     g: usize,
 ) -> Option<(Rational, Rational)> {
-    let centre = super::cells::bracket_centre(z);
+    let centre = z.centre();
     if rel <= 400 {
         match newton_interval(q, dq, centre, zlo, zhi, rel, g) {
             Ok(r) => return Some(r),
