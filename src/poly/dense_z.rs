@@ -4,8 +4,8 @@
 use super::dense::UPoly;
 use super::modular::{coprime_mod, squarefree_mod};
 use crate::error::AlgebraError;
-use crate::exact::traits::SignificantBits;
 use crate::exact::traits::{Abs, Gcd, Lcm, Sign, UnsignedAbs};
+use crate::exact::traits::{IsPowerOf2, SignificantBits};
 use crate::exact::{Integer, Natural, Rational, RationalInterval};
 use std::cmp::Ordering;
 
@@ -222,13 +222,36 @@ impl ZPoly {
         if self.is_zero() {
             return 0;
         }
-        let (n, d) = x.to_numerator_and_denominator();
+        let (n, d) = (x.numerator_ref(), x.denominator_ref());
         let n = if *x < 0u32 {
             -Integer::from(n)
         } else {
             Integer::from(n)
         };
-        ordering_sign(self.eval_homogeneous(&n, &Integer::from(d)).sign())
+        if d.is_power_of_2() {
+            // x = n / 2^k: the homogenised value with shifts instead of multiplications by
+            // powers of the denominator (the same integer as `eval_homogeneous(n, 2^k)`)
+            let k = d.significant_bits() - 1;
+            return ordering_sign(self.eval_homogeneous_pow2(&n, k).sign());
+        }
+        ordering_sign(self.eval_homogeneous(&n, &Integer::from(d.clone())).sign())
+    }
+
+    /// `sum c_i p^i 2^(k (n - i))` (`n` the degree): [`Self::eval_homogeneous`] at `(p, 2^k)`,
+    /// by Horner's scheme in `p` with each lower coefficient shifted into place.
+    fn eval_homogeneous_pow2(&self, p: &Integer, k: u64) -> Integer {
+        let c = self.coeffs();
+        let Some((top, rest)) = c.split_last() else {
+            return Integer::from(0);
+        };
+        let mut acc = top.clone();
+        for (j, ci) in rest.iter().rev().enumerate() {
+            acc *= p;
+            if *ci != 0u32 {
+                acc += ci << (k * (j as u64 + 1));
+            }
+        }
+        acc
     }
 
     /// The sign of `self` at `+infinity` (`positive = true`) or `-infinity`: the sign of the

@@ -200,6 +200,8 @@ pub(crate) fn snap_cell(
     let mut c = Integer::rounding_from(&(x * pow2(k)), RoundingMode::Floor).0;
     let one = Integer::from(1);
     let mut s_c = s.sign(&c, k);
+    // the sign at `lo`, computed once when first needed
+    let mut s_lo_cell: Option<i32> = None;
     for _ in 0..3 {
         let d = &c + &one;
         if dyadic_to_rational(&c, k) < *lo || dyadic_to_rational(&d, k) > *hi {
@@ -217,7 +219,7 @@ pub(crate) fn snap_cell(
         }
         // same signs: the root is on the side where the sign differs from the lower end's;
         // the sign at lo is not known for float brackets, so compare with the slope guess
-        let s_lo = s.sign_rat(lo);
+        let s_lo = *s_lo_cell.get_or_insert_with(|| s.sign_rat(lo));
         if s_lo == 0 {
             return None;
         }

@@ -200,6 +200,12 @@ fn cell_by_newton(
 /// Newton's method on `p` with exact values of `p` and `dp = p'` at dyadics of the grid `2^-j`,
 /// from `start`, until the correction is below `2^-stop` (or `p` vanishes at a grid point), at
 /// most `steps` steps. An approximation only (the callers prove with exact signs).
+///
+/// The iterate is kept as an integer dyadic `N / 2^J` (no rational normalisation): each step
+/// rounds it to the nearest grid point `c / 2^j` (ties to even, as rounding the rational), takes
+/// `p(c / 2^j) / p'(c / 2^j)` as `r 2^ec` from the top bits of the exact homogenised values
+/// ([`value_at`]) and subtracts it exactly; the returned rational is the same iterate as the
+/// rational recurrence `x <- round(x) - r 2^ec`.
 fn newton_point(
     p: &ZPoly,
     dp: &ZPoly,
@@ -208,26 +214,72 @@ fn newton_point(
     stop: i64,
     steps: usize,
 ) -> Option<Rational> {
-    let mut x = start;
+    use crate::exact::traits::ShrRound;
+    // the iterate N / 2^J
+    let mut cur: Option<(Integer, i64)> = None;
+    let mut start = Some(start);
     for _ in 0..steps {
-        let c = Integer::rounding_from(&(&x * pow2(j)), RoundingMode::Nearest).0;
-        x = dyadic_to_rational(&c, j);
-        let (m1, e1) = value(p, &x)?;
+        let c = match (cur.take(), start.take()) {
+            (Some((nn, jj)), _) => {
+                if jj > j {
+                    (&nn).shr_round((jj - j) as u64, RoundingMode::Nearest).0
+                } else {
+                    nn << ((j - jj) as u64)
+                }
+            }
+            (None, Some(x)) => Integer::rounding_from(&(&x * pow2(j)), RoundingMode::Nearest).0,
+            (None, None) => return None,
+        };
+        let (m1, e1) = value_at(p, &c, j)?;
         if m1 == 0.0 {
+            cur = Some((c, j));
             break;
         }
-        let (m2, e2) = value(dp, &x)?;
+        let (m2, e2) = value_at(dp, &c, j)?;
         let r = m1 / m2;
         if !(r.is_finite() && r != 0.0) {
             return None;
         }
         let ec = e1 - e2;
-        x -= Rational::exact_from(r) * pow2(ec);
+        // r 2^ec = mr 2^(er + ec) exactly (r a normal or subnormal double)
+        let (mr, er) = f64_parts(r);
+        let t = er + ec;
+        let jj = j.max(-t);
+        let mut nn = c << ((jj - j) as u64);
+        nn -= Integer::from(mr) << ((t + jj) as u64);
+        cur = Some((nn, jj));
         if (r.abs().log2().floor() as i64) + ec < -stop {
             break;
         }
     }
-    Some(x)
+    match (cur, start) {
+        (Some((nn, jj)), _) => Some(dyadic_to_rational(&nn, jj)),
+        (None, x) => x,
+    }
+}
+
+/// `x = m 2^e` exactly for a finite nonzero double (`m` an integer of at most 53 bits).
+fn f64_parts(x: f64) -> (i64, i64) {
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64;
+    let frac = (bits & ((1u64 << 52) - 1)) as i64;
+    let (m, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1i64 << 52), exp - 1075)
+    };
+    (if x < 0.0 { -m } else { m }, e)
+}
+
+/// [`value`] at the dyadic `c / 2^j` given by its integer parts (not necessarily reduced; the
+/// same `m 2^e` up to a power of two moved between `m` and `e`).
+fn value_at(p: &ZPoly, c: &Integer, j: i64) -> Option<(f64, i64)> {
+    let v = eval_dyadic(p.coeffs(), c, j);
+    let n = p.degree()? as i64;
+    let b = v.unsigned_abs_ref().significant_bits() as i64;
+    let sh = (b - 60).max(0);
+    let m = f64::rounding_from(&(&v >> (sh as u64)), RoundingMode::Nearest).0;
+    Some((m, sh - j.max(0) * n))
 }
 
 /// Three roots in a window with opposite end signs `sl`, `-sl` (so one or three real roots

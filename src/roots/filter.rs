@@ -155,11 +155,21 @@ fn isolate_discs(
 ) -> Option<Vec<Bracket>> {
     let a = s.coeffs();
     let n = a.len() - 1;
-    let first = f64_discs(a).and_then(real_items);
+    let discs = f64_discs(a);
+    let centres: Option<Vec<(f64, f64)>> = discs
+        .as_ref()
+        .map(|d| d.iter().map(|d| (d.re_f, d.im_f)).collect());
+    let first = discs.and_then(real_items);
     let good = |r: &Option<(Vec<Item>, usize)>| matches!(r, Some((_, 0)));
     let items = if good(&first) || n > DD_MAX_DEGREE {
         first?.0
     } else {
+        // all roots distinct integers (Wilkinson-type): proved by n exact zero signs at
+        // integers near the f64 approximations, before the double-double polish (which would
+        // reach the same integers, more slowly)
+        if let Some(b) = centres.and_then(|c| integer_roots_near(s, &c)) {
+            return Some(b);
+        }
         let start = crate::interval::approximate_roots(&float_boxes(a).0);
         let dd = match dd_discs(a, &start) {
             Some(DdOutcome::IntegerRoots(b)) => return Some(b),
@@ -240,6 +250,67 @@ fn all_integer_roots(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
         roots
             .into_iter()
             .map(|r| Bracket::Exact(Rational::from(r)))
+            .collect(),
+    )
+}
+
+/// All roots of the square-free monic `s` of degree `n` as `n` distinct integers found near
+/// rough approximations: for each approximation `re + i im` (in order) the integers within
+/// `max(1/2, 2 |im|) + 1/2` of `re` (`|k| <= 2^32`, dividing `s(0)` when that is nonzero) are
+/// tried nearest first, and the first not yet found with `s(k) = 0` exactly is taken. `n`
+/// distinct integer roots of a polynomial of degree `n` are all its roots, so the answer is
+/// proved by the zero signs alone, whatever the quality of the approximations (the `f64` ones
+/// of a Wilkinson polynomial, whose coefficients do not fit a double, are off by up to about
+/// 1). `None` (after at most `3 n` exact evaluations) when an approximation finds no root,
+/// or `s` is not monic (a primitive polynomial with only integer roots is monic).
+fn integer_roots_near(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
+    let a = s.coeffs();
+    let n = s.degree()?;
+    if approx.len() != n || a[n] != 1 {
+        return None;
+    }
+    let mut found: Vec<i64> = Vec::with_capacity(n);
+    let mut tried: std::collections::HashMap<i64, bool> = Default::default();
+    let mut budget = 3 * n;
+    for &(re, im) in approx {
+        if !(re.is_finite() && im.is_finite()) {
+            return None;
+        }
+        let r = 0.5f64.max(2.0 * im.abs()) + 0.5;
+        let (lo, hi) = ((re - r).ceil(), (re + r).floor());
+        if !(lo.abs() <= 4294967296.0 && hi.abs() <= 4294967296.0) {
+            return None;
+        }
+        let mut cands: Vec<i64> = (lo as i64..=hi as i64)
+            .filter(|k| !found.contains(k))
+            .collect();
+        cands.sort_by(|x, y| (*x as f64 - re).abs().total_cmp(&(*y as f64 - re).abs()));
+        let mut hit = None;
+        for k in cands {
+            let zero = match tried.get(&k) {
+                Some(z) => *z,
+                None => {
+                    let ki = Integer::from(k);
+                    let z = (a[0] == 0 || (k != 0 && (&a[0] % &ki) == 0)) && budget > 0 && {
+                        budget -= 1;
+                        super::dyadic::sign_dyadic(a, &ki, 0) == 0
+                    };
+                    tried.insert(k, z);
+                    z
+                }
+            };
+            if zero {
+                hit = Some(k);
+                break;
+            }
+        }
+        found.push(hit?);
+    }
+    found.sort_unstable();
+    Some(
+        found
+            .into_iter()
+            .map(|r| Bracket::Exact(Rational::from(Integer::from(r))))
             .collect(),
     )
 }
