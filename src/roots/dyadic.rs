@@ -25,6 +25,9 @@ pub(crate) fn eval_dyadic(a: &[Integer], c: &Integer, k: i64) -> Integer {
         }
     } else {
         let k = k as u64;
+        if let Some(v) = super::limbs::eval_dyadic_limbs(a, c, k) {
+            return v;
+        }
         for (j, ai) in a[..n - 1].iter().rev().enumerate() {
             acc *= c;
             if *ai != 0 {

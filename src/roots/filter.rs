@@ -668,8 +668,15 @@ fn dd_discs(a: &[Integer], start: &[(f64, f64)]) -> Option<DdOutcome> {
     Some(DdOutcome::Discs(out))
 }
 
-/// `2^(k n) p((cr + i ci) / 2^k)` for `k >= 0` (exact Gaussian-integer Horner), or
-/// `p((cr + i ci) 2^-k)` for `k < 0`, as (real, imaginary).
+/// `2^(k n) p((cr + i ci) / 2^k)` for `k >= 0`, or `p((cr + i ci) 2^-k)` for `k < 0`, as
+/// (real, imaginary), exactly.
+///
+/// With `Z = cr + i ci` (scaled by `2^-k` for `k < 0`) the value is `P(Z)` for the integer
+/// polynomial `P(y) = sum a_j 2^(k (n - j)) y^j`, and `P(Z) = A Z + B` for the remainder
+/// `A y + B` of `P` divided by the real quadratic `(y - Z)(y - conj Z) = y^2 - S y + T`,
+/// `S = 2 cr`, `T = cr^2 + ci^2`: the two-term recurrence `(A, B) <- (A S + B, b_j - A T)`
+/// (synthetic division by a quadratic) costs two integer products a step instead of the four
+/// of complex Horner, with the same exact result.
 fn eval_gaussian(a: &[Integer], cr: &Integer, ci: &Integer, k: i64) -> (Integer, Integer) {
     if *ci == 0 {
         return (super::dyadic::eval_dyadic(a, cr, k), Integer::from(0));
@@ -680,17 +687,31 @@ fn eval_gaussian(a: &[Integer], cr: &Integer, ci: &Integer, k: i64) -> (Integer,
     } else {
         (cr << ((-k) as u64), ci << ((-k) as u64), 0)
     };
-    let (mut r, mut i) = (a[n].clone(), Integer::from(0));
-    for (j, c) in a[..n].iter().rev().enumerate() {
-        let nr = &r * &xr - &i * &xi;
-        let ni = &r * &xi + &i * &xr;
-        r = nr;
-        i = ni;
-        if *c != 0 {
-            r += c << (kk * (j as u64 + 1));
-        }
+    if n == 0 {
+        return (a[0].clone(), Integer::from(0));
     }
-    (r, i)
+    let s: Integer = &xr << 1u64;
+    let t: Integer = &xr * &xr + &xi * &xi;
+    // b_j = a_j 2^(kk (n - j))
+    let coeff = |j: usize| -> Integer {
+        let c = &a[j];
+        if *c == 0 || kk == 0 {
+            c.clone()
+        } else {
+            c << (kk * (n - j) as u64)
+        }
+    };
+    let (mut hi, mut lo) = (Integer::from(0), a[n].clone());
+    for j in (1..n).rev() {
+        let next = &hi * &s + &lo;
+        lo = coeff(j) - &hi * &t;
+        hi = next;
+    }
+    let next = &hi * &s + &lo;
+    lo = coeff(0) - &hi * &t;
+    hi = next;
+    // P(Z) = hi Z + lo
+    (&hi * &xr + lo, hi * &xi)
 }
 
 /// The roots of `s` in the closed `[lo, hi]`, exactly: the interval is covered by at most three

@@ -33,6 +33,7 @@ mod filter;
 mod habicht;
 mod interval;
 mod isolate;
+mod limbs;
 mod midrad;
 mod refine;
 mod report;
