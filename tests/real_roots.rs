@@ -253,6 +253,42 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases() / 4 + 1, ..ProptestConfig::default() })]
+
+    /// Wilkinson-type products of many distinct integers (the integer-root path of the filter,
+    /// which proves all roots by zero signs), some repeated (the square-free part is then such
+    /// a product), and near misses that must go the float way: one factor replaced by
+    /// `2x - 1`, `x^2 + 1` or the cluster `c, c + 10^-k`.
+    #[test]
+    fn integer_root_products_equal_the_exact_methods(
+        ints in proptest::collection::btree_set(-30i64..30, 14..22),
+        repeat in proptest::option::of(0usize..14),
+        miss in 0u8..4,
+        digits in 3usize..30,
+    ) {
+        let mut roots: Vec<(i64, u32, usize)> = ints.iter().map(|&r| (r, 0, 1)).collect();
+        if let Some(i) = repeat {
+            roots[i].2 = 2;
+        }
+        let (mut cluster, mut quads) = (None, vec![]);
+        match miss {
+            1 => roots[0] = (1, 1, 1),
+            2 => {
+                roots.remove(0);
+                quads.push((0, 1));
+            }
+            3 => {
+                roots.remove(0);
+                cluster = Some((2, 30, 2));
+            }
+            _ => {}
+        }
+        let p = product_of(&roots, cluster, &quads);
+        check_all(&p.to_qpoly(), &Interval::real_line(), digits, false);
+    }
+}
+
 fn cli_batch(args: &[&str], input: &str) -> (i32, String) {
     let mut child = Command::new(env!("CARGO_BIN_EXE_resultant-cli"))
         .args(args)

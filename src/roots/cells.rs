@@ -101,10 +101,22 @@ impl<'a> Signer<'a> {
     /// The sign of `s(x)` at a rational.
     pub(crate) fn sign_rat(&self, x: &Rational) -> i32 {
         match &self.sparse {
-            None => self.s.sign_at(x),
+            None => sign_at_rational(self.s, x),
             Some((q, g)) => q.sign_at(&pow_rational(x, *g)),
         }
     }
+}
+
+/// The exact sign of `s(x)`: through [`sign_dyadic`] when `x` is dyadic (the float filter's
+/// points and ends all are), else [`ZPoly::sign_at`].
+pub(crate) fn sign_at_rational(s: &ZPoly, x: &Rational) -> i32 {
+    let d = x.denominator_ref();
+    if d.is_power_of_2() {
+        let k = d.significant_bits() as i64 - 1;
+        let n = Integer::from(x.numerator_ref().clone());
+        return sign_dyadic(s.coeffs(), &if *x < 0 { -n } else { n }, k);
+    }
+    s.sign_at(x)
 }
 
 /// A dyadic cell for a bracket (already one, or found by exact signs inside it).

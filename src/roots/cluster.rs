@@ -20,7 +20,7 @@
 //!   exact signs prove three ([`split_three`]: the two critical points around the inflection
 //!   point).
 
-use super::cells::{snap_cell, Bracket, Signer};
+use super::cells::{sign_at_rational, snap_cell, Bracket, Signer};
 use super::dd_poly::DdPoly;
 use super::dyadic::{dyadic_to_rational, eval_dyadic, pow2};
 use super::root_interval::RootInterval;
@@ -48,7 +48,7 @@ pub(super) fn split_small_window(
         return None;
     }
     let (ql, qh) = (Rational::exact_from(lo), Rational::exact_from(hi));
-    let (sl, sh) = (s.sign_at(&ql), s.sign_at(&qh));
+    let (sl, sh) = (sign_at_rational(s, &ql), sign_at_rational(s, &qh));
     if sl == 0 || sh == 0 {
         return None;
     }
@@ -81,7 +81,7 @@ pub(super) fn split_small_window(
         if !(ql < c && c < qh) {
             return None;
         }
-        match s.sign_at(&c) {
+        match sign_at_rational(s, &c) {
             0 => return None,
             sc if sc != sl => {
                 let mut out = vec![
@@ -326,7 +326,12 @@ fn split_three(
         };
         let c1 = newton_point(&d1, &d2, &m - &t, j, stop, 8)?;
         let c2 = newton_point(&d1, &d2, &m + &t, j, stop, 8)?;
-        if *ql < c1 && c1 < c2 && c2 < *qh && s.sign_at(&c1) == -sl && s.sign_at(&c2) == sl {
+        if *ql < c1
+            && c1 < c2
+            && c2 < *qh
+            && sign_at_rational(s, &c1) == -sl
+            && sign_at_rational(s, &c2) == sl
+        {
             let mut out = vec![
                 Bracket::Rat {
                     lo: ql.clone(),
@@ -360,4 +365,85 @@ fn split_three(
         rel *= 2;
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::traits::Pow;
+
+    /// The rational recurrence `newton_point` implements on integer dyadics.
+    fn newton_rational(
+        p: &ZPoly,
+        dp: &ZPoly,
+        start: Rational,
+        j: i64,
+        stop: i64,
+        steps: usize,
+    ) -> Option<Rational> {
+        let mut x = start;
+        for _ in 0..steps {
+            let c = Integer::rounding_from(&(&x * pow2(j)), RoundingMode::Nearest).0;
+            x = dyadic_to_rational(&c, j);
+            let (m1, e1) = value(p, &x)?;
+            if m1 == 0.0 {
+                break;
+            }
+            let (m2, e2) = value(dp, &x)?;
+            let r = m1 / m2;
+            if !(r.is_finite() && r != 0.0) {
+                return None;
+            }
+            let ec = e1 - e2;
+            x -= Rational::exact_from(r) * pow2(ec);
+            if (r.abs().log2().floor() as i64) + ec < -stop {
+                break;
+            }
+        }
+        Some(x)
+    }
+
+    #[test]
+    fn dyadic_newton_is_the_rational_newton() {
+        // (x - 1)(x - 1 - 10^-40)(x - 1 + 10^-40)(x^2 - 3) and its derivatives, a cubic with a
+        // rational root, a quadratic with irrational roots; grids from 2^2 to 2^400, starts
+        // near and far from the roots and exactly on one
+        let t = Integer::from(10).pow(40u64);
+        let cl = ZPoly::new(vec![-Integer::from(1), Integer::from(1)])
+            .mul(&ZPoly::new(vec![-(&t + Integer::from(1)), t.clone()]))
+            .mul(&ZPoly::new(vec![-(&t - Integer::from(1)), t.clone()]))
+            .mul(&ZPoly::from_i64s(&[-3, 0, 1]));
+        let polys = [
+            cl.clone(),
+            cl.derivative(),
+            cl.derivative().derivative(),
+            ZPoly::from_i64s(&[-6, 11, -6, 1]),
+            ZPoly::from_i64s(&[-2, 0, 1]),
+            ZPoly::from_i64s(&[5, -3, 0, 0, 7]),
+        ];
+        let starts = [
+            Rational::from(1),
+            Rational::from(3) / Rational::from(2),
+            Rational::from(-7) / Rational::from(5),
+            Rational::from(1) + Rational::from(1) / Rational::from(t.clone()),
+            Rational::from(2) / Rational::from(3),
+            Rational::from(100),
+            Rational::from(-1) / Rational::from(1024),
+        ];
+        for p in &polys {
+            let d = p.derivative();
+            for st in &starts {
+                for j in [2i64, 20, 60, 108, 216, 400] {
+                    for steps in [0usize, 1, 4, 8, 16] {
+                        let stop = j - 4;
+                        assert_eq!(
+                            newton_point(p, &d, st.clone(), j, stop, steps),
+                            newton_rational(p, &d, st.clone(), j, stop, steps),
+                            "{p} from {st}, grid 2^-{j}, {steps} steps"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }

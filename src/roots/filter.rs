@@ -1033,3 +1033,93 @@ fn root_at(t: &Rational, g: usize, m: i64, up: bool) -> Rational {
     };
     Rational::from(r) * pow2(-m)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The complex Horner scheme `2^(k n) p(z)` the synthetic division replaced.
+    fn gaussian_horner(a: &[Integer], cr: &Integer, ci: &Integer, k: i64) -> (Integer, Integer) {
+        let n = a.len() - 1;
+        let (xr, xi, kk) = if k >= 0 {
+            (cr.clone(), ci.clone(), k as u64)
+        } else {
+            (cr << ((-k) as u64), ci << ((-k) as u64), 0)
+        };
+        let (mut r, mut i) = (a[n].clone(), Integer::from(0));
+        for (j, c) in a[..n].iter().rev().enumerate() {
+            let nr = &r * &xr - &i * &xi;
+            let ni = &r * &xi + &i * &xr;
+            r = nr;
+            i = ni;
+            if *c != 0 {
+                r += c << (kk * (j as u64 + 1));
+            }
+        }
+        (r, i)
+    }
+
+    #[test]
+    fn gaussian_residual_is_complex_horner() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for case in 0..600 {
+            let n = 1 + (next() % 30) as usize;
+            let mut a: Vec<Integer> = (0..=n)
+                .map(|j| {
+                    let v = Integer::from((next() >> 1) as i64) << (next() % 70);
+                    let v = if next() % 2 == 0 { -v } else { v };
+                    if j < n && next() % 5 == 0 {
+                        Integer::from(0)
+                    } else {
+                        v
+                    }
+                })
+                .collect();
+            if a[n] == 0 {
+                a[n] = Integer::from(3);
+            }
+            let cr = Integer::from((next() as i64) >> (next() % 60)) << (next() % 40);
+            let ci = Integer::from((next() as i64) >> (next() % 60)) << (next() % 40);
+            let k = (next() % 140) as i64 - 20;
+            assert_eq!(
+                eval_gaussian(&a, &cr, &ci, k),
+                gaussian_horner(&a, &cr, &ci, k),
+                "case {case}"
+            );
+        }
+    }
+
+    #[test]
+    fn integer_roots_near_rough_approximations() {
+        // (x - 1)(x + 2)(x - 3)(x - 7): found from approximations off by up to about 1
+        let s = ZPoly::from_i64s(&[42, 1, -8, 1]).mul(&ZPoly::from_i64s(&[-1, 1]));
+        let approx = [(1.3, 0.0), (-2.2, 0.1), (3.6, 0.4), (6.2, -0.5)];
+        let b = integer_roots_near(&s, &approx).unwrap();
+        let got: Vec<Rational> = b.iter().map(|x| x.ends().0).collect();
+        assert_eq!(
+            got,
+            [-2, 1, 3, 7].map(|v| Rational::from(v)).to_vec(),
+            "the four roots, increasing"
+        );
+        // an approximation with no integer root near it: declined
+        assert!(
+            integer_roots_near(&s, &[(1.3, 0.0), (-2.2, 0.1), (3.6, 0.4), (9.2, 0.0)]).is_none()
+        );
+        // not monic (2x - 1)(x - 1): declined without evaluating
+        let t = ZPoly::from_i64s(&[1, -3, 2]);
+        assert!(integer_roots_near(&t, &[(0.5, 0.0), (1.0, 0.0)]).is_none());
+        // two approximations of the same root cannot both take it
+        let u = ZPoly::from_i64s(&[2, -3, 1]); // (x - 1)(x - 2)
+        assert!(integer_roots_near(&u, &[(1.0, 0.0), (0.9, 0.0)]).is_none());
+        assert_eq!(
+            integer_roots_near(&u, &[(1.0, 0.0), (1.4, 0.0)]).map(|b| b.len()),
+            Some(2)
+        );
+    }
+}

@@ -1,5 +1,5 @@
 //! The homogenised Horner scheme of [`super::dyadic::eval_dyadic`] on raw 64-bit limbs, for
-//! the common case of a short point (`c` of at most [`MAX_POINT_LIMBS`] limbs) and `k > 0`.
+//! the common case of a short point (`c` of at most [`MAX_POINT_LIMBS`] limbs), `k >= 0`.
 //!
 //! The value `2^(k n) p(c / 2^k) = sum a_i c^i 2^(k (n - i))` is an integer; Horner's scheme
 //! `acc <- acc c + a_i 2^(k (n - i))` computes it exactly. Here the accumulator is a
@@ -15,9 +15,9 @@ use std::cmp::Ordering;
 
 /// Longest point `|c|`, in limbs, handled here (the product's cost grows with it; the
 /// general path's subquadratic multiplication is not needed below this).
-pub(super) const MAX_POINT_LIMBS: usize = 4;
+pub(super) const MAX_POINT_LIMBS: usize = 8;
 
-/// `2^(k n) p(c / 2^k)` for `k > 0` (`n = a.len() - 1 >= 1`), exactly; `None` when `|c|` has
+/// `2^(k n) p(c / 2^k)` for `k >= 0` (`n = a.len() - 1 >= 1`), exactly; `None` when `|c|` has
 /// more than [`MAX_POINT_LIMBS`] limbs (the caller uses the general path).
 pub(super) fn eval_dyadic_limbs(a: &[Integer], c: &Integer, k: u64) -> Option<Integer> {
     let cm = c.unsigned_abs_ref();
@@ -82,18 +82,19 @@ fn horner(
 fn mul_into(x: &[u64], y: &[u64], out: &mut Vec<u64>) {
     out.clear();
     out.resize(x.len() + y.len(), 0);
+    let xl = x.len();
     for (j, &yj) in y.iter().enumerate() {
         if yj == 0 {
             continue;
         }
         let mut carry: u64 = 0;
-        let row = &mut out[j..];
-        for (i, &xi) in x.iter().enumerate() {
-            let t = (xi as u128) * (yj as u128) + (row[i] as u128) + (carry as u128);
-            row[i] = t as u64;
+        let (body, rest) = out[j..].split_at_mut(xl);
+        for (o, &xi) in body.iter_mut().zip(x) {
+            let t = (xi as u128) * (yj as u128) + (*o as u128) + (carry as u128);
+            *o = t as u64;
             carry = (t >> 64) as u64;
         }
-        row[x.len()] = carry;
+        rest[0] = carry;
     }
     trim(out);
 }
@@ -296,7 +297,7 @@ mod tests {
         }
         // exact roots: the value is zero (cancellation to nothing in the middle of the scheme)
         // (2x - 3)(x + 5)^3 at 3/2 = 6/4, and at c = 0
-        let p: Vec<Integer> = [-375i64, -25, 165, 51, 2]
+        let p: Vec<Integer> = [-375i64, 25, 105, 27, 2]
             .iter()
             .map(|&x| Integer::from(x))
             .collect();
