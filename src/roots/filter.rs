@@ -1104,7 +1104,7 @@ mod tests {
         let got: Vec<Rational> = b.iter().map(|x| x.ends().0).collect();
         assert_eq!(
             got,
-            [-2, 1, 3, 7].map(|v| Rational::from(v)).to_vec(),
+            [-2, 1, 3, 7].map(Rational::from).to_vec(),
             "the four roots, increasing"
         );
         // an approximation with no integer root near it: declined

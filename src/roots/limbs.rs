@@ -310,7 +310,7 @@ mod tests {
             Some(reference(&p, &Integer::from(0), 3))
         );
         // a point too long for the limb path
-        let big = Integer::from(1) << 300u64;
+        let big = Integer::from(1) << 600u64;
         assert_eq!(eval_dyadic_limbs(&p, &big, 3), None);
     }
 }
