@@ -430,7 +430,21 @@ impl Parser {
             Self::check_coeffs(&p, column)?;
             return Ok(p);
         }
-        // Repeated squaring with every multiplication checked.
+        if base.term_count() == 2 {
+            if let Some(p) = self.binomial_power(base, e) {
+                return Ok(p);
+            }
+        }
+        self.squared_power(base, e, column)
+    }
+
+    /// `base^e` (`e >= 1`) by repeated squaring with every multiplication checked.
+    fn squared_power(
+        &mut self,
+        base: &MPoly,
+        e: u64,
+        column: usize,
+    ) -> Result<MPoly, PolyParseError> {
         let mut acc: Option<MPoly> = None;
         let mut b = base.clone();
         let mut k = e;
@@ -448,6 +462,56 @@ impl Parser {
             b = self.mul(&b.clone(), &b, column)?;
         }
         Ok(acc.expect("e >= 1"))
+    }
+
+    /// `base^e` for a two-term `base` by the binomial theorem, with exactly the work the
+    /// repeated squaring of [`Parser::pow`] would have charged; `None` (nothing charged) if any
+    /// of that squaring's checks could fire, so that the caller's squaring reproduces its error.
+    ///
+    /// The squaring multiplies powers `base^i * base^j`; for two terms `base^i` has exactly
+    /// `i + 1` terms (distinct monomials, nonzero coefficients), so each product's work
+    /// `(i + 1)(j + 1)` is known exactly. Its coefficients `C(i, s) c1^s c2^(i-s)` have
+    /// numerators and denominators of at most `i (1 + b)` bits (`b` = `base`'s
+    /// `max_coeff_bits`, `C(i, s) < 2^i`), so when these bounds pass the size checks the actual
+    /// sizes do. The degree checks of the products are implied by the one `pow` already made on
+    /// `e * deg(base)`.
+    fn binomial_power(&mut self, base: &MPoly, e: u64) -> Option<MPoly> {
+        let per = base.max_coeff_bits().checked_add(1)?;
+        let bound = |i: u64| i.checked_mul(per);
+        let mut work = self.work;
+        let mut step = |i: u64, j: u64| -> Option<()> {
+            let w = (i + 1).checked_mul(j + 1)?;
+            if w > MAX_PRODUCT_WORK {
+                return None;
+            }
+            work = work.checked_add(w)?;
+            if work > MAX_TOTAL_WORK
+                || bound(i)?.checked_add(bound(j)?)? > MAX_COEFF_BITS + 64
+                || bound(i + j)? > MAX_COEFF_BITS
+            {
+                return None;
+            }
+            Some(())
+        };
+        // The exponents of the operands of the squaring below, in its order.
+        let (mut acc, mut b, mut k) = (0u64, 1u64, e);
+        loop {
+            if k & 1 == 1 {
+                if acc > 0 {
+                    step(acc, b)?;
+                }
+                acc += b;
+            }
+            k >>= 1;
+            if k == 0 {
+                break;
+            }
+            step(b, b)?;
+            b *= 2;
+        }
+        let p = base.binomial_power(e)?;
+        self.work = work;
+        Some(p)
     }
 
     fn sum(&mut self) -> Result<MPoly, PolyParseError> {
@@ -761,6 +825,75 @@ pub fn parse_zpoly(input: &str, var: &str) -> Result<ZPoly, PolyParseError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn fresh(work: u64) -> Parser {
+        Parser {
+            toks: vec![(Tok::End, 1)],
+            pos: 0,
+            depth: 0,
+            work,
+        }
+    }
+
+    /// The binomial theorem gives the polynomial and charges the work that repeated squaring
+    /// gives and charges, or declines exactly when a squaring step would be refused.
+    #[test]
+    fn binomial_power_is_the_squared_power() {
+        let bases = [
+            "x - 1",
+            "x + 1",
+            "100*x - 1",
+            "2/3*x^2 - 5/7",
+            "x^3*y - 3*z^2",
+            "-x + y",
+            "123456789012345678901234567890*x^5 + 1/99",
+            "x^250 - 2",
+        ];
+        let mut direct = 0;
+        for b in bases {
+            let base = parse_mpoly(b).unwrap();
+            for e in [2u64, 3, 4, 7, 8, 31, 64, 100, 200, 333, 1000] {
+                if Parser::check_degrees(&MPoly::zero(), &base, e, 1).is_err() {
+                    continue;
+                }
+                for start in [0u64, MAX_TOTAL_WORK - 300_000, MAX_TOTAL_WORK - 500] {
+                    let mut fast = fresh(start);
+                    let got = fast.binomial_power(&base, e);
+                    let mut slow = fresh(start);
+                    let want = slow.squared_power(&base, e, 1);
+                    match (got, want) {
+                        (Some(g), Ok(w)) => {
+                            assert_eq!(g, w, "({b})^{e}");
+                            assert_eq!(g.to_string(), w.to_string(), "({b})^{e}");
+                            assert_eq!(fast.work, slow.work, "({b})^{e}");
+                            direct += 1;
+                        }
+                        // Declined: nothing charged, the squaring decides (here it failed).
+                        (None, Err(_)) => assert_eq!(fast.work, start),
+                        // Declined on a bound that the actual sizes passed: allowed.
+                        (None, Ok(_)) => assert_eq!(fast.work, start),
+                        (Some(_), Err(err)) => panic!("({b})^{e}: squaring fails with {err}"),
+                    }
+                }
+            }
+        }
+        assert!(direct > 100, "{direct} powers taken by the binomial theorem");
+        // Beyond the total work the squaring is refused, and so is the binomial path.
+        let base = parse_mpoly("x - 1").unwrap();
+        let mut slow = fresh(MAX_TOTAL_WORK - 10);
+        assert!(slow.squared_power(&base, 200, 1).is_err());
+        assert!(fresh(MAX_TOTAL_WORK - 10)
+            .binomial_power(&base, 200)
+            .is_none());
+        assert_eq!(
+            parse_mpoly("(x - 1)^200").unwrap(),
+            MPoly::var("x")
+                .unwrap()
+                .sub(&MPoly::one())
+                .pow(200)
+                .unwrap()
+        );
+    }
 
     #[test]
     fn lexer_columns_count_characters() {

@@ -231,6 +231,72 @@ impl MPoly {
     }
 }
 
+impl MPoly {
+    /// `self^e` for a polynomial of exactly two terms `c1 m1 + c2 m2` (`m1` the leading
+    /// monomial), by the binomial theorem: `sum_s C(e, s) c1^s c2^(e-s) m1^s m2^(e-s)`. The
+    /// `e + 1` monomials are distinct (`m1 != m2`) and already in decreasing order (the order
+    /// is compatible with multiplication, so `m1^s m2^(e-s)` increases with `s`), and no
+    /// coefficient vanishes: the result is the same polynomial as repeated squaring gives, in
+    /// `O(e)` coefficient operations instead of `O(e^2)`.
+    ///
+    /// `None` (nothing computed) if `self` does not have two terms, `e < 2`, or a total degree
+    /// or exponent of the result would exceed [`MAX_EXPONENT`].
+    pub(crate) fn binomial_power(&self, e: u64) -> Option<MPoly> {
+        if self.len() != 2 || e < 2 || e > MAX_EXPONENT as u64 {
+            return None;
+        }
+        let (m1, m2) = (self.mono(0), self.mono(1));
+        let nf = self.vars.len() + 1;
+        for k in 0..nf {
+            let d = u64::from(field(m1, k).max(field(m2, k)));
+            if d * e > MAX_EXPONENT as u64 {
+                return None;
+            }
+        }
+        let e32 = e as u32;
+        let n = e as usize + 1;
+        let mut exps = vec![0u64; n * self.w];
+        for (t, mono) in exps.chunks_exact_mut(self.w).enumerate() {
+            // term t has s = e - t factors m1
+            let s = e32 - t as u32;
+            for k in 0..nf {
+                set_field(mono, k, s * field(m1, k) + (e32 - s) * field(m2, k));
+            }
+        }
+        let (c1, c2) = (&self.coeffs[0], &self.coeffs[1]);
+        // powers of c2: c2^0 .. c2^e
+        let mut p2 = Vec::with_capacity(n);
+        p2.push(Rational::from(1u32));
+        for j in 1..n {
+            let next = &p2[j - 1] * c2;
+            p2.push(next);
+        }
+        // t = 0 .. e: s = e - t, coefficient C(e, s) c1^s c2^t, with C(e, e - t) = C(e, t).
+        let mut c1_pows = Vec::with_capacity(n);
+        c1_pows.push(Rational::from(1u32));
+        for j in 1..n {
+            let next = &c1_pows[j - 1] * c1;
+            c1_pows.push(next);
+        }
+        let mut binom = Natural::from(1u32);
+        let mut coeffs = Vec::with_capacity(n);
+        for t in 0..n {
+            if t > 0 {
+                binom =
+                    (binom * Natural::from(e - t as u64 + 1)).div_exact(Natural::from(t as u64));
+            }
+            let c = &p2[t] * &c1_pows[n - 1 - t];
+            coeffs.push(c * Rational::from(binom.clone()));
+        }
+        Some(MPoly {
+            vars: self.vars.clone(),
+            w: self.w,
+            exps,
+            coeffs,
+        })
+    }
+}
+
 /// The coefficients times their common denominator `D` (the lcm of the denominators), and `D`.
 pub(super) fn integer_coeffs(c: &[Rational]) -> (Vec<Integer>, Natural) {
     let mut d = Natural::from(1u32);
