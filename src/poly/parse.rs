@@ -877,7 +877,10 @@ mod tests {
                 }
             }
         }
-        assert!(direct > 100, "{direct} powers taken by the binomial theorem");
+        assert!(
+            direct > 100,
+            "{direct} powers taken by the binomial theorem"
+        );
         // Beyond the total work the squaring is refused, and so is the binomial path.
         let base = parse_mpoly("x - 1").unwrap();
         let mut slow = fresh(MAX_TOTAL_WORK - 10);
