@@ -116,9 +116,10 @@ fn exponent_estimate(x: f64) -> i64 {
     }
 }
 
-/// The common rounding of every point of an enclosure.
+/// The common rounding of every point of an enclosure (also the digits of a certified decimal
+/// that [`certified_significant_dd_parts`] returns).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Rounded {
+pub(crate) enum Rounded {
     /// The exact zero.
     Zero,
     /// `-+ m 10^(e-d+1)`, `10^(d-1) <= m < 10^d`.
@@ -249,11 +250,42 @@ fn to_string(r: Rounded, d: usize) -> String {
         Rounded::Digits { negative, m, e } => {
             let mut buf = [0u8; 40];
             let start = digits_of(m, &mut buf);
-            // ASCII digits only
-            let digits = std::str::from_utf8(&buf[start..]).unwrap_or("0");
-            layout(negative, digits, e, d)
+            layout_ascii(negative, &buf[start..], e, d)
         }
     }
+}
+
+/// [`layout`] for ASCII digits given as bytes (the digits of [`digits_of`]): the same string,
+/// without validating the bytes as UTF-8 first (each is pushed as the `char` it is).
+fn layout_ascii(negative: bool, m: &[u8], e: i64, digits: usize) -> String {
+    if !(e >= -5 && e < digits as i64) {
+        // scientific notation: off the common path
+        return layout(negative, &String::from_utf8_lossy(m), e, digits);
+    }
+    let mut out = String::with_capacity(m.len() + 8);
+    if negative {
+        out.push('-');
+    }
+    let push = |out: &mut String, bytes: &[u8]| {
+        for &b in bytes {
+            out.push(char::from(b));
+        }
+    };
+    if e >= 0 {
+        let (int, frac) = m.split_at(e as usize + 1);
+        push(&mut out, int);
+        if !frac.is_empty() {
+            out.push('.');
+            push(&mut out, frac);
+        }
+    } else {
+        out.push_str("0.");
+        for _ in 0..(-e - 1) {
+            out.push('0');
+        }
+        push(&mut out, m);
+    }
+    out
 }
 
 /// `x` (a double) rounded to `digits` significant digits: exactly
@@ -323,11 +355,22 @@ pub fn certified_significant_f64(lo: f64, hi: f64, digits: usize) -> Option<Stri
 /// assert_eq!(certified_significant_dd(&third, 25).unwrap(), "0.3333333333333333333333333");
 /// ```
 pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
+    certified_significant_dd_parts(x, digits).map(|(s, _)| s)
+}
+
+/// [`certified_significant_dd`], with the rounding's digits when the double-double arithmetic
+/// proved it (`None` in the second place when the exact formatter decided): the string is the
+/// layout of those digits, so a caller can take the printed value from them without reading
+/// the string back.
+pub(crate) fn certified_significant_dd_parts(
+    x: &Dd,
+    digits: usize,
+) -> Option<(String, Option<Rounded>)> {
     let d = digits.max(1);
     let r = x.radius()?;
     // the whole enclosure at once (then both ends share the rounding), else end by end
     if let Some(a) = round_enclosure(*x, d) {
-        return Some(to_string(a, d));
+        return Some((to_string(a, d), Some(a)));
     }
     let m = Dd::exact_sum(x.hi(), x.lo());
     let (a, b) = if r == 0.0 {
@@ -337,10 +380,10 @@ pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
         (round_enclosure(m - dr, d), round_enclosure(m + dr, d))
     };
     match (a, b) {
-        (Some(a), Some(b)) => (a == b).then(|| to_string(a, d)),
+        (Some(a), Some(b)) => (a == b).then(|| (to_string(a, d), Some(a))),
         _ => {
             let (lo, hi): (Rational, Rational) = x.bounds_rational()?;
-            certified_significant(&lo, &hi, d)
+            certified_significant(&lo, &hi, d).map(|s| (s, None))
         }
     }
 }

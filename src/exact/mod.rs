@@ -19,6 +19,7 @@ pub use convert::{
     rational_to_f64_nearest,
 };
 pub(crate) use decimal::layout;
+pub(crate) use decimal_fast::{certified_significant_dd_parts, Rounded};
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, certified_significant_fast,

@@ -19,6 +19,14 @@ pub struct IsolatedRoot {
 }
 
 impl IsolatedRoot {
+    /// `[lo, hi]` (`lo <= hi`) as an isolating interval the caller has proved (for example the
+    /// float filter's certified enclosure of a simple root); [`try_refine`] refines it by
+    /// bisection with exact signs, which relies on that proof and on a sign change of `p`
+    /// between the ends (the caller checks it).
+    pub fn proved(lo: Rational, hi: Rational) -> Self {
+        IsolatedRoot { lo, hi, cell: None }
+    }
+
     fn from_cell(cell: RootInterval) -> Self {
         IsolatedRoot {
             lo: cell.lo(),

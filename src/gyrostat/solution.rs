@@ -34,10 +34,12 @@ use super::fast::{filtered_solution, FilterFailure, FloatOrientation};
 use super::fast_precise::{precise_orientations_from, PreciseOrientation};
 use super::frame::max_residual;
 use super::input::Problem;
-use super::solve::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
+use super::solve::{
+    Branch, Counts, GenericRootContext, Orientation, Realises, RootKind, RootOfR, SolveOptions,
+};
 use crate::exact::{
-    certified_significant, certified_significant_dd, certified_significant_f64, format_significant,
-    parse_number, Rational, RationalInterval,
+    certified_significant, certified_significant_dd_parts, certified_significant_f64,
+    format_significant, parse_number, Rational, RationalInterval, Rounded,
 };
 use crate::interval::{Dd, Interval};
 
@@ -307,29 +309,22 @@ impl Problem {
                             spurious_roots: Vec::new(),
                         };
                     }
-                    // the f64 enclosures cannot certify the digits asked for: the
-                    // double-double tier, then the exact path, for the orientations only; the
-                    // counts stay the filter's proof
-                    if let Ok(precise) = precise_orientations_from(self, &request.k_beta, &list) {
-                        let printed: Option<Vec<PrintedOrientation>> = precise
-                            .iter()
-                            .map(|o| print_precise(self, o, digits))
-                            .collect();
-                        if let Some(printed) = printed {
-                            return Solution {
-                                counts,
-                                proved_by: ProvedBy::Filter,
-                                filter_declined: None,
-                                orientations: precise
-                                    .into_iter()
-                                    .map(SolvedOrientation::Precise)
-                                    .collect(),
-                                printed,
-                                digits,
-                                continuum: false,
-                                spurious_roots: Vec::new(),
-                            };
-                        }
+                    // the f64 enclosures cannot certify the digits asked for: orientation by
+                    // orientation, the double-double tier, else the exact reconstruction of
+                    // that orientation's root alone; the counts stay the filter's proof
+                    if let Some((orientations, printed)) =
+                        per_orientation(self, &request.k_beta, &list, digits)
+                    {
+                        return Solution {
+                            counts,
+                            proved_by: ProvedBy::Filter,
+                            filter_declined: None,
+                            orientations,
+                            printed,
+                            digits,
+                            continuum: false,
+                            spurious_roots: Vec::new(),
+                        };
                     }
                     let (orientations, printed, continuum, spurious_roots) =
                         exact_orientations(self, &request.k_beta, digits);
@@ -361,6 +356,72 @@ impl Problem {
             spurious_roots,
         }
     }
+}
+
+/// The filter's orientations `list` printed one by one: from the double-double tier's
+/// enclosure when it certifies every value, else from the exact reconstruction of that
+/// orientation's root alone ([`exact_one`]). `None` (the caller then runs the whole exact
+/// path) when the double-double tier declined and some orientation's exact reconstruction
+/// fails too, so that a value is never printed uncertified here.
+///
+/// The strings are those of the exact path: each certified value is the correct rounding of
+/// the true value whatever enclosure certified it, and the residual depends on the strings
+/// only.
+fn per_orientation(
+    p: &Problem,
+    k_beta: &Rational,
+    list: &[FloatOrientation],
+    digits: usize,
+) -> Option<(Vec<SolvedOrientation>, Vec<PrintedOrientation>)> {
+    let precise = precise_orientations_from(p, k_beta, list).ok();
+    let mut context = None;
+    let mut orientations = Vec::with_capacity(list.len());
+    let mut printed = Vec::with_capacity(list.len());
+    for (i, o) in list.iter().enumerate() {
+        if let Some(pr) = precise.as_ref().map(|v| &v[i]) {
+            if let Some(text) = print_precise(p, pr, digits) {
+                orientations.push(SolvedOrientation::Precise(pr.clone()));
+                printed.push(text);
+                continue;
+            }
+        }
+        let context = context.get_or_insert_with(|| p.generic_root_context());
+        let (exact, text) = exact_one(p, context, o, k_beta, digits)?;
+        orientations.push(SolvedOrientation::Exact(exact));
+        printed.push(text);
+    }
+    Some((orientations, printed))
+}
+
+/// The exact path's orientation at the filter's orientation `o` (its certified isolating
+/// interval of a simple root of `R` as the starting enclosure,
+/// [`Problem::generic_orientation_in`]), printed, with up to [`EXACT_REFINEMENTS`]
+/// doublings of the bits as [`exact_orientations`] does; `None` if it is still not certified
+/// (or the reconstruction fails, or its pointing disagrees with the filter's: never expected,
+/// and then the whole exact path decides).
+fn exact_one(
+    p: &Problem,
+    context: &GenericRootContext,
+    o: &FloatOrientation,
+    k_beta: &Rational,
+    digits: usize,
+) -> Option<(Orientation, PrintedOrientation)> {
+    let lo = crate::exact::f64_exact(o.y.lo)?;
+    let hi = crate::exact::f64_exact(o.y.hi)?;
+    let mut options = SolveOptions::for_digits(digits);
+    options.k_beta = k_beta.clone();
+    for _ in 0..=EXACT_REFINEMENTS {
+        let exact = p.generic_orientation_in(context, &lo, &hi, &options)?;
+        if exact.realises != o.realises {
+            return None;
+        }
+        let text = print_exact(p, &exact, digits);
+        if text.certified {
+            return Some((exact, text));
+        }
+        options.bits *= 2;
+    }
+    None
 }
 
 /// The exact path's orientations with every printed value certified where the enclosures allow
@@ -407,25 +468,29 @@ fn print_generic<T>(
     frame: [&[T; 3]; 4],
     quaternion: &[T; 4],
     digits: usize,
-    one: impl Fn(&T) -> Option<String>,
+    one: impl Fn(&T) -> Option<(String, Option<Rounded>)>,
 ) -> Option<PrintedOrientation> {
-    let three =
-        |v: &[T; 3]| -> Option<[String; 3]> { Some([one(&v[0])?, one(&v[1])?, one(&v[2])?]) };
+    let text = |v: &T| one(v).map(|(s, _)| s);
+    let three = |v: &[T; 3]| -> Option<([String; 3], [Option<Rounded>; 3])> {
+        let [a, b, c] = [one(&v[0])?, one(&v[1])?, one(&v[2])?];
+        Some(([a.0, b.0, c.0], [a.1, b.1, c.1]))
+    };
     let [alpha, beta, gamma, k] = frame;
-    let (alpha, beta, gamma, k) = (three(alpha)?, three(beta)?, three(gamma)?, three(k)?);
+    let ((alpha, ra), (beta, _), (gamma, rg), (k, rk)) =
+        (three(alpha)?, three(beta)?, three(gamma)?, three(k)?);
     let q = quaternion;
-    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
+    let residual = printed_residual(p, &alpha, &gamma, &k, digits, Some(&[ra, rg, rk]));
     Some(PrintedOrientation {
         branch: Branch::Generic,
         realises,
-        y: Some(one(y)?),
-        x: Some(one(x)?),
+        y: Some(text(y)?),
+        x: Some(text(x)?),
         multiplicity: 1,
         alpha,
         beta,
         gamma,
         k,
-        quaternion: [one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?],
+        quaternion: [text(&q[0])?, text(&q[1])?, text(&q[2])?, text(&q[3])?],
         residual,
         certified: true,
     })
@@ -443,7 +508,7 @@ fn print_float(p: &Problem, o: &FloatOrientation, digits: usize) -> Option<Print
         frame,
         &o.quaternion,
         digits,
-        |iv: &Interval| certified_significant_f64(iv.lo, iv.hi, digits),
+        |iv: &Interval| certified_significant_f64(iv.lo, iv.hi, digits).map(|s| (s, None)),
     )
 }
 
@@ -459,7 +524,7 @@ fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<P
         frame,
         &o.quaternion,
         digits,
-        |x: &Dd| certified_significant_dd(x, digits),
+        |x: &Dd| certified_significant_dd_parts(x, digits),
     )
 }
 
@@ -480,7 +545,7 @@ fn print_exact(p: &Problem, o: &Orientation, digits: usize) -> PrintedOrientatio
     let gamma = [0, 1, 2].map(|i| show(&o.gamma[i]));
     let k = [0, 1, 2].map(|i| show(&o.k[i]));
     let quaternion = [0, 1, 2, 3].map(|i| show(&o.quaternion[i]));
-    let residual = printed_residual(p, &alpha, &gamma, &k, digits);
+    let residual = printed_residual(p, &alpha, &gamma, &k, digits, None);
     PrintedOrientation {
         branch: o.branch,
         realises: o.realises,
@@ -505,16 +570,31 @@ const DD_RESIDUAL_DIGITS: usize = 28;
 /// An upper bound on the largest residual of equations (1) at the printed values, rounded up to
 /// 3 significant digits: bounded in double-double interval arithmetic for `digits <=`
 /// [`DD_RESIDUAL_DIGITS`], exact above (and where the double-double bound is not available).
-/// A function of the printed strings and the inputs only, so the same on every path.
+/// A function of the printed strings and the inputs only, so the same on every path: `parts`
+/// may give the digits some of the strings were laid out from ([`Rounded`], for `alpha`,
+/// `gamma`, `k` in this order), whose double-double images are then those of the strings
+/// without reading them back ([`dd_of_rounded`] equals [`dd_of_decimal`] of the layout).
 fn printed_residual(
     p: &Problem,
     alpha: &[String; 3],
     gamma: &[String; 3],
     k: &[String; 3],
     digits: usize,
+    parts: Option<&[[Option<Rounded>; 3]; 3]>,
 ) -> String {
     if digits <= DD_RESIDUAL_DIGITS {
-        if let Some(u) = dd_residual_bound(p, alpha, gamma, k) {
+        let images = |which: usize, v: &[String; 3]| -> Option<[Dd; 3]> {
+            let one = |i: usize| match parts.and_then(|r| r[which][i]) {
+                Some(r) => dd_of_rounded(r, digits),
+                None => dd_of_decimal(&v[i]),
+            };
+            Some([one(0)?, one(1)?, one(2)?])
+        };
+        let bound = match (images(0, alpha), images(1, gamma), images(2, k)) {
+            (Some(al), Some(ga), Some(kk)) => dd_residual_bound(p, &al, &ga, &kk),
+            _ => None,
+        };
+        if let Some(u) = bound {
             if let Some(s) = format_up_3_f64(u) {
                 return s;
             }
@@ -609,15 +689,38 @@ fn dd_of_decimal(s: &str) -> Option<Dd> {
         return None;
     }
     let m: u128 = digits.parse().ok()?;
+    dd_of_digits(negative, m, exponent - frac.len() as i32)
+}
+
+/// `-+ m 10^scale` (`m < 10^31`) as a double-double enclosure of its exact value: the one
+/// computation behind [`dd_of_decimal`] and [`dd_of_rounded`], so both give the same bits.
+fn dd_of_digits(negative: bool, m: u128, scale: i32) -> Option<Dd> {
     // m < 10^31 < 2^106: hi is m rounded to a double, and m - hi (below 2^53) is exact
     let hi = m as f64;
     let lo = (m as i128 - hi as i128) as f64;
     let mut v = Dd::exact_sum(hi, lo);
-    let scale = exponent - frac.len() as i32;
     if scale != 0 {
         v = v * power_of_ten(scale)?;
     }
     Some(if negative { -v } else { v })
+}
+
+/// [`dd_of_decimal`] of the string the rounding `r` to `digits` significant digits is laid out
+/// as (`exact::layout`), from its digits: `m 10^(e - digits + 1)`, declined where
+/// [`dd_of_decimal`] declines (more than 31 written digits: fixed notation for
+/// `-5 <= e < 0` writes `digits - e` of them, leading zeros included).
+fn dd_of_rounded(r: Rounded, digits: usize) -> Option<Dd> {
+    match r {
+        Rounded::Zero => dd_of_digits(false, 0, 0),
+        Rounded::Digits { negative, m, e } => {
+            let d = i64::try_from(digits).ok()?;
+            let written = if (-5..0).contains(&e) { d - e } else { d };
+            if written > 31 {
+                return None;
+            }
+            dd_of_digits(negative, m, i32::try_from(e - d + 1).ok()?)
+        }
+    }
 }
 
 /// `10^n` as a double-double enclosure, for `|n| <= 60` (from a table built once).
@@ -643,21 +746,10 @@ fn power_of_ten(n: i32) -> Option<Dd> {
 }
 
 /// A rigorous upper bound (a double) on the largest residual of the eight equations at the
-/// printed values (as [`max_residual`] defines them), by double-double interval arithmetic;
-/// `None` if some value is not available in double-double.
-fn dd_residual_bound(
-    p: &Problem,
-    alpha: &[String; 3],
-    gamma: &[String; 3],
-    k: &[String; 3],
-) -> Option<f64> {
-    let three_s = |v: &[String; 3]| -> Option<[Dd; 3]> {
-        Some([
-            dd_of_decimal(&v[0])?,
-            dd_of_decimal(&v[1])?,
-            dd_of_decimal(&v[2])?,
-        ])
-    };
+/// printed values (as [`max_residual`] defines them), given as the double-double enclosures
+/// `al`, `ga`, `kk` of their exact values (of `alpha`, `gamma`, `k`), by double-double
+/// interval arithmetic; `None` if some input is not available in double-double.
+fn dd_residual_bound(p: &Problem, al: &[Dd; 3], ga: &[Dd; 3], kk: &[Dd; 3]) -> Option<f64> {
     let three_q = |v: &[Rational; 3]| -> Option<[Dd; 3]> {
         Some([
             Dd::from_rational(&v[0])?,
@@ -665,7 +757,7 @@ fn dd_residual_bound(
             Dd::from_rational(&v[2])?,
         ])
     };
-    let (al, ga, kk) = (three_s(alpha)?, three_s(gamma)?, three_s(k)?);
+    let (al, ga, kk) = (*al, *ga, *kk);
     let (j, a, b) = (three_q(p.moments())?, three_q(p.a())?, three_q(p.b())?);
     let dot = |u: &[Dd; 3], v: &[Dd; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let jdot =

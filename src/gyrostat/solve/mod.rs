@@ -20,6 +20,7 @@ mod resultant_pipeline;
 mod special;
 mod types;
 
+pub(crate) use resultant_pipeline::GenericRootContext;
 pub use types::{Branch, Counts, Orientation, Realises, RootKind, RootOfR, SolveOptions};
 
 /// The point interval `[q, q]`.

@@ -30,6 +30,17 @@ const UNDECIDED_REFINE: &str =
 const UNDECIDED_SIGN: &str =
     "the sign of the x-discriminant at the root was not decided by refinement";
 
+/// The exact polynomials of the generic branch that the reconstruction of one root needs
+/// ([`Problem::generic_root_context`]).
+pub(crate) struct GenericRootContext {
+    /// `R` as a primitive integer polynomial.
+    rz: ZPoly,
+    /// The leading coefficient of the first subresultant in `x`.
+    s11: QPoly,
+    /// Its constant coefficient.
+    s10: QPoly,
+}
+
 fn real_roots_with_multiplicity(r: &ZPoly) -> Vec<(ZPoly, IsolatedRoot, usize)> {
     let mut out = Vec::new();
     for (i, factor) in r.squarefree_decomposition().into_iter().enumerate() {
@@ -211,6 +222,52 @@ impl Problem {
             orientations.append(&mut found);
         }
         (orientations, report)
+    }
+
+    /// The exact polynomials [`Problem::generic_orientation_in`] needs, computed once per
+    /// case: the primitive `R` and the first subresultant `(s11, s10)`.
+    pub(crate) fn generic_root_context(&self) -> GenericRootContext {
+        let (s11, s10) = self.system().first_subresultant();
+        GenericRootContext {
+            rz: self.resultant().to_primitive_zpoly(),
+            s11,
+            s10,
+        }
+    }
+
+    /// The exact path's generic-branch orientation at the one root `y*` of `R` in `[lo, hi]`,
+    /// reconstructed exactly as [`Problem::resultant_pipeline`] reconstructs it (the same
+    /// refinement of `y*` to `options.bits` bits and beyond, the same `x* = -s10/s11`, the same
+    /// enclosures), without isolating the other roots.
+    ///
+    /// Precondition (the caller's proof, here the float filter's): `[lo, hi]` holds exactly one
+    /// root of `R`, a simple one. Checked here: `R` changes sign between `lo` and `hi` (so the
+    /// interval holds a root) and `s11(y*) != 0` (the enclosure of `s11` excludes 0, so the
+    /// first subresultant gives `x*`). `None` when a check fails or the reconstruction does not
+    /// decide every enclosure within its budget; the caller then runs the whole exact path.
+    pub(crate) fn generic_orientation_in(
+        &self,
+        ctx: &GenericRootContext,
+        lo: &Rational,
+        hi: &Rational,
+        options: &SolveOptions,
+    ) -> Option<Orientation> {
+        if ctx.rz.sign_at(lo) * ctx.rz.sign_at(hi) >= 0 {
+            return None;
+        }
+        let root = IsolatedRoot::proved(lo.clone(), hi.clone());
+        let x_of = |yi: &RationalInterval| {
+            ctx.s10
+                .eval_interval(yi)
+                .neg()
+                .div(&ctx.s11.eval_interval(yi))
+                .map(|x| vec![x])
+        };
+        let mut found = Vec::with_capacity(1);
+        match self.reconstruct_into(&ctx.rz, &root, 1, options, &x_of, &mut found) {
+            RootKind::Orientations(1) => found.pop(),
+            _ => None,
+        }
     }
 
     /// Refines the root until every candidate `x` enclosure and the reconstruction are
