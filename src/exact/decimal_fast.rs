@@ -250,42 +250,11 @@ fn to_string(r: Rounded, d: usize) -> String {
         Rounded::Digits { negative, m, e } => {
             let mut buf = [0u8; 40];
             let start = digits_of(m, &mut buf);
-            layout_ascii(negative, &buf[start..], e, d)
+            // ASCII digits only
+            let digits = std::str::from_utf8(&buf[start..]).unwrap_or("0");
+            layout(negative, digits, e, d)
         }
     }
-}
-
-/// [`layout`] for ASCII digits given as bytes (the digits of [`digits_of`]): the same string,
-/// without validating the bytes as UTF-8 first (each is pushed as the `char` it is).
-fn layout_ascii(negative: bool, m: &[u8], e: i64, digits: usize) -> String {
-    if !(e >= -5 && e < digits as i64) {
-        // scientific notation: off the common path
-        return layout(negative, &String::from_utf8_lossy(m), e, digits);
-    }
-    let mut out = String::with_capacity(m.len() + 8);
-    if negative {
-        out.push('-');
-    }
-    let push = |out: &mut String, bytes: &[u8]| {
-        for &b in bytes {
-            out.push(char::from(b));
-        }
-    };
-    if e >= 0 {
-        let (int, frac) = m.split_at(e as usize + 1);
-        push(&mut out, int);
-        if !frac.is_empty() {
-            out.push('.');
-            push(&mut out, frac);
-        }
-    } else {
-        out.push_str("0.");
-        for _ in 0..(-e - 1) {
-            out.push('0');
-        }
-        push(&mut out, m);
-    }
-    out
 }
 
 /// `x` (a double) rounded to `digits` significant digits: exactly

@@ -19,12 +19,12 @@ pub use convert::{
     rational_to_f64_nearest,
 };
 pub(crate) use decimal::layout;
-pub(crate) use decimal_fast::{certified_significant_dd_parts, Rounded};
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, certified_significant_fast,
     decimal_of_enclosure, format_significant_f64, format_significant_fast,
 };
+pub(crate) use decimal_fast::{certified_significant_dd_parts, Rounded};
 pub use malachite::{Integer, Natural, Rational};
 
 /// The big-number backend's arithmetic, conversion and rounding traits that the rest of the

@@ -57,9 +57,9 @@ pub use frames::{
 pub use input::Symmetry;
 pub use input::{Field, InputError, InputErrorKind, InputOptions, Number, Problem, UnitStatus};
 pub use report::{
-    add_stability, count_report, solve_json, solve_report, CountCaseReport, CountInput,
-    CountReport, CountsReport, ExportReport, InputEcho, IntervalCount, OrientationReport,
-    ReportOptions, ResultantDetail, ResultantReport, SolveReport,
+    add_stability, count_report, solve_json, solve_report, solve_report_moving, CountCaseReport,
+    CountInput, CountReport, CountsReport, ExportReport, InputEcho, IntervalCount,
+    OrientationReport, ReportOptions, ResultantDetail, ResultantReport, SolveReport,
 };
 pub use solution::{
     PrintedOrientation, ProvedBy, Solution, SolvePath, SolveRequest, SolvedOrientation,

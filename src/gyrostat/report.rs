@@ -144,18 +144,24 @@ pub struct OrientationReport {
 
 impl From<&PrintedOrientation> for OrientationReport {
     fn from(o: &PrintedOrientation) -> Self {
+        OrientationReport::from(o.clone())
+    }
+}
+
+impl From<PrintedOrientation> for OrientationReport {
+    fn from(o: PrintedOrientation) -> Self {
         OrientationReport {
             branch: o.branch.as_str(),
             realises: o.realises.as_str(),
-            y: o.y.clone(),
-            x: o.x.clone(),
+            y: o.y,
+            x: o.x,
             multiplicity: o.multiplicity,
-            alpha: o.alpha.clone(),
-            beta: o.beta.clone(),
-            gamma: o.gamma.clone(),
-            k: o.k.clone(),
-            quaternion: o.quaternion.clone(),
-            residual: o.residual.clone(),
+            alpha: o.alpha,
+            beta: o.beta,
+            gamma: o.gamma,
+            k: o.k,
+            quaternion: o.quaternion,
+            residual: o.residual,
             stability: None,
             dcm: None,
             euler_deg: None,
@@ -354,6 +360,30 @@ pub fn solve_report(
             .map(OrientationReport::from)
             .collect(),
         note: notes(problem, solution),
+        conventions: Conventions::default(),
+    }
+}
+
+/// [`solve_report`], moving the printed strings out of `solution` instead of copying them (the
+/// batch modes' path): the same report, and `solution.printed` is left empty. The enclosures
+/// (`solution.orientations`), which the frame conventions and the export read, stay.
+pub fn solve_report_moving(
+    problem: &Problem,
+    solution: &mut Solution,
+    k_beta: &Rational,
+    options: &ReportOptions,
+) -> SolveReport {
+    // the notes compare the printed list with the counts: before the strings move
+    let note = notes(problem, solution);
+    let printed = std::mem::take(&mut solution.printed);
+    SolveReport {
+        id: options.id.clone(),
+        ok: true,
+        input: InputEcho::of(problem, k_beta),
+        resultant: resultant_report(problem, solution, options.resultant),
+        counts: CountsReport::from(&solution.counts),
+        orientations: printed.into_iter().map(OrientationReport::from).collect(),
+        note,
         conventions: Conventions::default(),
     }
 }

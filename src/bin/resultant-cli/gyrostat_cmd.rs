@@ -10,7 +10,7 @@ use resultant_toolkit::gyrostat::check_number_sizes;
 use resultant_toolkit::gyrostat::{
     add_stability, apply_conventions, apply_export, count_report,
     inertia::{InertiaTensor, PrincipalAxes},
-    solve_report, Branch, Circle, EulerSequence, FrameOptions, InputError, InputErrorKind,
+    solve_report_moving, Branch, Circle, EulerSequence, FrameOptions, InputError, InputErrorKind,
     InputOptions, Moments, Number, Orbit, OrbitalFrame, Problem, QuaternionOrder, ReportOptions,
     ResultantDetail, SolvePath, SolveReport, SolveRequest, SymbolicSystem, UnitStatus,
 };
@@ -388,7 +388,7 @@ pub fn solve_case_in_axes(
         resultant: settings.resultant,
         id,
     };
-    let mut report = solve_report(p, &solution, k_beta, &options);
+    let mut report = solve_report_moving(p, &mut solution, k_beta, &options);
     if settings.stability || stability {
         add_stability(&mut report, p, k_beta, settings.digits);
     }
