@@ -195,6 +195,203 @@ pub struct SolveReport {
     pub conventions: Conventions,
 }
 
+impl SolveReport {
+    /// The report as one line of compact JSON: byte for byte `serde_json::to_string(self)`
+    /// (the batch modes' output; `tests` in this module check the equality, escapes
+    /// included), written by pushes into one `String`. A string that needs no JSON escape (no
+    /// `"`, `\\`, or control character: every decimal, every name) is copied as it is; any other
+    /// string, and the optional objects (`stability`, `dcm`, `euler_deg`, `export`, the `id`),
+    /// go through `serde_json`.
+    pub fn to_json_string(&self) -> String {
+        let mut out = String::with_capacity(4096);
+        out.push('{');
+        if let Some(id) = &self.id {
+            out.push_str("\"id\":");
+            json_serde(&mut out, id);
+            out.push(',');
+        }
+        out.push_str(if self.ok {
+            "\"ok\":true"
+        } else {
+            "\"ok\":false"
+        });
+        let i = &self.input;
+        out.push_str(",\"input\":{\"J\":");
+        json_strs(&mut out, &i.j);
+        out.push_str(",\"a\":");
+        json_strs(&mut out, &i.a);
+        out.push_str(",\"b\":");
+        json_strs(&mut out, &i.b);
+        out.push_str(",\"k_beta\":");
+        json_str(&mut out, &i.k_beta);
+        out.push_str("},\"resultant\":");
+        match &self.resultant {
+            None => out.push_str("null"),
+            Some(r) => {
+                out.push_str("{\"degree\":");
+                json_usize(&mut out, r.degree);
+                if let Some(coeffs) = &r.coeffs {
+                    out.push_str(",\"coeffs\":");
+                    json_strs(&mut out, coeffs);
+                }
+                out.push_str(",\"squarefree_degree\":");
+                json_usize(&mut out, r.squarefree_degree);
+                out.push_str(",\"factor_degrees\":[");
+                for (n, d) in r.factor_degrees.iter().enumerate() {
+                    if n > 0 {
+                        out.push(',');
+                    }
+                    json_usize(&mut out, Some(*d));
+                }
+                out.push_str("]}");
+            }
+        }
+        let c = &self.counts;
+        out.push_str(",\"counts\":{\"real_roots\":");
+        json_usize(&mut out, c.real_roots);
+        out.push_str(",\"orientations_b\":");
+        json_usize(&mut out, Some(c.orientations_b));
+        out.push_str(",\"orientations_mirror\":");
+        json_usize(&mut out, Some(c.orientations_mirror));
+        out.push_str("},\"orientations\":[");
+        for (n, o) in self.orientations.iter().enumerate() {
+            if n > 0 {
+                out.push(',');
+            }
+            o.write_json(&mut out);
+        }
+        out.push(']');
+        if let Some(note) = &self.note {
+            out.push_str(",\"note\":");
+            json_str(&mut out, note);
+        }
+        let v = &self.conventions;
+        out.push_str(",\"conventions\":{\"frame\":");
+        for (key, value) in [
+            ("", v.frame),
+            ("frame_axes", v.frame_axes),
+            ("quaternion_order", v.quaternion_order),
+            ("quaternion", v.quaternion),
+            ("dcm", v.dcm),
+        ] {
+            if !key.is_empty() {
+                out.push_str(",\"");
+                out.push_str(key);
+                out.push_str("\":");
+            }
+            json_str(&mut out, value);
+        }
+        out.push_str(",\"euler\":");
+        match v.euler {
+            Some(e) => json_str(&mut out, e),
+            None => out.push_str("null"),
+        }
+        out.push_str(",\"vectors\":");
+        json_str(&mut out, v.vectors);
+        out.push_str(",\"units\":");
+        json_str(&mut out, v.units);
+        out.push_str("}}");
+        out
+    }
+}
+
+impl OrientationReport {
+    /// This orientation as compact JSON appended to `out` (see [`SolveReport::to_json_string`]).
+    fn write_json(&self, out: &mut String) {
+        out.push_str("{\"branch\":");
+        json_str(out, self.branch);
+        out.push_str(",\"realises\":");
+        json_str(out, self.realises);
+        out.push_str(",\"y\":");
+        json_opt_str(out, self.y.as_deref());
+        out.push_str(",\"x\":");
+        json_opt_str(out, self.x.as_deref());
+        out.push_str(",\"multiplicity\":");
+        json_usize(out, Some(self.multiplicity));
+        out.push_str(",\"alpha\":");
+        json_strs(out, &self.alpha);
+        out.push_str(",\"beta\":");
+        json_strs(out, &self.beta);
+        out.push_str(",\"gamma\":");
+        json_strs(out, &self.gamma);
+        out.push_str(",\"k\":");
+        json_strs(out, &self.k);
+        out.push_str(",\"quaternion\":");
+        json_strs(out, &self.quaternion);
+        out.push_str(",\"residual\":");
+        json_str(out, &self.residual);
+        if let Some(v) = &self.stability {
+            out.push_str(",\"stability\":");
+            json_serde(out, v);
+        }
+        if let Some(v) = &self.dcm {
+            out.push_str(",\"dcm\":");
+            json_serde(out, v);
+        }
+        if let Some(v) = &self.euler_deg {
+            out.push_str(",\"euler_deg\":");
+            json_serde(out, v);
+        }
+        if let Some(v) = &self.export {
+            out.push_str(",\"export\":");
+            json_serde(out, v);
+        }
+        out.push('}');
+    }
+}
+
+/// `s` as a JSON string: copied between quotes when it needs no escape (serde_json escapes
+/// exactly `"`, `\\` and the control characters below `0x20`), else serde_json's escaping.
+fn json_str(out: &mut String, s: &str) {
+    // a fold without early exit, so that the compiler vectorises the scan
+    let needs_escape = s
+        .bytes()
+        .fold(false, |any, b| any | (b < 0x20) | (b == b'"') | (b == b'\\'));
+    if !needs_escape {
+        out.push('"');
+        out.push_str(s);
+        out.push('"');
+    } else {
+        json_serde(out, s);
+    }
+}
+
+/// `null` or [`json_str`].
+fn json_opt_str(out: &mut String, s: Option<&str>) {
+    match s {
+        Some(s) => json_str(out, s),
+        None => out.push_str("null"),
+    }
+}
+
+/// A JSON array of strings.
+fn json_strs(out: &mut String, v: &[String]) {
+    out.push('[');
+    for (n, s) in v.iter().enumerate() {
+        if n > 0 {
+            out.push(',');
+        }
+        json_str(out, s);
+    }
+    out.push(']');
+}
+
+/// `null` or the decimal integer.
+fn json_usize(out: &mut String, n: Option<usize>) {
+    match n {
+        Some(n) => {
+            use std::fmt::Write;
+            let _ = write!(out, "{n}");
+        }
+        None => out.push_str("null"),
+    }
+}
+
+/// Any serialisable value, by serde_json (the rare parts of a report).
+fn json_serde<T: Serialize + ?Sized>(out: &mut String, v: &T) {
+    out.push_str(&serde_json::to_string(v).expect("a report value serialises"));
+}
+
 /// The resultant part of a report. When the float filter proved the counts it also proved that
 /// `R` has degree 8 with 8 distinct roots, so only the coefficients need the exact `R`.
 fn resultant_report(
@@ -591,6 +788,7 @@ pub struct ExportReport {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::gyrostat::SolvePath;
     use serde_json::json;
 
     /// A list that does not match the proved counts is stated in the notes (here one
@@ -617,6 +815,70 @@ mod tests {
         let short = solve_report(&p, &solution, &zero, &ReportOptions::default());
         let note = short.note.unwrap();
         assert!(note.contains("the certified counts are 2 and 2"), "{note}");
+    }
+
+    /// The hand-written JSON of a solve report is serde_json's, byte for byte: on reports of
+    /// both paths with every resultant detail, with ids of every JSON type, with the optional
+    /// orientation fields, and with strings that need escapes (quotes, backslashes, control
+    /// characters, non-ASCII).
+    #[test]
+    fn hand_written_json_is_serde_json() {
+        let p = Problem::from_numbers(
+            ["1", "2", "3"].map(Into::into),
+            ["2/7", "3/7", "6/7"].map(Into::into),
+            ["1/9", "4/9", "8/9"].map(Into::into),
+            crate::gyrostat::InputOptions::default(),
+        )
+        .unwrap();
+        let q = Problem::from_numbers(
+            ["1.5", "2", "3.25"].map(Into::into),
+            ["0.6", "0", "0.8"].map(Into::into),
+            ["0.36", "0.48", "0.8"].map(Into::into),
+            crate::gyrostat::InputOptions::default(),
+        )
+        .unwrap();
+        let zero = Rational::from(0u32);
+        let mut reports = Vec::new();
+        for problem in [&p, &q] {
+            for path in [SolvePath::Auto, SolvePath::Exact] {
+                let request = SolveRequest {
+                    path,
+                    ..SolveRequest::digits(12)
+                };
+                let solution = problem.solve(&request);
+                for (detail, id) in [
+                    (ResultantDetail::Exact, None),
+                    (ResultantDetail::Summary, Some(json!(7))),
+                    (ResultantDetail::None, Some(json!("a \"quoted\" id\n"))),
+                    (
+                        ResultantDetail::Exact,
+                        Some(json!({"k": [1.5, null, true]})),
+                    ),
+                ] {
+                    let options = ReportOptions {
+                        resultant: detail,
+                        id,
+                    };
+                    reports.push(solve_report(problem, &solution, &zero, &options));
+                }
+            }
+        }
+        let mut odd = reports[0].clone();
+        odd.note = Some("tab\there, back\\slash, \u{1} and \u{7f}, é, \"q\"".into());
+        odd.orientations[0].residual = "1e-3\r".into();
+        odd.orientations[0].y = None;
+        odd.orientations[0].stability = Some(json!({"verdict": "stable", "n": 2}));
+        odd.orientations[0].dcm = Some([0, 1, 2].map(|i| [0, 1, 2].map(|j| format!("{i}{j}"))));
+        odd.orientations[0].euler_deg = Some([Some("1.5".into()), None, Some("-2".into())]);
+        odd.conventions.euler = Some("zyx");
+        reports.push(odd);
+        let mut failed = reports[1].clone();
+        failed.ok = false;
+        failed.orientations.clear();
+        reports.push(failed);
+        for r in &reports {
+            assert_eq!(r.to_json_string(), serde_json::to_string(r).unwrap());
+        }
     }
 
     /// `count --format json`'s contract (`docs/cli.md`): the keys in this order, `note` only

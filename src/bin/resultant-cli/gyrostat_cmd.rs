@@ -678,9 +678,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
                     Some(case.id.clone()),
                     case.stability,
                 );
-                serde_json::to_string(&report).unwrap_or_else(|e| {
-                json!({"id": case.id, "ok": false, "error": {"kind": "internal", "field": null, "message": e.to_string()}}).to_string()
-            })
+                report.to_json_string()
             },
             normalize,
         );
