@@ -54,13 +54,35 @@ pub struct InputEcho {
 impl InputEcho {
     /// The exact values of `problem`'s vectors and of `k_beta`.
     pub fn of(problem: &Problem, k_beta: &Rational) -> Self {
-        let s = |v: &[Rational; 3]| [0, 1, 2].map(|i| v[i].to_string());
+        let s = |v: &[Rational; 3]| [0, 1, 2].map(|i| rational_string(&v[i]));
         InputEcho {
             j: s(problem.moments()),
             a: s(problem.a()),
             b: s(problem.b()),
-            k_beta: k_beta.to_string(),
+            k_beta: rational_string(k_beta),
         }
+    }
+}
+
+/// `q.to_string()` (`"-3/8"`, `"5"`), through `u64` formatting when the numerator and the
+/// denominator fit (every `f64` input does), else malachite's.
+fn rational_string(q: &Rational) -> String {
+    use std::fmt::Write;
+    let (n, d) = (q.numerator_ref(), q.denominator_ref());
+    match (u64::try_from(n), u64::try_from(d)) {
+        (Ok(n), Ok(d)) => {
+            let mut out = String::with_capacity(42);
+            if *q < 0u32 {
+                out.push('-');
+            }
+            let _ = if d == 1 {
+                write!(out, "{n}")
+            } else {
+                write!(out, "{n}/{d}")
+            };
+            out
+        }
+        _ => q.to_string(),
     }
 }
 
@@ -344,9 +366,9 @@ impl OrientationReport {
 /// exactly `"`, `\\` and the control characters below `0x20`), else serde_json's escaping.
 fn json_str(out: &mut String, s: &str) {
     // a fold without early exit, so that the compiler vectorises the scan
-    let needs_escape = s
-        .bytes()
-        .fold(false, |any, b| any | (b < 0x20) | (b == b'"') | (b == b'\\'));
+    let needs_escape = s.bytes().fold(false, |any, b| {
+        any | (b < 0x20) | (b == b'"') | (b == b'\\')
+    });
     if !needs_escape {
         out.push('"');
         out.push_str(s);
@@ -878,6 +900,36 @@ mod tests {
         reports.push(failed);
         for r in &reports {
             assert_eq!(r.to_json_string(), serde_json::to_string(r).unwrap());
+        }
+    }
+
+    /// The fast decimal strings of the input echo are malachite's.
+    #[test]
+    fn rational_strings_are_malachites() {
+        let mut cases: Vec<Rational> = [
+            "0",
+            "1",
+            "-1",
+            "3/8",
+            "-3/8",
+            "5831166535088947/4503599627370496",
+        ]
+        .iter()
+        .map(|s| crate::exact::parse_number(s).unwrap())
+        .collect();
+        let big = Rational::from(u64::MAX);
+        cases.extend([
+            big.clone(),
+            -big.clone(),
+            &big + Rational::from(1u32),
+            Rational::from(1u32) / &big,
+            Rational::from(-1i32) / (&big + Rational::from(1u32)),
+        ]);
+        for x in [0.1f64, -2.5e-300, 1e300, 7.0, -0.0] {
+            cases.push(crate::exact::f64_exact(x).unwrap());
+        }
+        for q in &cases {
+            assert_eq!(rational_string(q), q.to_string());
         }
     }
 

@@ -291,12 +291,15 @@ impl Problem {
     /// ```
     pub fn solve(&self, request: &SolveRequest) -> Solution {
         let digits = request.digits.max(1);
+        let printer = Printer::new(self);
         let declined = match request.path {
             SolvePath::Exact => None,
             SolvePath::Auto => match filtered_solution(self, &request.k_beta) {
                 Ok((counts, list)) => {
-                    let printed: Option<Vec<PrintedOrientation>> =
-                        list.iter().map(|o| print_float(self, o, digits)).collect();
+                    let printed: Option<Vec<PrintedOrientation>> = list
+                        .iter()
+                        .map(|o| print_float(&printer, o, digits))
+                        .collect();
                     if let Some(printed) = printed {
                         return Solution {
                             counts,
@@ -313,7 +316,7 @@ impl Problem {
                     // orientation, the double-double tier, else the exact reconstruction of
                     // that orientation's root alone; the counts stay the filter's proof
                     if let Some((orientations, printed)) =
-                        per_orientation(self, &request.k_beta, &list, digits)
+                        per_orientation(&printer, &request.k_beta, &list, digits)
                     {
                         return Solution {
                             counts,
@@ -368,25 +371,26 @@ impl Problem {
 /// the true value whatever enclosure certified it, and the residual depends on the strings
 /// only.
 fn per_orientation(
-    p: &Problem,
+    printer: &Printer<'_>,
     k_beta: &Rational,
     list: &[FloatOrientation],
     digits: usize,
 ) -> Option<(Vec<SolvedOrientation>, Vec<PrintedOrientation>)> {
+    let p = printer.problem;
     let precise = precise_orientations_from(p, k_beta, list).ok();
     let mut context = None;
     let mut orientations = Vec::with_capacity(list.len());
     let mut printed = Vec::with_capacity(list.len());
     for (i, o) in list.iter().enumerate() {
         if let Some(pr) = precise.as_ref().map(|v| &v[i]) {
-            if let Some(text) = print_precise(p, pr, digits) {
+            if let Some(text) = print_precise(printer, pr, digits) {
                 orientations.push(SolvedOrientation::Precise(pr.clone()));
                 printed.push(text);
                 continue;
             }
         }
         let context = context.get_or_insert_with(|| p.generic_root_context());
-        let (exact, text) = exact_one(p, context, o, k_beta, digits)?;
+        let (exact, text) = exact_one(printer, context, o, k_beta, digits)?;
         orientations.push(SolvedOrientation::Exact(exact));
         printed.push(text);
     }
@@ -400,7 +404,7 @@ fn per_orientation(
 /// (or the reconstruction fails, or its pointing disagrees with the filter's: never expected,
 /// and then the whole exact path decides).
 fn exact_one(
-    p: &Problem,
+    printer: &Printer<'_>,
     context: &GenericRootContext,
     o: &FloatOrientation,
     k_beta: &Rational,
@@ -411,11 +415,13 @@ fn exact_one(
     let mut options = SolveOptions::for_digits(digits);
     options.k_beta = k_beta.clone();
     for _ in 0..=EXACT_REFINEMENTS {
-        let exact = p.generic_orientation_in(context, &lo, &hi, &options)?;
+        let exact = printer
+            .problem
+            .generic_orientation_in(context, &lo, &hi, &options)?;
         if exact.realises != o.realises {
             return None;
         }
-        let text = print_exact(p, &exact, digits);
+        let text = print_exact(printer, &exact, digits);
         if text.certified {
             return Some((exact, text));
         }
@@ -436,13 +442,16 @@ fn exact_orientations(
     bool,
     Vec<RootOfR>,
 ) {
+    let printer = Printer::new(p);
     let mut options = SolveOptions::for_digits(digits);
     options.k_beta = k_beta.clone();
     let mut refinements = 0;
     loop {
         let (list, continuum, roots) = p.orientations_and_roots(&options);
-        let printed: Vec<PrintedOrientation> =
-            list.iter().map(|o| print_exact(p, o, digits)).collect();
+        let printed: Vec<PrintedOrientation> = list
+            .iter()
+            .map(|o| print_exact(&printer, o, digits))
+            .collect();
         if printed.iter().all(|o| o.certified) || refinements == EXACT_REFINEMENTS {
             let spurious = roots
                 .into_iter()
@@ -456,12 +465,47 @@ fn exact_orientations(
     }
 }
 
+/// What printing the orientations of one case needs besides the enclosures: the problem, and
+/// (computed once, on first use) the double-double enclosures of its moments and of `a`, `b`
+/// for the residual's bound.
+struct Printer<'a> {
+    problem: &'a Problem,
+    inputs: std::cell::OnceCell<Option<[[Dd; 3]; 3]>>,
+}
+
+impl<'a> Printer<'a> {
+    fn new(problem: &'a Problem) -> Self {
+        Printer {
+            problem,
+            inputs: std::cell::OnceCell::new(),
+        }
+    }
+
+    /// `[J, a, b]` enclosed in double-double ([`Dd::from_rational`]), `None` if some value is
+    /// beyond its range.
+    fn inputs(&self) -> Option<&[[Dd; 3]; 3]> {
+        self.inputs
+            .get_or_init(|| {
+                let three = |v: &[Rational; 3]| -> Option<[Dd; 3]> {
+                    Some([
+                        Dd::from_rational(&v[0])?,
+                        Dd::from_rational(&v[1])?,
+                        Dd::from_rational(&v[2])?,
+                    ])
+                };
+                let p = self.problem;
+                Some([three(p.moments())?, three(p.a())?, three(p.b())?])
+            })
+            .as_ref()
+    }
+}
+
 /// A generic-branch orientation of the filter (`f64` or double-double enclosures of type `T`)
 /// printed with `one`, the certified rounding of one enclosure, or `None` if some value does
 /// not certify its rounding.
 #[allow(clippy::too_many_arguments)]
 fn print_generic<T>(
-    p: &Problem,
+    p: &Printer<'_>,
     realises: Realises,
     y: &T,
     x: &T,
@@ -498,7 +542,7 @@ fn print_generic<T>(
 
 /// The filter's orientation printed, or `None` if some value's `f64` enclosure does not
 /// certify its rounding.
-fn print_float(p: &Problem, o: &FloatOrientation, digits: usize) -> Option<PrintedOrientation> {
+fn print_float(p: &Printer<'_>, o: &FloatOrientation, digits: usize) -> Option<PrintedOrientation> {
     let frame = [&o.alpha, &o.beta, &o.gamma, &o.k];
     print_generic(
         p,
@@ -514,7 +558,11 @@ fn print_float(p: &Problem, o: &FloatOrientation, digits: usize) -> Option<Print
 
 /// The double-double tier's orientation printed, or `None` if some value's enclosure does not
 /// certify its rounding.
-fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<PrintedOrientation> {
+fn print_precise(
+    p: &Printer<'_>,
+    o: &PreciseOrientation,
+    digits: usize,
+) -> Option<PrintedOrientation> {
     let frame = [&o.alpha, &o.beta, &o.gamma, &o.k];
     print_generic(
         p,
@@ -530,7 +578,7 @@ fn print_precise(p: &Problem, o: &PreciseOrientation, digits: usize) -> Option<P
 
 /// The exact path's orientation printed; a value whose enclosure does not decide its rounding
 /// is printed from the midpoint and the result is marked uncertified.
-fn print_exact(p: &Problem, o: &Orientation, digits: usize) -> PrintedOrientation {
+fn print_exact(p: &Printer<'_>, o: &Orientation, digits: usize) -> PrintedOrientation {
     let mut certified = true;
     let mut show = |iv: &RationalInterval| -> String {
         certified_significant(&iv.lo, &iv.hi, digits).unwrap_or_else(|| {
@@ -575,7 +623,7 @@ const DD_RESIDUAL_DIGITS: usize = 28;
 /// `gamma`, `k` in this order), whose double-double images are then those of the strings
 /// without reading them back ([`dd_of_rounded`] equals [`dd_of_decimal`] of the layout).
 fn printed_residual(
-    p: &Problem,
+    p: &Printer<'_>,
     alpha: &[String; 3],
     gamma: &[String; 3],
     k: &[String; 3],
@@ -591,7 +639,9 @@ fn printed_residual(
             Some([one(0)?, one(1)?, one(2)?])
         };
         let bound = match (images(0, alpha), images(1, gamma), images(2, k)) {
-            (Some(al), Some(ga), Some(kk)) => dd_residual_bound(p, &al, &ga, &kk),
+            (Some(al), Some(ga), Some(kk)) => p
+                .inputs()
+                .and_then(|[j, a, b]| dd_residual_bound(j, a, b, &al, &ga, &kk)),
             _ => None,
         };
         if let Some(u) = bound {
@@ -602,6 +652,7 @@ fn printed_residual(
     }
     let value = |s: &String| parse_number(s).expect("a printed decimal parses");
     let vec = |v: &[String; 3]| [value(&v[0]), value(&v[1]), value(&v[2])];
+    let p = p.problem;
     format_up_3(&max_residual(
         p.moments(),
         p.a(),
@@ -695,10 +746,16 @@ fn dd_of_decimal(s: &str) -> Option<Dd> {
 /// `-+ m 10^scale` (`m < 10^31`) as a double-double enclosure of its exact value: the one
 /// computation behind [`dd_of_decimal`] and [`dd_of_rounded`], so both give the same bits.
 fn dd_of_digits(negative: bool, m: u128, scale: i32) -> Option<Dd> {
-    // m < 10^31 < 2^106: hi is m rounded to a double, and m - hi (below 2^53) is exact
-    let hi = m as f64;
-    let lo = (m as i128 - hi as i128) as f64;
-    let mut v = Dd::exact_sum(hi, lo);
+    let mut v = if m < 1 << 53 {
+        // exactly a double: the general split below gives the same (m, 0), without the
+        // 128-bit conversions
+        Dd::exact_sum(m as u64 as f64, 0.0)
+    } else {
+        // m < 10^31 < 2^106: hi is m rounded to a double, and m - hi (below 2^53) is exact
+        let hi = m as f64;
+        let lo = (m as i128 - hi as i128) as f64;
+        Dd::exact_sum(hi, lo)
+    };
     if scale != 0 {
         v = v * power_of_ten(scale)?;
     }
@@ -747,18 +804,18 @@ fn power_of_ten(n: i32) -> Option<Dd> {
 
 /// A rigorous upper bound (a double) on the largest residual of the eight equations at the
 /// printed values (as [`max_residual`] defines them), given as the double-double enclosures
-/// `al`, `ga`, `kk` of their exact values (of `alpha`, `gamma`, `k`), by double-double
-/// interval arithmetic; `None` if some input is not available in double-double.
-fn dd_residual_bound(p: &Problem, al: &[Dd; 3], ga: &[Dd; 3], kk: &[Dd; 3]) -> Option<f64> {
-    let three_q = |v: &[Rational; 3]| -> Option<[Dd; 3]> {
-        Some([
-            Dd::from_rational(&v[0])?,
-            Dd::from_rational(&v[1])?,
-            Dd::from_rational(&v[2])?,
-        ])
-    };
-    let (al, ga, kk) = (*al, *ga, *kk);
-    let (j, a, b) = (three_q(p.moments())?, three_q(p.a())?, three_q(p.b())?);
+/// `al`, `ga`, `kk` of their exact values (of `alpha`, `gamma`, `k`), with the moments `j`
+/// and the vectors `a`, `b` enclosed the same way ([`Printer::inputs`]), by double-double
+/// interval arithmetic; `None` if a division is not decided.
+fn dd_residual_bound(
+    j: &[Dd; 3],
+    a: &[Dd; 3],
+    b: &[Dd; 3],
+    al: &[Dd; 3],
+    ga: &[Dd; 3],
+    kk: &[Dd; 3],
+) -> Option<f64> {
+    let (j, a, b, al, ga, kk) = (*j, *a, *b, *al, *ga, *kk);
     let dot = |u: &[Dd; 3], v: &[Dd; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let jdot =
         |u: &[Dd; 3], v: &[Dd; 3]| j[0] * u[0] * v[0] + j[1] * u[1] * v[1] + j[2] * u[2] * v[2];
@@ -790,6 +847,177 @@ fn dd_residual_bound(p: &Problem, al: &[Dd; 3], ga: &[Dd; 3], kk: &[Dd; 3]) -> O
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `float53` lines of `benches/peers` (seed 20261213) with a small component of `b`, where
+    /// the double-double tier cannot certify every value at 15 digits.
+    const HARD: [([&str; 3], [&str; 3], [&str; 3]); 6] = [
+        (
+            ["4.132447088671196", "8.281838182716442", "9.93414783143629"],
+            [
+                "-0.4970082167118982",
+                "0.7178462285055617",
+                "-0.4875239735040725",
+            ],
+            [
+                "0.0001826813219331966",
+                "0.8656469243396068",
+                "0.5006549400624284",
+            ],
+        ),
+        (
+            ["5.965265887730517", "6.19109677921993", "7.176831199135966"],
+            [
+                "0.2329696975585484",
+                "-0.7657693443169228",
+                "-0.5994350935037993",
+            ],
+            [
+                "0.006060204556431012",
+                "-0.9922454686538102",
+                "-0.12414589746227839",
+            ],
+        ),
+        (
+            ["4.34567116735547", "4.389059363000457", "8.186990532836226"],
+            [
+                "0.6744085336390078",
+                "0.5571155573555511",
+                "-0.4845568960476129",
+            ],
+            [
+                "-0.004568497897530227",
+                "-0.9932164678442031",
+                "0.11619026133908666",
+            ],
+        ),
+        (
+            [
+                "1.4201699926233595",
+                "1.4213901188561897",
+                "7.820396671046421",
+            ],
+            [
+                "0.5907182354269899",
+                "0.6886700791442518",
+                "0.4204586643482013",
+            ],
+            [
+                "-0.9031458951306637",
+                "-0.29206515794220894",
+                "0.31468307171633",
+            ],
+        ),
+        (
+            [
+                "2.3885582573253554",
+                "2.5251534037546897",
+                "8.453338939576525",
+            ],
+            [
+                "0.1586530774200587",
+                "-0.9870580784838578",
+                "-0.023357027312974094",
+            ],
+            [
+                "0.05571460697949952",
+                "0.0007546755960425991",
+                "-0.9984464497577548",
+            ],
+        ),
+        (
+            [
+                "2.0756597262780394",
+                "3.358676924229742",
+                "5.6786769398939665",
+            ],
+            [
+                "-0.8095872950452502",
+                "0.5714613950194675",
+                "-0.13416514340065855",
+            ],
+            [
+                "0.9999248066124015",
+                "-0.001727553244909006",
+                "0.012140703477874486",
+            ],
+        ),
+    ];
+
+    fn problem(j: [&str; 3], a: [&str; 3], b: [&str; 3]) -> Problem {
+        Problem::from_numbers(
+            j.map(Into::into),
+            a.map(Into::into),
+            b.map(Into::into),
+            super::super::InputOptions::default(),
+        )
+        .unwrap()
+    }
+
+    /// The per-orientation exact fallback is the exact path's twin: for every orientation the
+    /// filter encloses, the exact reconstruction of its root alone (from the filter's interval)
+    /// prints the strings the whole exact path prints, at 6, 15 and 20 digits, on the hard
+    /// lines and on short rational inputs.
+    #[test]
+    fn the_per_orientation_fallback_is_the_exact_paths_twin() {
+        let mut cases: Vec<Problem> = HARD.iter().map(|&(j, a, b)| problem(j, a, b)).collect();
+        cases.push(problem(
+            ["1", "2", "3"],
+            ["2/7", "3/7", "6/7"],
+            ["1/9", "4/9", "8/9"],
+        ));
+        cases.push(problem(
+            ["1.5", "2", "3.25"],
+            ["0.6", "0", "0.8"],
+            ["0.36", "0.48", "0.8"],
+        ));
+        let zero = Rational::from(0u32);
+        let mut compared = 0;
+        for p in &cases {
+            let Ok((_, list)) = filtered_solution(p, &zero) else {
+                continue;
+            };
+            let printer = Printer::new(p);
+            let context = p.generic_root_context();
+            for digits in [6, 15, 20] {
+                let (_, exact, _, _) = exact_orientations(p, &zero, digits);
+                assert_eq!(list.len(), exact.len());
+                for (o, e) in list.iter().zip(&exact) {
+                    let (_, text) = exact_one(&printer, &context, o, &zero, digits)
+                        .expect("the fallback certifies where the exact path does");
+                    assert!(e.certified);
+                    assert_eq!(&text, e);
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared >= 60, "{compared}");
+    }
+
+    /// On the hard lines `solve` takes the per-orientation fallback (some orientation comes
+    /// from the exact path, the counts from the filter) and prints what the exact path prints.
+    #[test]
+    fn solve_falls_back_orientation_by_orientation() {
+        let mut fallbacks = 0;
+        for &(j, a, b) in &HARD {
+            let p = problem(j, a, b);
+            let fast = p.solve(&SolveRequest::digits(15));
+            let exact = p.solve(&SolveRequest {
+                path: SolvePath::Exact,
+                ..SolveRequest::digits(15)
+            });
+            assert_eq!(fast.printed, exact.printed);
+            assert_eq!(fast.counts, exact.counts);
+            let from_exact = fast
+                .orientations
+                .iter()
+                .filter(|o| matches!(o, SolvedOrientation::Exact(_)))
+                .count();
+            if fast.proved_by == ProvedBy::Filter && from_exact > 0 {
+                fallbacks += 1;
+            }
+        }
+        assert!(fallbacks >= 1, "no hard line took the fallback");
+    }
 
     /// The fast rounding up agrees with the exact one on doubles of every magnitude, on
     /// 3-digit decimals themselves and next to them, and at the carries (9.995 -> 10.0).
