@@ -1048,6 +1048,35 @@ mod tests {
         }
     }
 
+    /// The residual's image of a decimal taken from its digits is, bit for bit, the image of
+    /// the printed string read back, at every layout (fixed, leading zeros, scientific, zero).
+    #[test]
+    fn images_from_digits_are_the_images_of_the_strings() {
+        let mut x = 1.234_567_891_234_5e-9;
+        let mut checked = 0;
+        for i in 0..600 {
+            let v = if i % 3 == 0 { -x } else { x };
+            for digits in [1, 6, 12, 15, 20, 25, 28] {
+                let enclosure = Dd::exact(v) * Dd::exact(1.0 + 1e-3 * f64::from(i % 7));
+                if let Some((s, Some(r))) = certified_significant_dd_parts(&enclosure, digits) {
+                    let (a, b) = (dd_of_rounded(r, digits), dd_of_decimal(&s));
+                    assert_eq!(
+                        a.map(|d| (d.hi(), d.lo(), d.radius())),
+                        b.map(|d| (d.hi(), d.lo(), d.radius())),
+                        "{s}"
+                    );
+                    checked += 1;
+                }
+            }
+            x *= 1.173;
+        }
+        let zero = certified_significant_dd_parts(&Dd::ZERO, 15).unwrap();
+        assert_eq!(zero.0, "0");
+        let z = dd_of_rounded(zero.1.unwrap(), 15).unwrap();
+        assert_eq!((z.hi(), z.lo()), (0.0, 0.0));
+        assert!(checked > 3000, "{checked}");
+    }
+
     /// A printed decimal is enclosed exactly by its double-double image.
     #[test]
     fn decimals_become_enclosures_of_their_exact_value() {
