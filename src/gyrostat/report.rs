@@ -221,7 +221,7 @@ impl SolveReport {
     /// The report as one line of compact JSON: byte for byte `serde_json::to_string(self)`
     /// (the batch modes' output; `tests` in this module check the equality, escapes
     /// included), written by pushes into one `String`. A string that needs no JSON escape (no
-    /// `"`, `\\`, or control character: every decimal, every name) is copied as it is; any other
+    /// `"`, `\`, or control character: every decimal, every name) is copied as it is; any other
     /// string, and the optional objects (`stability`, `dcm`, `euler_deg`, `export`, the `id`),
     /// go through `serde_json`.
     pub fn to_json_string(&self) -> String {
@@ -363,7 +363,7 @@ impl OrientationReport {
 }
 
 /// `s` as a JSON string: copied between quotes when it needs no escape (serde_json escapes
-/// exactly `"`, `\\` and the control characters below `0x20`), else serde_json's escaping.
+/// exactly `"`, `\` and the control characters below `0x20`), else serde_json's escaping.
 fn json_str(out: &mut String, s: &str) {
     // a fold without early exit, so that the compiler vectorises the scan
     let needs_escape = s.bytes().fold(false, |any, b| {

@@ -11,12 +11,18 @@
 //! 2. If every value of every orientation certifies its rounding to the requested digits from
 //!    its `f64` enclosure, that is the answer.
 //! 3. Otherwise the filter's double-double tier ([`precise_orientations_from`]) encloses the
-//!    same orientations to about 30 digits; if those enclosures certify every value, that is
-//!    the answer (15 digits are certified this way for nearly every floating-point instance).
-//! 4. Otherwise the orientations are recomputed on the exact path (the counts stay the
-//!    filter's proof), refining the root enclosures up to three times until every printed value
-//!    is certified.
-//! 5. When the filter declines, the exact path answers everything: counts
+//!    same orientations to about 30 digits, and each orientation whose enclosures certify
+//!    every value is printed from them (15 digits are certified this way for nearly every
+//!    orientation of floating-point instances).
+//! 4. An orientation the double-double tier cannot print (or every orientation, when the tier
+//!    declines) is reconstructed on the exact path alone: the filter's certified isolating
+//!    interval of its root of `R` is refined by exact bisection and the orientation rebuilt
+//!    exactly as the resultant pipeline builds it (`Problem::generic_orientation_in`), with up
+//!    to three doublings of the bits until every value is certified; the other roots are
+//!    never isolated. The counts stay the filter's proof.
+//! 5. If that still leaves a value uncertified (never seen), the whole instance is recomputed
+//!    on the exact path, refining the root enclosures up to three times.
+//! 6. When the filter declines, the exact path answers everything: counts
 //!    ([`Problem::counts_exact`]) and orientations with their spurious roots from one run of
 //!    the resultant pipeline ([`Problem::orientations_and_roots`]).
 //!
