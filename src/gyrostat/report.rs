@@ -426,13 +426,8 @@ fn resultant_report(
     }
     let unit = p.is_exactly_unit();
     if solution.proved_by == ProvedBy::Filter {
-        let coeffs = (detail == ResultantDetail::Exact).then(|| {
-            p.resultant()
-                .coeffs()
-                .iter()
-                .map(|c| c.to_string())
-                .collect()
-        });
+        let coeffs = (detail == ResultantDetail::Exact)
+            .then(|| super::system::resultant_coefficient_strings(p));
         return Some(ResultantReport {
             degree: Some(8),
             coeffs,

@@ -14,7 +14,9 @@
 
 use super::input::Problem;
 use crate::exact::traits::ExactFrom;
-use crate::exact::traits::{AddMulAssign, Lcm, SubMulAssign};
+use crate::exact::traits::{
+    AddMulAssign, DivExact, Gcd, IsPowerOf2, Lcm, SubMulAssign, UnsignedAbs,
+};
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, UPoly, ZPoly};
 use crate::resultant::first_subresultant_quadratics;
@@ -148,9 +150,11 @@ pub(crate) struct IntegerSystem {
     pub(crate) f1: [ZPoly; 3],
     /// `[C2, B2, A2]` in `Z[y]`.
     pub(crate) f2: [ZPoly; 3],
-    /// `D^8 s^4 > 0`.
-    #[cfg(test)]
-    pub(crate) scale: Integer,
+    /// `D^8 s^4 >= 0` (zero only when `J1 = J3`, where `x = s X` degenerates).
+    pub(crate) scale: Natural,
+    /// The odd part of `|s|` when `D` is a power of two and it fits a `u64` (then the odd part
+    /// of the scale is its fourth power): the reduction's gcd in machine words.
+    odd_s_word: Option<u64>,
 }
 
 /// `p q - r s` in `Z[y]` with fused multiply-adds into one buffer (zero terms skipped).
@@ -261,8 +265,19 @@ impl IntegerSystem {
         IntegerSystem {
             f1: [c1p, b1p, a1p],
             f2: [c2p, b2p, a2p],
-            #[cfg(test)]
-            scale: crate::exact::traits::Pow::pow(Integer::from(d), 8) * ((&s * &s) * (&s * &s)),
+            odd_s_word: {
+                let sa = (&s).unsigned_abs();
+                let odd = &sa >> sa.trailing_zeros().unwrap_or(0);
+                if d.is_power_of_2() {
+                    u64::try_from(&odd).ok()
+                } else {
+                    None
+                }
+            },
+            scale: {
+                let s2 = (&s * &s).unsigned_abs();
+                crate::exact::traits::Pow::pow(d, 8) * (&s2 * &s2)
+            },
         }
     }
 
@@ -288,9 +303,114 @@ impl IntegerSystem {
     #[cfg(test)]
     /// `R` itself: `Res_X / (D^8 s^4)`, exact.
     pub(crate) fn rational_resultant(&self) -> QPoly {
-        let sc = Rational::from(self.scale.clone());
+        let sc = Rational::from(Integer::from(self.scale.clone()));
         self.resultant().map(|c| Rational::from(c.clone()) / &sc)
     }
+
+    /// The coefficients of `R = Res_X / (D^8 s^4)`, lowest degree first, each as a reduced
+    /// fraction `(numerator, denominator)` with `denominator > 0` and
+    /// `gcd(numerator, denominator) = 1` (`(0, 1)` for a zero coefficient); `None` when
+    /// `J1 = J3` (`s = 0`).
+    ///
+    /// The gcd with the known denominator splits off the power of two first:
+    /// `gcd(c, 2^e o) = 2^min(e, v2(c)) gcd(c / 2^v2(c), o)` for odd `o`, which for binary
+    /// floats (`D` a power of two) leaves only `gcd(., odd(s)^4)` against a short number.
+    pub(crate) fn resultant_fractions(&self) -> Option<Vec<(Integer, Natural)>> {
+        if self.scale == 0u32 {
+            return None;
+        }
+        let e = self.scale.trailing_zeros().unwrap_or(0);
+        let odd = &self.scale >> e;
+        let one = Natural::from(1u32);
+        let r = closed_form_z(&self.f1, &self.f2).0;
+        let out = r
+            .into_coeffs()
+            .into_iter()
+            .map(|c| {
+                if c == 0 {
+                    return (c, one.clone());
+                }
+                let neg = c < 0;
+                let a = c.unsigned_abs();
+                let t = a.trailing_zeros().unwrap_or(0);
+                let k = t.min(e);
+                let (n, g) = match self.odd_s_word {
+                    Some(w) => {
+                        // gcd(c', o^4) for odd c' = c / 2^t and a word o: the i-th round takes
+                        // h = gcd(c', o) and divides it out of c', so after i rounds the
+                        // factor of each prime p is p^min(v_p(c'), i v_p(o)); four rounds give
+                        // gcd(c', o^4), and a round with h = 1 ends the loop early.
+                        let mut rest = &a >> t;
+                        let mut g = one.clone();
+                        for _ in 0..4 {
+                            let r = u64::try_from(&(&rest % Natural::from(w))).unwrap_or(0);
+                            let h = gcd_u64(r, w);
+                            if h == 1 {
+                                break;
+                            }
+                            let hn = Natural::from(h);
+                            rest = rest.div_exact(&hn);
+                            g *= hn;
+                        }
+                        (rest << (t - k), g)
+                    }
+                    None => {
+                        let g = if odd == 1u32 {
+                            one.clone()
+                        } else {
+                            (&a >> t).gcd(&odd)
+                        };
+                        ((a >> k).div_exact(&g), g)
+                    }
+                };
+                let d = (&self.scale >> k).div_exact(g);
+                let n = Integer::from(n);
+                (if neg { -n } else { n }, d)
+            })
+            .collect();
+        Some(out)
+    }
+}
+
+/// `gcd(a, b)` of machine words (`gcd(0, b) = b`).
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    while a != 0 {
+        (a, b) = (b % a, a);
+    }
+    b
+}
+
+/// `R`'s coefficients as the decimal strings of the reduced rationals, lowest degree first,
+/// exactly `Rational::to_string` of [`Problem::resultant`]'s coefficients (`n`, `-n`, `n/d`,
+/// `-n/d`), from the integer system's fractions ([`IntegerSystem::resultant_fractions`]); a
+/// denominator equal to the previous coefficient's is converted once.
+pub(crate) fn resultant_coefficient_strings(p: &Problem) -> Vec<String> {
+    let Some(fr) = IntegerSystem::new(p).resultant_fractions() else {
+        return p
+            .resultant()
+            .coeffs()
+            .iter()
+            .map(|c| c.to_string())
+            .collect();
+    };
+    let mut prev: Option<(Natural, String)> = None;
+    fr.into_iter()
+        .map(|(n, d)| {
+            let mut s = n.to_string();
+            if d != 1u32 {
+                s.push('/');
+                match &prev {
+                    Some((pd, ps)) if *pd == d => s.push_str(ps),
+                    _ => {
+                        let ds = d.to_string();
+                        s.push_str(&ds);
+                        prev = Some((d, ds));
+                    }
+                }
+            }
+            s
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -353,5 +473,54 @@ mod tests {
             assert_eq!(z11.primitive_part(), s11.to_primitive_zpoly());
             assert_eq!(z10.primitive_part(), s10.to_primitive_zpoly());
         }
+    }
+
+    #[test]
+    fn coefficient_strings_are_the_reduced_rationals() {
+        // moments with s = J3 - J1 of odd parts 1, 3^5, 3^4 5^3 7 and 3^41 > 2^64 (the word
+        // and the big-number gcd), binary-double and decimal vectors (D a power of two or not)
+        let f = crate::gyrostat::Number::Float;
+        let mut seen_word = [false; 2];
+        let mut seen_nontrivial = false;
+        let big = (crate::exact::traits::Pow::pow(Integer::from(3u32), 41) + Integer::from(1))
+            .to_string();
+        for j3 in ["9", "244", "70001", "31", big.as_str()] {
+            for (k, (x, y)) in [(0.3f64, -0.5f64), (0.6, 0.25), (-0.125, 0.75)]
+                .into_iter()
+                .enumerate()
+            {
+                let n = (x * x + y * y).sqrt();
+                let a = [f(x / n * 0.8), f(y / n * 0.8), f(0.6)];
+                let (c0, c1) = (0.6f64 - 0.1 * k as f64, -0.2f64);
+                let c2 = (1.0 - c0 * c0 - c1 * c1).sqrt();
+                let b = [f(c0), f(c1), f(c2)];
+                let exact_a = ["2/7", "3/7", "6/7"].map(Into::into);
+                for (a, b) in [(a, b.clone()), (exact_a, b)] {
+                    let p = Problem::from_numbers(
+                        ["1", "4", j3].map(Into::into),
+                        a,
+                        b,
+                        InputOptions::default(),
+                    )
+                    .unwrap();
+                    let sys = IntegerSystem::new(&p);
+                    seen_word[usize::from(sys.odd_s_word.is_some())] = true;
+                    let r = p.resultant();
+                    let want: Vec<String> = r.coeffs().iter().map(|c| c.to_string()).collect();
+                    assert_eq!(resultant_coefficient_strings(&p), want, "J3 = {j3}");
+                    for ((n, d), c) in sys.resultant_fractions().unwrap().iter().zip(r.coeffs()) {
+                        let num = Integer::from(c.numerator_ref().clone());
+                        assert_eq!(*n, if *c < 0 { -num } else { num });
+                        assert_eq!(d, c.denominator_ref());
+                        // the reduction removed some odd factor of s^4 (not only powers of 2)
+                        let full = &sys.scale >> sys.scale.trailing_zeros().unwrap_or(0);
+                        let left = d >> d.trailing_zeros().unwrap_or(0);
+                        seen_nontrivial |= *n != 0 && left != full;
+                    }
+                }
+            }
+        }
+        assert_eq!(seen_word, [true, true]);
+        assert!(seen_nontrivial);
     }
 }
