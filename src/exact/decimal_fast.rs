@@ -116,9 +116,10 @@ fn exponent_estimate(x: f64) -> i64 {
     }
 }
 
-/// The common rounding of every point of an enclosure.
+/// The common rounding of every point of an enclosure (also the digits of a certified decimal
+/// that [`certified_significant_dd_parts`] returns).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Rounded {
+pub(crate) enum Rounded {
     /// The exact zero.
     Zero,
     /// `-+ m 10^(e-d+1)`, `10^(d-1) <= m < 10^d`.
@@ -323,11 +324,22 @@ pub fn certified_significant_f64(lo: f64, hi: f64, digits: usize) -> Option<Stri
 /// assert_eq!(certified_significant_dd(&third, 25).unwrap(), "0.3333333333333333333333333");
 /// ```
 pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
+    certified_significant_dd_parts(x, digits).map(|(s, _)| s)
+}
+
+/// [`certified_significant_dd`], with the rounding's digits when the double-double arithmetic
+/// proved it (`None` in the second place when the exact formatter decided): the string is the
+/// layout of those digits, so a caller can take the printed value from them without reading
+/// the string back.
+pub(crate) fn certified_significant_dd_parts(
+    x: &Dd,
+    digits: usize,
+) -> Option<(String, Option<Rounded>)> {
     let d = digits.max(1);
     let r = x.radius()?;
     // the whole enclosure at once (then both ends share the rounding), else end by end
     if let Some(a) = round_enclosure(*x, d) {
-        return Some(to_string(a, d));
+        return Some((to_string(a, d), Some(a)));
     }
     let m = Dd::exact_sum(x.hi(), x.lo());
     let (a, b) = if r == 0.0 {
@@ -337,10 +349,10 @@ pub fn certified_significant_dd(x: &Dd, digits: usize) -> Option<String> {
         (round_enclosure(m - dr, d), round_enclosure(m + dr, d))
     };
     match (a, b) {
-        (Some(a), Some(b)) => (a == b).then(|| to_string(a, d)),
+        (Some(a), Some(b)) => (a == b).then(|| (to_string(a, d), Some(a))),
         _ => {
             let (lo, hi): (Rational, Rational) = x.bounds_rational()?;
-            certified_significant(&lo, &hi, d)
+            certified_significant(&lo, &hi, d).map(|s| (s, None))
         }
     }
 }
