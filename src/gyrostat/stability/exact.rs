@@ -578,7 +578,19 @@ impl ExactEquilibrium {
     /// dropped (merged) only if `det C` and `D` are proved nonzero there (then it is an
     /// ordinary point); otherwise it stays an end (a possible tangency: the boundary value
     /// itself is then `undecided`, or unproved).
+    ///
+    /// Shortcut (`docs/stability.md`, "The k.beta ranges"): when the `f64` analysis of the
+    /// discriminant along the whole line ([`ExactEquilibrium::discriminant_is_harmless`])
+    /// proves that no root of `D(theta*, .)` can change the verdict or be a boundary, `D` and
+    /// its norm are not computed and the candidates are the roots of the norm of `det C` only.
     pub fn k_beta_ranges(&self) -> KBetaRanges {
+        self.ranges_impl(true).0
+    }
+
+    /// [`ExactEquilibrium::k_beta_ranges`] with the shortcut allowed or not, and whether it
+    /// was taken (the twin tests compare both).
+    pub(crate) fn ranges_impl(&self, shortcut: bool) -> (KBetaRanges, bool) {
+        let skip_disc = shortcut && self.discriminant_is_harmless();
         // the exact det C and discriminant over the field, only if needed (the norms by
         // modular arithmetic did not apply, or a candidate end needs stage 3 of
         // `ordinary_point`)
@@ -593,23 +605,30 @@ impl ExactEquilibrium {
                 (p[0].clone(), disc)
             })
         };
-        let fast = super::modnorm::norms(&super::modnorm::NormInput {
-            m: &self.field.0,
-            j: &self.j,
-            beta: &self.beta,
-            gamma: &self.gamma,
-            k: &self.k,
-        });
+        let fast = super::modnorm::norms(
+            &super::modnorm::NormInput {
+                m: &self.field.0,
+                j: &self.j,
+                beta: &self.beta,
+                gamma: &self.gamma,
+                k: &self.k,
+            },
+            !skip_disc,
+        );
         let (zdet, zdisc) = match fast {
             Some(z) => z,
             None => {
                 let (det, disc) = polys();
-                (self.norm(det), self.norm(disc))
+                (self.norm(det), (!skip_disc).then(|| self.norm(disc)))
             }
         };
         let det_float = self.det_float();
         let mut cands: Vec<RangeEnd> = Vec::new();
-        for (z, source) in [(zdet, EndSource::DetC), (zdisc, EndSource::Discriminant)] {
+        for (z, source) in [
+            (Some(zdet), EndSource::DetC),
+            (zdisc, EndSource::Discriminant),
+        ] {
+            let Some(z) = z else { continue };
             if z.is_zero() {
                 continue;
             }
@@ -710,7 +729,100 @@ impl ExactEquilibrium {
             };
         }
         pieces.push(current);
-        KBetaRanges { pieces }
+        (KBetaRanges { pieces }, skip_disc)
+    }
+
+    /// `true` if no real root of `D(theta*, .)` (the discriminant of `P(mu)`) changes the
+    /// verdict or is a boundary, proved with `f64` enclosures. Then the `k_beta` ranges are
+    /// those of the roots of `det C(theta*, .)` alone: between two consecutive roots of the
+    /// norm of `det C`, `det C(theta*, .) != 0`, and the verdict can change only at a root of
+    /// `D`.
+    ///
+    /// Method: `p_i(k_beta)` (degree <= 2) are enclosed from the filter's enclosures at
+    /// `k_beta = 0, 1, -1`, and the coefficients of `D(k_beta)` (degree <= 8) from them. If
+    /// the leading one excludes 0, every root satisfies `|k_beta| < R` (Cauchy's bound, from
+    /// the enclosures). `[-R, R]` is covered by bisection with closed intervals `K`, each
+    /// proved either free of roots of `D` (an enclosure of `D(K)` excludes 0: by Horner on the
+    /// coefficients, or by the formulas with `k_beta` the interval `K`), or to have one
+    /// verdict at every point (the `f64` filter on `K`). A root `r` of `D` lies in a
+    /// verdict-proved `K` (and, if at its end, also in the neighbouring interval, which is then
+    /// verdict-proved too): the verdict is the same on both sides of `r` and at `r`, so `r`
+    /// is neither an end nor a boundary. `false` when an interval is still undecided after
+    /// the depth or node budget (then the discriminant is computed exactly), or the
+    /// enclosures do not give the bound.
+    pub(crate) fn discriminant_is_harmless(&self) -> bool {
+        use super::formulas::{float_signs, FloatIv};
+        let f = &self.filters;
+        let signs_at = |kb: Interval| {
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            float_signs(&f.j, &f.beta, &f.gamma, &k)
+        };
+        let (Some(s0), Some(s1), Some(sm)) = (
+            signs_at(Interval::point(0.0)),
+            signs_at(Interval::point(1.0)),
+            signs_at(Interval::point(-1.0)),
+        ) else {
+            return false;
+        };
+        // float_signs: [det C, C11, minor, disc, p1, p2]; p(k) = a + b k + c k^2
+        let half = Interval::point(0.5);
+        let quad = |i: usize| -> Vec<Interval> {
+            vec![
+                s0[i],
+                (s1[i] - sm[i]) * half,
+                (s1[i] + sm[i]) * half - s0[i],
+            ]
+        };
+        let p3 = f.j[0] * f.j[1] * f.j[2];
+        let kp = super::modnorm::KPoly { f: &FloatIv };
+        let d = cubic_discriminant(&kp, &[quad(0), quad(4), quad(5), vec![p3]]);
+        let Some(lead) = d.last() else {
+            return false;
+        };
+        if lead.contains_zero() {
+            return false;
+        }
+        let mut big = 0.0f64;
+        for c in &d[..d.len() - 1] {
+            big = big.max(c.mag());
+        }
+        let r = (Interval::point(1.0) + Interval::point(big) / Interval::point(lead.mig())).hi();
+        if !(r.is_finite() && r < 1e12) {
+            return false;
+        }
+        let horner = |x: Interval| {
+            d.iter()
+                .rev()
+                .fold(Interval::point(0.0), |acc, c| acc * x + *c)
+        };
+        let nonzero = |x: &Interval| x.sign().is_some_and(|s| s != 0);
+        let mut stack = vec![(-r, r, 0u32)];
+        let mut budget = 400u32;
+        while let Some((a, b, depth)) = stack.pop() {
+            let Some(x) = Interval::new(a, b) else {
+                return false;
+            };
+            if nonzero(&horner(x)) {
+                continue;
+            }
+            if budget == 0 {
+                return false;
+            }
+            budget -= 1;
+            let Some(s) = signs_at(x) else {
+                return false;
+            };
+            if nonzero(&s[3]) || super::verdict_of_float_signs(&s).is_some() {
+                continue;
+            }
+            let m = 0.5 * (a + b);
+            if depth >= 60 || !(a < m && m < b) {
+                return false;
+            }
+            stack.push((a, m, depth + 1));
+            stack.push((m, b, depth + 1));
+        }
+        true
     }
 
     /// `f64` enclosures of the coefficients of `det C(theta*, k_beta) = a + b k_beta + c
@@ -910,5 +1022,85 @@ impl Arith for PolyOver<'_> {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gyrostat::{InputOptions, SolveOptions};
+
+    fn exact_orientations(j: [&str; 3], a: [&str; 3], b: [&str; 3]) -> Vec<ExactEquilibrium> {
+        let p = Problem::from_numbers(
+            j.map(Into::into),
+            a.map(Into::into),
+            b.map(Into::into),
+            InputOptions::default(),
+        )
+        .unwrap();
+        p.orientations(&SolveOptions::default())
+            .0
+            .iter()
+            .map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap())
+            .collect()
+    }
+
+    /// The ranges with the discriminant shortcut against the full computation (the twin):
+    /// the same pieces, verdicts, ends (exact comparison), defining polynomials and flags.
+    fn assert_twin(e: &ExactEquilibrium) -> bool {
+        let (fast, skipped) = e.ranges_impl(true);
+        let (full, full_skipped) = e.ranges_impl(false);
+        assert!(!full_skipped);
+        assert_eq!(fast.pieces.len(), full.pieces.len());
+        for (x, y) in fast.pieces.iter().zip(&full.pieces) {
+            assert_eq!(x.kind, y.kind);
+            for (u, v) in [(&x.lo, &y.lo), (&x.hi, &y.hi)] {
+                match (u, v) {
+                    (None, None) => {}
+                    (Some(u), Some(v)) => {
+                        assert_eq!(u.value.compare(&v.value), std::cmp::Ordering::Equal);
+                        assert_eq!(u.polynomial(), v.polynomial());
+                        assert_eq!(u.source, v.source);
+                        assert_eq!(u.verdict_changes, v.verdict_changes);
+                    }
+                    _ => panic!("unbounded on one side only"),
+                }
+            }
+        }
+        skipped
+    }
+
+    /// Worked example: orientations 3 and 4 (every root of the norm of the discriminant
+    /// merged) take the shortcut, orientations 1 and 2 (two discriminant ends each, where
+    /// the verdict changes between gyroscopic and unstable) must not; the results equal the
+    /// full computation's.
+    #[test]
+    fn discriminant_shortcut_applies_where_it_may_and_matches_the_full_computation() {
+        let ex = exact_orientations(
+            ["1", "2", "3"],
+            ["2/7", "3/7", "6/7"],
+            ["1/9", "4/9", "8/9"],
+        );
+        assert_eq!(ex.len(), 4);
+        let skipped: Vec<bool> = ex.iter().map(assert_twin).collect();
+        assert_eq!(skipped, vec![false, false, true, true]);
+        // the skipped orientations' ends all come from det C
+        for e in &ex[2..] {
+            let r = e.k_beta_ranges();
+            assert!(r.ends().iter().all(|c| c.source == EndSource::DetC));
+        }
+        // more instances (J and a, b from Pythagorean quadruples, a symmetric body): the twin
+        let mut took = [0usize; 2];
+        for (j, a, b) in [
+            (["1", "2", "3"], ["1/3", "2/3", "2/3"], ["2/7", "3/7", "6/7"]),
+            (["2", "3", "5"], ["1/9", "4/9", "8/9"], ["2/11", "6/11", "9/11"]),
+            (["1", "1", "2"], ["2/7", "3/7", "6/7"], ["1/9", "4/9", "8/9"]),
+            (["2", "7", "8"], ["4/21", "5/21", "20/21"], ["2/3", "1/3", "2/3"]),
+        ] {
+            for e in exact_orientations(j, a, b) {
+                took[usize::from(assert_twin(&e))] += 1;
+            }
+        }
+        assert!(took[0] + took[1] > 0);
     }
 }

@@ -305,7 +305,14 @@ pub fn classify_float(
     gamma: &[Interval; 3],
     k: &[Interval; 3],
 ) -> Option<Verdict> {
-    let [det, c11, m2, disc, p1, p2] = formulas::float_signs(j, beta, gamma, k)?;
+    verdict_of_float_signs(&formulas::float_signs(j, beta, gamma, k)?)
+}
+
+/// The verdict decided by the enclosures `[det C, C11, C11 C22 - C12^2, disc, p1, p2]` of
+/// `formulas::float_signs` (`None` when a sign it needs is undecided); the verdict holds at
+/// every point the enclosures are valid for (e.g. every `k_beta` of an interval).
+pub(crate) fn verdict_of_float_signs(s: &[Interval; 6]) -> Option<Verdict> {
+    let [det, c11, m2, disc, p1, p2] = *s;
     let v = decide(&mut |w| {
         match w {
             Which::Det => det,

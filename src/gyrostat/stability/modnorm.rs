@@ -468,10 +468,7 @@ fn sym_coefficients<A: Arith>(ar: &A, j: &[A::T; 3], c: &M3<A::T>, g: &[A::T; 3]
     let m23 = ar.sub(&m(c22, c33), &m(c23, c23));
     let m13 = ar.sub(&m(c11, c33), &m(c13, c13));
     let m12 = ar.sub(&m(c11, c22), &m(c12, c12));
-    let det = ar.add(
-        &ar.sub(&m(c11, &m23), &m(c12, &ar.sub(&m(c12, c33), &m(c23, c13)))),
-        &m(c13, &ar.sub(&m(c12, c23), &m(c22, c13))),
-    );
+    let det = sym_det(ar, c, &m23);
     let (g00, g11, g22) = (m(&g[0], &g[0]), m(&g[1], &g[1]), m(&g[2], &g[2]));
     let (g01, g02, g12) = (m(&g[0], &g[1]), m(&g[0], &g[2]), m(&g[1], &g[2]));
     let cross = ar.add(&ar.add(&m(c12, &g01), &m(c13, &g02)), &m(c23, &g12));
@@ -493,6 +490,18 @@ fn sym_coefficients<A: Arith>(ar: &A, j: &[A::T; 3], c: &M3<A::T>, g: &[A::T; 3]
     );
     let p3 = m(&m(&j[0], &j[1]), &j[2]);
     [det, p1, p2, p3]
+}
+
+/// `det C` of a symmetric `C` (expansion along the first row), given the minor
+/// `m23 = C22 C33 - C23^2`.
+fn sym_det<A: Arith>(ar: &A, c: &M3<A::T>, m23: &A::T) -> A::T {
+    let m = |x: &A::T, y: &A::T| ar.mul(x, y);
+    let (c11, c22, c33) = (&c[0][0], &c[1][1], &c[2][2]);
+    let (c12, c13, c23) = (&c[0][1], &c[0][2], &c[1][2]);
+    ar.add(
+        &ar.sub(&m(c11, m23), &m(c12, &ar.sub(&m(c12, c33), &m(c23, c13)))),
+        &m(c13, &ar.sub(&m(c12, c23), &m(c22, c13))),
+    )
 }
 
 /// The rational data of an equilibrium.
@@ -579,9 +588,9 @@ impl Arith for ZField<'_> {
     }
 }
 
-/// Polynomials in `k_beta` over an arithmetic `A`.
-struct KPoly<'a, A: Arith> {
-    f: &'a A,
+/// Polynomials in `k_beta` over an arithmetic `A` (coefficient vectors, lowest degree first).
+pub(crate) struct KPoly<'a, A: Arith> {
+    pub f: &'a A,
 }
 
 impl<A: Arith> Arith for KPoly<'_, A> {
@@ -675,8 +684,9 @@ fn zk_mul(zf: &ZField, a: &[Vec<Integer>], b: &[Vec<Integer>]) -> Vec<Vec<Intege
 
 /// The two norms `(N(det C), N(D))` over `Z`, each up to a nonzero constant factor (see the
 /// module documentation), or `None` when this method does not apply (then use the exact field
-/// arithmetic).
-pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
+/// arithmetic). With `with_disc = false` only `N(det C)` is computed (from `det C` alone, not the
+/// other coefficients of `P(mu)`), and the second entry is `None`.
+pub(crate) fn norms(inp: &NormInput, with_disc: bool) -> Option<(ZPoly, Option<ZPoly>)> {
     let n = inp.m.degree()?;
     if n == 0 || n > MAX_N {
         return None;
@@ -749,6 +759,25 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
         let gv: [Vec<Integer>; 3] = std::array::from_fn(|i| zf.sub(&g0v[i], &sc(&b[i])));
         sym_coefficients(&zf, &j, &c, &gv)
     };
+    if !with_disc {
+        // det C(k_beta) = d0 + b k_beta + c k_beta^2 from its values at 0, 1, -1
+        let det_at = |kb: i64| -> Vec<Integer> {
+            let f = Integer::from(kb) * &jdi;
+            let sc = |x: &Vec<Integer>| -> Vec<Integer> { x.iter().map(|y| y * &f).collect() };
+            let c: M3<Vec<Integer>> = std::array::from_fn(|r| {
+                std::array::from_fn(|t| zf.sub(&c0[r][t], &sc(&ss[r][t])))
+            });
+            let m23 = zf.sub(&zf.mul(&c[1][1], &c[2][2]), &zf.mul(&c[1][2], &c[1][2]));
+            sym_det(&zf, &c, &m23)
+        };
+        let (d0, d1, dm) = (det_at(0), det_at(1), det_at(-1));
+        let two = Integer::from(2);
+        let half = |x: Vec<Integer>| -> Vec<Integer> { x.into_iter().map(|y| y / &two).collect() };
+        let bb = half(zf.sub(&d1, &dm));
+        let cc = zf.sub(&half(zf.add(&d1, &dm)), &d0);
+        let det = modular_norm(&mz, &primitive(vec![d0, bb, cc]));
+        return Some((det, None));
+    }
     let (f0, f1, fm) = (at(0), at(1), at(-1));
     let two = Integer::from(2);
     let half = |x: Vec<Integer>| -> Vec<Integer> { x.into_iter().map(|y| y / &two).collect() };
@@ -787,7 +816,7 @@ pub(crate) fn norms(inp: &NormInput) -> Option<(ZPoly, ZPoly)> {
     };
     let det = modular_norm(&mz, &primitive(p[0].clone()));
     let dn = modular_norm(&mz, &primitive(disc));
-    Some((det, dn))
+    Some((det, Some(dn)))
 }
 
 /// `f` divided by the gcd of all its integer coefficients (`f` unchanged if zero).
