@@ -796,13 +796,18 @@ impl ExactEquilibrium {
                 .fold(Interval::point(0.0), |acc, c| acc * x + *c)
         };
         let nonzero = |x: &Interval| x.sign().is_some_and(|s| s != 0);
+        let verdict_at = |x: f64| {
+            signs_at(Interval::point(x))
+                .and_then(|s| super::verdict_of_float_signs(&s))
+                .map(|v| v.kind)
+        };
         let mut stack = vec![(-r, r, 0u32)];
-        let mut budget = 400u32;
+        let mut budget = 200u32;
         while let Some((a, b, depth)) = stack.pop() {
             let Some(x) = Interval::new(a, b) else {
                 return false;
             };
-            if nonzero(&horner(x)) {
+            if nonzero(&horner(x)) || bernstein_nonzero(&d, a, b) {
                 continue;
             }
             if budget == 0 {
@@ -814,6 +819,15 @@ impl ExactEquilibrium {
             };
             if nonzero(&s[3]) || super::verdict_of_float_signs(&s).is_some() {
                 continue;
+            }
+            // det C != 0 on [a, b] and different verdicts at its ends: a root of D inside
+            // changes the verdict (the discriminant is needed)
+            if nonzero(&s[0]) {
+                if let (Some(u), Some(v)) = (verdict_at(a), verdict_at(b)) {
+                    if u != v {
+                        return false;
+                    }
+                }
             }
             let m = 0.5 * (a + b);
             if depth >= 60 || !(a < m && m < b) {
@@ -981,6 +995,52 @@ fn separate(cands: &mut [RangeEnd], i: usize) -> Rational {
         cands[i].value.refine(bits);
         cands[i + 1].value.refine(bits);
     }
+}
+
+/// `true` if every polynomial with coefficients in the enclosures `d` (lowest degree first)
+/// is nonzero on `[a, b]`: the Bernstein coefficients of `d(a + (b - a) x)` on `[0, 1]`, in
+/// interval arithmetic, all exclude 0 with one sign (the polynomial is a convex combination of
+/// them on `[0, 1]`).
+fn bernstein_nonzero(d: &[Interval], a: f64, b: f64) -> bool {
+    let n = d.len().saturating_sub(1);
+    if d.is_empty() || n > 16 {
+        return false;
+    }
+    // Taylor shift by a (synthetic division), then x -> (b - a) x
+    let mut q: Vec<Interval> = d.to_vec();
+    let ai = Interval::point(a);
+    for i in 0..n {
+        for j in (i..n).rev() {
+            q[j] = q[j] + ai * q[j + 1];
+        }
+    }
+    let w = Interval::point(b) - ai;
+    let mut wp = Interval::point(1.0);
+    for c in q.iter_mut() {
+        *c = *c * wp;
+        wp = wp * w;
+    }
+    // b_i = sum_{j <= i} C(i, j) / C(n, j) q_j
+    let mut binom = vec![vec![0.0f64; n + 1]; n + 1];
+    for i in 0..=n {
+        binom[i][0] = 1.0;
+        for j in 1..=i {
+            binom[i][j] = binom[i - 1][j - 1] + if j < i { binom[i - 1][j] } else { 0.0 };
+        }
+    }
+    let mut sign = 0i8;
+    for i in 0..=n {
+        let mut acc = Interval::point(0.0);
+        for j in 0..=i {
+            // binomials up to C(16, 8) are exact doubles; the ratio is rounded outward
+            acc = acc + q[j] * (Interval::point(binom[i][j]) / Interval::point(binom[n][j]));
+        }
+        match acc.sign() {
+            Some(s) if s != 0 && (sign == 0 || s == sign) => sign = s,
+            _ => return false,
+        }
+    }
+    true
 }
 
 /// Polynomials in `k_beta` with coefficients in the number field.
