@@ -1130,6 +1130,30 @@ mod tests {
         skipped
     }
 
+    /// The Bernstein test never claims "no root" on an interval holding one, and proves it on
+    /// intervals away from the roots (`(k - 1)(k - 2)(k + 3)`, and a quartic with a tiny
+    /// enclosure around every coefficient).
+    #[test]
+    fn bernstein_test_of_root_free_intervals() {
+        let pt = Interval::point;
+        // (k - 1)(k - 2)(k + 3) = k^3 - 7 k + 6
+        let d = [pt(6.0), pt(-7.0), pt(0.0), pt(1.0)];
+        for (a, b) in [(0.5, 1.5), (1.9, 2.1), (-4.0, -2.0), (-10.0, 10.0), (1.0, 1.0)] {
+            assert!(!bernstein_nonzero(&d, a, b), "[{a}, {b}] holds a root");
+        }
+        for (a, b) in [(1.2, 1.8), (2.2, 50.0), (-2.5, 0.9), (-100.0, -3.5)] {
+            assert!(bernstein_nonzero(&d, a, b), "[{a}, {b}] is root-free");
+        }
+        // k^4 - 2 (roots +- 2^(1/4)), coefficients enclosed with width 1e-12
+        let w = |x: f64| Interval::new(x - 1e-12, x + 1e-12).unwrap();
+        let q = [w(-2.0), w(0.0), w(0.0), w(0.0), w(1.0)];
+        let r = 2f64.powf(0.25);
+        assert!(!bernstein_nonzero(&q, r - 1e-6, r + 1e-6));
+        assert!(!bernstein_nonzero(&q, -r - 0.5, -r + 0.5));
+        assert!(bernstein_nonzero(&q, -r + 1e-3, r - 1e-3));
+        assert!(bernstein_nonzero(&q, r + 1e-3, 10.0));
+    }
+
     /// Worked example: orientations 3 and 4 (every root of the norm of the discriminant
     /// merged) take the shortcut, orientations 1 and 2 (two discriminant ends each, where
     /// the verdict changes between gyroscopic and unstable) must not; the results equal the
