@@ -764,9 +764,8 @@ pub(crate) fn norms(inp: &NormInput, with_disc: bool) -> Option<(ZPoly, Option<Z
         let det_at = |kb: i64| -> Vec<Integer> {
             let f = Integer::from(kb) * &jdi;
             let sc = |x: &Vec<Integer>| -> Vec<Integer> { x.iter().map(|y| y * &f).collect() };
-            let c: M3<Vec<Integer>> = std::array::from_fn(|r| {
-                std::array::from_fn(|t| zf.sub(&c0[r][t], &sc(&ss[r][t])))
-            });
+            let c: M3<Vec<Integer>> =
+                std::array::from_fn(|r| std::array::from_fn(|t| zf.sub(&c0[r][t], &sc(&ss[r][t]))));
             let m23 = zf.sub(&zf.mul(&c[1][1], &c[2][2]), &zf.mul(&c[1][2], &c[1][2]));
             sym_det(&zf, &c, &m23)
         };
