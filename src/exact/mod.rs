@@ -33,8 +33,8 @@ pub use malachite::{Integer, Natural, Rational};
 pub mod traits {
     pub use malachite::base::num::arithmetic::traits::{
         Abs, AddMulAssign, Ceiling, CeilingRoot, CheckedSqrt, DivExact, DivRound, DivisibleBy,
-        Floor, FloorRoot, FloorSqrt, Gcd, IsPowerOf2, Lcm, Mod, Pow, RoundToMultiple, ShrRound,
-        Sign, SubMulAssign, UnsignedAbs,
+        ExtendedGcd, Floor, FloorRoot, FloorSqrt, Gcd, IsPowerOf2, Lcm, Mod, Pow, RoundToMultiple,
+        ShrRound, Sign, SubMulAssign, UnsignedAbs,
     };
     pub use malachite::base::num::comparison::traits::OrdAbs;
     pub use malachite::base::num::conversion::traits::{ExactFrom, RoundingFrom};
