@@ -808,18 +808,24 @@ mod tests {
     use crate::gyrostat::SolvePath;
     use serde_json::json;
 
-    /// A list that does not match the proved counts is stated in the notes (here one
-    /// orientation is removed by hand: the pipeline itself never produced such a list on the
-    /// 6,000 `benches/peers` instances).
-    #[test]
-    fn a_list_shorter_than_the_counts_is_noted() {
-        let p = Problem::from_numbers(
+    /// The worked example of the reference notes: `J = (1, 2, 3)`, `a = (2, 3, 6)/7`,
+    /// `b = (1, 4, 8)/9`.
+    fn worked_example() -> Problem {
+        Problem::from_numbers(
             ["1", "2", "3"].map(Into::into),
             ["2/7", "3/7", "6/7"].map(Into::into),
             ["1/9", "4/9", "8/9"].map(Into::into),
             crate::gyrostat::InputOptions::default(),
         )
-        .unwrap();
+        .unwrap()
+    }
+
+    /// A list that does not match the proved counts is stated in the notes (here one
+    /// orientation is removed by hand: the pipeline itself never produced such a list on the
+    /// 6,000 `benches/peers` instances).
+    #[test]
+    fn a_list_shorter_than_the_counts_is_noted() {
+        let p = worked_example();
         let zero = Rational::from(0u32);
         let mut solution = p.solve(&SolveRequest::digits(6));
         let full = solve_report(&p, &solution, &zero, &ReportOptions::default());
@@ -840,13 +846,7 @@ mod tests {
     /// characters, non-ASCII).
     #[test]
     fn hand_written_json_is_serde_json() {
-        let p = Problem::from_numbers(
-            ["1", "2", "3"].map(Into::into),
-            ["2/7", "3/7", "6/7"].map(Into::into),
-            ["1/9", "4/9", "8/9"].map(Into::into),
-            crate::gyrostat::InputOptions::default(),
-        )
-        .unwrap();
+        let p = worked_example();
         let q = Problem::from_numbers(
             ["1.5", "2", "3.25"].map(Into::into),
             ["0.6", "0", "0.8"].map(Into::into),

@@ -321,22 +321,13 @@ impl Problem {
                     // the f64 enclosures cannot certify the digits asked for: orientation by
                     // orientation, the double-double tier, else the exact reconstruction of
                     // that orientation's root alone; the counts stay the filter's proof
-                    if let Some((orientations, printed)) =
-                        per_orientation(&printer, &request.k_beta, &list, digits)
-                    {
-                        return Solution {
-                            counts,
-                            proved_by: ProvedBy::Filter,
-                            filter_declined: None,
-                            orientations,
-                            printed,
-                            digits,
-                            continuum: false,
-                            spurious_roots: Vec::new(),
-                        };
-                    }
                     let (orientations, printed, continuum, spurious_roots) =
-                        exact_orientations(self, &request.k_beta, digits);
+                        match per_orientation(&printer, &request.k_beta, &list, digits) {
+                            Some((orientations, printed)) => {
+                                (orientations, printed, false, Vec::new())
+                            }
+                            None => exact_orientations(self, &request.k_beta, digits),
+                        };
                     return Solution {
                         counts,
                         proved_by: ProvedBy::Filter,
