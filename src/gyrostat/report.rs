@@ -229,7 +229,7 @@ impl SolveReport {
         out.push('{');
         if let Some(id) = &self.id {
             out.push_str("\"id\":");
-            json_serde(&mut out, id);
+            json_id(&mut out, id);
             out.push(',');
         }
         out.push_str(if self.ok {
@@ -401,11 +401,21 @@ fn json_strs(out: &mut String, v: &[String]) {
 /// `null` or the decimal integer.
 fn json_usize(out: &mut String, n: Option<usize>) {
     match n {
-        Some(n) => {
-            use std::fmt::Write;
-            let _ = write!(out, "{n}");
-        }
+        Some(n) => push_decimal(out, false, n as u64),
         None => out.push_str("null"),
+    }
+}
+
+/// A line's `id` as serde_json writes it: integers directly, any other value through
+/// serde_json.
+fn json_id(out: &mut String, id: &Value) {
+    match id {
+        Value::Number(n) if n.is_u64() => push_decimal(out, false, n.as_u64().expect("a u64")),
+        Value::Number(n) if n.is_i64() => {
+            let v = n.as_i64().expect("an i64");
+            push_decimal(out, v < 0, v.unsigned_abs());
+        }
+        other => json_serde(out, other),
     }
 }
 
@@ -701,16 +711,7 @@ impl CountReport {
         s.push('{');
         if let Some(id) = &self.id {
             s.push_str("\"id\":");
-            match id {
-                Value::Number(n) if n.is_u64() => {
-                    push_decimal(&mut s, false, n.as_u64().expect("u64"))
-                }
-                Value::Number(n) if n.is_i64() => {
-                    let v = n.as_i64().expect("an i64");
-                    push_decimal(&mut s, v < 0, v.unsigned_abs());
-                }
-                other => s.push_str(&other.to_string()),
-            }
+            json_id(&mut s, id);
             s.push(',');
         }
         s.push_str(if self.ok {
@@ -719,30 +720,17 @@ impl CountReport {
             "\"ok\":false"
         });
         s.push_str(",\"counts\":{\"real_roots\":");
-        match self.counts.real_roots {
-            Some(n) => push_decimal(&mut s, false, n as u64),
-            None => s.push_str("null"),
-        }
+        json_usize(&mut s, self.counts.real_roots);
         s.push_str(",\"orientations_b\":");
-        push_decimal(&mut s, false, self.counts.orientations_b as u64);
+        json_usize(&mut s, Some(self.counts.orientations_b));
         s.push_str(",\"orientations_mirror\":");
-        push_decimal(&mut s, false, self.counts.orientations_mirror as u64);
+        json_usize(&mut s, Some(self.counts.orientations_mirror));
         s.push_str(if self.continuum {
             "},\"continuum\":true,\"proved_by\":"
         } else {
             "},\"continuum\":false,\"proved_by\":"
         });
-        if self
-            .proved_by
-            .bytes()
-            .all(|c| c.is_ascii_alphanumeric() || c == b'_')
-        {
-            s.push('"');
-            s.push_str(self.proved_by);
-            s.push('"');
-        } else {
-            s.push_str(&Value::from(self.proved_by).to_string());
-        }
+        json_str(&mut s, self.proved_by);
         s.push('}');
         s
     }
