@@ -14,6 +14,14 @@ mod sweep;
 use clap::{Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
+/// The process's allocator. The exact arithmetic allocates a limb vector for nearly every big
+/// integer it touches, and the batch modes do so from several threads at once: mimalloc's
+/// thread-local free lists cut both the per-allocation cost and the contention between the
+/// workers (docs/performance.md, "The allocator of the command line"). The library itself
+/// leaves the choice to its user.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 #[derive(Parser)]
 #[command(
     name = "resultant-cli",
