@@ -12,6 +12,13 @@
 //! The batch functions (`counts_many`, `sweep_run_shard`) copy their input out of Python
 //! objects, release the GIL (`Python::detach`) and spread the work over rayon threads.
 
+/// The allocator of the extension's Rust allocations (Python's own objects keep Python's
+/// allocator): the exact arithmetic allocates a limb vector for nearly every big integer, and
+/// the batch functions do so from several rayon threads at once. As in `resultant-cli`
+/// (docs/performance.md, "The allocator of the command line").
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
