@@ -900,7 +900,14 @@ mod fast {
             Some((self.text.get(start..self.i)?, integer))
         }
         /// A number as serde_json's `as_f64` gives it, or `None` (see the module comment).
+        /// The common texts (at most 19 significant digits, a moderate exponent) are read in one
+        /// pass by [`decimal_f64`]; the rest go through the grammar check and `str::parse`.
         pub(super) fn float(&mut self) -> Option<f64> {
+            self.ws();
+            if let Some((x, end)) = decimal_f64(self.s, self.i) {
+                self.i = end;
+                return Some(x);
+            }
             let (text, _) = self.number()?;
             let x: f64 = text.parse().ok()?;
             if x.is_normal() {
@@ -955,6 +962,159 @@ mod fast {
                 }
             }
         }
+    }
+
+    /// `10^k` for `k <= 38` (`10^38 < 2^128`).
+    const POW10: [u128; 39] = {
+        let mut t = [1u128; 39];
+        let mut k = 1;
+        while k < 39 {
+            t[k] = t[k - 1] * 10;
+            k += 1;
+        }
+        t
+    };
+
+    /// The value of eight ASCII digits read as a little-endian word (the first digit in the
+    /// lowest byte), or `None` when a byte is not a digit. A byte is a digit iff its high nibble
+    /// is 3 and adding 6 keeps it 3 (no carry out of the low nibble, i.e. low nibble <= 9);
+    /// then the digits are combined pairwise (`10 d_i + d_(i+1)` in each 16-bit lane), the
+    /// pairs into fours (`100 p + p'`) and the fours into the value (`10^4 f + f'`), each step
+    /// one multiply whose partial products do not overlap. Test:
+    /// `tests::eight_digits_are_the_bytewise_value`.
+    pub(super) fn eight_digits(v: u64) -> Option<u64> {
+        const HIGH: u64 = 0xF0F0_F0F0_F0F0_F0F0;
+        if (v & HIGH) | (((v.wrapping_add(0x0606_0606_0606_0606)) & HIGH) >> 4)
+            != 0x3333_3333_3333_3333
+        {
+            return None;
+        }
+        let v = v - 0x3030_3030_3030_3030;
+        let v = (v * 10) + (v >> 8);
+        let v = ((v & 0x0000_00FF_0000_00FF).wrapping_mul(100 + (1_000_000 << 32))
+            + ((v >> 16) & 0x0000_00FF_0000_00FF).wrapping_mul(1 + (10_000 << 32)))
+            >> 32;
+        Some(v)
+    }
+
+    /// The JSON number at `s[i..]` (the grammar of [`Cursor::number`], at most
+    /// [`MAX_FAST_NUMBER`] characters) as the double nearest its exact value (ties to even),
+    /// and the index after it; `None` (the caller then takes the general route) for a text
+    /// outside the grammar, a longer one, a zero, more than 19 significant digits, or an
+    /// exponent outside what is handled exactly below.
+    ///
+    /// The value is `w 10^q` with `w < 10^19 < 2^64` the significant digits. For `q >= 0`,
+    /// `w 10^q` is an integer below `2^128` (else `None`) and `as f64` rounds it to nearest.
+    /// For `-27 <= q < 0`, `w 10^q = (w 2^t / 5^-q) 2^(-t+q)`: with `w 2^t` in `[2^126, 2^127)`
+    /// and `5^-q < 2^63`, the integer quotient `Q` has at least 64 bits, so its last bit lies
+    /// below the rounding bit of 53 and `Q | (remainder != 0)` rounds (by `as f64`, to nearest)
+    /// exactly as the real quotient does: a tie needs the bits below the rounding bit to be
+    /// zero, which the sticky bit rules out unless the division was exact. The scaling by the
+    /// power of two is exact: the result is at least `2^63 2^-153`, a normal double. So the
+    /// double is the correctly rounded value, the one `str::parse` (and serde_json with
+    /// `float_roundtrip`) gives; `tests::fused_decimals_are_str_parse` checks it.
+    pub(super) fn decimal_f64(s: &[u8], mut i: usize) -> Option<(f64, usize)> {
+        let start = i;
+        let negative = s.get(i) == Some(&b'-');
+        if negative {
+            i += 1;
+        }
+        let mut w: u64 = 0;
+        let mut significant = 0u32;
+        match s.get(i) {
+            Some(b'0') => i += 1,
+            Some(b'1'..=b'9') => {
+                while let Some(&c @ b'0'..=b'9') = s.get(i) {
+                    significant += 1;
+                    if significant > 19 {
+                        return None;
+                    }
+                    w = w * 10 + u64::from(c - b'0');
+                    i += 1;
+                }
+            }
+            _ => return None,
+        }
+        let mut q: i32 = 0;
+        if s.get(i) == Some(&b'.') {
+            i += 1;
+            let from = i;
+            // eight digits at a time once past the leading zeros (the long fractions of the
+            // printed doubles), then digit by digit
+            while w != 0 && significant + 8 <= 19 {
+                let Some(eight) = s.get(i..i + 8) else {
+                    break;
+                };
+                let v = u64::from_le_bytes(eight.try_into().expect("eight bytes"));
+                let Some(d) = eight_digits(v) else {
+                    break;
+                };
+                w = w * 100_000_000 + d;
+                significant += 8;
+                q -= 8;
+                i += 8;
+            }
+            while let Some(&c @ b'0'..=b'9') = s.get(i) {
+                if w != 0 || c != b'0' {
+                    significant += 1;
+                    if significant > 19 {
+                        return None;
+                    }
+                    w = w * 10 + u64::from(c - b'0');
+                }
+                q -= 1;
+                i += 1;
+            }
+            if i == from {
+                return None;
+            }
+        }
+        if let Some(b'e' | b'E') = s.get(i) {
+            i += 1;
+            let minus = match s.get(i) {
+                Some(b'-') => {
+                    i += 1;
+                    true
+                }
+                Some(b'+') => {
+                    i += 1;
+                    false
+                }
+                _ => false,
+            };
+            let from = i;
+            let mut e: i32 = 0;
+            while let Some(&c @ b'0'..=b'9') = s.get(i) {
+                // saturates far outside the exponents handled here
+                e = (e * 10 + i32::from(c - b'0')).min(100_000);
+                i += 1;
+            }
+            if i == from {
+                return None;
+            }
+            q += if minus { -e } else { e };
+        }
+        if i - start > MAX_FAST_NUMBER || w == 0 {
+            return None;
+        }
+        let x = if q >= 0 {
+            let p = *POW10.get(usize::try_from(q).ok()?)?;
+            u128::from(w).checked_mul(p)? as f64
+        } else {
+            let k = q.unsigned_abs();
+            if k > 27 {
+                return None;
+            }
+            let five = POW10[k as usize] >> k; // 5^k < 2^63
+            let t = 127 - (64 - w.leading_zeros());
+            let n = u128::from(w) << t;
+            let quotient = n / five;
+            let sticky = u128::from(quotient * five != n);
+            let y = (quotient | sticky) as f64;
+            // 2^-(t + k), t + k <= 153: a normal power of two
+            y * f64::from_bits(u64::from(1023 - (t + k)) << 52)
+        };
+        Some((if negative { -x } else { x }, i))
     }
 
     /// The common shape of a batch line, or `None` (the general reader decides).
@@ -1157,6 +1317,138 @@ mod tests {
             }
         }
         assert!(answered > 15000, "{answered}");
+    }
+
+    /// [`fast::eight_digits`] is the value of eight digits read one by one, and refuses every
+    /// word with a byte that is not a digit (each byte value in each position).
+    #[test]
+    fn eight_digits_are_the_bytewise_value() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(44);
+        for _ in 0..20000 {
+            let mut b = [0u8; 8];
+            for c in &mut b {
+                *c = b'0' + rng.random_range(0..10u8);
+            }
+            let want = b
+                .iter()
+                .fold(0u64, |acc, &c| acc * 10 + u64::from(c - b'0'));
+            assert_eq!(
+                fast::eight_digits(u64::from_le_bytes(b)),
+                Some(want),
+                "{b:?}"
+            );
+            let at = rng.random_range(0..8);
+            for bad in (0..=255u8).filter(|c| !c.is_ascii_digit()) {
+                let mut bb = b;
+                bb[at] = bad;
+                assert_eq!(fast::eight_digits(u64::from_le_bytes(bb)), None, "{bb:?}");
+            }
+        }
+        assert_eq!(
+            fast::eight_digits(u64::from_le_bytes(*b"12345678")),
+            Some(12345678)
+        );
+        assert_eq!(
+            fast::eight_digits(u64::from_le_bytes(*b"99999999")),
+            Some(99999999)
+        );
+    }
+
+    /// The one-pass decimal reader ([`fast::decimal_f64`]) gives `str::parse`'s double bit for
+    /// bit, and its end index is the grammar's: the 17-digit texts of random doubles (as the
+    /// batch files print them, and near powers of ten), random digit strings of up to 19
+    /// significant digits with exponents across its range, and the texts nearest the
+    /// midpoints of neighbouring doubles (cut to 17-19 digits, and one unit above); it answers
+    /// on most of them.
+    #[test]
+    fn fused_decimals_are_str_parse() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(43);
+        let mut texts: Vec<String> = Vec::new();
+        for _ in 0..30000 {
+            let x = f64::from_bits(rng.random::<u64>() >> 2) * 1e-150;
+            let x = if rng.random_bool(0.5) { -x } else { x };
+            if x.is_normal() {
+                texts.push(format!("{x:.16e}"));
+            }
+            let y: f64 = rng.random_range(-10.0..10.0);
+            texts.push(format!("{y:.16e}"));
+            texts.push(format!("{y:e}"));
+            texts.push(format!("{y}"));
+        }
+        for _ in 0..30000 {
+            let n = rng.random_range(1..20);
+            let digits: String = (0..n)
+                .map(|_| char::from(b'0' + rng.random_range(0..10u8)))
+                .collect();
+            let int = digits.trim_start_matches('0');
+            let int = if int.is_empty() { "0" } else { int };
+            let mut t = String::new();
+            if rng.random_bool(0.3) {
+                t.push('-');
+            }
+            t.push_str(int);
+            if rng.random_bool(0.6) {
+                let frac: String = (0..rng.random_range(1..(21 - n).max(2)))
+                    .map(|_| char::from(b'0' + rng.random_range(0..10u8)))
+                    .collect();
+                t.push('.');
+                t.push_str(&frac);
+            }
+            if rng.random_bool(0.7) {
+                let e = rng.random_range(-40..40);
+                t.push_str(&format!(
+                    "{}{e}",
+                    if rng.random_bool(0.5) { "e" } else { "E" }
+                ));
+            }
+            texts.push(t);
+        }
+        // halfway cases: (2m + 1) 2^(e-1), the midpoint of m 2^e and (m + 1) 2^e, written with
+        // its significant digits cut to 17-19 (just below the midpoint unless exact) and with
+        // the last kept digit raised by one (just above): the texts where rounding is hardest
+        for _ in 0..20000 {
+            let m: u128 = rng.random_range((1u128 << 52)..(1u128 << 53));
+            let e: i32 = rng.random_range(-40..12);
+            // the midpoint is digits 10^-k exactly
+            let (digits, k) = if e >= 1 {
+                ((2 * m + 1) << (e - 1), 0)
+            } else {
+                let k = (1 - e) as u32;
+                ((2 * m + 1) * 5u128.pow(k), k as i32)
+            };
+            let digits = digits.to_string();
+            for keep in 17..=19usize.min(digits.len()) {
+                let cut = &digits[..keep];
+                let up = (cut.parse::<u128>().unwrap() + 1).to_string();
+                // value = 0.d1 d2 ... 10^(len - k)
+                let exp = digits.len() as i32 - k - 1;
+                for d in [cut.to_string(), up] {
+                    texts.push(format!(
+                        "{}.{}e{}",
+                        &d[..1],
+                        &d[1..],
+                        exp + (d.len() - keep) as i32
+                    ));
+                }
+            }
+        }
+        let mut answered = 0;
+        for t in &texts {
+            if let Some((x, end)) = fast::decimal_f64(t.as_bytes(), 0) {
+                assert_eq!(end, t.len(), "{t}");
+                let y: f64 = t.parse().unwrap();
+                assert_eq!(x.to_bits(), y.to_bits(), "{t}");
+                answered += 1;
+            }
+            // inside a line, the end is where the number's text stops
+            let framed = format!("{t},");
+            if let Some((_, end)) = fast::decimal_f64(framed.as_bytes(), 0) {
+                assert_eq!(end, t.len(), "{t}");
+            }
+        }
+        assert!(answered > 100_000, "{answered} of {}", texts.len());
     }
 
     /// The lines of the fuzz corpus (`fuzz/corpus/batch_line`) and variations of the common

@@ -708,10 +708,17 @@ impl CountReport {
     /// integer). Test: `tests::count_line_is_serde_json`.
     pub fn to_json_line(&self) -> String {
         let mut s = String::with_capacity(128);
+        self.write_json_line(&mut s);
+        s
+    }
+
+    /// Appends [`CountReport::to_json_line`]'s bytes to `s` (no newline): a batch writes its
+    /// lines into one buffer without a `String` per line.
+    pub fn write_json_line(&self, s: &mut String) {
         s.push('{');
         if let Some(id) = &self.id {
             s.push_str("\"id\":");
-            json_id(&mut s, id);
+            json_id(s, id);
             s.push(',');
         }
         s.push_str(if self.ok {
@@ -720,19 +727,18 @@ impl CountReport {
             "\"ok\":false"
         });
         s.push_str(",\"counts\":{\"real_roots\":");
-        json_usize(&mut s, self.counts.real_roots);
+        json_usize(s, self.counts.real_roots);
         s.push_str(",\"orientations_b\":");
-        json_usize(&mut s, Some(self.counts.orientations_b));
+        json_usize(s, Some(self.counts.orientations_b));
         s.push_str(",\"orientations_mirror\":");
-        json_usize(&mut s, Some(self.counts.orientations_mirror));
+        json_usize(s, Some(self.counts.orientations_mirror));
         s.push_str(if self.continuum {
             "},\"continuum\":true,\"proved_by\":"
         } else {
             "},\"continuum\":false,\"proved_by\":"
         });
-        json_str(&mut s, self.proved_by);
+        json_str(s, self.proved_by);
         s.push('}');
-        s
     }
 }
 

@@ -6,7 +6,9 @@
 //! the locks and the `write` calls is shared by a chunk: the work of one line is ~10 us, the
 //! same order as one round trip through a channel. At most `4 * jobs` chunks are in flight, so
 //! memory stays bounded whatever the input's length (each line is at most
-//! [`MAX_LINE_BYTES`]).
+//! [`MAX_LINE_BYTES`]). With one job there are no threads: the lines are answered as they are
+//! read, into one reused output buffer (the same bytes, written at the same points: when the
+//! buffer holds [`CHUNK_BYTES`] or the input buffered so far is used up).
 
 use crate::CliError;
 use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
@@ -29,8 +31,9 @@ type Chunk = Vec<(usize, BatchLine)>;
 
 /// Runs a batch from `input` to `output` with `jobs` worker threads: each non-blank line is
 /// parsed and validated by the library ([`BatchLine::parse`]); a valid case goes to `answer`,
-/// which returns its output line, and an invalid one becomes its error line. Each chunk's
-/// output is written as soon as it and every chunk before it are known.
+/// which appends its output line (without the `\n`) to the buffer it is given, and an invalid
+/// one becomes its error line. Each chunk's output is written as soon as it and every chunk
+/// before it are known.
 pub fn run_batch<F>(
     input: Box<dyn Read + Send>,
     output: &mut dyn Write,
@@ -39,17 +42,20 @@ pub fn run_batch<F>(
     normalize: bool,
 ) -> Result<(), CliError>
 where
-    F: Fn(&BatchCase) -> String + Sync,
+    F: Fn(&BatchCase, &mut String) + Sync,
 {
     let jobs = jobs.max(1);
     let window = 4 * jobs;
     let mut reader = BufReader::with_capacity(READ_BUFFER_BYTES, input);
+    let options = InputOptions { normalize };
+    if jobs == 1 {
+        return run_inline(&mut reader, output, &answer, options);
+    }
     let (work_tx, work_rx) = mpsc::sync_channel::<(usize, Chunk)>(window);
     let work_rx = Arc::new(Mutex::new(work_rx));
     let (done_tx, done_rx) = mpsc::channel::<(usize, String)>();
     let written = Arc::new((Mutex::new(0usize), Condvar::new()));
     let answer = &answer;
-    let options = InputOptions { normalize };
     std::thread::scope(|scope| -> Result<(), CliError> {
         for _ in 0..jobs {
             let rx = Arc::clone(&work_rx);
@@ -61,11 +67,7 @@ where
                 };
                 let mut text = String::with_capacity(chunk.len() * 256);
                 for (line_no, line) in &chunk {
-                    match line.parse(options) {
-                        Ok(case) => text.push_str(&answer(&case)),
-                        Err(e) => text.push_str(&e.to_json(*line_no).to_string()),
-                    }
-                    text.push('\n');
+                    answer_line(line, *line_no, options, answer, &mut text);
                 }
                 if tx.send((idx, text)).is_err() {
                     break;
@@ -135,4 +137,67 @@ where
             .map_err(|e| CliError::Usage(format!("reading the batch input: {e}")))?;
         Ok(())
     })
+}
+
+/// Appends the output line of one input line (its answer or its error line) and `\n`.
+fn answer_line<F>(
+    line: &BatchLine,
+    line_no: usize,
+    options: InputOptions,
+    answer: &F,
+    text: &mut String,
+) where
+    F: Fn(&BatchCase, &mut String),
+{
+    match line.parse(options) {
+        Ok(case) => answer(&case, text),
+        Err(e) => text.push_str(&e.to_json(line_no).to_string()),
+    }
+    text.push('\n');
+}
+
+/// [`run_batch`] with one job, on the calling thread: each line is answered as it is read, its
+/// output appended to one buffer that is written (and flushed) when it holds [`CHUNK_BYTES`]
+/// or when the input buffered so far is used up (so an interactive stream gets each answer at
+/// once, as with the threads), and at the end. A read error is reported after the output of
+/// every line before it is written, as the threaded runner does.
+fn run_inline<R, F>(
+    reader: &mut BufReader<R>,
+    output: &mut dyn Write,
+    answer: &F,
+    options: InputOptions,
+) -> Result<(), CliError>
+where
+    R: Read,
+    F: Fn(&BatchCase, &mut String),
+{
+    let failed = |e: std::io::Error| CliError::Internal(format!("writing output: {e}"));
+    let mut text = String::with_capacity(2 * CHUNK_BYTES);
+    let mut line_no = 0usize;
+    let mut write = |text: &mut String| -> Result<(), CliError> {
+        if !text.is_empty() {
+            output.write_all(text.as_bytes()).map_err(failed)?;
+            output.flush().map_err(failed)?;
+            text.clear();
+        }
+        Ok(())
+    };
+    loop {
+        let line = match read_bounded_line(reader, MAX_LINE_BYTES) {
+            Ok(Some(line)) => line,
+            Ok(None) => break,
+            Err(e) => {
+                write(&mut text)?;
+                return Err(CliError::Usage(format!("reading the batch input: {e}")));
+            }
+        };
+        line_no += 1;
+        if !line.is_blank() {
+            answer_line(&line, line_no, options, answer, &mut text);
+        }
+        if text.len() >= CHUNK_BYTES || reader.buffer().is_empty() {
+            write(&mut text)?;
+        }
+    }
+    write(&mut text)
 }

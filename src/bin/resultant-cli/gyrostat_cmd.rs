@@ -669,7 +669,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
             batch_input(file)?,
             &mut out,
             args.jobs,
-            |case| {
+            |case, out| {
                 let report = solve_case_in_axes(
                     &case.problem,
                     case.axes.as_ref(),
@@ -678,7 +678,7 @@ pub fn run_solve(args: &SolveArgs) -> Result<(), CliError> {
                     Some(case.id.clone()),
                     case.stability,
                 );
-                report.to_json_string()
+                out.push_str(&report.to_json_string());
             },
             normalize,
         );
@@ -769,9 +769,9 @@ pub fn run_count(args: &CountArgs) -> Result<(), CliError> {
             batch_input(file)?,
             &mut out,
             args.jobs,
-            |case| {
+            |case, out| {
                 // the bytes serde_json would print (CountReport::to_json_line), written directly
-                count_report(&case.problem, Some(case.id.clone())).to_json_line()
+                count_report(&case.problem, Some(case.id.clone())).write_json_line(out)
             },
             args.case.normalize,
         );

@@ -11,7 +11,7 @@ mod rotation;
 mod stability_cmd;
 mod sweep;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -89,6 +89,24 @@ pub fn usage(e: impl std::fmt::Display) -> CliError {
     CliError::Usage(e.to_string())
 }
 
+/// `Cli::parse()`, step for step (the same help, errors and exit codes), except that the
+/// command tree and the matches are not dropped: the process is about to exit and freeing
+/// clap's whole tree cost about a tenth of a one-line batch's start-up.
+fn parse_args() -> Cli {
+    let mut command = Cli::command();
+    let mut matches = match command.try_get_matches_from_mut(std::env::args_os()) {
+        Ok(m) => m,
+        Err(e) => e.exit(),
+    };
+    let cli = match Cli::from_arg_matches_mut(&mut matches) {
+        Ok(cli) => cli,
+        Err(e) => e.format(&mut Cli::command()).exit(),
+    };
+    std::mem::forget(matches);
+    std::mem::forget(command);
+    cli
+}
+
 fn main() -> ExitCode {
     // Behave like a Unix filter: exit quietly when the reader of stdout goes away (`| head`).
     #[cfg(unix)]
@@ -96,7 +114,7 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
-    let cli = Cli::parse();
+    let cli = parse_args();
     let result = match cli.command {
         Command::Example(a) => gyrostat_cmd::run_example(&a),
         Command::Count(a) => gyrostat_cmd::run_count(&a),
