@@ -4,11 +4,12 @@
 //! Lines travel in chunks (up to [`CHUNK_LINES`] lines or [`CHUNK_BYTES`] bytes, and never
 //! waiting for more input than is already buffered), so that the per-line cost of the channels,
 //! the locks and the `write` calls is shared by a chunk: the work of one line is ~10 us, the
-//! same order as one round trip through a channel. At most `4 * jobs` chunks are in flight, so
+//! same order as one round trip through a channel. At most [`WINDOW_PER_JOB`]` * jobs` chunks
+//! are in flight, so
 //! memory stays bounded whatever the input's length (each line is at most
 //! [`MAX_LINE_BYTES`]). With one job there are no threads: the lines are answered as they are
-//! read, into one reused output buffer (the same bytes, written at the same points: when the
-//! buffer holds [`CHUNK_BYTES`] or the input buffered so far is used up).
+//! read, into one reused output buffer (the same bytes, written when the buffer holds
+//! [`CHUNK_BYTES`] or the input buffered so far is used up).
 
 use crate::CliError;
 use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
@@ -20,8 +21,15 @@ use std::sync::{mpsc, Arc, Condvar, Mutex};
 /// Capacity of the input buffer: overlong lines are skipped in chunks of this size.
 const READ_BUFFER_BYTES: usize = 1 << 16;
 
-/// Most lines in one chunk of work.
-const CHUNK_LINES: usize = 64;
+/// Most lines in one chunk of work: small enough that the chunks of a 2,000-line batch split
+/// evenly between the workers (a chunk of `count` lines is ~0.1 ms of work, of `solve` ~1 ms;
+/// the channel round trip of a chunk is a few microseconds).
+const CHUNK_LINES: usize = 16;
+
+/// Chunks in flight per job: `16 * CHUNK_LINES` lines per worker, so that one slow line (an
+/// exact fallback of tens of milliseconds) does not stall the other workers on the ordered
+/// output; memory stays bounded (each chunk holds at most [`CHUNK_BYTES`] plus one line).
+const WINDOW_PER_JOB: usize = 16;
 
 /// A chunk is closed once its lines hold this many bytes.
 const CHUNK_BYTES: usize = 1 << 16;
@@ -45,7 +53,7 @@ where
     F: Fn(&BatchCase, &mut String) + Sync,
 {
     let jobs = jobs.max(1);
-    let window = 4 * jobs;
+    let window = WINDOW_PER_JOB * jobs;
     let mut reader = BufReader::with_capacity(READ_BUFFER_BYTES, input);
     let options = InputOptions { normalize };
     if jobs == 1 {
