@@ -109,9 +109,23 @@ pub(crate) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
             out.push('.');
             out.push_str(rest);
         }
-        // the exponent through `Display` (scientific notation only: off the common path)
-        use std::fmt::Write;
-        let _ = write!(out, "e{e}");
+        // the exponent as `Display` writes an `i64` (the residuals take this path)
+        out.push('e');
+        if e < 0 {
+            out.push('-');
+        }
+        let mut buf = [0u8; 20];
+        let mut i = buf.len();
+        let mut n = e.unsigned_abs();
+        loop {
+            i -= 1;
+            buf[i] = b'0' + (n % 10) as u8;
+            n /= 10;
+            if n == 0 {
+                break;
+            }
+        }
+        out.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
     }
     out
 }
@@ -139,6 +153,15 @@ mod tests {
         assert_eq!(format_significant(&ratio(1, 1), 3), "1.00");
         assert_eq!(format_significant(&ratio(-1, 100_000), 2), "-0.000010");
         assert_eq!(format_significant(&ratio(1, 1_000_000), 2), "1.0e-6");
+        // exponents of several digits, both signs (written without `Display`)
+        for (text, d, want) in [
+            ("-2.5e-300", 2, "-2.5e-300"),
+            ("7e123", 1, "7e123"),
+            ("1.25e-10", 3, "1.25e-10"),
+            ("-9.96e45", 2, "-1.0e46"),
+        ] {
+            assert_eq!(format_significant(&parse_number(text).unwrap(), d), want);
+        }
         assert_eq!(
             format_significant(&parse_number("123.456").unwrap(), 6),
             "123.456"

@@ -211,36 +211,59 @@ fn round_enclosure(x: Dd, d: usize) -> Option<Rounded> {
     None
 }
 
-/// The decimal digits of `m` (at most 39) into the end of `buf`, without `u128` formatting
-/// (one `u128` division, then `u64` arithmetic); returns where they start.
-fn digits_of(m: u128, buf: &mut [u8; 40]) -> usize {
-    let mut i = buf.len();
-    let (mut high, mut low) = (
-        (m / 10_000_000_000_000_000_000) as u64,
-        (m % 10_000_000_000_000_000_000) as u64,
-    );
-    if high == 0 {
-        loop {
-            i -= 1;
-            buf[i] = b'0' + (low % 10) as u8;
-            low /= 10;
-            if low == 0 {
-                break;
-            }
-        }
-    } else {
-        for _ in 0..19 {
-            i -= 1;
-            buf[i] = b'0' + (low % 10) as u8;
-            low /= 10;
-        }
-        while high > 0 {
-            i -= 1;
-            buf[i] = b'0' + (high % 10) as u8;
-            high /= 10;
-        }
+/// `"00" "01" ... "99"`: the two digits of each number below 100.
+const PAIRS: &[u8; 200] = b"0001020304050607080910111213141516171819\
+2021222324252627282930313233343536373839\
+4041424344454647484950515253545556575859\
+6061626364656667686970717273747576777879\
+8081828384858687888990919293949596979899";
+
+/// The decimal digits of `n` into `buf[..i]`, ending at `i`, two at a time (one division by
+/// 100 per pair); returns where they start. `n = 0` writes nothing unless `min_len` asks for
+/// zeros: at least `min_len` digits are written (leading zeros).
+pub(crate) fn push_u64_digits(
+    mut n: u64,
+    buf: &mut [u8; 40],
+    mut i: usize,
+    min_len: usize,
+) -> usize {
+    let end = i;
+    while n >= 100 {
+        let r = (n % 100) as usize;
+        n /= 100;
+        i -= 2;
+        buf[i..i + 2].copy_from_slice(&PAIRS[2 * r..2 * r + 2]);
+    }
+    if n >= 10 {
+        i -= 2;
+        buf[i..i + 2].copy_from_slice(&PAIRS[2 * n as usize..2 * n as usize + 2]);
+    } else if n > 0 || end - i < min_len.max(1) {
+        i -= 1;
+        buf[i] = b'0' + n as u8;
+    }
+    while end - i < min_len {
+        i -= 1;
+        buf[i] = b'0';
     }
     i
+}
+
+/// The decimal digits of `m` (at most 39) into the end of `buf`, without `u128` formatting
+/// (`u128` divisions only when `m >= 10^19`, then `u64` arithmetic, two digits per step);
+/// returns where they start. Test: `tests::digits_of_is_to_string`.
+fn digits_of(m: u128, buf: &mut [u8; 40]) -> usize {
+    const TEN19: u128 = 10_000_000_000_000_000_000;
+    if m < TEN19 {
+        return push_u64_digits(m as u64, buf, buf.len(), 1);
+    }
+    let (high, low) = (m / TEN19, (m % TEN19) as u64);
+    let i = push_u64_digits(low, buf, buf.len(), 19);
+    if high < TEN19 {
+        return push_u64_digits(high as u64, buf, i, 0);
+    }
+    // m >= 10^38: a third group (at most 3)
+    let i = push_u64_digits((high % TEN19) as u64, buf, i, 19);
+    push_u64_digits((high / TEN19) as u64, buf, i, 0)
 }
 
 /// The string of a proved rounding (the layout of [`format_significant`]).
@@ -556,6 +579,40 @@ mod tests {
             4 => 9.995 * 10f64.powi(rng.random_range(-8..8)),
             5 => rng.random_range(-1e6..1e6f64).round(),
             _ => rng.random_range(0.5..2.0),
+        }
+    }
+
+    /// [`digits_of`] writes `m.to_string()`: every length from 1 to 39 digits, powers of ten
+    /// and their neighbours, random values below and above `10^19`, `u128::MAX`.
+    #[test]
+    fn digits_of_is_to_string() {
+        let mut rng = ChaCha8Rng::seed_from_u64(45);
+        let mut ms: Vec<u128> = vec![0, 1, 9, 10, 11, 99, 100, 101, u64::MAX as u128];
+        let mut p: u128 = 1;
+        for _ in 0..39 {
+            ms.extend([
+                p - 1,
+                p,
+                p + 1,
+                2 * p,
+                p.saturating_mul(9).saturating_add(p - 1),
+            ]);
+            p = p.saturating_mul(10);
+        }
+        for _ in 0..20000 {
+            let bits = rng.random_range(1..=128u32);
+            let m: u128 = rng.random::<u128>() >> (128 - bits);
+            ms.push(m);
+        }
+        ms.push(u128::MAX);
+        for m in ms {
+            let mut buf = [0u8; 40];
+            let start = digits_of(m, &mut buf);
+            assert_eq!(
+                std::str::from_utf8(&buf[start..]).unwrap(),
+                m.to_string(),
+                "{m}"
+            );
         }
     }
 

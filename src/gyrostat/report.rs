@@ -67,19 +67,15 @@ impl InputEcho {
 /// `q.to_string()` (`"-3/8"`, `"5"`), through `u64` formatting when the numerator and the
 /// denominator fit (every `f64` input does), else malachite's.
 fn rational_string(q: &Rational) -> String {
-    use std::fmt::Write;
     let (n, d) = (q.numerator_ref(), q.denominator_ref());
     match (u64::try_from(n), u64::try_from(d)) {
         (Ok(n), Ok(d)) => {
             let mut out = String::with_capacity(42);
-            if *q < 0u32 {
-                out.push('-');
+            push_decimal(&mut out, *q < 0u32, n);
+            if d != 1 {
+                out.push('/');
+                push_decimal(&mut out, false, d);
             }
-            let _ = if d == 1 {
-                write!(out, "{n}")
-            } else {
-                write!(out, "{n}/{d}")
-            };
             out
         }
         _ => q.to_string(),
@@ -743,17 +739,9 @@ impl CountReport {
 }
 
 /// Appends `-n` (when `negative`) or `n` in decimal, as JSON writes an integer.
-fn push_decimal(s: &mut String, negative: bool, mut n: u64) {
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (n % 10) as u8;
-        n /= 10;
-        if n == 0 {
-            break;
-        }
-    }
+fn push_decimal(s: &mut String, negative: bool, n: u64) {
+    let mut buf = [0u8; 40];
+    let i = crate::exact::push_u64_digits(n, &mut buf, 40, 1);
     if negative {
         s.push('-');
     }

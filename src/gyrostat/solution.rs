@@ -662,7 +662,85 @@ fn printed_residual(
 
 /// A double `u >= 0` rounded up to 3 significant digits, in the layout of
 /// [`format_significant`], without rational arithmetic in the common case.
+///
+/// The result is the least `m 10^k` (`100 <= m <= 999`) at least `u`: with `u = M 2^E` (`M`
+/// an integer below `2^53`) and `10^(k+2) <= u < 10^(k+3)`, `m = ceil(u / 10^k)`, computed
+/// exactly in `u128` for `-27 <= k < 0` (`u / 10^k = M 5^-k 2^(E-k)`, `5^27 < 2^63`) and for
+/// `k >= 0` when `M 2^E` is an integer below `2^128` (`ceil(M 2^E / 10^k)`); `k` is the
+/// floating-point estimate of `log10 u - 2`, corrected by the exact test `100 <= floor(u /
+/// 10^k) < 1000`. `m = 1000` is `100 10^(k+1)`. Elsewhere (and for the rare `u` where the
+/// estimate is off by more than one) the nearest 3-digit decimal is corrected up by an exact
+/// comparison, as before. Tests: `tests::rounding_up_to_three_digits_is_the_exact_rule` (both paths).
 fn format_up_3_f64(u: f64) -> Option<String> {
+    if !(u.is_finite() && u >= 0.0) {
+        return None;
+    }
+    if u == 0.0 {
+        return Some("0".into());
+    }
+    if let Some((m, e)) = ceil_3_digits(u) {
+        let m = [m / 100, m / 10 % 10, m % 10].map(|d| b'0' + d as u8);
+        let m = std::str::from_utf8(&m).expect("ASCII digits");
+        return Some(crate::exact::layout(false, m, e, 3));
+    }
+    format_up_3_f64_general(u)
+}
+
+/// `(m, e)` with `m 10^(e-2)` the least 3-significant-digit decimal `>= u` (`u > 0` finite),
+/// `100 <= m <= 999`, when the `u128` arithmetic of [`format_up_3_f64`] applies.
+fn ceil_3_digits(u: f64) -> Option<(u64, i64)> {
+    let bits = u.to_bits();
+    let (mant, exp) = ((bits & ((1u64 << 52) - 1)), ((bits >> 52) & 0x7ff) as i64);
+    if exp == 0 {
+        return None; // subnormal: the general path
+    }
+    let (m2, e2) = (u128::from(mant | (1u64 << 52)), exp - 1075); // u = m2 2^e2
+                                                                  // floor and ceil of u / 10^k, or None outside the exact range
+    let quotient = |k: i64| -> Option<(u128, u128)> {
+        if (-27..0).contains(&k) {
+            let p = m2 * 5u128.pow((-k) as u32); // < 2^116
+            let s = e2 - k; // u / 10^k = p 2^s
+            if s >= 0 {
+                let v = p.checked_shl(s as u32).filter(|v| v >> (s as u32) == p)?;
+                Some((v, v))
+            } else {
+                let s = (-s) as u32;
+                if s >= 128 {
+                    return None;
+                }
+                let f = p >> s;
+                Some((f, f + u128::from(f << s != p)))
+            }
+        } else if (0..=38).contains(&k) && (0..=74).contains(&e2) {
+            let n = m2 << e2; // < 2^127
+            let d = 10u128.pow(k as u32);
+            let f = n / d;
+            Some((f, f + u128::from(f * d != n)))
+        } else {
+            None
+        }
+    };
+    let mut k = u.log10().floor() as i64 - 2;
+    for _ in 0..2 {
+        let (f, c) = quotient(k)?;
+        if f < 100 {
+            k -= 1;
+        } else if f >= 1000 {
+            k += 1;
+        } else {
+            return Some(if c == 1000 {
+                (100, k + 3)
+            } else {
+                (c as u64, k + 2)
+            });
+        }
+    }
+    None
+}
+
+/// [`format_up_3_f64`] by the nearest 3-digit decimal (Rust's correctly rounded `{:.2e}`),
+/// moved up one unit when an exact comparison finds it below `u`.
+fn format_up_3_f64_general(u: f64) -> Option<String> {
     if !(u.is_finite() && u >= 0.0) {
         return None;
     }
@@ -1016,8 +1094,9 @@ mod tests {
         assert!(fallbacks >= 1, "no hard line took the fallback");
     }
 
-    /// The fast rounding up agrees with the exact one on doubles of every magnitude, on
-    /// 3-digit decimals themselves and next to them, and at the carries (9.995 -> 10.0).
+    /// The fast rounding up (its `u128` path and its general path) agrees with the exact one
+    /// on doubles of every magnitude, on 3-digit decimals themselves and next to them, and at
+    /// the carries (9.995 -> 10.0).
     #[test]
     fn rounding_up_to_three_digits_is_the_exact_rule() {
         let mut cases = vec![
@@ -1037,12 +1116,29 @@ mod tests {
                 f64::from_bits(v.to_bits() + 1),
             ]);
         }
+        // the decades of the u128 path's range and beyond it: powers of ten, the 3-digit
+        // carries and the decimals 1.01 10^j, each with its neighbouring doubles
+        for j in -32..42 {
+            for t in ["1", "9.995", "9.99", "1.01", "5.005"] {
+                let v: f64 = format!("{t}e{j}").parse().unwrap();
+                cases.extend([
+                    v,
+                    f64::from_bits(v.to_bits() - 1),
+                    f64::from_bits(v.to_bits() + 1),
+                ]);
+            }
+        }
+        cases.extend([f64::MIN_POSITIVE, 4.9e-324, f64::MAX, 2f64.powi(74) * 1.5]);
+        let mut fast = 0;
         for u in cases {
             let exact = format_up_3(&crate::exact::f64_exact(u).unwrap());
             assert_eq!(format_up_3_f64(u).unwrap(), exact, "{u:e}");
+            assert_eq!(format_up_3_f64_general(u).unwrap(), exact, "{u:e}");
+            fast += usize::from(ceil_3_digits(u).is_some());
             // and it is an upper bound with three digits
             assert!(parse_number(&exact).unwrap() >= crate::exact::f64_exact(u).unwrap());
         }
+        assert!(fast > 600, "{fast}");
     }
 
     /// The residual's image of a decimal taken from its digits is, bit for bit, the image of
