@@ -21,12 +21,12 @@ use std::sync::{mpsc, Arc, Condvar, Mutex};
 /// Capacity of the input buffer: overlong lines are skipped in chunks of this size.
 const READ_BUFFER_BYTES: usize = 1 << 16;
 
-/// Most lines in one chunk of work: small enough that the chunks of a 2,000-line batch split
-/// evenly between the workers (a chunk of `count` lines is ~0.1 ms of work, of `solve` ~1 ms;
-/// the channel round trip of a chunk is a few microseconds).
-const CHUNK_LINES: usize = 16;
+/// Most lines in one chunk of work. Each chunk costs a few system calls (the channel's
+/// wake-ups, one `write`): with chunks of 16 `count` lines those were up to a fifth of a two-job
+/// run's CPU time, so a chunk holds 64 lines (~0.3 ms of `count`, ~3 ms of `solve`).
+const CHUNK_LINES: usize = 64;
 
-/// Chunks in flight per job: `16 * CHUNK_LINES` lines per worker, so that one slow line (an
+/// Chunks in flight per job (`16 * CHUNK_LINES` lines per worker), so that one slow line (an
 /// exact fallback of tens of milliseconds) does not stall the other workers on the ordered
 /// output; memory stays bounded (each chunk holds at most [`CHUNK_BYTES`] plus one line).
 const WINDOW_PER_JOB: usize = 16;
