@@ -67,19 +67,15 @@ impl InputEcho {
 /// `q.to_string()` (`"-3/8"`, `"5"`), through `u64` formatting when the numerator and the
 /// denominator fit (every `f64` input does), else malachite's.
 fn rational_string(q: &Rational) -> String {
-    use std::fmt::Write;
     let (n, d) = (q.numerator_ref(), q.denominator_ref());
     match (u64::try_from(n), u64::try_from(d)) {
         (Ok(n), Ok(d)) => {
             let mut out = String::with_capacity(42);
-            if *q < 0u32 {
-                out.push('-');
+            push_decimal(&mut out, *q < 0u32, n);
+            if d != 1 {
+                out.push('/');
+                push_decimal(&mut out, false, d);
             }
-            let _ = if d == 1 {
-                write!(out, "{n}")
-            } else {
-                write!(out, "{n}/{d}")
-            };
             out
         }
         _ => q.to_string(),
@@ -708,10 +704,17 @@ impl CountReport {
     /// integer). Test: `tests::count_line_is_serde_json`.
     pub fn to_json_line(&self) -> String {
         let mut s = String::with_capacity(128);
+        self.write_json_line(&mut s);
+        s
+    }
+
+    /// Appends [`CountReport::to_json_line`]'s bytes to `s` (no newline): a batch writes its
+    /// lines into one buffer without a `String` per line.
+    pub fn write_json_line(&self, s: &mut String) {
         s.push('{');
         if let Some(id) = &self.id {
             s.push_str("\"id\":");
-            json_id(&mut s, id);
+            json_id(s, id);
             s.push(',');
         }
         s.push_str(if self.ok {
@@ -720,34 +723,25 @@ impl CountReport {
             "\"ok\":false"
         });
         s.push_str(",\"counts\":{\"real_roots\":");
-        json_usize(&mut s, self.counts.real_roots);
+        json_usize(s, self.counts.real_roots);
         s.push_str(",\"orientations_b\":");
-        json_usize(&mut s, Some(self.counts.orientations_b));
+        json_usize(s, Some(self.counts.orientations_b));
         s.push_str(",\"orientations_mirror\":");
-        json_usize(&mut s, Some(self.counts.orientations_mirror));
+        json_usize(s, Some(self.counts.orientations_mirror));
         s.push_str(if self.continuum {
             "},\"continuum\":true,\"proved_by\":"
         } else {
             "},\"continuum\":false,\"proved_by\":"
         });
-        json_str(&mut s, self.proved_by);
+        json_str(s, self.proved_by);
         s.push('}');
-        s
     }
 }
 
 /// Appends `-n` (when `negative`) or `n` in decimal, as JSON writes an integer.
-fn push_decimal(s: &mut String, negative: bool, mut n: u64) {
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (n % 10) as u8;
-        n /= 10;
-        if n == 0 {
-            break;
-        }
-    }
+fn push_decimal(s: &mut String, negative: bool, n: u64) {
+    let mut buf = [0u8; 40];
+    let i = crate::exact::push_u64_digits(n, &mut buf, 40, 1);
     if negative {
         s.push('-');
     }
