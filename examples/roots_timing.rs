@@ -72,7 +72,7 @@ fn main() {
             serde_json::json!({"id": id, "auto_us": ta, "exact_us": te, "count": ra.count,
                 "agree": agree, "float_roots": ra.stats.float_roots,
                 "exact_windows": ra.stats.exact_windows, "split_windows": ra.stats.split_windows,
-                "exact_fallback": ra.stats.exact_fallback,
+                "exact_fallback": ra.stats.exact_fallback, "exact_race": ra.stats.exact_race,
                 "substitution": ra.stats.substitution, "values": values,
                 "multiplicities": mult})
         );

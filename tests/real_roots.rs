@@ -403,3 +403,83 @@ proptest! {
         check_all(&q, &iv, digits, sturm);
     }
 }
+
+/// The routes of `Method::Auto` on the bench (issue 18, fifth pass): the bounded exact race
+/// (budgeted VCA, then the float-guided snap with exact Newton steps) for `W_20 + 2^-23 x^19`
+/// and Laguerre `L_20`, whose `f64` approximations are well separated; not for Mignotte's
+/// close pair nor the `10^-40` cluster (the float tiers with critical-point splits). The
+/// answers are the exact methods' in every case (`check_all`).
+#[test]
+fn exact_race_routes_on_the_bench() {
+    let line = Interval::real_line();
+    for (id, text) in bench_polys() {
+        let p = parse_qpoly(&text, "x").unwrap();
+        let r = check_all(&p, &line, 20, false);
+        let raced = r.stats.exact_race > 0;
+        match id.as_str() {
+            "wilkinson_20_perturbed" | "laguerre_20" => {
+                assert!(raced, "{id}: {:?}", r.stats);
+                assert_eq!(r.stats.exact_race, r.count, "{id}");
+            }
+            "mignotte_31" | "cluster_3_1e-40" | "random30_0" | "wilkinson_20" => {
+                assert!(!raced, "{id}: {:?}", r.stats)
+            }
+            _ => {}
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: cases() / 2 + 1, ..ProptestConfig::default() })]
+
+    /// Perturbed Wilkinson-type products `prod (x - r_i) + x^(n-1) / 2^k` (ill-conditioned
+    /// real roots next to complex pairs: the exact race and the exact Newton steps of the
+    /// refinement) and products with a close pair or a repeated factor, at up to 40 digits.
+    #[test]
+    fn perturbed_integer_products_equal_the_exact_methods(
+        ints in proptest::collection::btree_set(-20i64..20, 6..18),
+        k in 8u32..40,
+        close in proptest::option::of(20u32..50),
+        repeat in any::<bool>(),
+        digits in 3usize..40,
+    ) {
+        let mut p = ZPoly::from_i64s(&[1]);
+        for &r in &ints {
+            p = p.mul(&lin(r, 0));
+        }
+        let n = p.degree().unwrap();
+        let scale = Integer::from(1) << k as u64;
+        let mut c: Vec<Integer> = p.coeffs().iter().map(|x| x * &scale).collect();
+        c[n - 1] += Integer::from(1);
+        let mut q = ZPoly::new(c);
+        if let Some(e) = close {
+            // a root pair 2^-e apart near 1/3
+            let t = Integer::from(1) << e as u64;
+            let a = ZPoly::new(vec![-(&t), Integer::from(3) * &t]);
+            let b = ZPoly::new(vec![-(&t) - Integer::from(3), Integer::from(3) * &t]);
+            q = q.mul(&a).mul(&b);
+        }
+        if repeat {
+            q = q.mul(&lin(3, 1).pow(2));
+        }
+        check_all(&q.to_qpoly(), &Interval::real_line(), digits, false);
+    }
+}
+
+/// A float-proved root at 0 (its disc centred on 0: Newton starts at the root, the
+/// double-double iteration's relative correction is `0 / 0`), at few and many digits.
+#[test]
+fn root_at_zero_in_a_float_bracket() {
+    for text in [
+        "x^3 - x",
+        "x^5 - 2*x",
+        "x^7 - 3*x^3 + x",
+        "(x^2 - 2)*x*(x - 1/3)",
+    ] {
+        let p = parse_qpoly(text, "x").unwrap();
+        for digits in [3, 20, 45] {
+            let r = check_all(&p, &Interval::real_line(), digits, true);
+            assert!(r.roots.iter().any(|x| x.lo == 0 && x.hi == 0), "{text}");
+        }
+    }
+}

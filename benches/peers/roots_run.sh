@@ -59,7 +59,12 @@ print("|---|---|---|---|---|---|---|---|")
 for o in ours:
     pid = o["id"]
     path = "x^%d -> z, " % o["substitution"] if o["substitution"] > 1 else ""
-    path += "exact VCA" if o["exact_fallback"] else f"{o['float_roots']} float-proved, {o.get('split_windows', 0)} split windows, {o['exact_windows']} exact windows"
+    if o["exact_fallback"]:
+        path += "exact VCA"
+    elif o.get("exact_race", 0):
+        path += f"exact race (budgeted VCA), {o['exact_race']} roots"
+    else:
+        path += f"{o['float_roots']} float-proved, {o.get('split_windows', 0)} split windows, {o['exact_windows']} exact windows"
     agree = "auto=exact" if o["agree"] else "AUTO != EXACT"
     if pid in pari:
         t, n, roots = pari[pid]

@@ -7,6 +7,7 @@ use super::interval::{Bound, Interval};
 use super::isolate::{separate_root_ends, sturm_isolate};
 use super::report::{decimal_digits, decimal_value, in_interval, multiplicity, Loc};
 use super::squarefree::squarefree_mod_test;
+use super::substitute::newton_exact;
 use super::{
     RealAlgebraic, RootError, MAX_REPORT_COEFF_DIGITS, MAX_REPORT_DEGREE, MAX_REPORT_DIGITS,
 };
@@ -260,7 +261,9 @@ pub fn real_roots<P: RootsInput + ?Sized>(
     }
     let bits = (digits as f64 * std::f64::consts::LOG2_10).ceil() as i64 + 12;
     let dd = (options.method == Method::Auto
-        && inside.iter().any(|b| matches!(b, Bracket::Rat { .. })))
+        && inside
+            .iter()
+            .any(|b| matches!(b, Bracket::Rat { .. } | Bracket::Isolated { .. })))
     .then(|| DdPoly::new(s.coeffs()));
     let mut roots = Vec::with_capacity(count);
     for b in inside {
@@ -271,7 +274,7 @@ pub fn real_roots<P: RootsInput + ?Sized>(
                     hi: x.clone(),
                     multiplicity: multiplicity(&parts, &Loc::Exact(x.clone())),
                     value: RealAlgebraic::from_rational(x),
-                    decimal: crate::exact::format_significant(x, digits),
+                    decimal: crate::exact::format_significant_fast(x, digits),
                 });
                 continue;
             }
@@ -306,8 +309,41 @@ pub fn real_roots<P: RootsInput + ?Sized>(
                     let mid = (&lo + &hi) / Rational::from(2);
                     snap_cell(&signer, &lo, &hi, &mid, level(x0))
                 } else {
-                    dd.newton_stall(x0, 32).and_then(|x| {
-                        snap_cell(&signer, &lo, &hi, &x.mid_rational()?, level(x.hi()))
+                    dd.newton_stall_converged(x0, 32).and_then(|(x, last)| {
+                        let xr = x.mid_rational()?;
+                        let snap =
+                            |x: &Rational, xf: f64| snap_cell(&signer, &lo, &hi, x, level(xf));
+                        // the last double-double correction (about the error, at a stall the
+                        // evaluation noise) well below the cell: snap at once
+                        let fine = last <= (-(bits as f64) - 4.0).exp2();
+                        if fine {
+                            if let Some(c) = snap(&xr, x.hi()) {
+                                return Some(c);
+                            }
+                        }
+                        // stalled above the cell's width (ill-conditioned roots, W_20 +
+                        // 2^-23 x^19), or the snap failed: Newton steps with the exact value of
+                        // `s` at a dyadic propose a better point; the exact signs of
+                        // `snap_cell` still decide
+                        let xh = x.hi();
+                        let e = if xh.is_finite() && xh != 0.0 {
+                            Some(xh.abs().log2().floor() as i64)
+                        } else {
+                            None
+                        };
+                        if let Some((xe, _)) =
+                            e.and_then(|e| newton_exact(&s, dd, xr.clone(), e, bits, 3, true))
+                        {
+                            let xf = f64::rounding_from(&xe, RoundingMode::Nearest).0;
+                            if let Some(c) = snap(&xe, xf) {
+                                return Some(c);
+                            }
+                        }
+                        if fine {
+                            None
+                        } else {
+                            snap(&xr, x.hi())
+                        }
                     })
                 };
                 match snapped {

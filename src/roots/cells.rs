@@ -3,7 +3,7 @@
 //! points ([`Signer`], through `q` when `s(x) = q(x^g)`), and the search for a dyadic cell inside
 //! a bracket. Shared by `filter`, `substitute` and `cluster`.
 
-use super::dyadic::{dyadic_to_rational, pow2, sign_dyadic};
+use super::dyadic::{dyadic_to_rational, pow2, shift, sign_dyadic};
 use super::root_interval::RootInterval;
 use crate::exact::traits::{IsPowerOf2, RoundingFrom, RoundingMode, SignificantBits};
 use crate::exact::{Integer, Rational};
@@ -20,6 +20,12 @@ pub(crate) enum Bracket {
     Rat { lo: Rational, hi: Rational },
     /// The rational root itself (proved by a zero sign).
     Exact(Rational),
+    /// A dyadic cell of the exact isolation (ends with opposite nonzero exact signs: the only
+    /// root of `s` in the closed cell) that the caller refines by the float-guided snap, with
+    /// an `f64` starting point for Newton's method (an `f64` Aberth approximation in the cell,
+    /// or its midpoint). Only a hint: the snap proves by exact signs, and the cell itself is
+    /// the fallback.
+    Isolated { cell: RootInterval, start: f64 },
 }
 
 impl Bracket {
@@ -29,11 +35,16 @@ impl Bracket {
             Bracket::Cell(c) => (c.lo(), c.hi()),
             Bracket::Rat { lo, hi } => (lo.clone(), hi.clone()),
             Bracket::Exact(x) => (x.clone(), x.clone()),
+            Bracket::Isolated { cell, .. } => (cell.lo(), cell.hi()),
         }
     }
 
-    /// A rough `f64` position (the midpoint): a starting point for Newton.
+    /// A rough `f64` position (the midpoint, or the start of an isolated cell): a starting
+    /// point for Newton.
     pub(crate) fn centre(&self) -> f64 {
+        if let Bracket::Isolated { start, .. } = self {
+            return *start;
+        }
         let (lo, hi) = self.ends();
         f64::rounding_from(&((lo + hi) / Rational::from(2)), RoundingMode::Nearest).0
     }
@@ -122,7 +133,7 @@ pub(crate) fn sign_at_rational(s: &ZPoly, x: &Rational) -> i32 {
 /// A dyadic cell for a bracket (already one, or found by exact signs inside it).
 pub(crate) fn to_cell(s: &ZPoly, b: &Bracket) -> Option<RootInterval> {
     match b {
-        Bracket::Cell(c) => Some(c.clone()),
+        Bracket::Cell(c) | Bracket::Isolated { cell: c, .. } => Some(c.clone()),
         Bracket::Exact(_) => None,
         _ => {
             let (lo, hi) = b.ends();
@@ -209,7 +220,7 @@ pub(crate) fn snap_cell(
     x: &Rational,
     k: i64,
 ) -> Option<RootInterval> {
-    let mut c = Integer::rounding_from(&(x * pow2(k)), RoundingMode::Floor).0;
+    let mut c = Integer::rounding_from(&shift(x, k), RoundingMode::Floor).0;
     let one = Integer::from(1);
     let mut s_c = s.sign(&c, k);
     // the sign at `lo`, computed once when first needed

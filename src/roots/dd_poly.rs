@@ -117,6 +117,13 @@ impl DdPoly {
     /// convergence towards a close pair, not a stall); `None` if something is not finite.
     /// An approximation only.
     pub(crate) fn newton_stall(&self, x0: f64, max: usize) -> Option<Dd> {
+        self.newton_stall_converged(x0, max).map(|(x, _)| x)
+    }
+
+    /// [`DdPoly::newton_stall`], with the size of its last correction relative to `|x|` (at
+    /// most `10^-30` when it converged; at a stall about the evaluation noise, a rough
+    /// estimate of the error).
+    pub(crate) fn newton_stall_converged(&self, x0: f64, max: usize) -> Option<(Dd, f64)> {
         let mut x = Dd::approx(x0, 0.0);
         let mut last = f64::INFINITY;
         for _ in 0..max {
@@ -125,11 +132,12 @@ impl DdPoly {
             x = x.approx_add(Dd::approx(-corr, 0.0));
             let c = corr.abs();
             if c <= 1e-30 * x.hi().abs() || (c <= 1e-8 * x.hi().abs() && c > 0.75 * last) {
-                break;
+                // (at x = 0 only with c = 0: an exact zero of the evaluation)
+                return Some((x, if c == 0.0 { 0.0 } else { c / x.hi().abs() }));
             }
             last = c;
         }
-        Some(x)
+        Some((x, f64::INFINITY))
     }
 
     /// Newton from `x0` (a few steps: `p` in double-double, `p'` in `f64`); `None` if

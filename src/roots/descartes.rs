@@ -16,6 +16,7 @@
 use super::dyadic::{common_twos, variations};
 use super::midrad::MidRad;
 use super::root_interval::RootInterval;
+use crate::exact::traits::SignificantBits;
 use crate::exact::Integer;
 use crate::poly::ZPoly;
 
@@ -83,7 +84,23 @@ fn descartes01(q: &[Integer]) -> usize {
 /// VCA isolation of the roots of a square-free `a` (with `a(0) != 0`) in `(0, 2^e)`, where
 /// every positive root is below `2^e`. Cells and exact roots are in positive coordinates.
 /// All arithmetic exact (the reference twin of [`vca_positive`]).
+#[cfg(test)]
 fn vca_positive_exact(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
+    let mut unlimited = u64::MAX;
+    vca_positive_exact_budget(a, e, out, &mut unlimited);
+}
+
+/// `vca_positive_exact` (the test twin) charging each node `2 + limbs` work units (its longest coefficient
+/// in 64-bit words) to `budget`; `false`, with `out` as it was, once it is spent. Unlimited
+/// for `u64::MAX`.
+fn vca_positive_exact_budget(
+    a: &[Integer],
+    e: i64,
+    out: &mut Vec<(RootInterval, bool)>,
+    budget: &mut u64,
+) -> bool {
+    let limited = *budget != u64::MAX;
+    let start = out.len();
     let n = a.len() - 1;
     // q(x) = p(2^e x), integer-scaled
     let q0: Vec<Integer> = if e >= 0 {
@@ -100,6 +117,20 @@ fn vca_positive_exact(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>
     // node: polynomial q, cell index c at level k (relative to (0, 2^e))
     let mut stack: Vec<(Vec<Integer>, Integer, i64)> = vec![(q0, Integer::from(0), 0)];
     while let Some((mut q, c, k)) = stack.pop() {
+        if limited {
+            let limbs = q
+                .iter()
+                .map(|x| x.unsigned_abs_ref().significant_bits())
+                .max()
+                .unwrap_or(0)
+                / 64;
+            let cost = 2 + limbs;
+            if *budget < cost {
+                out.truncate(start);
+                return false;
+            }
+            *budget -= cost;
+        }
         if let Some(t) = common_twos(&q) {
             if t > 0 {
                 for x in q.iter_mut() {
@@ -150,6 +181,7 @@ fn vca_positive_exact(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>
         stack.push((qr, &c2 + Integer::from(1), k + 1));
         stack.push((ql, c2, k + 1));
     }
+    true
 }
 
 /// The scaled polynomial `q0(x) = 2^(max(-e, 0) n) p(2^e x)` of `(0, 2^e) -> (0, 1)`.
@@ -299,11 +331,11 @@ fn step_filtered(q: &[MidRad]) -> Option<Step<Vec<MidRad>>> {
 
 /// Marker: the exact step met a root at a bisection point (then the filtered run is abandoned
 /// and the exact VCA runs from the start, so that the divided-out root is handled exactly as
-/// in [`vca_positive_exact`]).
+/// in [`vca_positive_exact_budget`]).
 struct BisectionRoot;
 
 /// One exact VCA step on the node polynomial `q` (the same decisions as the loop of
-/// [`vca_positive_exact`]).
+/// [`vca_positive_exact_budget`]).
 fn step_exact(mut q: Vec<Integer>) -> Result<Step<Vec<Integer>>, BisectionRoot> {
     if let Some(t) = common_twos(&q) {
         if t > 0 {
@@ -340,33 +372,76 @@ fn step_exact(mut q: Vec<Integer>) -> Result<Step<Vec<Integer>>, BisectionRoot> 
     Ok(Step::Split(ql, qr))
 }
 
-/// VCA isolation on `(0, 2^e)` as in [`vca_positive_exact`], with every sign first computed
+/// VCA isolation on `(0, 2^e)` as in [`vca_positive_exact_budget`], with every sign first computed
 /// on `f64` midpoint-radius enclosures ([`super::midrad`]); a node whose signs are not all
 /// decided is recomputed exactly from `a` ([`node_polynomial`]) and stepped exactly, its
 /// children continuing on fresh enclosures. Every decision is the exact one, so the cells are
 /// those of the exact algorithm (checked in the tests). A root met at a bisection point sends
-/// the whole computation to [`vca_positive_exact`].
+/// the whole computation to [`vca_positive_exact_budget`].
 fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
+    let mut unlimited = u64::MAX;
+    vca_positive_budget(a, e, out, &mut unlimited);
+}
+
+/// [`vca_positive`] charging its work to `budget` (units of about `n^2` machine operations:
+/// a node on `f64` enclosures costs 2, a node recomputed exactly `2 + limbs` with `limbs` the
+/// longest coefficient of the scaled polynomial in 64-bit words plus the level); `false`, with
+/// `out` as it was, once the budget is spent. A root at a bisection point restarts on the exact
+/// twin when the budget is unlimited, and ends a limited run (`false`). An unlimited budget
+/// (`u64::MAX`) is [`vca_positive`].
+fn vca_positive_budget(
+    a: &[Integer],
+    e: i64,
+    out: &mut Vec<(RootInterval, bool)>,
+    budget: &mut u64,
+) -> bool {
     let q0 = scaled_to_unit(a, e);
     let start = out.len();
+    let limited = *budget != u64::MAX;
+    let limbs0 = q0
+        .iter()
+        .map(|c| c.unsigned_abs_ref().significant_bits())
+        .max()
+        .unwrap_or(0)
+        / 64;
+    let n = q0.len() as u64;
     let mut stack: Vec<(Vec<MidRad>, Integer, i64)> =
         vec![(super::midrad::poly_from_integers(&q0), Integer::from(0), 0)];
     while let Some((q, c, k)) = stack.pop() {
+        if limited {
+            let cost = 2;
+            if *budget < cost {
+                out.truncate(start);
+                return false;
+            }
+            *budget -= cost;
+        }
         let step = match step_filtered(&q) {
             Some(s) => s,
-            None => match step_exact(node_polynomial(&q0, &c, k)) {
-                Ok(Step::Empty) => Step::Empty,
-                Ok(Step::One(ends)) => Step::One(ends),
-                Ok(Step::Split(l, r)) => Step::Split(
-                    super::midrad::poly_from_integers(&l),
-                    super::midrad::poly_from_integers(&r),
-                ),
-                Err(BisectionRoot) => {
-                    out.truncate(start);
-                    vca_positive_exact(a, e, out);
-                    return;
+            None => {
+                if limited {
+                    let cost = 2 + limbs0 + (k.max(0) as u64 * n) / 64;
+                    if *budget < cost {
+                        out.truncate(start);
+                        return false;
+                    }
+                    *budget -= cost;
                 }
-            },
+                match step_exact(node_polynomial(&q0, &c, k)) {
+                    Ok(Step::Empty) => Step::Empty,
+                    Ok(Step::One(ends)) => Step::One(ends),
+                    Ok(Step::Split(l, r)) => Step::Split(
+                        super::midrad::poly_from_integers(&l),
+                        super::midrad::poly_from_integers(&r),
+                    ),
+                    Err(BisectionRoot) => {
+                        out.truncate(start);
+                        // a limited run (the race) stops: the exact restart costs more
+                        // than the float tiers it competes with
+                        return !limited && vca_positive_exact_budget(a, e, out, budget);
+                    }
+                }
+            }
         };
         match step {
             Step::Empty => {}
@@ -378,6 +453,28 @@ fn vca_positive(a: &[Integer], e: i64, out: &mut Vec<(RootInterval, bool)>) {
             }
         }
     }
+    true
+}
+
+/// [`vca_isolate_checked`] within `budget` work units (`n^2` machine operations each, see
+/// [`vca_positive_budget`]) for both half-lines together: the same cells and flags when it
+/// finishes, `None` when the budget is spent first (the float filter's bounded race, issue 18).
+pub(crate) fn vca_isolate_budget(p: &ZPoly, budget: u64) -> Option<Vec<(RootInterval, bool)>> {
+    let mut left = budget.min(u64::MAX - 1);
+    let mut failed = false;
+    let out = vca_isolate_with_budget(p, &mut |a, e, out| {
+        if !failed && !vca_positive_budget(a, e, out, &mut left) {
+            failed = true;
+        }
+    });
+    if std::env::var_os("ROOTS_DEBUG").is_some() {
+        eprintln!(
+            "roots filter: exact race, {} of {budget} units{}",
+            budget.min(u64::MAX - 1) - left,
+            if failed { ", spent" } else { "" }
+        );
+    }
+    (!failed).then_some(out)
 }
 
 /// VCA isolation of the roots of the square-free `a` (coefficients lowest degree first) in the
@@ -435,6 +532,13 @@ pub(crate) fn vca_isolate_exact(p: &ZPoly) -> Vec<RootInterval> {
 type HalfLine = fn(&[Integer], i64, &mut Vec<(RootInterval, bool)>);
 
 fn vca_isolate_with(p: &ZPoly, vca_positive: HalfLine) -> Vec<(RootInterval, bool)> {
+    vca_isolate_with_budget(p, &mut |a, e, out| vca_positive(a, e, out))
+}
+
+fn vca_isolate_with_budget(
+    p: &ZPoly,
+    vca_positive: &mut dyn FnMut(&[Integer], i64, &mut Vec<(RootInterval, bool)>),
+) -> Vec<(RootInterval, bool)> {
     let mut out = Vec::new();
     let mut a = p.coeffs().to_vec();
     if a[0] == 0 {
@@ -487,6 +591,18 @@ mod tests {
             return;
         }
         assert_eq!(vca_isolate(&s), vca_isolate_exact(&s), "for {s}");
+        // the budgeted run: the same cells and flags when it finishes, nothing when it
+        // cannot (one unit is less than the first node costs)
+        let full = vca_isolate_checked(&s);
+        let budgeted = vca_isolate_budget(&s, 1 << 40).expect("a large budget finishes");
+        assert_eq!(
+            budgeted.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
+            full.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
+            "budgeted run for {s}"
+        );
+        if s.coeffs()[0] != 0 && s.degree() > Some(1) {
+            assert!(vca_isolate_budget(&s, 1).is_none(), "one unit for {s}");
+        }
     }
 
     #[test]

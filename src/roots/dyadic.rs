@@ -94,6 +94,16 @@ pub(crate) fn common_twos(a: &[Integer]) -> Option<u64> {
         .min()
 }
 
+/// `q 2^j` exactly, by a shift (the same rational as `q * pow2(j)`, without the gcd of a
+/// product).
+pub(crate) fn shift(q: &Rational, j: i64) -> Rational {
+    if j >= 0 {
+        q.clone() << (j as u64)
+    } else {
+        q.clone() >> ((-j) as u64)
+    }
+}
+
 /// `2^j` as a rational.
 pub(crate) fn pow2(j: i64) -> Rational {
     if j >= 0 {

@@ -48,6 +48,11 @@ pub struct FilterStats {
     /// points of `s` (no Descartes/VCA), see `docs/roots.md`.
     #[serde(default)]
     pub split_windows: usize,
+    /// Real roots isolated by the bounded exact race: after the `f64` proof left a window and
+    /// the approximations are well separated, exact Descartes/VCA within a work budget, its
+    /// cells then refined by the float-guided snap (`docs/roots.md`).
+    #[serde(default)]
+    pub exact_race: usize,
     /// `true` if the whole polynomial went to exact VCA (the filter could not start).
     pub exact_fallback: bool,
     /// The exponent `g > 1` of the substitution `x^g -> z`, or 1.
@@ -167,7 +172,13 @@ fn isolate_discs(
         // all roots distinct integers (Wilkinson-type): proved by n exact zero signs at
         // integers near the f64 approximations, before the double-double polish (which would
         // reach the same integers, more slowly)
-        if let Some(b) = centres.and_then(|c| integer_roots_near(s, &c)) {
+        if let Some(b) = centres.as_ref().and_then(|c| integer_roots_near(s, c)) {
+            return Some(b);
+        }
+        // well-separated approximations: exact VCA within a budget is cheaper than the
+        // double-double tier (W_20 + 2^-23 x^19, Laguerre), and its cells are refined as fast
+        if let Some(b) = centres.as_ref().and_then(|c| race_exact(s, c)) {
+            stats.exact_race = b.len();
             return Some(b);
         }
         let start = crate::interval::approximate_roots(&float_boxes(a).0);
@@ -215,6 +226,76 @@ fn isolate_discs(
         }
     }
     Some(out)
+}
+
+/// The relative separation of the `f64` approximations below which the exact race is not
+/// tried (clusters and close pairs, where exact bisection goes deep and the float tiers with
+/// their critical-point splits are cheaper): `2^-12`.
+const RACE_SEPARATION: f64 = 1.0 / 4096.0;
+
+/// The work budget of the exact race, in units of about `n^2` machine operations (see
+/// `descartes::vca_positive_budget`): about the cost of the double-double tier it replaces.
+const RACE_BUDGET: u64 = 400;
+
+/// The bounded race of issue 18: when every two `f64` Aberth approximations `z_i`, `z_j` are
+/// at least `2^-12 max(|z_i|, |z_j|)` apart and none of the bisection points `+-2^j`,
+/// `e - 24 <= j <= e` (`2^e` the root bound) is a root (exact signs; a cheap predictor of a
+/// shallow
+/// Descartes tree without a root at a bisection point; only a choice of route, never of the
+/// answer), exact Descartes/VCA on the
+/// whole line within
+/// [`RACE_BUDGET`]; `None` when the predictor declines or the budget runs out (the double-double
+/// tier follows, nothing reused). The cells are made closed-isolating
+/// (`separate_root_ends_checked`) and handed on as [`Bracket::Isolated`] with the approximation
+/// of least imaginary part inside each as Newton's start; exact roots as they are.
+fn race_exact(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
+    for (i, &(a, b)) in approx.iter().enumerate() {
+        let ma = a.hypot(b);
+        for &(c, d) in &approx[i + 1..] {
+            let dist = (a - c).hypot(b - d);
+            // NaN-safe: anything not finite declines
+            if !(dist > ma.max(c.hypot(d)) * RACE_SEPARATION) {
+                return None;
+            }
+        }
+    }
+    // a root at a bisection point (T_50's q at 1/2) ends the race (VCA would restart in
+    // exact arithmetic, which costs more than the double-double tier); the points on the
+    // leftmost and rightmost paths of the tree, `+-2^j` below the root bound `2^e`, are
+    // tested first by exact signs (cheap: the point is a power of two)
+    let e = s.root_bound_log2().unwrap_or(0);
+    for j in (e - 24)..=e {
+        for c in [1i64, -1] {
+            // `c 2^j` as the dyadic `c / 2^(-j)`
+            if sign_dyadic(s.coeffs(), &Integer::from(c), -j) == 0 {
+                return None;
+            }
+        }
+    }
+    let cells = super::descartes::vca_isolate_budget(s, RACE_BUDGET);
+    let Some(cells) = cells else {
+        debug("exact race: budget spent");
+        return None;
+    };
+    let cells = separate_root_ends_checked(s, cells);
+    Some(
+        cells
+            .into_iter()
+            .map(|cell| {
+                if cell.is_exact() {
+                    return Bracket::Cell(cell);
+                }
+                let lo = f64::rounding_from(&cell.lo(), RoundingMode::Nearest).0;
+                let hi = f64::rounding_from(&cell.hi(), RoundingMode::Nearest).0;
+                let start = approx
+                    .iter()
+                    .filter(|z| z.0 > lo && z.0 < hi)
+                    .min_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
+                    .map_or(0.5 * (lo + hi), |z| z.0);
+                Bracket::Isolated { cell, start }
+            })
+            .collect(),
+    )
 }
 
 /// All roots of the square-free `s` of degree `n` when they are `n` distinct integers: each
@@ -847,6 +928,7 @@ fn isolate_substituted(
     stats.exact_windows = inner.exact_windows;
     stats.split_windows = inner.split_windows;
     stats.exact_fallback = inner.exact_fallback;
+    stats.exact_race = inner.exact_race;
     let even = g.is_multiple_of(2);
     let mut pos: Vec<(Rational, Rational)> = Vec::new();
     let mut neg: Vec<(Rational, Rational)> = Vec::new();

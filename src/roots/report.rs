@@ -11,7 +11,7 @@ use super::RootError;
 use crate::error::AlgebraError;
 use crate::exact::traits::SignificantBits;
 use crate::exact::traits::SimplestRationalInInterval;
-use crate::exact::{certified_significant, format_significant};
+use crate::exact::{certified_significant_fast, format_significant_fast};
 use crate::exact::{Integer, Rational};
 use crate::poly::{QPoly, ZPoly, MAX_COEFF_DIGITS, MAX_PARSE_DEGREE};
 use std::cmp::Ordering;
@@ -36,7 +36,7 @@ pub struct ReportedRoot {
     /// The multiplicity of the root as a root of the input polynomial.
     pub multiplicity: usize,
     /// The root correctly rounded to the requested number of significant digits
-    /// ([`format_significant`] notation: round half to even, `d.ddde-31` outside `[1e-5, 10^digits)`).
+    /// ([`crate::exact::format_significant`] notation: round half to even, `d.ddde-31` outside `[1e-5, 10^digits)`).
     pub value: String,
 }
 
@@ -159,7 +159,7 @@ pub(super) fn in_interval(s: &ZPoly, loc: &mut Loc, interval: &Interval) -> bool
 /// The root correctly rounded to `digits` significant digits.
 ///
 /// Rounding to `n` significant digits is monotone, so if both ends of an interval containing
-/// the root round to the same string, so does the root ([`certified_significant`]). The cell is
+/// the root round to the same string, so does the root ([`crate::exact::certified_significant`]). The cell is
 /// refined (first to about `3.33 n + 8` relative bits) until that happens. It must happen unless
 /// the root is a rounding boundary itself, which is then a rational `u/v`: once the width of the
 /// interval is below `1/v^2`, `u/v` is the only rational with denominator at most `v` in it, so it
@@ -175,10 +175,12 @@ pub(super) fn decimal_value(s: &ZPoly, loc: &mut Loc, digits: usize) -> String {
     }
     loop {
         let (lo, hi) = match loc {
-            Loc::Exact(x) => return format_significant(x, digits),
+            Loc::Exact(x) => return format_significant_fast(x, digits),
             Loc::Cell(c) => (c.lo(), c.hi()),
         };
-        if let Some(v) = certified_significant(&lo, &hi, digits) {
+        // the double-double hull of the ends, the exact formatter near a tie: exactly
+        // `certified_significant`'s answer
+        if let Some(v) = certified_significant_fast(&lo, &hi, digits) {
             return v;
         }
         let cand = Rational::simplest_rational_in_closed_interval(&lo, &hi);

@@ -26,7 +26,7 @@
 
 use super::cells::Bracket;
 use super::dd_poly::DdPoly;
-use super::dyadic::{dyadic_to_rational, pow2, sign_dyadic};
+use super::dyadic::{dyadic_to_rational, shift, sign_dyadic};
 use super::root_interval::RootInterval;
 use crate::exact::traits::{ExactFrom, RoundingFrom, RoundingMode, SignificantBits};
 use crate::exact::{Integer, Natural, Rational};
@@ -132,7 +132,7 @@ fn newton_interval(
             return Err("rational root of s");
         }
         let az = if zr < 0 { -zr.clone() } else { zr.clone() };
-        let d = az * pow2(-rel);
+        let d = shift(&az, -rel);
         let (a, b) = (&zr - &d, &zr + &d);
         if !(zlo <= &a && &b <= zhi) {
             return Err("bracket too narrow around an exact root of q");
@@ -142,7 +142,7 @@ fn newton_interval(
     let mut zr = zr;
     for retry in [true, false] {
         let j = rel - ez;
-        let c0 = Integer::rounding_from(&(&zr * pow2(j)), RoundingMode::Floor).0;
+        let c0 = Integer::rounding_from(&shift(&zr, j), RoundingMode::Floor).0;
         let (ca, cb) = (&c0 - Integer::from(1), &c0 + Integer::from(2));
         let (a, b) = (dyadic_to_rational(&ca, j), dyadic_to_rational(&cb, j));
         if !(zlo <= &a && &b <= zhi) {
@@ -194,7 +194,7 @@ pub(super) fn newton_exact(
     let mut zr = z;
     for _ in 0..steps {
         let j = rel + 8 - ez;
-        let c = Integer::rounding_from(&(&zr * pow2(j)), RoundingMode::Nearest).0;
+        let c = Integer::rounding_from(&shift(&zr, j), RoundingMode::Nearest).0;
         zr = dyadic_to_rational(&c, j);
         let v = super::dyadic::eval_dyadic(p.coeffs(), &c, j);
         if v == 0 {
@@ -211,7 +211,7 @@ pub(super) fn newton_exact(
         if !(r.is_finite() && r != 0.0) {
             return None;
         }
-        zr -= Rational::exact_from(r) * pow2(e);
+        zr -= shift(&Rational::exact_from(r), e);
         // the correction is below the grid; or it is so small that, with a derivative good to
         // about 2^-45 relative, the new error is below the grid (an economy only: the callers'
         // exact signs decide)
@@ -252,7 +252,7 @@ fn positive_cell(
     let e = xf.log2().floor() as i64;
     let k = bits as i64 - e;
     let xr = x.mid_rational()?;
-    let mut c = Integer::rounding_from(&(&xr * pow2(k)), RoundingMode::Floor).0;
+    let mut c = Integer::rounding_from(&shift(&xr, k), RoundingMode::Floor).0;
     let prec = bits + 64 + 2 * (usize::BITS - g.leading_zeros()) as u64;
     let kg = k * g as i64;
     // bounds of (c / 2^k)^g as rationals
@@ -263,9 +263,10 @@ fn positive_cell(
         let n = c.unsigned_abs_ref().clone();
         let (ml, el) = pow_bound(&n, g as u64, prec, false);
         let (mu, eu) = pow_bound(&n, g as u64, prec, true);
+        // exact shifts (no gcd of a product)
         Some((
-            Rational::from(ml) * pow2(el - kg),
-            Rational::from(mu) * pow2(eu - kg),
+            dyadic_to_rational(&Integer::from(ml), kg - el),
+            dyadic_to_rational(&Integer::from(mu), kg - eu),
         ))
     };
     let mut lower = bounds(&c)?;
@@ -369,6 +370,7 @@ pub(super) fn pow_bound(n: &Natural, g: u64, prec: u64, up: bool) -> (Natural, i
 mod tests {
     use super::*;
     use crate::exact::traits::Pow;
+    use crate::roots::dyadic::pow2;
 
     #[test]
     fn pow_bounds_enclose_the_exact_power() {

@@ -7,22 +7,91 @@
 //! command line's `--digits`). Output: `{"id": ..., <the fields of roots --format json>}`, or
 //! `{"id": ..., "line": N, "ok": false, "error": {"kind", "field", "message"}}` naming the field.
 
-use super::{parse_bound, pick_var, roots_json, VarError};
+use super::{parse_bound, pick_var, VarError};
 use crate::CliError;
 use rayon::prelude::*;
 use resultant_toolkit::gyrostat::{read_bounded_line, BatchLine, MAX_LINE_BYTES};
 use resultant_toolkit::poly::parse_mpoly;
-use resultant_toolkit::roots::{real_roots, Bound, Interval, RootError, RootOptions};
+use resultant_toolkit::roots::{real_roots, Bound, Interval, RealRoots, RootError, RootOptions};
 use serde_json::{json, Value};
 use std::io::{BufRead, BufReader, Read, Write};
 
 /// Lines handed to the workers at a time (per job).
 const BLOCK_PER_JOB: usize = 16;
 
-/// An error line's `"error"` object.
-fn error_line(id: &Value, line_no: usize, kind: &str, field: Option<&str>, msg: String) -> Value {
+/// An error line (`"error"` object).
+fn error_line(id: &Value, line_no: usize, kind: &str, field: Option<&str>, msg: String) -> String {
     json!({"id": id, "line": line_no, "ok": false,
            "error": {"kind": kind, "field": field, "message": msg}})
+    .to_string()
+}
+
+/// `s` as a JSON string: copied between quotes when it needs no escape (serde_json escapes
+/// exactly `"`, `\` and the control characters below `0x20`), else serde_json's escaping.
+fn json_str(out: &mut String, s: &str) {
+    let needs_escape = s.bytes().fold(false, |any, b| {
+        any | (b < 0x20) | (b == b'"') | (b == b'\\')
+    });
+    if needs_escape {
+        out.push_str(&Value::String(s.to_owned()).to_string());
+    } else {
+        out.push('"');
+        out.push_str(s);
+        out.push('"');
+    }
+}
+
+/// `n` in decimal, as JSON writes an unsigned integer.
+fn json_usize(out: &mut String, mut n: usize) {
+    let mut buf = [0u8; 20];
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (n % 10) as u8;
+        n /= 10;
+        if n == 0 {
+            break;
+        }
+    }
+    out.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
+}
+
+/// The output line of a solved input line, written directly: byte for byte the compact
+/// serde_json form of `{"id": id}` followed by the fields of [`super::roots_json`] in its order
+/// (`degree`, `squarefree_degree`, `real_roots`, `roots` unless counting, `squarefree`), without
+/// building a `Value` tree.
+fn roots_line(id: &Value, r: &RealRoots, var: &str, count_only: bool) -> String {
+    let mut out = String::with_capacity(160 + 120 * r.roots.len());
+    out.push_str("{\"id\":");
+    out.push_str(&id.to_string());
+    out.push_str(",\"degree\":");
+    json_usize(&mut out, r.degree);
+    out.push_str(",\"squarefree_degree\":");
+    json_usize(&mut out, r.squarefree.degree().unwrap_or(0));
+    out.push_str(",\"real_roots\":");
+    json_usize(&mut out, r.count);
+    if !count_only {
+        out.push_str(",\"roots\":[");
+        for (i, x) in r.roots.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            out.push_str("{\"lo\":");
+            json_str(&mut out, &x.lo.to_string());
+            out.push_str(",\"hi\":");
+            json_str(&mut out, &x.hi.to_string());
+            out.push_str(",\"multiplicity\":");
+            json_usize(&mut out, x.multiplicity);
+            out.push_str(",\"value\":");
+            json_str(&mut out, &x.decimal);
+            out.push('}');
+        }
+        out.push(']');
+    }
+    out.push_str(",\"squarefree\":");
+    json_str(&mut out, &r.squarefree.to_text(var));
+    out.push('}');
+    out
 }
 
 /// One interval end from JSON (a string as on the command line, or a number).
@@ -36,7 +105,7 @@ fn end_of(v: &Value, lower: bool) -> Result<Bound, String> {
 }
 
 /// Solves one line; always returns the output object.
-fn solve(line_no: usize, line: &BatchLine, defaults: &RootOptions) -> Value {
+fn solve(line_no: usize, line: &BatchLine, defaults: &RootOptions) -> String {
     let text = match line {
         BatchLine::Text(t) => t,
         BatchLine::TooLong { bytes, limit } => {
@@ -145,14 +214,7 @@ fn solve(line_no: usize, line: &BatchLine, defaults: &RootOptions) -> Value {
         Err(e) => return bad("poly", e.to_string()),
     };
     match real_roots(&p, &interval, &opts) {
-        Ok(r) => {
-            let mut out = serde_json::Map::new();
-            out.insert("id".into(), id);
-            if let Value::Object(fields) = roots_json(&r, &var, opts.count_only) {
-                out.extend(fields);
-            }
-            Value::Object(out)
-        }
+        Ok(r) => roots_line(&id, &r, &var, opts.count_only),
         Err(e @ RootError::Internal { .. }) => {
             error_line(&id, line_no, "internal", None, e.to_string())
         }
@@ -197,7 +259,7 @@ pub fn run(path: &str, defaults: &RootOptions, jobs: usize) -> Result<(), CliErr
                 }
             }
         }
-        let results: Vec<Value> = if jobs > 1 {
+        let results: Vec<String> = if jobs > 1 {
             pool.install(|| {
                 lines
                     .par_iter()
