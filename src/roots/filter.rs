@@ -238,9 +238,9 @@ const RACE_SEPARATION: f64 = 1.0 / 4096.0;
 const RACE_BUDGET: u64 = 400;
 
 /// The bounded race of issue 18: when every two `f64` Aberth approximations `z_i`, `z_j` are
-/// at least `2^-12 max(|z_i|, |z_j|)` apart and none of the bisection points `+-2^j`,
-/// `e - 24 <= j <= e` (`2^e` the root bound) is a root (exact signs; a cheap predictor of a
-/// shallow
+/// at least `2^-12 max(|z_i|, |z_j|)` apart and none of the bisection points `+-2^j` from the
+/// root bound `2^e` down to about the least approximation of that sign is a root (exact
+/// signs; a cheap predictor of a shallow
 /// Descartes tree without a root at a bisection point; only a choice of route, never of the
 /// answer), exact Descartes/VCA on the
 /// whole line within
@@ -264,8 +264,18 @@ fn race_exact(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
     // leftmost and rightmost paths of the tree, `+-2^j` below the root bound `2^e`, are
     // tested first by exact signs (cheap: the point is a power of two)
     let e = s.root_bound_log2().unwrap_or(0);
-    for j in (e - 24)..=e {
-        for c in [1i64, -1] {
+    for c in [1i64, -1] {
+        // the tree of a half-line bisects `(0, 2^j)` down to about the smallest root there
+        let least = approx
+            .iter()
+            .filter(|z| z.0 * c as f64 > 0.0)
+            .map(|z| z.0.abs())
+            .fold(f64::INFINITY, f64::min);
+        if !least.is_finite() {
+            continue;
+        }
+        let low = (least.log2().floor() as i64 - 2).max(e - 60);
+        for j in (low..e).rev() {
             // `c 2^j` as the dyadic `c / 2^(-j)`
             if sign_dyadic(s.coeffs(), &Integer::from(c), -j) == 0 {
                 return None;
