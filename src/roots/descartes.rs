@@ -529,7 +529,10 @@ pub(crate) fn vca_isolate_exact(p: &ZPoly) -> Vec<RootInterval> {
         .collect()
 }
 
-type HalfLine = fn(&[Integer], i64, &mut Vec<(RootInterval, bool)>);
+/// Cells with their flags, as the half-line isolations push them.
+type Cells = Vec<(RootInterval, bool)>;
+
+type HalfLine = fn(&[Integer], i64, &mut Cells);
 
 fn vca_isolate_with(p: &ZPoly, vca_positive: HalfLine) -> Vec<(RootInterval, bool)> {
     vca_isolate_with_budget(p, &mut |a, e, out| vca_positive(a, e, out))
@@ -537,7 +540,7 @@ fn vca_isolate_with(p: &ZPoly, vca_positive: HalfLine) -> Vec<(RootInterval, boo
 
 fn vca_isolate_with_budget(
     p: &ZPoly,
-    vca_positive: &mut dyn FnMut(&[Integer], i64, &mut Vec<(RootInterval, bool)>),
+    vca_positive: &mut dyn FnMut(&[Integer], i64, &mut Cells),
 ) -> Vec<(RootInterval, bool)> {
     let mut out = Vec::new();
     let mut a = p.coeffs().to_vec();

@@ -253,8 +253,9 @@ fn race_exact(s: &ZPoly, approx: &[(f64, f64)]) -> Option<Vec<Bracket>> {
         let ma = a.hypot(b);
         for &(c, d) in &approx[i + 1..] {
             let dist = (a - c).hypot(b - d);
+            let apart = ma.max(c.hypot(d)) * RACE_SEPARATION;
             // NaN-safe: anything not finite declines
-            if !(dist > ma.max(c.hypot(d)) * RACE_SEPARATION) {
+            if dist.partial_cmp(&apart) != Some(Ordering::Greater) {
                 return None;
             }
         }
