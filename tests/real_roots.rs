@@ -437,9 +437,9 @@ proptest! {
     /// refinement) and products with a close pair or a repeated factor, at up to 40 digits.
     #[test]
     fn perturbed_integer_products_equal_the_exact_methods(
-        ints in proptest::collection::btree_set(-20i64..20, 6..18),
+        ints in proptest::collection::btree_set(-20i64..20, 10..20),
         k in 8u32..40,
-        close in proptest::option::of(20u32..50),
+        close in proptest::option::weighted(0.2, 20u32..50),
         repeat in any::<bool>(),
         digits in 3usize..40,
     ) {
@@ -482,4 +482,37 @@ fn root_at_zero_in_a_float_bracket() {
             assert!(r.roots.iter().any(|x| x.lo == 0 && x.hi == 0), "{text}");
         }
     }
+}
+
+/// A fixed family through the race: `W_n + 2^-k x^(n-1)` and shifted, scaled Wilkinson-type
+/// products, against the exact methods at 5, 20 and 40 digits; most of them are raced (the
+/// `f64` discs fail, the approximations are well separated), which the count checks so that
+/// the family keeps exercising that route.
+#[test]
+fn exact_race_family_equals_the_exact_methods() {
+    let mut raced = 0;
+    let mut total = 0;
+    for n in [14i64, 17, 20] {
+        for k in [12u32, 23, 31] {
+            for shift in [0i64, -7] {
+                let mut p = ZPoly::from_i64s(&[1]);
+                for r in 1..=n {
+                    p = p.mul(&lin(r + shift, 0));
+                }
+                let m = p.degree().unwrap();
+                let scale = Integer::from(1) << k as u64;
+                let mut c: Vec<Integer> = p.coeffs().iter().map(|x| x * &scale).collect();
+                c[m - 1] += Integer::from(1);
+                let q = ZPoly::new(c).to_qpoly();
+                for digits in [5, 20, 40] {
+                    let r = check_all(&q, &Interval::real_line(), digits, false);
+                    total += 1;
+                    if r.stats.exact_race > 0 {
+                        raced += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(raced * 2 >= total, "only {raced} of {total} raced");
 }

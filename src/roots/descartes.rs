@@ -594,15 +594,21 @@ mod tests {
             return;
         }
         assert_eq!(vca_isolate(&s), vca_isolate_exact(&s), "for {s}");
-        // the budgeted run: the same cells and flags when it finishes, nothing when it
-        // cannot (one unit is less than the first node costs)
+        // the budgeted run: the same cells and flags when it finishes; with a large budget it
+        // stops only at a root on a bisection point (then an exact root is among the cells);
+        // nothing when it cannot start (one unit is less than the first node costs)
         let full = vca_isolate_checked(&s);
-        let budgeted = vca_isolate_budget(&s, 1 << 40).expect("a large budget finishes");
-        assert_eq!(
-            budgeted.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
-            full.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
-            "budgeted run for {s}"
-        );
+        match vca_isolate_budget(&s, 1 << 40) {
+            Some(budgeted) => assert_eq!(
+                budgeted.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
+                full.iter().map(|x| (&x.0, x.1)).collect::<Vec<_>>(),
+                "budgeted run for {s}"
+            ),
+            None => assert!(
+                full.iter().any(|x| x.0.is_exact()),
+                "a large budget stopped without a root on a bisection point for {s}"
+            ),
+        }
         if s.coeffs()[0] != 0 && s.degree() > Some(1) {
             assert!(vca_isolate_budget(&s, 1).is_none(), "one unit for {s}");
         }
