@@ -1,5 +1,6 @@
 //! Profile the stability analysis under callgrind (issue 19):
-//! `valgrind --tool=callgrind target/release/examples/stab_profile ranges|verdict N`.
+//! `valgrind --tool=callgrind target/release/examples/stab_profile ranges|verdict N [I]`
+//! (with `I`, only the ranges of orientation `I`, 1-based).
 use resultant_toolkit::exact::Rational;
 use resultant_toolkit::gyrostat::stability::{classify_float, ExactEquilibrium};
 use resultant_toolkit::gyrostat::{filtered_orientations, InputOptions, Problem, SolveOptions};
@@ -10,6 +11,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let what = args.get(1).map(String::as_str).unwrap_or("ranges");
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let only: Option<usize> = args.get(3).and_then(|s| s.parse().ok());
     let p = Problem::from_numbers(
         ["1", "2", "3"].map(Into::into),
         ["2/7", "3/7", "6/7"].map(Into::into),
@@ -25,7 +27,10 @@ fn main() {
     match what {
         "ranges" => {
             for _ in 0..n {
-                for e in &exact {
+                for (i, e) in exact.iter().enumerate() {
+                    if only.is_some_and(|o| o != i + 1) {
+                        continue;
+                    }
                     black_box(e.k_beta_ranges());
                 }
             }

@@ -584,12 +584,12 @@ impl ExactEquilibrium {
     /// proves that no root of `D(theta*, .)` can change the verdict or be a boundary, `D` and
     /// its norm are not computed and the candidates are the roots of the norm of `det C` only.
     pub fn k_beta_ranges(&self) -> KBetaRanges {
-        self.ranges_impl(true).0
+        self.ranges_impl(true).ranges
     }
 
-    /// [`ExactEquilibrium::k_beta_ranges`] with the shortcut allowed or not, and whether it
-    /// was taken (the twin tests compare both).
-    pub(crate) fn ranges_impl(&self, shortcut: bool) -> (KBetaRanges, bool) {
+    /// [`ExactEquilibrium::k_beta_ranges`] with the shortcuts allowed or not, and which were
+    /// taken (the twin tests compare both).
+    pub(crate) fn ranges_impl(&self, shortcut: bool) -> RangesRun {
         let skip_disc = shortcut && self.discriminant_is_harmless();
         // the exact det C and discriminant over the field, only if needed (the norms by
         // modular arithmetic did not apply, or a candidate end needs stage 3 of
@@ -623,6 +623,7 @@ impl ExactEquilibrium {
             }
         };
         let det_float = self.det_float();
+        let zdisc_used = zdisc.is_some();
         let mut cands: Vec<RangeEnd> = Vec::new();
         for (z, source) in [
             (Some(zdet), EndSource::DetC),
@@ -641,6 +642,18 @@ impl ExactEquilibrium {
                     source,
                     verdict_changes: true,
                 });
+            }
+        }
+        // roots of the norm of D proved harmless by f64 enclosures are dropped at once (they
+        // would be merged): no ordering, no sample, no ordinary-point test for them
+        let mut dropped_disc_roots = 0;
+        if shortcut && zdisc_used && cands.iter().any(|c| c.source == EndSource::Discriminant) {
+            if let Some(d) = self.disc_float() {
+                let before = cands.len();
+                cands.retain(|c| {
+                    c.source != EndSource::Discriminant || !self.harmless_disc_root(&c.value, &d)
+                });
+                dropped_disc_roots = before - cands.len();
             }
         }
         // Distinct roots of one square-free polynomial, or roots of two coprime ones, are
@@ -729,7 +742,11 @@ impl ExactEquilibrium {
             };
         }
         pieces.push(current);
-        (KBetaRanges { pieces }, skip_disc)
+        RangesRun {
+            ranges: KBetaRanges { pieces },
+            skipped_disc: skip_disc,
+            dropped_disc_roots,
+        }
     }
 
     /// `true` if no real root of `D(theta*, .)` (the discriminant of `P(mu)`) changes the
@@ -751,31 +768,15 @@ impl ExactEquilibrium {
     /// the depth or node budget (then the discriminant is computed exactly), or the
     /// enclosures do not give the bound.
     pub(crate) fn discriminant_is_harmless(&self) -> bool {
-        use super::formulas::{float_signs, FloatIv};
+        use super::formulas::float_signs;
         let f = &self.filters;
         let signs_at = |kb: Interval| {
             let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
             float_signs(&f.j, &f.beta, &f.gamma, &k)
         };
-        let (Some(s0), Some(s1), Some(sm)) = (
-            signs_at(Interval::point(0.0)),
-            signs_at(Interval::point(1.0)),
-            signs_at(Interval::point(-1.0)),
-        ) else {
+        let Some(d) = self.disc_float() else {
             return false;
         };
-        // float_signs: [det C, C11, minor, disc, p1, p2]; p(k) = a + b k + c k^2
-        let half = Interval::point(0.5);
-        let quad = |i: usize| -> Vec<Interval> {
-            vec![
-                s0[i],
-                (s1[i] - sm[i]) * half,
-                (s1[i] + sm[i]) * half - s0[i],
-            ]
-        };
-        let p3 = f.j[0] * f.j[1] * f.j[2];
-        let kp = super::modnorm::KPoly { f: &FloatIv };
-        let d = cubic_discriminant(&kp, &[quad(0), quad(4), quad(5), vec![p3]]);
         let Some(lead) = d.last() else {
             return false;
         };
@@ -790,11 +791,7 @@ impl ExactEquilibrium {
         if !(r.is_finite() && r < 1e12) {
             return false;
         }
-        let horner = |x: Interval| {
-            d.iter()
-                .rev()
-                .fold(Interval::point(0.0), |acc, c| acc * x + *c)
-        };
+        let horner = |x: Interval| horner_iv(&d, x);
         let nonzero = |x: &Interval| x.sign().is_some_and(|s| s != 0);
         let verdict_at = |x: f64| {
             signs_at(Interval::point(x))
@@ -837,6 +834,62 @@ impl ExactEquilibrium {
             stack.push((m, b, depth + 1));
         }
         true
+    }
+
+    /// `f64` enclosures of the coefficients (lowest degree first, degree <= 8) of the
+    /// discriminant `D(theta*, k_beta)` of `P(mu)`: `p_i(k_beta)` (degree <= 2) enclosed from
+    /// the filter's enclosures at `k_beta = 0, 1, -1` (`p = a + b k + c k^2` with `b = (p(1) -
+    /// p(-1)) / 2`, `c = (p(1) + p(-1)) / 2 - p(0)`), then the discriminant formula in
+    /// interval arithmetic. Every polynomial `D(theta*, .)` has its coefficients in these
+    /// enclosures. `None` if a filter fails at one of the three points.
+    fn disc_float(&self) -> Option<Vec<Interval>> {
+        use super::formulas::{float_signs, FloatIv};
+        let f = &self.filters;
+        let signs_at = |kb: f64| {
+            let kb = Interval::point(kb);
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            float_signs(&f.j, &f.beta, &f.gamma, &k)
+        };
+        let (s0, s1, sm) = (signs_at(0.0)?, signs_at(1.0)?, signs_at(-1.0)?);
+        // float_signs: [det C, C11, minor, disc, p1, p2]; p(k) = a + b k + c k^2
+        let half = Interval::point(0.5);
+        let quad = |i: usize| -> Vec<Interval> {
+            vec![
+                s0[i],
+                (s1[i] - sm[i]) * half,
+                (s1[i] + sm[i]) * half - s0[i],
+            ]
+        };
+        let p3 = f.j[0] * f.j[1] * f.j[2];
+        let kp = super::modnorm::KPoly { f: &FloatIv };
+        Some(cubic_discriminant(
+            &kp,
+            &[quad(0), quad(4), quad(5), vec![p3]],
+        ))
+    }
+
+    /// `true` if the root `r` of the norm of `D` is proved harmless before the candidates are
+    /// ordered: on the closed hull `K` of its isolating interval either every polynomial with
+    /// coefficients in `d` ([`ExactEquilibrium::disc_float`]) is nonzero (Horner, then the
+    /// Bernstein coefficients on `K`; then `r` is not a root of `D(theta*, .)` but of a
+    /// conjugate's), or the `f64` filter proves one verdict at every `k_beta` of `K` (then `r`
+    /// is not a boundary and the verdict is the same on both sides of it). Either way `r` is
+    /// not an end and the verdict does not change there, so it is dropped from the candidates
+    /// (`docs/stability.md`, "Discriminant roots proved harmless one by one"). Tried on the
+    /// isolating interval as it is (no refinement: the roots that stay are mostly true ends,
+    /// which no refinement can prove harmless); `false` (keep it) otherwise.
+    fn harmless_disc_root(&self, r: &RealAlgebraic, d: &[Interval]) -> bool {
+        if r.to_rational().is_some() {
+            return false;
+        }
+        let f = &self.filters;
+        let (lo, hi) = r.interval();
+        let x = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+        if horner_iv(d, x).sign().is_some_and(|s| s != 0) || bernstein_nonzero(d, x.lo(), x.hi()) {
+            return true;
+        }
+        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * x);
+        super::classify_float(&f.j, &f.beta, &f.gamma, &k).is_some()
     }
 
     /// `f64` enclosures of the coefficients of `det C(theta*, k_beta) = a + b k_beta + c
@@ -943,6 +996,16 @@ impl ExactEquilibrium {
     }
 }
 
+/// The result of [`ExactEquilibrium::ranges_impl`] and which shortcuts it took.
+pub(crate) struct RangesRun {
+    pub(crate) ranges: KBetaRanges,
+    /// `D` and its norm were not computed ([`ExactEquilibrium::discriminant_is_harmless`]).
+    pub(crate) skipped_disc: bool,
+    /// Roots of the norm of `D` dropped before ordering
+    /// ([`ExactEquilibrium::harmless_disc_root`]).
+    pub(crate) dropped_disc_roots: usize,
+}
+
 /// The frame and moment of a rational frame: `k = -(alpha.J.beta) alpha - 4 (gamma.J.beta) gamma`.
 fn moment_rational(
     j: &[Rational; 3],
@@ -995,6 +1058,14 @@ fn separate(cands: &mut [RangeEnd], i: usize) -> Rational {
         cands[i].value.refine(bits);
         cands[i + 1].value.refine(bits);
     }
+}
+
+/// An enclosure of `d(x)` for every polynomial with coefficients in the enclosures `d`
+/// (lowest degree first) and every point of `x` (Horner in interval arithmetic).
+fn horner_iv(d: &[Interval], x: Interval) -> Interval {
+    d.iter()
+        .rev()
+        .fold(Interval::point(0.0), |acc, c| acc * x + *c)
 }
 
 /// `true` if every polynomial with coefficients in the enclosures `d` (lowest degree first)
@@ -1107,10 +1178,13 @@ mod tests {
 
     /// The ranges with the discriminant shortcut against the full computation (the twin):
     /// the same pieces, verdicts, ends (exact comparison), defining polynomials and flags.
-    fn assert_twin(e: &ExactEquilibrium) -> bool {
-        let (fast, skipped) = e.ranges_impl(true);
-        let (full, full_skipped) = e.ranges_impl(false);
-        assert!(!full_skipped);
+    fn assert_twin(e: &ExactEquilibrium) -> (bool, usize) {
+        let run = e.ranges_impl(true);
+        let full_run = e.ranges_impl(false);
+        let (fast, skipped) = (run.ranges, run.skipped_disc);
+        let full = full_run.ranges;
+        assert!(!full_run.skipped_disc);
+        assert_eq!(full_run.dropped_disc_roots, 0);
         assert_eq!(fast.pieces.len(), full.pieces.len());
         for (x, y) in fast.pieces.iter().zip(&full.pieces) {
             assert_eq!(x.kind, y.kind);
@@ -1127,7 +1201,7 @@ mod tests {
                 }
             }
         }
-        skipped
+        (skipped, run.dropped_disc_roots)
     }
 
     /// The Bernstein test never claims "no root" on an interval holding one, and proves it on
@@ -1172,8 +1246,13 @@ mod tests {
             ["1/9", "4/9", "8/9"],
         );
         assert_eq!(ex.len(), 4);
-        let skipped: Vec<bool> = ex.iter().map(assert_twin).collect();
+        let runs: Vec<(bool, usize)> = ex.iter().map(assert_twin).collect();
+        let skipped: Vec<bool> = runs.iter().map(|r| r.0).collect();
         assert_eq!(skipped, vec![false, false, true, true]);
+        // orientations 1 and 2: the norm of D has 6 real roots, 2 of them ends; some of the
+        // other 4 are dropped before ordering, by the f64 enclosures (the result is still the
+        // full computation's, above)
+        assert!(runs[0].1 > 0 && runs[1].1 > 0, "{runs:?}");
         // the skipped orientations' ends all come from det C
         for e in &ex[2..] {
             let r = e.k_beta_ranges();
@@ -1181,6 +1260,7 @@ mod tests {
         }
         // more instances (J and a, b from Pythagorean quadruples, a symmetric body): the twin
         let mut took = [0usize; 2];
+        let mut dropped = 0;
         for (j, a, b) in [
             (
                 ["1", "2", "3"],
@@ -1204,9 +1284,15 @@ mod tests {
             ),
         ] {
             for e in exact_orientations(j, a, b) {
-                took[usize::from(assert_twin(&e))] += 1;
+                let (skipped, d) = assert_twin(&e);
+                took[usize::from(skipped)] += 1;
+                dropped += d;
             }
         }
         assert!(took[0] + took[1] > 0);
+        eprintln!(
+            "shortcut taken {} / not {}, dropped roots {dropped}",
+            took[1], took[0]
+        );
     }
 }

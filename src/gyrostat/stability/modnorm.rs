@@ -14,8 +14,9 @@
 //! `D^ = j_d^12 s^12 D` of the cubic `p^` lie in `Z[phi][k_beta]`: they are computed exactly
 //! there (integer arithmetic modulo the monic `M`, no rational gcds), from `C` and
 //! `g = (G32, G13, G21)` by the symmetric identity `det(A + [g]) = det A + g^T A g`
-//! (`formulas::float_signs`), after checking exactly that `C` is symmetric and `G` skew (else
-//! `None`: the caller uses the exact field arithmetic). Each is divided by the gcd of all its
+//! (`formulas::float_signs`), after checking exactly that `C` is symmetric and `G` skew (`G`
+//! only when the discriminant is wanted; else `None`: the caller uses the exact field
+//! arithmetic). Each is divided by the gcd of all its
 //! integer coefficients (`F`), a positive constant.
 //!
 //! **Norm.** `Res_phi(M, F) = prod_j F(phi_j, k_beta)` is in `Z[k_beta]`, a nonzero constant
@@ -31,7 +32,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::formulas::{cubic_discriminant, gyroscopic, matmul, skew, stiffness, Arith, M3};
-use crate::exact::traits::{Lcm, SignificantBits};
+use crate::exact::traits::{AddMulAssign, Lcm, SignificantBits, SubMulAssign};
 use crate::exact::{Integer, Natural, Rational};
 use crate::poly::{QPoly, ZPoly};
 use std::sync::Mutex;
@@ -145,11 +146,13 @@ impl Mont {
         self.pow(a, self.p - 2)
     }
 
-    /// `|x| mod p` in normal form.
+    /// `|x| mod p` in normal form: Horner in base `2^64` from the top limb, `r <- r 2^64 +
+    /// limb`, with `r 2^64 = REDC(r * (2^128 mod p))` (one Montgomery product per limb instead
+    /// of a 128-bit division).
     fn natural(&self, x: &Natural) -> u64 {
         let mut r: u64 = 0;
         for limb in x.limbs().rev() {
-            r = ((((r as u128) << 64) | limb as u128) % self.p as u128) as u64;
+            r = self.add(self.mul(r, self.r2), limb % self.p);
         }
         r
     }
@@ -561,7 +564,7 @@ impl Arith for ZField<'_> {
             }
             for (j, y) in b.iter().enumerate() {
                 if *y != 0 {
-                    prod[i + j] += x * y;
+                    prod[i + j].add_mul_assign(x, y);
                 }
             }
         }
@@ -572,7 +575,7 @@ impl Arith for ZField<'_> {
             }
             for (j, mj) in self.m.iter().enumerate() {
                 if *mj != 0 {
-                    prod[i - n + j] -= &c * mj;
+                    prod[i - n + j].sub_mul_assign(&c, mj);
                 }
             }
         }
@@ -657,7 +660,7 @@ fn zk_mul(zf: &ZField, a: &[Vec<Integer>], b: &[Vec<Integer>]) -> Vec<Vec<Intege
                 }
                 for (t, v) in y.iter().enumerate() {
                     if *v != 0 {
-                        out[l + t] += u * v;
+                        out[l + t].add_mul_assign(u, v);
                     }
                 }
             }
@@ -672,7 +675,7 @@ fn zk_mul(zf: &ZField, a: &[Vec<Integer>], b: &[Vec<Integer>]) -> Vec<Vec<Intege
                 }
                 for (j, mj) in zf.m.iter().enumerate() {
                     if *mj != 0 {
-                        prod[i - n + j] -= &c * mj;
+                        prod[i - n + j].sub_mul_assign(&c, mj);
                     }
                 }
             }
@@ -737,16 +740,28 @@ pub(crate) fn norms(inp: &NormInput, with_disc: bool) -> Option<(ZPoly, Option<Z
     let k0: [Vec<Integer>; 3] =
         std::array::from_fn(|i| vz[6 + i].iter().map(|x| x * &jdi).collect());
     let c0 = stiffness(&zf, &j, &b, &g, &k0);
-    let g0 = gyroscopic(&zf, &j, &b, &k0);
-    let zero = zf.zero();
-    for (r, t) in [(0, 1), (0, 2), (1, 2)] {
-        if c0[r][t] != c0[t][r] || zf.add(&g0[r][t], &g0[t][r]) != zero {
-            return None;
-        }
-    }
-    if (0..3).any(|r| g0[r][r] != zero) {
+    // C symmetric (for the symmetric determinant); G skew only where p1, p2 are needed
+    if [(0, 1), (0, 2), (1, 2)]
+        .iter()
+        .any(|&(r, t)| c0[r][t] != c0[t][r])
+    {
         return None;
     }
+    let zero = zf.zero();
+    let g0 = if with_disc {
+        let g0 = gyroscopic(&zf, &j, &b, &k0);
+        for (r, t) in [(0, 1), (0, 2), (1, 2)] {
+            if zf.add(&g0[r][t], &g0[t][r]) != zero {
+                return None;
+            }
+        }
+        if (0..3).any(|r| g0[r][r] != zero) {
+            return None;
+        }
+        g0
+    } else {
+        std::array::from_fn(|_| std::array::from_fn(|_| zero.clone()))
+    };
     // C(k_beta) = C0 - k_beta jd [B]^2, g(k_beta) = g0 - k_beta jd B
     let sb = skew(&zf, &b);
     let ss = matmul(&zf, &sb, &sb);
