@@ -1000,9 +1000,11 @@ impl ExactEquilibrium {
 pub(crate) struct RangesRun {
     pub(crate) ranges: KBetaRanges,
     /// `D` and its norm were not computed ([`ExactEquilibrium::discriminant_is_harmless`]).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) skipped_disc: bool,
     /// Roots of the norm of `D` dropped before ordering
     /// ([`ExactEquilibrium::harmless_disc_root`]).
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(crate) dropped_disc_roots: usize,
 }
 
