@@ -1,6 +1,6 @@
 //! Stability (issue 19): the verdict for one orientation at one k.beta through the f64 filter,
 //! the same on the exact path, and all k.beta ranges of one instance (every orientation) on
-//! the exact path.
+//! the exact path (the instance-level entry point, and the per-orientation twin).
 //!
 //! `cargo bench --bench stability -- --warm-up-time 1 --measurement-time 2`
 
@@ -42,7 +42,13 @@ fn bench(c: &mut Criterion) {
     c.bench_function("stability/verdict_exact_one_orientation", |b| {
         b.iter(|| black_box(exact[0].classify(&kq)))
     });
+    let refs: Vec<&ExactEquilibrium> = exact.iter().collect();
+    // the instance-level entry point (orientations in one number field share the norms)
     c.bench_function("stability/ranges_exact_all_orientations", |b| {
+        b.iter(|| black_box(ExactEquilibrium::k_beta_ranges_all(&refs)))
+    });
+    // the per-orientation twin, one orientation at a time
+    c.bench_function("stability/ranges_exact_each_orientation", |b| {
         b.iter(|| {
             for e in &exact {
                 black_box(e.k_beta_ranges());
@@ -51,10 +57,13 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("stability/from_orientation_and_ranges_all", |b| {
         b.iter(|| {
-            for o in &list {
-                let e = ExactEquilibrium::from_orientation(&p, o).unwrap();
-                black_box(e.k_beta_ranges());
-            }
+            let ex: Vec<ExactEquilibrium> = list
+                .iter()
+                .map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap())
+                .collect();
+            black_box(ExactEquilibrium::k_beta_ranges_all(
+                &ex.iter().collect::<Vec<_>>(),
+            ))
         })
     });
 }

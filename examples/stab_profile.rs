@@ -1,6 +1,7 @@
 //! Profile the stability analysis under callgrind (issue 19):
 //! `valgrind --tool=callgrind target/release/examples/stab_profile ranges|verdict N [I]`
-//! (with `I`, only the ranges of orientation `I`, 1-based).
+//! (with `I`, only the ranges of orientation `I`, 1-based); `ranges N` uses the instance-level
+//! `k_beta_ranges_all`, `ranges_each N` the per-orientation `k_beta_ranges`.
 use resultant_toolkit::exact::Rational;
 use resultant_toolkit::gyrostat::stability::{classify_float, ExactEquilibrium};
 use resultant_toolkit::gyrostat::{filtered_orientations, InputOptions, Problem, SolveOptions};
@@ -25,7 +26,15 @@ fn main() {
         .map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap())
         .collect();
     match what {
-        "ranges" => {
+        "ranges" if only.is_none() => {
+            // the instance-level entry point (orientations in one field share the norms)
+            let refs: Vec<&ExactEquilibrium> = exact.iter().collect();
+            for _ in 0..n {
+                black_box(ExactEquilibrium::k_beta_ranges_all(&refs));
+            }
+        }
+        "ranges" | "ranges_each" => {
+            // one orientation at a time (the per-orientation twin)
             for _ in 0..n {
                 for (i, e) in exact.iter().enumerate() {
                     if only.is_some_and(|o| o != i + 1) {

@@ -537,7 +537,8 @@ fn notes(p: &Problem, solution: &Solution) -> Option<String> {
 
 /// Adds the stability analysis of every orientation to `report` (`solve --stability`): each
 /// orientation of the exact path (the same list, in the same order, as the report's) is
-/// classified at `k_beta`, with its `k.beta` ranges ([`stability_json`](super::stability::stability_json)).
+/// classified at `k_beta`, with its `k.beta` ranges ([`stability_jsons`](super::stability::stability_jsons),
+/// the objects of [`stability_json`](super::stability::stability_json)).
 /// Milliseconds to seconds per case: the ranges are computed in the number field of the
 /// equilibrium.
 pub fn add_stability(
@@ -557,11 +558,10 @@ pub fn add_stability(
         }
         return;
     }
-    for (o, e) in report.orientations.iter_mut().zip(&exact) {
-        o.stability = Some(
-            super::stability::stability_json(problem, e, k_beta, digits)
-                .unwrap_or_else(|err| serde_json::json!({"error": err.to_string()})),
-        );
+    // all orientations at once (those in one number field share the norms)
+    let objects = super::stability::stability_jsons(problem, &exact, k_beta, digits);
+    for (o, v) in report.orientations.iter_mut().zip(objects) {
+        o.stability = Some(v.unwrap_or_else(|err| serde_json::json!({"error": err.to_string()})));
     }
 }
 

@@ -551,11 +551,16 @@ impl SweepStability {
             return undecided;
         }
         let (mut some, mut at) = (Some(0usize), Some(0usize));
+        let mut exact = Vec::new();
         for o in list.iter().filter(|o| o.realises != Realises::Mirror) {
             let Ok(e) = ExactEquilibrium::from_orientation(problem, o) else {
                 return undecided;
             };
-            let ranges = e.k_beta_ranges();
+            exact.push(e);
+        }
+        // all at once: orientations in one number field share the norms
+        let all = ExactEquilibrium::k_beta_ranges_all(&exact.iter().collect::<Vec<_>>());
+        for (e, ranges) in exact.iter().zip(all) {
             if ranges.of(VerdictKind::Lyapunov).next().is_some() {
                 some = some.map(|n| n + 1);
             } else if ranges.of(VerdictKind::Undecided).next().is_some() {

@@ -7,7 +7,7 @@ use crate::{usage, CliError, OutputFormat};
 use clap::Args;
 use resultant_toolkit::exact::{parse_number, Rational};
 use resultant_toolkit::gyrostat::stability::{
-    stability_report, StabilityCommandReport, StabilityReport, VerdictKind,
+    stability_reports, StabilityCommandReport, StabilityReport, VerdictKind,
 };
 use resultant_toolkit::gyrostat::{Orientation, Problem, SolveOptions};
 use resultant_toolkit::plot::stability::{StabilityPiece, StabilityRow, StabilityStrips};
@@ -62,10 +62,11 @@ fn reports(
     digits: usize,
 ) -> Result<(Vec<(Orientation, StabilityReport)>, bool), CliError> {
     let (list, continuum) = p.orientations(&SolveOptions::for_digits(digits.max(20)));
+    // all orientations at once: those in one number field share the norms
+    let reports = stability_reports(p, &list, k_beta, digits);
     let mut out = Vec::new();
-    for o in list {
-        let r = stability_report(p, &o, k_beta, digits).map_err(usage)?;
-        out.push((o, r));
+    for (o, r) in list.into_iter().zip(reports) {
+        out.push((o, r.map_err(usage)?));
     }
     Ok((out, continuum))
 }

@@ -587,40 +587,108 @@ impl ExactEquilibrium {
         self.ranges_impl(true).ranges
     }
 
+    /// The `k_beta` ranges of several equilibria at once ([`ExactEquilibrium::k_beta_ranges`]
+    /// of each, in the order given), sharing the work that depends only on the number field and
+    /// the equilibrium's polynomials: the norms of `det C` and of the discriminant of `P(mu)`,
+    /// the isolated real roots of their square-free parts and the exact `det C` and `D` over
+    /// the field. The entry point of the callers that analyse every orientation of one
+    /// instance (`stability`, `solve --stability`, the sweep's stability column).
+    ///
+    /// Two equilibria share this work only if their data are proved equal exactly: the same
+    /// defining polynomial `m` of the field and the same `J`, `beta`, `gamma`, `k` as
+    /// polynomials in `theta` reduced modulo `m` (two roots of one circle quartic, e.g. the
+    /// orientations realising `b` of one instance). The norms (resultants with `m`) and their
+    /// roots are then the same objects for both; only the root `theta*`, hence the `f64`
+    /// filters, the harmless-root tests, the ordering of the candidates and the samples'
+    /// verdicts, differs, and that part is done per equilibrium. The result of each equals
+    /// [`ExactEquilibrium::k_beta_ranges`] of it alone (the twin; compared by the tests).
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::stability::ExactEquilibrium;
+    /// use resultant_toolkit::gyrostat::{InputOptions, Problem, SolveOptions};
+    /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into),
+    ///     ["2/7", "3/7", "6/7"].map(Into::into), ["1/9", "4/9", "8/9"].map(Into::into),
+    ///     InputOptions::default()).unwrap();
+    /// let (list, _) = p.orientations(&SolveOptions::default());
+    /// let ex: Vec<ExactEquilibrium> =
+    ///     list.iter().map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap()).collect();
+    /// let all = ExactEquilibrium::k_beta_ranges_all(&ex.iter().collect::<Vec<_>>());
+    /// for (e, r) in ex.iter().zip(&all) {
+    ///     let one = e.k_beta_ranges();
+    ///     assert_eq!(r.pieces.len(), one.pieces.len());
+    ///     assert!(r.pieces.iter().zip(&one.pieces).all(|(x, y)| x.kind == y.kind));
+    /// }
+    /// ```
+    pub fn k_beta_ranges_all(eqs: &[&ExactEquilibrium]) -> Vec<KBetaRanges> {
+        Self::ranges_all_impl(eqs)
+            .into_iter()
+            .map(|r| r.ranges)
+            .collect()
+    }
+
+    /// [`ExactEquilibrium::k_beta_ranges_all`] with the runs' flags (for the tests).
+    pub(crate) fn ranges_all_impl(eqs: &[&ExactEquilibrium]) -> Vec<RangesRun> {
+        let mut works: Vec<(&ExactEquilibrium, FieldWork)> = Vec::new();
+        let group: Vec<usize> = eqs
+            .iter()
+            .map(
+                |e| match works.iter().position(|(r, _)| r.same_field_data(e)) {
+                    Some(g) => g,
+                    None => {
+                        works.push((
+                            e,
+                            FieldWork {
+                                shared: true,
+                                ..FieldWork::default()
+                            },
+                        ));
+                        works.len() - 1
+                    }
+                },
+            )
+            .collect();
+        let skip: Vec<bool> = eqs.iter().map(|e| e.discriminant_is_harmless()).collect();
+        // a group where some member needs D computes both norms first, so that the members
+        // needing only det C take its norm from there
+        for (i, e) in eqs.iter().enumerate() {
+            if !skip[i] {
+                works[group[i]].1.full(e);
+            }
+        }
+        eqs.iter()
+            .enumerate()
+            .map(|(i, e)| e.ranges_run(true, skip[i], &works[group[i]].1))
+            .collect()
+    }
+
+    /// `true` if `self` and `other` have the same data for [`FieldWork`], exactly: the same
+    /// defining polynomial of the field and the same `J`, `beta`, `gamma`, `k` (polynomials
+    /// in `theta`, reduced modulo it, so equal elements have equal representatives).
+    fn same_field_data(&self, other: &ExactEquilibrium) -> bool {
+        self.field.0 == other.field.0
+            && self.j == other.j
+            && self.beta == other.beta
+            && self.gamma == other.gamma
+            && self.k == other.k
+    }
+
     /// [`ExactEquilibrium::k_beta_ranges`] with the shortcuts allowed or not, and which were
     /// taken (the twin tests compare both).
     pub(crate) fn ranges_impl(&self, shortcut: bool) -> RangesRun {
         let skip_disc = shortcut && self.discriminant_is_harmless();
-        // the exact det C and discriminant over the field, only if needed (the norms by
-        // modular arithmetic did not apply, or a candidate end needs stage 3 of
-        // `ordinary_point`)
-        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> = std::cell::OnceCell::new();
-        let polys = || {
-            exact_polys.get_or_init(|| {
-                let ch = self.characteristic();
-                let ar = self.ar();
-                let pa = PolyOver { f: &ar };
-                let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
-                let disc = cubic_discriminant(&pa, &p);
-                (p[0].clone(), disc)
-            })
-        };
-        let fast = super::modnorm::norms(
-            &super::modnorm::NormInput {
-                m: &self.field.0,
-                j: &self.j,
-                beta: &self.beta,
-                gamma: &self.gamma,
-                k: &self.k,
-            },
-            !skip_disc,
-        );
-        let (zdet, zdisc) = match fast {
-            Some(z) => z,
-            None => {
-                let (det, disc) = polys();
-                (self.norm(det), (!skip_disc).then(|| self.norm(disc)))
-            }
+        self.ranges_run(shortcut, skip_disc, &FieldWork::default())
+    }
+
+    /// The ranges given whether `D` is skipped, with the field's work taken from (or stored
+    /// in) `work`, which holds only results that are functions of the data compared by
+    /// [`ExactEquilibrium::same_field_data`].
+    fn ranges_run(&self, shortcut: bool, skip_disc: bool, work: &FieldWork) -> RangesRun {
+        let polys = || work.polys(self);
+        let (zdet, zdisc) = if skip_disc {
+            (work.det_norm(self), None)
+        } else {
+            let (a, b, _) = work.full(self);
+            (a, Some(b))
         };
         let det_float = self.det_float();
         let zdisc_used = zdisc.is_some();
@@ -636,7 +704,7 @@ impl ExactEquilibrium {
             if z.degree().unwrap_or(0) == 0 {
                 continue;
             }
-            for r in RealAlgebraic::real_roots(&z.squarefree_part()).unwrap_or_default() {
+            for r in work.roots(z) {
                 cands.push(RangeEnd {
                     value: r,
                     source,
@@ -996,6 +1064,90 @@ impl ExactEquilibrium {
     }
 }
 
+/// The part of the range computation that is a function of the field's data alone (`m`,
+/// `J`, `beta`, `gamma`, `k`; [`ExactEquilibrium::same_field_data`]), computed on first use
+/// and shared by the equilibria of [`ExactEquilibrium::k_beta_ranges_all`] with equal data
+/// (one per equilibrium in [`ExactEquilibrium::k_beta_ranges`]). Each entry is what the
+/// computation for one equilibrium alone would produce.
+#[derive(Default)]
+struct FieldWork {
+    /// The norms of `det C` and of `D` and whether they came from `modnorm::norms` (`true`)
+    /// or from the fallback [`ExactEquilibrium::norm`].
+    full: std::cell::OnceCell<(ZPoly, ZPoly, bool)>,
+    /// The norm of `det C` when `D` is not needed and `full` was not computed by `modnorm`.
+    det_only: std::cell::OnceCell<ZPoly>,
+    /// The real roots (isolated, not refined) of the square-free part of each norm used.
+    roots: std::cell::RefCell<Vec<(ZPoly, Vec<RealAlgebraic>)>>,
+    /// `det C` and `D` exactly over the field (only if needed).
+    exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)>,
+    /// Keep the roots for other equilibria (`false` for one equilibrium alone: no copies).
+    shared: bool,
+}
+
+impl FieldWork {
+    fn input(e: &ExactEquilibrium) -> super::modnorm::NormInput<'_> {
+        super::modnorm::NormInput {
+            m: &e.field.0,
+            j: &e.j,
+            beta: &e.beta,
+            gamma: &e.gamma,
+            k: &e.k,
+        }
+    }
+
+    /// `det C` and `D` over the field, as coefficient lists in `k_beta`.
+    fn polys(&self, e: &ExactEquilibrium) -> &(Vec<QPoly>, Vec<QPoly>) {
+        self.exact_polys.get_or_init(|| {
+            let ch = e.characteristic();
+            let ar = e.ar();
+            let pa = PolyOver { f: &ar };
+            let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
+            let disc = cubic_discriminant(&pa, &p);
+            (p[0].clone(), disc)
+        })
+    }
+
+    /// The norms of `det C` and `D` (by modular arithmetic, or the subresultant fallback).
+    fn full(&self, e: &ExactEquilibrium) -> &(ZPoly, ZPoly, bool) {
+        self.full
+            .get_or_init(|| match super::modnorm::norms(&Self::input(e), true) {
+                Some((det, Some(disc))) => (det, disc, true),
+                _ => {
+                    let (det, disc) = self.polys(e);
+                    (e.norm(det), e.norm(disc), false)
+                }
+            })
+    }
+
+    /// The norm of `det C` alone. If `full` was computed by `modnorm::norms`, its first
+    /// entry is this norm: `norms` with and without `D` build the same integer coefficients
+    /// of `det C` (`sym_det` of the same matrices at `k_beta = 0, 1, -1`, the same
+    /// interpolation and primitive part) and take the same `modular_norm` of them.
+    fn det_norm(&self, e: &ExactEquilibrium) -> &ZPoly {
+        if let Some((det, _, true)) = self.full.get() {
+            return det;
+        }
+        self.det_only
+            .get_or_init(|| match super::modnorm::norms(&Self::input(e), false) {
+                Some((det, _)) => det,
+                None => e.norm(&self.polys(e).0),
+            })
+    }
+
+    /// The real roots of the square-free part of `z`, as isolated (a copy: each equilibrium
+    /// refines its own).
+    fn roots(&self, z: &ZPoly) -> Vec<RealAlgebraic> {
+        if let Some((_, r)) = self.roots.borrow().iter().find(|(p, _)| p == z) {
+            return r.clone();
+        }
+        let r = RealAlgebraic::real_roots(&z.squarefree_part()).unwrap_or_default();
+        if self.shared {
+            self.roots.borrow_mut().push((z.clone(), r.clone()));
+        }
+        r
+    }
+}
+
 /// The result of [`ExactEquilibrium::ranges_impl`] and which shortcuts it took.
 pub(crate) struct RangesRun {
     pub(crate) ranges: KBetaRanges,
@@ -1204,6 +1356,105 @@ mod tests {
             }
         }
         (skipped, run.dropped_disc_roots)
+    }
+
+    /// Two range results are the same: pieces, verdicts, ends (exact comparison), defining
+    /// polynomials, sources and flags.
+    fn assert_same_ranges(x: &KBetaRanges, y: &KBetaRanges) {
+        assert_eq!(x.pieces.len(), y.pieces.len());
+        for (x, y) in x.pieces.iter().zip(&y.pieces) {
+            assert_eq!(x.kind, y.kind);
+            assert_eq!(x.sample, y.sample);
+            for (u, v) in [(&x.lo, &y.lo), (&x.hi, &y.hi)] {
+                match (u, v) {
+                    (None, None) => {}
+                    (Some(u), Some(v)) => {
+                        assert_eq!(u.value.compare(&v.value), std::cmp::Ordering::Equal);
+                        assert_eq!(u.polynomial(), v.polynomial());
+                        assert_eq!(u.value.interval(), v.value.interval());
+                        assert_eq!(u.source, v.source);
+                        assert_eq!(u.verdict_changes, v.verdict_changes);
+                    }
+                    _ => panic!("unbounded on one side only"),
+                }
+            }
+        }
+    }
+
+    /// The instance-level entry point (`k_beta_ranges_all`, norms shared between equilibria
+    /// with equal field data) against the per-orientation one, on the worked example (where
+    /// orientations 1 and 4, and 2 and 3, are proved to share, and the others not) and four
+    /// more instances (one a symmetric body); also in reversed order, so that a member
+    /// needing only `det C` may come first. And the norm of `det C` that `modnorm::norms`
+    /// gives with `D` is the one it gives without (what `FieldWork::det_norm` relies on).
+    #[test]
+    fn shared_ranges_of_all_orientations_equal_the_per_orientation_ones() {
+        let ex = exact_orientations(
+            ["1", "2", "3"],
+            ["2/7", "3/7", "6/7"],
+            ["1/9", "4/9", "8/9"],
+        );
+        assert_eq!(ex.len(), 4);
+        let pairs: Vec<(usize, usize)> = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+            .filter(|&(i, j)| ex[i].same_field_data(&ex[j]))
+            .collect();
+        assert_eq!(pairs, vec![(0, 3), (1, 2)]);
+        for e in &ex {
+            let inp = FieldWork::input(e);
+            let with = super::super::modnorm::norms(&inp, true).unwrap();
+            let without = super::super::modnorm::norms(&inp, false).unwrap();
+            assert_eq!(with.0, without.0);
+            assert!(with.1.is_some() && without.1.is_none());
+        }
+        let mut cases = vec![ex];
+        for (j, a, b) in [
+            (
+                ["1", "2", "3"],
+                ["1/3", "2/3", "2/3"],
+                ["2/7", "3/7", "6/7"],
+            ),
+            (
+                ["2", "3", "5"],
+                ["1/9", "4/9", "8/9"],
+                ["2/11", "6/11", "9/11"],
+            ),
+            (
+                ["1", "1", "2"],
+                ["2/7", "3/7", "6/7"],
+                ["1/9", "4/9", "8/9"],
+            ),
+            (
+                ["2", "7", "8"],
+                ["4/21", "5/21", "20/21"],
+                ["2/3", "1/3", "2/3"],
+            ),
+        ] {
+            cases.push(exact_orientations(j, a, b));
+        }
+        let mut shared_pairs = 0;
+        for ex in &cases {
+            let one: Vec<RangesRun> = ex.iter().map(|e| e.ranges_impl(true)).collect();
+            let mut refs: Vec<&ExactEquilibrium> = ex.iter().collect();
+            let all = ExactEquilibrium::ranges_all_impl(&refs);
+            assert_eq!(all.len(), ex.len());
+            for (x, y) in all.iter().zip(&one) {
+                assert_same_ranges(&x.ranges, &y.ranges);
+                assert_eq!(x.skipped_disc, y.skipped_disc);
+                assert_eq!(x.dropped_disc_roots, y.dropped_disc_roots);
+            }
+            refs.reverse();
+            let rev = ExactEquilibrium::k_beta_ranges_all(&refs);
+            for (x, y) in rev.iter().rev().zip(&one) {
+                assert_same_ranges(x, &y.ranges);
+            }
+            for i in 0..ex.len() {
+                shared_pairs += (i + 1..ex.len())
+                    .filter(|&j| ex[i].same_field_data(&ex[j]))
+                    .count();
+            }
+        }
+        assert!(shared_pairs > 2, "{shared_pairs}");
     }
 
     /// The Bernstein test never claims "no root" on an interval holding one, and proves it on

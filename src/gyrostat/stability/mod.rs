@@ -37,7 +37,10 @@ mod modnorm;
 mod output;
 
 pub use exact::{EndSource, ExactEquilibrium, KBetaRanges, RangeEnd, RangePiece};
-pub use output::{algebraic_string, stability_json, stability_report, StabilityReport};
+pub use output::{
+    algebraic_string, stability_json, stability_jsons, stability_report, stability_reports,
+    StabilityReport,
+};
 pub use output::{
     KBetaRangesObject, OrientationStability, RangeEndReport, StabilityCommandReport,
     StabilityObject,

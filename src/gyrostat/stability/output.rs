@@ -83,28 +83,104 @@ pub fn stability_report(
     k_beta: &Rational,
     digits: usize,
 ) -> Result<StabilityReport, StabilityError> {
+    check_digits(digits)?;
+    let e = ExactEquilibrium::from_orientation(problem, o)?;
+    let ranges = e.k_beta_ranges();
+    Ok(report_of(e, ranges, k_beta, digits))
+}
+
+fn check_digits(digits: usize) -> Result<(), StabilityError> {
     if digits == 0 || digits > 1000 {
         return Err(StabilityError::BadInput {
             field: "digits",
             reason: format!("must be between 1 and 1000, got {digits}"),
         });
     }
-    let e = ExactEquilibrium::from_orientation(problem, o)?;
+    Ok(())
+}
+
+/// The report of `e` at `k_beta` given its ranges.
+fn report_of(
+    e: ExactEquilibrium,
+    ranges: KBetaRanges,
+    k_beta: &Rational,
+    digits: usize,
+) -> StabilityReport {
     let verdict = e.classify(k_beta);
     let bits = (digits as f64 * 3.33).ceil() as u64 * 2 + 64;
     let (c, _, p) = e.enclosures(k_beta, bits);
     let c_eigenvalues = eigenvalues(&c, digits);
     let disc = e.sign_at(k_beta, Which::Disc);
     let mu = mu_roots(&p, disc, digits, bits);
-    let ranges = e.k_beta_ranges();
-    Ok(StabilityReport {
+    StabilityReport {
         k_beta: k_beta.clone(),
         verdict,
         c_eigenvalues,
         mu,
         ranges,
         equilibrium: e,
-    })
+    }
+}
+
+/// [`stability_report`] of every orientation in `list` (of `problem`), in order: the same
+/// reports (and errors), with the ranges of all orientations computed together by
+/// [`ExactEquilibrium::k_beta_ranges_all`], which computes the norms and their roots once for
+/// orientations whose number field and polynomials are exactly equal (the orientations
+/// realising the same vector, roots of one circle quartic). The entry point of `resultant-cli
+/// stability`, `plot stability` and `solve --stability`.
+///
+/// ```
+/// use resultant_toolkit::exact::Rational;
+/// use resultant_toolkit::gyrostat::stability::{stability_report, stability_reports};
+/// use resultant_toolkit::gyrostat::{InputOptions, Problem, SolveOptions};
+/// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into),
+///     ["2/7", "3/7", "6/7"].map(Into::into), ["1/9", "4/9", "8/9"].map(Into::into),
+///     InputOptions::default()).unwrap();
+/// let (list, _) = p.orientations(&SolveOptions::for_digits(20));
+/// let k = Rational::from(0u32);
+/// let all = stability_reports(&p, &list, &k, 10);
+/// for (o, r) in list.iter().zip(&all) {
+///     let one = stability_report(&p, o, &k, 10).unwrap();
+///     assert_eq!(r.as_ref().unwrap().to_json(10), one.to_json(10));
+/// }
+/// ```
+pub fn stability_reports(
+    problem: &Problem,
+    list: &[Orientation],
+    k_beta: &Rational,
+    digits: usize,
+) -> Vec<Result<StabilityReport, StabilityError>> {
+    if let Err(err) = check_digits(digits) {
+        return list.iter().map(|_| Err(err.clone())).collect();
+    }
+    let exact: Vec<Result<ExactEquilibrium, StabilityError>> = list
+        .iter()
+        .map(|o| ExactEquilibrium::from_orientation(problem, o))
+        .collect();
+    let ok: Vec<&ExactEquilibrium> = exact.iter().filter_map(|e| e.as_ref().ok()).collect();
+    let mut ranges = ExactEquilibrium::k_beta_ranges_all(&ok).into_iter();
+    exact
+        .into_iter()
+        .map(|e| {
+            let e = e?;
+            let r = ranges.next().expect("one range per exact equilibrium");
+            Ok(report_of(e, r, k_beta, digits))
+        })
+        .collect()
+}
+
+/// [`stability_json`] of every orientation in `list`, in order, through
+/// [`stability_reports`] (the same objects and errors).
+pub fn stability_jsons(
+    problem: &Problem,
+    list: &[Orientation],
+    k_beta: &Rational,
+    digits: usize,
+) -> Vec<Result<Value, StabilityError>> {
+    stability_reports(problem, list, k_beta, digits)
+        .into_iter()
+        .map(|r| r.map(|r| r.to_json(digits)))
+        .collect()
 }
 
 /// Serde (write only) of the raw report: every field exactly, each enclosure `(lo, hi)` as a
