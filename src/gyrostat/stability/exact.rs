@@ -584,45 +584,114 @@ impl ExactEquilibrium {
     /// proves that no root of `D(theta*, .)` can change the verdict or be a boundary, `D` and
     /// its norm are not computed and the candidates are the roots of the norm of `det C` only.
     pub fn k_beta_ranges(&self) -> KBetaRanges {
-        self.ranges_impl(true).0
+        self.ranges_impl(true).ranges
     }
 
-    /// [`ExactEquilibrium::k_beta_ranges`] with the shortcut allowed or not, and whether it
-    /// was taken (the twin tests compare both).
-    pub(crate) fn ranges_impl(&self, shortcut: bool) -> (KBetaRanges, bool) {
-        let skip_disc = shortcut && self.discriminant_is_harmless();
-        // the exact det C and discriminant over the field, only if needed (the norms by
-        // modular arithmetic did not apply, or a candidate end needs stage 3 of
-        // `ordinary_point`)
-        let exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)> = std::cell::OnceCell::new();
-        let polys = || {
-            exact_polys.get_or_init(|| {
-                let ch = self.characteristic();
-                let ar = self.ar();
-                let pa = PolyOver { f: &ar };
-                let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
-                let disc = cubic_discriminant(&pa, &p);
-                (p[0].clone(), disc)
-            })
-        };
-        let fast = super::modnorm::norms(
-            &super::modnorm::NormInput {
-                m: &self.field.0,
-                j: &self.j,
-                beta: &self.beta,
-                gamma: &self.gamma,
-                k: &self.k,
-            },
-            !skip_disc,
-        );
-        let (zdet, zdisc) = match fast {
-            Some(z) => z,
-            None => {
-                let (det, disc) = polys();
-                (self.norm(det), (!skip_disc).then(|| self.norm(disc)))
+    /// The `k_beta` ranges of several equilibria at once ([`ExactEquilibrium::k_beta_ranges`]
+    /// of each, in the order given), sharing the work that depends only on the number field and
+    /// the equilibrium's polynomials: the norms of `det C` and of the discriminant of `P(mu)`,
+    /// the isolated real roots of their square-free parts and the exact `det C` and `D` over
+    /// the field. The entry point of the callers that analyse every orientation of one
+    /// instance (`stability`, `solve --stability`, the sweep's stability column).
+    ///
+    /// Two equilibria share this work only if their data are proved equal exactly: the same
+    /// defining polynomial `m` of the field and the same `J`, `beta`, `gamma`, `k` as
+    /// polynomials in `theta` reduced modulo `m` (two roots of one circle quartic, e.g. the
+    /// orientations realising `b` of one instance). The norms (resultants with `m`) and their
+    /// roots are then the same objects for both; only the root `theta*`, hence the `f64`
+    /// filters, the harmless-root tests, the ordering of the candidates and the samples'
+    /// verdicts, differs, and that part is done per equilibrium. The result of each equals
+    /// [`ExactEquilibrium::k_beta_ranges`] of it alone (the twin; compared by the tests).
+    ///
+    /// ```
+    /// use resultant_toolkit::gyrostat::stability::ExactEquilibrium;
+    /// use resultant_toolkit::gyrostat::{InputOptions, Problem, SolveOptions};
+    /// let p = Problem::from_numbers(["1", "2", "3"].map(Into::into),
+    ///     ["2/7", "3/7", "6/7"].map(Into::into), ["1/9", "4/9", "8/9"].map(Into::into),
+    ///     InputOptions::default()).unwrap();
+    /// let (list, _) = p.orientations(&SolveOptions::default());
+    /// let ex: Vec<ExactEquilibrium> =
+    ///     list.iter().map(|o| ExactEquilibrium::from_orientation(&p, o).unwrap()).collect();
+    /// let all = ExactEquilibrium::k_beta_ranges_all(&ex.iter().collect::<Vec<_>>());
+    /// for (e, r) in ex.iter().zip(&all) {
+    ///     let one = e.k_beta_ranges();
+    ///     assert_eq!(r.pieces.len(), one.pieces.len());
+    ///     assert!(r.pieces.iter().zip(&one.pieces).all(|(x, y)| x.kind == y.kind));
+    /// }
+    /// ```
+    pub fn k_beta_ranges_all(eqs: &[&ExactEquilibrium]) -> Vec<KBetaRanges> {
+        Self::ranges_all_impl(eqs)
+            .into_iter()
+            .map(|r| r.ranges)
+            .collect()
+    }
+
+    /// [`ExactEquilibrium::k_beta_ranges_all`] with the runs' flags (for the tests).
+    pub(crate) fn ranges_all_impl(eqs: &[&ExactEquilibrium]) -> Vec<RangesRun> {
+        let mut works: Vec<(&ExactEquilibrium, FieldWork)> = Vec::new();
+        let group: Vec<usize> = eqs
+            .iter()
+            .map(
+                |e| match works.iter().position(|(r, _)| r.same_field_data(e)) {
+                    Some(g) => g,
+                    None => {
+                        works.push((
+                            e,
+                            FieldWork {
+                                shared: true,
+                                ..FieldWork::default()
+                            },
+                        ));
+                        works.len() - 1
+                    }
+                },
+            )
+            .collect();
+        let skip: Vec<bool> = eqs.iter().map(|e| e.discriminant_is_harmless()).collect();
+        // a group where some member needs D computes both norms first, so that the members
+        // needing only det C take its norm from there
+        for (i, e) in eqs.iter().enumerate() {
+            if !skip[i] {
+                works[group[i]].1.full(e);
             }
+        }
+        eqs.iter()
+            .enumerate()
+            .map(|(i, e)| e.ranges_run(true, skip[i], &works[group[i]].1))
+            .collect()
+    }
+
+    /// `true` if `self` and `other` have the same data for [`FieldWork`], exactly: the same
+    /// defining polynomial of the field and the same `J`, `beta`, `gamma`, `k` (polynomials
+    /// in `theta`, reduced modulo it, so equal elements have equal representatives).
+    fn same_field_data(&self, other: &ExactEquilibrium) -> bool {
+        self.field.0 == other.field.0
+            && self.j == other.j
+            && self.beta == other.beta
+            && self.gamma == other.gamma
+            && self.k == other.k
+    }
+
+    /// [`ExactEquilibrium::k_beta_ranges`] with the shortcuts allowed or not, and which were
+    /// taken (the twin tests compare both).
+    pub(crate) fn ranges_impl(&self, shortcut: bool) -> RangesRun {
+        let skip_disc = shortcut && self.discriminant_is_harmless();
+        self.ranges_run(shortcut, skip_disc, &FieldWork::default())
+    }
+
+    /// The ranges given whether `D` is skipped, with the field's work taken from (or stored
+    /// in) `work`, which holds only results that are functions of the data compared by
+    /// [`ExactEquilibrium::same_field_data`].
+    fn ranges_run(&self, shortcut: bool, skip_disc: bool, work: &FieldWork) -> RangesRun {
+        let polys = || work.polys(self);
+        let (zdet, zdisc) = if skip_disc {
+            (work.det_norm(self), None)
+        } else {
+            let (a, b, _) = work.full(self);
+            (a, Some(b))
         };
         let det_float = self.det_float();
+        let zdisc_used = zdisc.is_some();
         let mut cands: Vec<RangeEnd> = Vec::new();
         for (z, source) in [
             (Some(zdet), EndSource::DetC),
@@ -635,12 +704,24 @@ impl ExactEquilibrium {
             if z.degree().unwrap_or(0) == 0 {
                 continue;
             }
-            for r in RealAlgebraic::real_roots(&z.squarefree_part()).unwrap_or_default() {
+            for r in work.roots(z) {
                 cands.push(RangeEnd {
                     value: r,
                     source,
                     verdict_changes: true,
                 });
+            }
+        }
+        // roots of the norm of D proved harmless by f64 enclosures are dropped at once (they
+        // would be merged): no ordering, no sample, no ordinary-point test for them
+        let mut dropped_disc_roots = 0;
+        if shortcut && zdisc_used && cands.iter().any(|c| c.source == EndSource::Discriminant) {
+            if let Some(d) = self.disc_float() {
+                let before = cands.len();
+                cands.retain(|c| {
+                    c.source != EndSource::Discriminant || !self.harmless_disc_root(&c.value, &d)
+                });
+                dropped_disc_roots = before - cands.len();
             }
         }
         // Distinct roots of one square-free polynomial, or roots of two coprime ones, are
@@ -729,7 +810,11 @@ impl ExactEquilibrium {
             };
         }
         pieces.push(current);
-        (KBetaRanges { pieces }, skip_disc)
+        RangesRun {
+            ranges: KBetaRanges { pieces },
+            skipped_disc: skip_disc,
+            dropped_disc_roots,
+        }
     }
 
     /// `true` if no real root of `D(theta*, .)` (the discriminant of `P(mu)`) changes the
@@ -751,31 +836,15 @@ impl ExactEquilibrium {
     /// the depth or node budget (then the discriminant is computed exactly), or the
     /// enclosures do not give the bound.
     pub(crate) fn discriminant_is_harmless(&self) -> bool {
-        use super::formulas::{float_signs, FloatIv};
+        use super::formulas::float_signs;
         let f = &self.filters;
         let signs_at = |kb: Interval| {
             let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
             float_signs(&f.j, &f.beta, &f.gamma, &k)
         };
-        let (Some(s0), Some(s1), Some(sm)) = (
-            signs_at(Interval::point(0.0)),
-            signs_at(Interval::point(1.0)),
-            signs_at(Interval::point(-1.0)),
-        ) else {
+        let Some(d) = self.disc_float() else {
             return false;
         };
-        // float_signs: [det C, C11, minor, disc, p1, p2]; p(k) = a + b k + c k^2
-        let half = Interval::point(0.5);
-        let quad = |i: usize| -> Vec<Interval> {
-            vec![
-                s0[i],
-                (s1[i] - sm[i]) * half,
-                (s1[i] + sm[i]) * half - s0[i],
-            ]
-        };
-        let p3 = f.j[0] * f.j[1] * f.j[2];
-        let kp = super::modnorm::KPoly { f: &FloatIv };
-        let d = cubic_discriminant(&kp, &[quad(0), quad(4), quad(5), vec![p3]]);
         let Some(lead) = d.last() else {
             return false;
         };
@@ -790,11 +859,7 @@ impl ExactEquilibrium {
         if !(r.is_finite() && r < 1e12) {
             return false;
         }
-        let horner = |x: Interval| {
-            d.iter()
-                .rev()
-                .fold(Interval::point(0.0), |acc, c| acc * x + *c)
-        };
+        let horner = |x: Interval| horner_iv(&d, x);
         let nonzero = |x: &Interval| x.sign().is_some_and(|s| s != 0);
         let verdict_at = |x: f64| {
             signs_at(Interval::point(x))
@@ -837,6 +902,62 @@ impl ExactEquilibrium {
             stack.push((m, b, depth + 1));
         }
         true
+    }
+
+    /// `f64` enclosures of the coefficients (lowest degree first, degree <= 8) of the
+    /// discriminant `D(theta*, k_beta)` of `P(mu)`: `p_i(k_beta)` (degree <= 2) enclosed from
+    /// the filter's enclosures at `k_beta = 0, 1, -1` (`p = a + b k + c k^2` with `b = (p(1) -
+    /// p(-1)) / 2`, `c = (p(1) + p(-1)) / 2 - p(0)`), then the discriminant formula in
+    /// interval arithmetic. Every polynomial `D(theta*, .)` has its coefficients in these
+    /// enclosures. `None` if a filter fails at one of the three points.
+    fn disc_float(&self) -> Option<Vec<Interval>> {
+        use super::formulas::{float_signs, FloatIv};
+        let f = &self.filters;
+        let signs_at = |kb: f64| {
+            let kb = Interval::point(kb);
+            let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * kb);
+            float_signs(&f.j, &f.beta, &f.gamma, &k)
+        };
+        let (s0, s1, sm) = (signs_at(0.0)?, signs_at(1.0)?, signs_at(-1.0)?);
+        // float_signs: [det C, C11, minor, disc, p1, p2]; p(k) = a + b k + c k^2
+        let half = Interval::point(0.5);
+        let quad = |i: usize| -> Vec<Interval> {
+            vec![
+                s0[i],
+                (s1[i] - sm[i]) * half,
+                (s1[i] + sm[i]) * half - s0[i],
+            ]
+        };
+        let p3 = f.j[0] * f.j[1] * f.j[2];
+        let kp = super::modnorm::KPoly { f: &FloatIv };
+        Some(cubic_discriminant(
+            &kp,
+            &[quad(0), quad(4), quad(5), vec![p3]],
+        ))
+    }
+
+    /// `true` if the root `r` of the norm of `D` is proved harmless before the candidates are
+    /// ordered: on the closed hull `K` of its isolating interval either every polynomial with
+    /// coefficients in `d` ([`ExactEquilibrium::disc_float`]) is nonzero (Horner, then the
+    /// Bernstein coefficients on `K`; then `r` is not a root of `D(theta*, .)` but of a
+    /// conjugate's), or the `f64` filter proves one verdict at every `k_beta` of `K` (then `r`
+    /// is not a boundary and the verdict is the same on both sides of it). Either way `r` is
+    /// not an end and the verdict does not change there, so it is dropped from the candidates
+    /// (`docs/stability.md`, "Discriminant roots proved harmless one by one"). Tried on the
+    /// isolating interval as it is (no refinement: the roots that stay are mostly true ends,
+    /// which no refinement can prove harmless); `false` (keep it) otherwise.
+    fn harmless_disc_root(&self, r: &RealAlgebraic, d: &[Interval]) -> bool {
+        if r.to_rational().is_some() {
+            return false;
+        }
+        let f = &self.filters;
+        let (lo, hi) = r.interval();
+        let x = Interval::from_rational(&lo).hull(&Interval::from_rational(&hi));
+        if horner_iv(d, x).sign().is_some_and(|s| s != 0) || bernstein_nonzero(d, x.lo(), x.hi()) {
+            return true;
+        }
+        let k: [Interval; 3] = std::array::from_fn(|i| f.k[i] + f.beta[i] * x);
+        super::classify_float(&f.j, &f.beta, &f.gamma, &k).is_some()
     }
 
     /// `f64` enclosures of the coefficients of `det C(theta*, k_beta) = a + b k_beta + c
@@ -943,6 +1064,102 @@ impl ExactEquilibrium {
     }
 }
 
+/// The part of the range computation that is a function of the field's data alone (`m`,
+/// `J`, `beta`, `gamma`, `k`; [`ExactEquilibrium::same_field_data`]), computed on first use
+/// and shared by the equilibria of [`ExactEquilibrium::k_beta_ranges_all`] with equal data
+/// (one per equilibrium in [`ExactEquilibrium::k_beta_ranges`]). Each entry is what the
+/// computation for one equilibrium alone would produce.
+#[derive(Default)]
+struct FieldWork {
+    /// The norms of `det C` and of `D` and whether they came from `modnorm::norms` (`true`)
+    /// or from the fallback [`ExactEquilibrium::norm`].
+    full: std::cell::OnceCell<(ZPoly, ZPoly, bool)>,
+    /// The norm of `det C` when `D` is not needed and `full` was not computed by `modnorm`.
+    det_only: std::cell::OnceCell<ZPoly>,
+    /// The real roots (isolated, not refined) of the square-free part of each norm used.
+    roots: std::cell::RefCell<Vec<(ZPoly, Vec<RealAlgebraic>)>>,
+    /// `det C` and `D` exactly over the field (only if needed).
+    exact_polys: std::cell::OnceCell<(Vec<QPoly>, Vec<QPoly>)>,
+    /// Keep the roots for other equilibria (`false` for one equilibrium alone: no copies).
+    shared: bool,
+}
+
+impl FieldWork {
+    fn input(e: &ExactEquilibrium) -> super::modnorm::NormInput<'_> {
+        super::modnorm::NormInput {
+            m: &e.field.0,
+            j: &e.j,
+            beta: &e.beta,
+            gamma: &e.gamma,
+            k: &e.k,
+        }
+    }
+
+    /// `det C` and `D` over the field, as coefficient lists in `k_beta`.
+    fn polys(&self, e: &ExactEquilibrium) -> &(Vec<QPoly>, Vec<QPoly>) {
+        self.exact_polys.get_or_init(|| {
+            let ch = e.characteristic();
+            let ar = e.ar();
+            let pa = PolyOver { f: &ar };
+            let p: [Vec<QPoly>; 4] = ch.map(|c| c.to_vec());
+            let disc = cubic_discriminant(&pa, &p);
+            (p[0].clone(), disc)
+        })
+    }
+
+    /// The norms of `det C` and `D` (by modular arithmetic, or the subresultant fallback).
+    fn full(&self, e: &ExactEquilibrium) -> &(ZPoly, ZPoly, bool) {
+        self.full
+            .get_or_init(|| match super::modnorm::norms(&Self::input(e), true) {
+                Some((det, Some(disc))) => (det, disc, true),
+                _ => {
+                    let (det, disc) = self.polys(e);
+                    (e.norm(det), e.norm(disc), false)
+                }
+            })
+    }
+
+    /// The norm of `det C` alone. If `full` was computed by `modnorm::norms`, its first
+    /// entry is this norm: `norms` with and without `D` build the same integer coefficients
+    /// of `det C` (`sym_det` of the same matrices at `k_beta = 0, 1, -1`, the same
+    /// interpolation and primitive part) and take the same `modular_norm` of them.
+    fn det_norm(&self, e: &ExactEquilibrium) -> &ZPoly {
+        if let Some((det, _, true)) = self.full.get() {
+            return det;
+        }
+        self.det_only
+            .get_or_init(|| match super::modnorm::norms(&Self::input(e), false) {
+                Some((det, _)) => det,
+                None => e.norm(&self.polys(e).0),
+            })
+    }
+
+    /// The real roots of the square-free part of `z`, as isolated (a copy: each equilibrium
+    /// refines its own).
+    fn roots(&self, z: &ZPoly) -> Vec<RealAlgebraic> {
+        if let Some((_, r)) = self.roots.borrow().iter().find(|(p, _)| p == z) {
+            return r.clone();
+        }
+        let r = RealAlgebraic::real_roots(&z.squarefree_part()).unwrap_or_default();
+        if self.shared {
+            self.roots.borrow_mut().push((z.clone(), r.clone()));
+        }
+        r
+    }
+}
+
+/// The result of [`ExactEquilibrium::ranges_impl`] and which shortcuts it took.
+pub(crate) struct RangesRun {
+    pub(crate) ranges: KBetaRanges,
+    /// `D` and its norm were not computed ([`ExactEquilibrium::discriminant_is_harmless`]).
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(crate) skipped_disc: bool,
+    /// Roots of the norm of `D` dropped before ordering
+    /// ([`ExactEquilibrium::harmless_disc_root`]).
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(crate) dropped_disc_roots: usize,
+}
+
 /// The frame and moment of a rational frame: `k = -(alpha.J.beta) alpha - 4 (gamma.J.beta) gamma`.
 fn moment_rational(
     j: &[Rational; 3],
@@ -995,6 +1212,14 @@ fn separate(cands: &mut [RangeEnd], i: usize) -> Rational {
         cands[i].value.refine(bits);
         cands[i + 1].value.refine(bits);
     }
+}
+
+/// An enclosure of `d(x)` for every polynomial with coefficients in the enclosures `d`
+/// (lowest degree first) and every point of `x` (Horner in interval arithmetic).
+fn horner_iv(d: &[Interval], x: Interval) -> Interval {
+    d.iter()
+        .rev()
+        .fold(Interval::point(0.0), |acc, c| acc * x + *c)
 }
 
 /// `true` if every polynomial with coefficients in the enclosures `d` (lowest degree first)
@@ -1107,10 +1332,13 @@ mod tests {
 
     /// The ranges with the discriminant shortcut against the full computation (the twin):
     /// the same pieces, verdicts, ends (exact comparison), defining polynomials and flags.
-    fn assert_twin(e: &ExactEquilibrium) -> bool {
-        let (fast, skipped) = e.ranges_impl(true);
-        let (full, full_skipped) = e.ranges_impl(false);
-        assert!(!full_skipped);
+    fn assert_twin(e: &ExactEquilibrium) -> (bool, usize) {
+        let run = e.ranges_impl(true);
+        let full_run = e.ranges_impl(false);
+        let (fast, skipped) = (run.ranges, run.skipped_disc);
+        let full = full_run.ranges;
+        assert!(!full_run.skipped_disc);
+        assert_eq!(full_run.dropped_disc_roots, 0);
         assert_eq!(fast.pieces.len(), full.pieces.len());
         for (x, y) in fast.pieces.iter().zip(&full.pieces) {
             assert_eq!(x.kind, y.kind);
@@ -1127,7 +1355,106 @@ mod tests {
                 }
             }
         }
-        skipped
+        (skipped, run.dropped_disc_roots)
+    }
+
+    /// Two range results are the same: pieces, verdicts, ends (exact comparison), defining
+    /// polynomials, sources and flags.
+    fn assert_same_ranges(x: &KBetaRanges, y: &KBetaRanges) {
+        assert_eq!(x.pieces.len(), y.pieces.len());
+        for (x, y) in x.pieces.iter().zip(&y.pieces) {
+            assert_eq!(x.kind, y.kind);
+            assert_eq!(x.sample, y.sample);
+            for (u, v) in [(&x.lo, &y.lo), (&x.hi, &y.hi)] {
+                match (u, v) {
+                    (None, None) => {}
+                    (Some(u), Some(v)) => {
+                        assert_eq!(u.value.compare(&v.value), std::cmp::Ordering::Equal);
+                        assert_eq!(u.polynomial(), v.polynomial());
+                        assert_eq!(u.value.interval(), v.value.interval());
+                        assert_eq!(u.source, v.source);
+                        assert_eq!(u.verdict_changes, v.verdict_changes);
+                    }
+                    _ => panic!("unbounded on one side only"),
+                }
+            }
+        }
+    }
+
+    /// The instance-level entry point (`k_beta_ranges_all`, norms shared between equilibria
+    /// with equal field data) against the per-orientation one, on the worked example (where
+    /// orientations 1 and 4, and 2 and 3, are proved to share, and the others not) and four
+    /// more instances (one a symmetric body); also in reversed order, so that a member
+    /// needing only `det C` may come first. And the norm of `det C` that `modnorm::norms`
+    /// gives with `D` is the one it gives without (what `FieldWork::det_norm` relies on).
+    #[test]
+    fn shared_ranges_of_all_orientations_equal_the_per_orientation_ones() {
+        let ex = exact_orientations(
+            ["1", "2", "3"],
+            ["2/7", "3/7", "6/7"],
+            ["1/9", "4/9", "8/9"],
+        );
+        assert_eq!(ex.len(), 4);
+        let pairs: Vec<(usize, usize)> = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+            .filter(|&(i, j)| ex[i].same_field_data(&ex[j]))
+            .collect();
+        assert_eq!(pairs, vec![(0, 3), (1, 2)]);
+        for e in &ex {
+            let inp = FieldWork::input(e);
+            let with = super::super::modnorm::norms(&inp, true).unwrap();
+            let without = super::super::modnorm::norms(&inp, false).unwrap();
+            assert_eq!(with.0, without.0);
+            assert!(with.1.is_some() && without.1.is_none());
+        }
+        let mut cases = vec![ex];
+        for (j, a, b) in [
+            (
+                ["1", "2", "3"],
+                ["1/3", "2/3", "2/3"],
+                ["2/7", "3/7", "6/7"],
+            ),
+            (
+                ["2", "3", "5"],
+                ["1/9", "4/9", "8/9"],
+                ["2/11", "6/11", "9/11"],
+            ),
+            (
+                ["1", "1", "2"],
+                ["2/7", "3/7", "6/7"],
+                ["1/9", "4/9", "8/9"],
+            ),
+            (
+                ["2", "7", "8"],
+                ["4/21", "5/21", "20/21"],
+                ["2/3", "1/3", "2/3"],
+            ),
+        ] {
+            cases.push(exact_orientations(j, a, b));
+        }
+        let mut shared_pairs = 0;
+        for ex in &cases {
+            let one: Vec<RangesRun> = ex.iter().map(|e| e.ranges_impl(true)).collect();
+            let mut refs: Vec<&ExactEquilibrium> = ex.iter().collect();
+            let all = ExactEquilibrium::ranges_all_impl(&refs);
+            assert_eq!(all.len(), ex.len());
+            for (x, y) in all.iter().zip(&one) {
+                assert_same_ranges(&x.ranges, &y.ranges);
+                assert_eq!(x.skipped_disc, y.skipped_disc);
+                assert_eq!(x.dropped_disc_roots, y.dropped_disc_roots);
+            }
+            refs.reverse();
+            let rev = ExactEquilibrium::k_beta_ranges_all(&refs);
+            for (x, y) in rev.iter().rev().zip(&one) {
+                assert_same_ranges(x, &y.ranges);
+            }
+            for i in 0..ex.len() {
+                shared_pairs += (i + 1..ex.len())
+                    .filter(|&j| ex[i].same_field_data(&ex[j]))
+                    .count();
+            }
+        }
+        assert!(shared_pairs > 2, "{shared_pairs}");
     }
 
     /// The Bernstein test never claims "no root" on an interval holding one, and proves it on
@@ -1172,8 +1499,13 @@ mod tests {
             ["1/9", "4/9", "8/9"],
         );
         assert_eq!(ex.len(), 4);
-        let skipped: Vec<bool> = ex.iter().map(assert_twin).collect();
+        let runs: Vec<(bool, usize)> = ex.iter().map(assert_twin).collect();
+        let skipped: Vec<bool> = runs.iter().map(|r| r.0).collect();
         assert_eq!(skipped, vec![false, false, true, true]);
+        // orientations 1 and 2: the norm of D has 6 real roots, 2 of them ends; some of the
+        // other 4 are dropped before ordering, by the f64 enclosures (the result is still the
+        // full computation's, above)
+        assert!(runs[0].1 > 0 && runs[1].1 > 0, "{runs:?}");
         // the skipped orientations' ends all come from det C
         for e in &ex[2..] {
             let r = e.k_beta_ranges();
@@ -1181,6 +1513,7 @@ mod tests {
         }
         // more instances (J and a, b from Pythagorean quadruples, a symmetric body): the twin
         let mut took = [0usize; 2];
+        let mut dropped = 0;
         for (j, a, b) in [
             (
                 ["1", "2", "3"],
@@ -1204,9 +1537,15 @@ mod tests {
             ),
         ] {
             for e in exact_orientations(j, a, b) {
-                took[usize::from(assert_twin(&e))] += 1;
+                let (skipped, d) = assert_twin(&e);
+                took[usize::from(skipped)] += 1;
+                dropped += d;
             }
         }
         assert!(took[0] + took[1] > 0);
+        eprintln!(
+            "shortcut taken {} / not {}, dropped roots {dropped}",
+            took[1], took[0]
+        );
     }
 }
