@@ -111,21 +111,7 @@ pub(crate) fn layout(negative: bool, m: &str, e: i64, digits: usize) -> String {
         }
         // the exponent as `Display` writes an `i64` (the residuals take this path)
         out.push('e');
-        if e < 0 {
-            out.push('-');
-        }
-        let mut buf = [0u8; 20];
-        let mut i = buf.len();
-        let mut n = e.unsigned_abs();
-        loop {
-            i -= 1;
-            buf[i] = b'0' + (n % 10) as u8;
-            n /= 10;
-            if n == 0 {
-                break;
-            }
-        }
-        out.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
+        super::push_integer(&mut out, e < 0, e.unsigned_abs());
     }
     out
 }

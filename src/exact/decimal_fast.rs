@@ -248,6 +248,17 @@ pub(crate) fn push_u64_digits(
     i
 }
 
+/// Appends `-n` (when `negative`) or `n` in decimal: the text `Display` gives an `i64`/`u64`
+/// (and JSON an integer), without `fmt`. Used for exponents, counts and echoed integers.
+pub fn push_integer(out: &mut String, negative: bool, n: u64) {
+    let mut buf = [0u8; 40];
+    let i = push_u64_digits(n, &mut buf, 40, 1);
+    if negative {
+        out.push('-');
+    }
+    out.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
+}
+
 /// The decimal digits of `m` (at most 39) into the end of `buf`, without `u128` formatting
 /// (`u128` divisions only when `m >= 10^19`, then `u64` arithmetic, two digits per step);
 /// returns where they start. Test: `tests::digits_of_is_to_string`.
@@ -584,6 +595,38 @@ mod tests {
 
     /// [`digits_of`] writes `m.to_string()`: every length from 1 to 39 digits, powers of ten
     /// and their neighbours, random values below and above `10^19`, `u128::MAX`.
+    #[test]
+    fn push_integer_is_display() {
+        let mut values = vec![
+            0u64,
+            1,
+            9,
+            10,
+            99,
+            100,
+            101,
+            999,
+            1000,
+            u64::MAX,
+            u64::MAX - 1,
+        ];
+        values.extend((0..64).map(|k| 1u64 << k));
+        values.extend((1..20).map(|k| 10u64.pow(k) - 1));
+        values.extend((1..20).map(|k| 10u64.pow(k)));
+        for n in values {
+            for negative in [false, true] {
+                let mut out = String::from("x");
+                push_integer(&mut out, negative, n);
+                let want = if negative {
+                    format!("x-{n}")
+                } else {
+                    format!("x{n}")
+                };
+                assert_eq!(out, want);
+            }
+        }
+    }
+
     #[test]
     fn digits_of_is_to_string() {
         let mut rng = ChaCha8Rng::seed_from_u64(45);

@@ -22,9 +22,9 @@ pub(crate) use decimal::layout;
 pub use decimal::{certified_significant, format_significant};
 pub use decimal_fast::{
     certified_significant_dd, certified_significant_f64, certified_significant_fast,
-    decimal_of_enclosure, format_significant_f64, format_significant_fast,
+    decimal_of_enclosure, format_significant_f64, format_significant_fast, push_integer,
 };
-pub(crate) use decimal_fast::{certified_significant_dd_parts, push_u64_digits, Rounded};
+pub(crate) use decimal_fast::{certified_significant_dd_parts, Rounded};
 pub use malachite::{Integer, Natural, Rational};
 
 /// The big-number backend's arithmetic, conversion and rounding traits that the rest of the

@@ -10,7 +10,7 @@ use super::frames::Conventions;
 use super::input::{Problem, UnitStatus};
 use super::solution::{PrintedOrientation, ProvedBy, Solution, SolveRequest};
 use super::solve::{Counts, Realises, RootKind};
-use crate::exact::{certified_significant, format_significant, Rational};
+use crate::exact::{certified_significant, format_significant, push_integer, Rational};
 use serde::Serialize;
 use serde_json::Value;
 
@@ -71,10 +71,10 @@ fn rational_string(q: &Rational) -> String {
     match (u64::try_from(n), u64::try_from(d)) {
         (Ok(n), Ok(d)) => {
             let mut out = String::with_capacity(42);
-            push_decimal(&mut out, *q < 0u32, n);
+            push_integer(&mut out, *q < 0u32, n);
             if d != 1 {
                 out.push('/');
-                push_decimal(&mut out, false, d);
+                push_integer(&mut out, false, d);
             }
             out
         }
@@ -397,7 +397,7 @@ fn json_strs(out: &mut String, v: &[String]) {
 /// `null` or the decimal integer.
 fn json_usize(out: &mut String, n: Option<usize>) {
     match n {
-        Some(n) => push_decimal(out, false, n as u64),
+        Some(n) => push_integer(out, false, n as u64),
         None => out.push_str("null"),
     }
 }
@@ -406,10 +406,10 @@ fn json_usize(out: &mut String, n: Option<usize>) {
 /// serde_json.
 fn json_id(out: &mut String, id: &Value) {
     match id {
-        Value::Number(n) if n.is_u64() => push_decimal(out, false, n.as_u64().expect("a u64")),
+        Value::Number(n) if n.is_u64() => push_integer(out, false, n.as_u64().expect("a u64")),
         Value::Number(n) if n.is_i64() => {
             let v = n.as_i64().expect("an i64");
-            push_decimal(out, v < 0, v.unsigned_abs());
+            push_integer(out, v < 0, v.unsigned_abs());
         }
         other => json_serde(out, other),
     }
@@ -736,16 +736,6 @@ impl CountReport {
         json_str(s, self.proved_by);
         s.push('}');
     }
-}
-
-/// Appends `-n` (when `negative`) or `n` in decimal, as JSON writes an integer.
-fn push_decimal(s: &mut String, negative: bool, n: u64) {
-    let mut buf = [0u8; 40];
-    let i = crate::exact::push_u64_digits(n, &mut buf, 40, 1);
-    if negative {
-        s.push('-');
-    }
-    s.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
 }
 
 /// [`Problem::counts`] as a count report, with what proved it.

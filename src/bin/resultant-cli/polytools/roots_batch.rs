@@ -42,18 +42,8 @@ fn json_str(out: &mut String, s: &str) {
 }
 
 /// `n` in decimal, as JSON writes an unsigned integer.
-fn json_usize(out: &mut String, mut n: usize) {
-    let mut buf = [0u8; 20];
-    let mut i = buf.len();
-    loop {
-        i -= 1;
-        buf[i] = b'0' + (n % 10) as u8;
-        n /= 10;
-        if n == 0 {
-            break;
-        }
-    }
-    out.push_str(std::str::from_utf8(&buf[i..]).expect("ASCII digits"));
+fn json_usize(out: &mut String, n: usize) {
+    resultant_toolkit::exact::push_integer(out, false, n as u64);
 }
 
 /// The output line of a solved input line, written directly: byte for byte the compact
