@@ -1315,6 +1315,31 @@ mod tests {
     use super::*;
     use crate::gyrostat::{InputOptions, SolveOptions};
 
+    /// Four instances beside the worked example for the twin tests: `J` and `a`, `b` from
+    /// Pythagorean quadruples, one a symmetric body (`J = (1, 1, 2)`).
+    const MORE_INSTANCES: [([&str; 3], [&str; 3], [&str; 3]); 4] = [
+        (
+            ["1", "2", "3"],
+            ["1/3", "2/3", "2/3"],
+            ["2/7", "3/7", "6/7"],
+        ),
+        (
+            ["2", "3", "5"],
+            ["1/9", "4/9", "8/9"],
+            ["2/11", "6/11", "9/11"],
+        ),
+        (
+            ["1", "1", "2"],
+            ["2/7", "3/7", "6/7"],
+            ["1/9", "4/9", "8/9"],
+        ),
+        (
+            ["2", "7", "8"],
+            ["4/21", "5/21", "20/21"],
+            ["2/3", "1/3", "2/3"],
+        ),
+    ];
+
     fn exact_orientations(j: [&str; 3], a: [&str; 3], b: [&str; 3]) -> Vec<ExactEquilibrium> {
         let p = Problem::from_numbers(
             j.map(Into::into),
@@ -1408,28 +1433,7 @@ mod tests {
             assert!(with.1.is_some() && without.1.is_none());
         }
         let mut cases = vec![ex];
-        for (j, a, b) in [
-            (
-                ["1", "2", "3"],
-                ["1/3", "2/3", "2/3"],
-                ["2/7", "3/7", "6/7"],
-            ),
-            (
-                ["2", "3", "5"],
-                ["1/9", "4/9", "8/9"],
-                ["2/11", "6/11", "9/11"],
-            ),
-            (
-                ["1", "1", "2"],
-                ["2/7", "3/7", "6/7"],
-                ["1/9", "4/9", "8/9"],
-            ),
-            (
-                ["2", "7", "8"],
-                ["4/21", "5/21", "20/21"],
-                ["2/3", "1/3", "2/3"],
-            ),
-        ] {
+        for (j, a, b) in MORE_INSTANCES {
             cases.push(exact_orientations(j, a, b));
         }
         let mut shared_pairs = 0;
@@ -1514,28 +1518,7 @@ mod tests {
         // more instances (J and a, b from Pythagorean quadruples, a symmetric body): the twin
         let mut took = [0usize; 2];
         let mut dropped = 0;
-        for (j, a, b) in [
-            (
-                ["1", "2", "3"],
-                ["1/3", "2/3", "2/3"],
-                ["2/7", "3/7", "6/7"],
-            ),
-            (
-                ["2", "3", "5"],
-                ["1/9", "4/9", "8/9"],
-                ["2/11", "6/11", "9/11"],
-            ),
-            (
-                ["1", "1", "2"],
-                ["2/7", "3/7", "6/7"],
-                ["1/9", "4/9", "8/9"],
-            ),
-            (
-                ["2", "7", "8"],
-                ["4/21", "5/21", "20/21"],
-                ["2/3", "1/3", "2/3"],
-            ),
-        ] {
+        for (j, a, b) in MORE_INSTANCES {
             for e in exact_orientations(j, a, b) {
                 let (skipped, d) = assert_twin(&e);
                 took[usize::from(skipped)] += 1;
