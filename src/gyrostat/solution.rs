@@ -694,8 +694,9 @@ fn ceil_3_digits(u: f64) -> Option<(u64, i64)> {
     if exp == 0 {
         return None; // subnormal: the general path
     }
-    let (m2, e2) = (u128::from(mant | (1u64 << 52)), exp - 1075); // u = m2 2^e2
-                                                                  // floor and ceil of u / 10^k, or None outside the exact range
+    // u = m2 2^e2
+    let (m2, e2) = (u128::from(mant | (1u64 << 52)), exp - 1075);
+    // floor and ceil of u / 10^k, or None outside the exact range
     let quotient = |k: i64| -> Option<(u128, u128)> {
         if (-27..0).contains(&k) {
             let p = m2 * 5u128.pow((-k) as u32); // < 2^116
